@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.22)
+project(rgbdbench VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release unless told otherwise: every number we publish comes from an optimised build.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(RGBDBENCH_BUILD_TESTS "Build the tests" ON)
+
+# The CLI lands at build/rgbdbench, plugins in build/plugins/ (the CLI looks there by default).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+set(RGBDBENCH_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/plugins)
+
+# Real data shared between projects (never copied into the repository); tests skip without it.
+set(RGBDBENCH_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder with the shared real data (ptb/, stc/, colornames/)")
+
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs tracking)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+include(cmake/RgbdbenchPlugin.cmake)
+
+add_subdirectory(metrics)
+add_subdirectory(harness)
+add_subdirectory(trackers)
+
+if(RGBDBENCH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+include(cmake/Install.cmake)

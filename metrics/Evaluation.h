@@ -1,0 +1,46 @@
+// Scoring one tracker's results on a set of sequences under a metric profile.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "metrics/MetricProfile.h"
+#include "metrics/TrackedSequence.h"
+
+namespace rgbdbench::metrics {
+
+// All numbers one profile produces for one group of frames (a sequence, a category, or all).
+struct Scores {
+    int sequence_count = 0;
+    int frame_count = 0;                  // frames scored
+    std::vector<double> success_curve;    // one value per profile.success_thresholds
+    double auc = 0;                       // mean of success_curve
+    double success_rate = 0;              // success@threshold (PTB success, "success@0.5")
+    double average_overlap = 0;           // mean per-frame PASCAL overlap
+    std::vector<double> precision_curve;  // one value per profile.precision_thresholds_px
+    double precision = 0;                 // at profile.precision_score_threshold_px
+    // PTB error types: type I = target visible but tracker reports absent (missed target);
+    // type II = target absent but tracker reports a box (false alarm). Rates over the frames
+    // where the target is visible (type I) / absent (type II); 0 when there are none.
+    double type1_error_rate = 0;
+    double type2_error_rate = 0;
+    // Long-term (VOT-LT): precision, recall and F at the confidence threshold maximising F.
+    double lt_precision = 0;
+    double lt_recall = 0;
+    double lt_f = 0;
+    double lt_threshold = 0;
+};
+
+struct TrackerEvaluation {
+    Scores overall;
+    std::map<std::string, Scores> per_category;  // keyed by category / attribute name
+    std::map<std::string, Scores> per_sequence;  // keyed by sequence name
+};
+
+// Scores every sequence, every category and all of them together. Throws std::invalid_argument
+// (naming the sequence) if a sequence's vectors differ in length.
+TrackerEvaluation EvaluateTracker(const MetricProfile& profile,
+                                  const std::vector<TrackedSequence>& sequences);
+
+}  // namespace rgbdbench::metrics

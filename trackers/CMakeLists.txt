@@ -1,0 +1,3 @@
+# One folder per plugin; each builds a shared library into build/plugins/.
+add_subdirectory(opencv)
+add_subdirectory(example)
