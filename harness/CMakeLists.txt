@@ -7,4 +7,4 @@ target_include_directories(rgbdbench_plugin_api INTERFACE
   $<INSTALL_INTERFACE:include>)
 
 add_subdirectory(report)
-add_subdirectory(core)
+

@@ -1,0 +1,44 @@
+// The numbers of one experiment, computed once; every reporter renders this same structure.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "metrics/Evaluation.h"
+#include "metrics/MetricProfile.h"
+
+namespace rgbdbench::harness {
+
+// One tracker variant (a plugin's tracker type with one parameter set) over the experiment's
+// sequences.
+struct VariantEvaluation {
+    std::string variant;       // display name, e.g. "csrt" or "otr[lambda=0.01]"
+    std::string plugin;        // plugin name
+    std::string tracker_type;  // tracker type within the plugin
+    bool published = false;    // numbers copied from a paper, not computed here
+    double fps = 0;            // frames / sum of update() times (init excluded)
+    double init_time_s = 0;    // mean init() time per sequence
+    int jobs_done = 0;
+    int jobs_failed = 0;       // failed jobs are listed, never scored as zeros
+    std::vector<std::string> failed_sequences;
+    metrics::TrackerEvaluation evaluation;
+};
+
+// All variants scored under one metric profile.
+struct ProfileEvaluation {
+    metrics::MetricProfile profile;
+    std::vector<VariantEvaluation> variants;
+};
+
+struct ExperimentEvaluation {
+    std::string name;                    // experiment name (from the config)
+    std::string dataset_description;     // e.g. "PTB bag1 (1 sequence, 273 frames)"
+    // Set when the "ground truth" is another tracker's output used as a reference (e.g. DAL on
+    // bag1): every table then says so.
+    std::string ground_truth_note;
+    std::vector<std::string> categories;  // category / attribute names in display order
+    std::vector<ProfileEvaluation> profiles;
+};
+
+}  // namespace rgbdbench::harness
