@@ -21,4 +21,18 @@ enum class PixelConvention {
     kInclusive,   // x2 = x + w - 1, intersection + 1 (OTB MATLAB, pytracking)
 };
 
+// Note on the conventions: for boxes given as x, y, w, h the two conventions give the same IoU
+// and the same centre error (the -1 of x2 and the +1 of the intersection cancel, and both
+// centres move by the same -1/2). They differ where corners become sizes: the PTB submission
+// format x1, y1, x2, y2 means w = x2 - x1 (continuous) or w = x2 - x1 + 1 (inclusive). Use
+// BoxFromCorners for that conversion.
+
+// True when the frame has a box whose four numbers are all finite. A box holding NaN or an
+// infinity (as read from a "NaN,NaN,NaN,NaN" row) is absent, exactly like std::nullopt.
+// Zero-area and negative-size boxes are present; they overlap nothing.
+bool IsPresent(const MaybeBox& box);
+
+// The box with top-left (x1, y1) and bottom-right (x2, y2) corners under `convention`.
+Box BoxFromCorners(double x1, double y1, double x2, double y2, PixelConvention convention);
+
 }  // namespace rgbdbench::metrics

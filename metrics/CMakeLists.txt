@@ -1,6 +1,7 @@
 # Pure functions over boxes and per-frame results. No OpenCV, no I/O of images.
 add_library(rgbdbench_metrics STATIC
-  MetricProfile.cpp
-  Evaluation.cpp
+  Box.cpp
+  Overlap.cpp
+  ThresholdCurve.cpp
 )
 target_include_directories(rgbdbench_metrics PUBLIC ${PROJECT_SOURCE_DIR})
