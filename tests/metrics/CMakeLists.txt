@@ -1,4 +1,5 @@
 add_executable(test_metrics
+  MetricProfileTest.cpp
   OverlapTest.cpp
   ThresholdCurveTest.cpp
 )

@@ -1,0 +1,96 @@
+#include "metrics/MetricProfile.h"
+
+#include <stdexcept>
+
+namespace rgbdbench::metrics {
+namespace {
+
+// 0, 1/steps, ..., 1 (computed as i / steps, so that 0.15 is the double nearest 0.15).
+std::vector<double> EvenThresholds(double last, int steps) {
+    std::vector<double> thresholds;
+    for (int i = 0; i <= steps; ++i) thresholds.push_back(last * i / steps);
+    return thresholds;
+}
+
+// What every profile shares: 21 overlap thresholds 0, 0.05, ..., 1, precision at 0..50 px
+// scored at 20 px, success@0.5, both-absent frames counting 1, frame 0 scored.
+MetricProfile BaseProfile(std::string name, std::string description) {
+    MetricProfile profile;
+    profile.name = std::move(name);
+    profile.description = std::move(description);
+    profile.success_thresholds = EvenThresholds(1.0, 20);
+    profile.precision_thresholds_px = EvenThresholds(50.0, 50);
+    return profile;
+}
+
+MetricProfile PtbProfile() {
+    MetricProfile p = BaseProfile(
+        "ptb", "PTB: continuous pixels, success@0.5 with IoU >= 0.5, both-absent frames = 1, "
+               "frames pooled, type I/II error rates");
+    p.success_strict = false;
+    p.success_rate_strict = false;
+    return p;
+}
+
+// Reproduces the OTR paper's STC table from the released results (PROTOCOLS.md; checked by
+// tests/metrics/StcGoldenTest.cpp): IoU > t, frames pooled, frame 1 scored. The pixel convention
+// does not change x,y,w,h results (Box.h); continuous is the STC toolkit's.
+MetricProfile StcProfile() {
+    MetricProfile p = BaseProfile(
+        "stc", "STC: 21 thresholds with IoU > t, frames pooled over sequences, AUC = mean, "
+               "precision at 20 px");
+    p.success_strict = true;
+    p.success_rate_strict = true;
+    return p;
+}
+
+MetricProfile StcPerSequenceProfile() {
+    MetricProfile p = StcProfile();
+    p.name = "stc_per_sequence";
+    p.description =
+        "STC with per-sequence curves averaged: 21 thresholds with IoU > t, precision at 20 px";
+    p.averaging = Averaging::kPerSequence;
+    return p;
+}
+
+MetricProfile OtbProfile() {
+    MetricProfile p = BaseProfile(
+        "otb", "OTB MATLAB: inclusive pixels, 21 thresholds with IoU > t, per-sequence curves "
+               "averaged, precision 0..50 px scored at 20 px");
+    p.pixel_convention = PixelConvention::kInclusive;
+    p.averaging = Averaging::kPerSequence;
+    p.success_strict = true;
+    p.success_rate_strict = true;
+    return p;
+}
+
+MetricProfile VotLtProfile() {
+    MetricProfile p = BaseProfile(
+        "vot_lt", "VOT-LT: precision/recall/F at the confidence threshold maximising F, "
+                  "per-sequence curves averaged; continuous pixels");
+    p.averaging = Averaging::kPerSequence;
+    p.success_strict = false;
+    p.success_rate_strict = false;
+    return p;
+}
+
+}  // namespace
+
+std::vector<std::string> MetricProfileNames() {
+    return {"ptb", "stc", "stc_per_sequence", "otb", "vot_lt"};
+}
+
+MetricProfile GetMetricProfile(const std::string& name) {
+    if (name == "ptb") return PtbProfile();
+    if (name == "stc") return StcProfile();
+    if (name == "stc_per_sequence") return StcPerSequenceProfile();
+    if (name == "otb") return OtbProfile();
+    if (name == "vot_lt") return VotLtProfile();
+    std::string valid;
+    for (const std::string& known : MetricProfileNames()) {
+        valid += (valid.empty() ? "" : ", ") + known;
+    }
+    throw std::invalid_argument("unknown metric profile '" + name + "' (valid: " + valid + ")");
+}
+
+}  // namespace rgbdbench::metrics
