@@ -1,6 +1,8 @@
 # Pure functions over boxes and per-frame results. No OpenCV, no I/O of images.
 add_library(rgbdbench_metrics STATIC
   Box.cpp
+  Evaluation.cpp
+  LongTermScores.cpp
   MetricProfile.cpp
   Overlap.cpp
   ThresholdCurve.cpp

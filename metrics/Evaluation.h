@@ -38,8 +38,20 @@ struct TrackerEvaluation {
     std::map<std::string, Scores> per_sequence;  // keyed by sequence name
 };
 
+// How frames enter the scores (frame 0 only when profile.score_first_frame):
+//  - overlaps (success curve, auc, success_rate, average_overlap, frame_count): the PASCAL
+//    overlap of every frame (Overlap.h); both-absent frames count 1 or are left out, as the
+//    profile says. A box holding NaN is absent (Box.h IsPresent).
+//  - precision: frames without a ground-truth box are left out; a visible target the tracker
+//    reports absent is an infinite centre error (fails every threshold).
+//  - kPerSequence averages each score over the sequences that have frames for it; frame_count
+//    and the type I/II rates are always pooled over the group's frames.
+//  - long-term scores: LongTermScores.h, with the profile's averaging; an empty confidence
+//    vector means confidence 1 where the tracker reports a box and 0 where it does not.
 // Scores every sequence, every category and all of them together. Throws std::invalid_argument
-// (naming the sequence) if a sequence's vectors differ in length.
+// (naming the sequence) if a sequence's vectors differ in length, if two sequences share a name,
+// or if a reported box has a non-finite confidence. A sequence listing a category twice
+// counts once in it.
 TrackerEvaluation EvaluateTracker(const MetricProfile& profile,
                                   const std::vector<TrackedSequence>& sequences);
 

@@ -1,4 +1,6 @@
 add_executable(test_metrics
+  EvaluationTest.cpp
+  LongTermScoresTest.cpp
   MetricProfileTest.cpp
   OverlapTest.cpp
   ThresholdCurveTest.cpp
