@@ -1,5 +1,6 @@
 # Pure functions over boxes and per-frame results. No OpenCV, no I/O of images.
 add_library(rgbdbench_metrics STATIC
+  AverageRank.cpp
   Box.cpp
   Evaluation.cpp
   LongTermScores.cpp

@@ -1,4 +1,5 @@
 add_executable(test_metrics
+  AverageRankTest.cpp
   EvaluationTest.cpp
   LongTermScoresTest.cpp
   MetricProfileTest.cpp
