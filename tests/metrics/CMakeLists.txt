@@ -4,6 +4,7 @@ add_executable(test_metrics
   LongTermScoresTest.cpp
   MetricProfileTest.cpp
   OverlapTest.cpp
+  StcGoldenTest.cpp
   ThresholdCurveTest.cpp
 )
 target_link_libraries(test_metrics PRIVATE rgbdbench_metrics GTest::gmock GTest::gtest_main)
