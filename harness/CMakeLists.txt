@@ -8,3 +8,51 @@ target_include_directories(rgbdbench_plugin_api INTERFACE
 
 add_subdirectory(report)
 
+# Everything of the harness but main(): datasets, plugin loading, configs, running, results,
+# evaluation. The tests link this library.
+add_library(rgbdbench_harness STATIC
+  common/AtomicFile.cpp
+  common/Hash.cpp
+  dataset/BoxFile.cpp
+  dataset/Dataset.cpp
+  dataset/FrameLoader.cpp
+  dataset/FramePrefetcher.cpp
+  dataset/GroundTruth.cpp
+  dataset/PtbDataset.cpp
+  dataset/StcDataset.cpp
+  config/ExperimentConfig.cpp
+  config/JsonReader.cpp
+  plugin/Plugin.cpp
+  plugin/PluginRegistry.cpp
+  plugin/TrackerInstance.cpp
+  results/BoxJson.cpp
+  results/JobKey.cpp
+  results/JobResult.cpp
+  results/PtbSubmission.cpp
+  results/ResultStore.cpp
+  results/RunManifest.cpp
+  run/ExperimentRunner.cpp
+  run/JobRunner.cpp
+  run/ProgressBar.cpp
+  run/Variant.cpp
+  eval/EvaluateRun.cpp
+)
+target_include_directories(rgbdbench_harness PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(rgbdbench_harness PRIVATE RGBDBENCH_VERSION="${PROJECT_VERSION}")
+target_link_libraries(rgbdbench_harness PUBLIC
+  rgbdbench_metrics rgbdbench_report rgbdbench::plugin_api
+  opencv_core opencv_imgproc opencv_imgcodecs
+  nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS})
+
+# The CLI: build/rgbdbench.
+add_executable(rgbdbench
+  cli/main.cpp
+  cli/EvalCommand.cpp
+  cli/PluginsCommand.cpp
+  cli/ReportCommand.cpp
+  cli/ReportWriter.cpp
+  cli/RunCommand.cpp
+  cli/Summary.cpp
+)
+target_compile_definitions(rgbdbench PRIVATE RGBDBENCH_VERSION="${PROJECT_VERSION}")
+target_link_libraries(rgbdbench PRIVATE rgbdbench_harness CLI11::CLI11)

@@ -37,6 +37,8 @@ struct ExperimentEvaluation {
     // Set when the "ground truth" is another tracker's output used as a reference (e.g. DAL on
     // bag1): every table then says so.
     std::string ground_truth_note;
+    // Anything else a reader of the numbers must know (rows ignored, sequences left out, ...).
+    std::vector<std::string> notes;
     std::vector<std::string> categories;  // category / attribute names in display order
     std::vector<ProfileEvaluation> profiles;
 };

@@ -1,0 +1,29 @@
+// The rgbdbench subcommands. Each registers its options on the CLI11 app and returns the action
+// that main() runs once the command line is parsed. Errors are thrown as harness::Error and
+// printed by main() as one line.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace rgbdbench::cli {
+
+// Options every command that loads plugins shares.
+struct PluginOptions {
+    std::vector<std::filesystem::path> folders;  // --plugin-dir, searched before the defaults
+};
+
+using Action = std::function<int()>;
+
+Action AddRunCommand(CLI::App& app, const PluginOptions& plugins);
+Action AddEvalCommand(CLI::App& app);
+Action AddReportCommand(CLI::App& app);
+Action AddPluginsCommand(CLI::App& app, const PluginOptions& plugins);
+
+// --plugin-dir folders, then the default search path.
+std::vector<std::filesystem::path> PluginFolders(const PluginOptions& options);
+
+}  // namespace rgbdbench::cli

@@ -1,0 +1,62 @@
+#include <iostream>
+#include <memory>
+
+#include "harness/cli/Commands.h"
+#include "harness/cli/Summary.h"
+#include "harness/common/Error.h"
+#include "harness/eval/EvaluateRun.h"
+
+namespace rgbdbench::cli {
+
+namespace {
+
+struct EvalOptions {
+    std::filesystem::path results;
+    std::filesystem::path ground_truth;
+    std::vector<std::string> profiles;
+    std::string result_format;
+    bool json = false;
+};
+
+}  // namespace
+
+Action AddEvalCommand(CLI::App& app) {
+    auto o = std::make_shared<EvalOptions>();
+    app.add_option("--results", o->results,
+                   "A run folder (from `rgbdbench run`), or with --gt a folder with one subfolder "
+                   "of result files per tracker")
+        ->required();
+    app.add_option("--gt", o->ground_truth,
+                   "Ground truth: a folder of GT_<seq>.txt / <seq>.txt files (x,y,w,h) or a "
+                   "dataset folder");
+    app.add_option("--profile", o->profiles,
+                   "Metric profile(s): ptb, stc, stc_per_sequence, otb, vot_lt (default: the run's "
+                   "own profiles; required with --gt)");
+    app.add_option("--result-format", o->result_format,
+                   "Box format of tracker files with --gt: xywh or x1y1x2y2 (default: x1y1x2y2 "
+                   "for the ptb profile, else xywh)")
+        ->check(CLI::IsMember({"xywh", "x1y1x2y2"}));
+    app.add_flag("--json", o->json, "Print the numbers as JSON instead of tables");
+    return [o] {
+        harness::ExperimentEvaluation evaluation;
+        if (o->ground_truth.empty()) {
+            evaluation = harness::EvaluateRunFolder(o->results, o->profiles);
+        } else {
+            if (o->profiles.empty())
+                throw harness::Error("--profile is required with --gt (e.g. --profile stc)");
+            harness::ResultFolderOptions options;
+            options.ground_truth = o->ground_truth;
+            options.results = o->results;
+            options.profiles = o->profiles;
+            if (!o->result_format.empty())
+                options.result_format = o->result_format == "xywh" ? harness::BoxFormat::kXYWH
+                                                                   : harness::BoxFormat::kX1Y1X2Y2;
+            evaluation = harness::EvaluateResultFolders(options);
+        }
+        if (o->json) PrintJson(evaluation, std::cout);
+        else PrintTables(evaluation, std::cout);
+        return 0;
+    };
+}
+
+}  // namespace rgbdbench::cli

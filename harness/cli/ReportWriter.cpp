@@ -1,0 +1,35 @@
+#include "harness/cli/ReportWriter.h"
+
+#include <iostream>
+
+#include "harness/cli/Summary.h"
+#include "harness/common/Error.h"
+#include "harness/eval/EvaluateRun.h"
+#include "harness/report/Report.h"
+#include "harness/results/PtbSubmission.h"
+#include "harness/results/ResultStore.h"
+
+namespace rgbdbench::cli {
+
+bool WriteRunReport(const std::filesystem::path& run_folder, const std::filesystem::path& out,
+                    const std::vector<std::string>& profiles, bool print_tables, std::ostream& log) {
+    const int submissions = harness::WritePtbSubmissions(run_folder, out / "ptb_submission");
+    log << "PTB submission: " << submissions << " files in " << (out / "ptb_submission").string()
+        << "\n";
+    const harness::RunManifest manifest = harness::ResultStore(run_folder).ReadManifest();
+    bool any_ground_truth = false;
+    for (const auto& sequence : manifest.sequences)
+        any_ground_truth = any_ground_truth || !sequence.ground_truth.empty();
+    if (!any_ground_truth) {
+        log << "no sequence has ground truth: no tables or plots (score the PTB evaluation set by "
+               "uploading the submission to the PTB server, or give a reference ground truth)\n";
+        return false;
+    }
+    const harness::ExperimentEvaluation evaluation = harness::EvaluateRunFolder(run_folder, profiles);
+    harness::WriteReport(evaluation, out);
+    if (print_tables) PrintTables(evaluation, std::cout);
+    log << "report: " << (out / "index.html").string() << "\n";
+    return true;
+}
+
+}  // namespace rgbdbench::cli

@@ -1,0 +1,56 @@
+#include <unistd.h>
+
+#include <iostream>
+#include <memory>
+
+#include "harness/cli/Commands.h"
+#include "harness/cli/ReportWriter.h"
+#include "harness/config/ExperimentConfig.h"
+#include "harness/run/ExperimentRunner.h"
+
+namespace rgbdbench::cli {
+
+namespace {
+
+struct RunCommandOptions {
+    std::filesystem::path config;
+    std::vector<std::filesystem::path> datasets;
+    std::filesystem::path out;
+    int jobs = 0;
+    bool force = false;
+    bool no_report = false;
+};
+
+}  // namespace
+
+Action AddRunCommand(CLI::App& app, const PluginOptions& plugins) {
+    auto o = std::make_shared<RunCommandOptions>();
+    app.add_option("config", o->config, "Experiment config (JSON)")->required();
+    app.add_option("--dataset", o->datasets,
+                   "Run on this PTB- or STC-layout folder instead of the config's datasets (a "
+                   "folder of sequences or one sequence; repeatable)");
+    app.add_option("--out", o->out, "Output folder (default: the config's \"output\")");
+    app.add_option("-j,--jobs", o->jobs, "Parallel jobs (default: the config's \"jobs\")")
+        ->check(CLI::PositiveNumber);
+    app.add_flag("--force", o->force, "Recompute every job, even those already stored");
+    app.add_flag("--no-report", o->no_report, "Do not evaluate and write the report afterwards");
+    return [o, &plugins] {
+        const harness::ExperimentConfig config = harness::ReadExperimentConfig(o->config);
+        const harness::PluginRegistry registry(PluginFolders(plugins));
+        harness::RunOptions options;
+        if (o->jobs > 0) options.jobs = o->jobs;
+        options.force = o->force;
+        options.dataset_overrides = o->datasets;
+        if (!o->out.empty()) options.output = o->out;
+        options.interactive_progress = isatty(STDERR_FILENO) != 0;
+        const harness::RunSummary summary = harness::RunExperiment(config, registry, options, std::cerr);
+        for (const auto& failure : summary.failures) std::cerr << "failed: " << failure << "\n";
+        std::cerr << summary.jobs_run << " jobs run (" << summary.jobs_failed << " failed), "
+                  << summary.jobs_skipped << " skipped as already done\n";
+        if (!o->no_report)
+            WriteRunReport(summary.output, summary.output / "report", config.profiles, true, std::cerr);
+        return summary.jobs_failed == 0 ? 0 : 1;
+    };
+}
+
+}  // namespace rgbdbench::cli

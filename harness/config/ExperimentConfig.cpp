@@ -1,0 +1,190 @@
+#include "harness/config/ExperimentConfig.h"
+
+#include <fstream>
+
+#include "harness/common/Error.h"
+#include "harness/config/JsonReader.h"
+#include "metrics/MetricProfile.h"
+
+namespace rgbdbench::harness {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+fs::path Resolve(const fs::path& base, const std::string& value) {
+    fs::path path(value);
+    return path.is_absolute() ? path : (base / path).lexically_normal();
+}
+
+template <class Enum>
+Enum ReadChoice(JsonObjectReader& reader, const std::string& key, Enum fallback,
+                const std::vector<std::pair<std::string, Enum>>& choices) {
+    if (!reader.Has(key)) {
+        reader.OptionalValue(key);
+        return fallback;
+    }
+    const std::string value = reader.Required<std::string>(key);
+    std::string names;
+    for (const auto& [name, choice] : choices) {
+        if (name == value) return choice;
+        names += (names.empty() ? "" : ", ") + name;
+    }
+    throw Error(reader.ErrorPrefix(key) + "'" + value + "' is not one of: " + names);
+}
+
+Intrinsics ReadIntrinsics(JsonObjectReader reader) {
+    Intrinsics k;
+    k.fx = reader.Required<double>("fx");
+    k.fy = reader.Required<double>("fy");
+    k.cx = reader.Required<double>("cx");
+    k.cy = reader.Required<double>("cy");
+    reader.Finish();
+    if (!(k.fx > 0) || !(k.fy > 0)) throw Error(reader.ErrorPrefix("fx") + "focal lengths must be > 0");
+    return k;
+}
+
+DatasetConfig ReadDataset(JsonObjectReader reader, const fs::path& base, const std::string& where,
+                          const std::string& path) {
+    DatasetConfig config;
+    config.where = where + ": " + path;
+    DatasetOptions& o = config.options;
+    o.path = Resolve(base, reader.Required<std::string>("path"));
+    config.name = reader.Optional<std::string>("name", o.path.filename().string());
+    config.hint = reader.Optional<std::string>("hint", "");
+    o.layout = ReadChoice(reader, "layout", DatasetLayout::kAuto,
+                          {{"auto", DatasetLayout::kAuto}, {"ptb", DatasetLayout::kPtb},
+                           {"stc", DatasetLayout::kStc}});
+    o.depth = ReadChoice(reader, "depth", DepthSource::kAuto,
+                         {{"auto", DepthSource::kAuto}, {"raw", DepthSource::kRaw},
+                          {"corrected", DepthSource::kCorrected}});
+    o.sequences = reader.Optional<std::vector<std::string>>("sequences", {});
+    o.max_frames = reader.Optional<int>("max_frames", 0);
+    if (o.max_frames < 0) throw Error(reader.ErrorPrefix("max_frames") + "must be >= 0");
+    if (reader.Has("ground_truth")) {
+        JsonObjectReader gt = reader.Object("ground_truth");
+        o.ground_truth_dir = Resolve(base, gt.Required<std::string>("dir"));
+        o.ground_truth_format = ReadChoice(gt, "format", BoxFormat::kXYWH,
+                                           {{"xywh", BoxFormat::kXYWH},
+                                            {"x1y1x2y2", BoxFormat::kX1Y1X2Y2}});
+        o.ground_truth_note = gt.Optional<std::string>("note", "");
+        gt.Finish();
+    } else {
+        reader.OptionalValue("ground_truth");
+    }
+    if (reader.Has("categories")) {
+        o.categories_file = Resolve(base, reader.Required<std::string>("categories"));
+        if (!fs::is_regular_file(o.categories_file))
+            throw Error(reader.ErrorPrefix("categories") + o.categories_file.string() +
+                        " does not exist");
+    } else {
+        reader.OptionalValue("categories");
+    }
+    if (reader.Has("intrinsics")) o.intrinsics = ReadIntrinsics(reader.Object("intrinsics"));
+    else reader.OptionalValue("intrinsics");
+    reader.Finish();
+    return config;
+}
+
+TrackerConfig ReadTracker(JsonObjectReader reader, const std::string& path) {
+    TrackerConfig config;
+    config.json_path = path;
+    config.plugin = reader.Required<std::string>("plugin");
+    config.type = reader.Required<std::string>("type");
+    config.name = reader.Optional<std::string>("name", config.plugin + "/" + config.type);
+    if (const json* parameters = reader.OptionalValue("parameters")) {
+        if (!parameters->is_object())
+            throw Error(reader.ErrorPrefix("parameters") + "expected an object, found " +
+                        JsonTypeName(*parameters));
+        config.parameters = *parameters;
+    }
+    if (const json* sweep = reader.OptionalValue("sweep")) {
+        if (!sweep->is_object())
+            throw Error(reader.ErrorPrefix("sweep") + "expected an object {\"parameter\": [values]}");
+        for (const auto& [key, values] : sweep->items()) {
+            const std::string where = reader.ErrorPrefix("sweep") + key + ": ";
+            if (!values.is_array() || values.empty())
+                throw Error(where + "expected a non-empty array of values");
+            if (config.parameters.contains(key))
+                throw Error(where + "is both set in parameters and swept");
+            config.sweep[key] = values.get<std::vector<json>>();
+        }
+    }
+    reader.Finish();
+    return config;
+}
+
+}  // namespace
+
+ExperimentConfig ParseExperimentConfig(const json& document, const fs::path& source) {
+    const std::string where = source.string();
+    const fs::path base = source.has_parent_path() ? source.parent_path() : fs::path(".");
+    JsonObjectReader reader(document, where, "");
+    ExperimentConfig config;
+    config.source = source;
+    config.name = reader.Required<std::string>("name");
+    if (config.name.empty() || config.name.find('/') != std::string::npos)
+        throw Error(reader.ErrorPrefix("name") + "must be non-empty and contain no '/'");
+    config.description = reader.Optional<std::string>("description", "");
+
+    const json& datasets = reader.RequiredValue("datasets");
+    if (!datasets.is_array() || datasets.empty())
+        throw Error(reader.ErrorPrefix("datasets") + "expected a non-empty array");
+    for (size_t i = 0; i < datasets.size(); ++i) {
+        const std::string path = "datasets[" + std::to_string(i) + "]";
+        config.datasets.push_back(
+            ReadDataset(JsonObjectReader(datasets[i], where, path), base, where, path));
+    }
+
+    const json& trackers = reader.RequiredValue("trackers");
+    if (!trackers.is_array() || trackers.empty())
+        throw Error(reader.ErrorPrefix("trackers") + "expected a non-empty array");
+    for (size_t i = 0; i < trackers.size(); ++i) {
+        const std::string path = "trackers[" + std::to_string(i) + "]";
+        config.trackers.push_back(ReadTracker(JsonObjectReader(trackers[i], where, path), path));
+    }
+
+    config.profiles = reader.Optional<std::vector<std::string>>("profiles", config.profiles);
+    for (size_t i = 0; i < config.profiles.size(); ++i) {
+        try {
+            metrics::GetMetricProfile(config.profiles[i]);
+        } catch (const std::exception& e) {
+            throw Error(where + ": profiles[" + std::to_string(i) + "]: " + e.what());
+        }
+    }
+    config.output = reader.Has("output") ? Resolve(base, reader.Required<std::string>("output"))
+                                         : fs::path("results") / config.name;
+    if (!reader.Has("output")) reader.OptionalValue("output");
+    config.jobs = reader.Optional<int>("jobs", config.jobs);
+    if (config.jobs < 1) throw Error(reader.ErrorPrefix("jobs") + "must be >= 1");
+    config.read_ahead_frames = reader.Optional<int>("read_ahead_frames", config.read_ahead_frames);
+    if (config.read_ahead_frames < 1)
+        throw Error(reader.ErrorPrefix("read_ahead_frames") + "must be >= 1");
+    reader.Finish();
+    return config;
+}
+
+void CheckDatasetFolders(const DatasetConfig& dataset) {
+    const DatasetOptions& o = dataset.options;
+    if (!fs::is_directory(o.path))
+        throw Error(dataset.where + ".path: dataset folder " + o.path.string() + " does not exist" +
+                    (dataset.hint.empty() ? "" : " (" + dataset.hint + ")"));
+    if (!o.ground_truth_dir.empty() && !fs::is_directory(o.ground_truth_dir))
+        throw Error(dataset.where + ".ground_truth.dir: " + o.ground_truth_dir.string() +
+                    " does not exist" + (dataset.hint.empty() ? "" : " (" + dataset.hint + ")"));
+}
+
+ExperimentConfig ReadExperimentConfig(const fs::path& file) {
+    std::ifstream in(file);
+    if (!in) throw Error(file.string() + ": cannot open config");
+    json document;
+    try {
+        document = json::parse(in);
+    } catch (const json::parse_error& e) {
+        throw Error(file.string() + ": not valid JSON: " + e.what());
+    }
+    return ParseExperimentConfig(document, file);
+}
+
+}  // namespace rgbdbench::harness

@@ -1,0 +1,55 @@
+// An experiment as data: which datasets, which trackers (with parameters and sweeps), which
+// metric profiles, where results go. Read from JSON by ReadExperimentConfig; docs/configs.md
+// documents every key.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "harness/dataset/DatasetOptions.h"
+
+namespace rgbdbench::harness {
+
+struct DatasetConfig {
+    std::string name;  // label in results paths and tables; default: the folder name
+    DatasetOptions options;
+    std::string hint;  // appended to the error when the folder is missing (where to get it)
+    std::string where; // "<file>: datasets[i]", for messages about this entry
+};
+
+struct TrackerConfig {
+    std::string name;    // display name; default "<plugin>/<type>"
+    std::string plugin;  // declared plugin name, or a path to the library
+    std::string type;    // tracker type within the plugin
+    nlohmann::json parameters = nlohmann::json::object();  // overrides of the plugin defaults
+    // Grid sweep: parameter -> values; expands into one variant per combination.
+    std::map<std::string, std::vector<nlohmann::json>> sweep;
+    std::string json_path;  // e.g. "trackers[2]", for messages about this entry
+};
+
+struct ExperimentConfig {
+    std::string name;
+    std::string description;
+    std::vector<DatasetConfig> datasets;
+    std::vector<TrackerConfig> trackers;
+    std::vector<std::string> profiles{"ptb", "stc"};
+    std::filesystem::path output;  // default results/<name>
+    int jobs = 1;                  // parallel jobs
+    int read_ahead_frames = 8;     // frames decoded ahead of the tracker
+    std::filesystem::path source;  // the config file
+};
+
+// Relative paths inside the file are resolved against the file's folder. Throws Error naming the
+// file and JSON path for unknown keys, wrong types, bad values and missing dataset folders.
+ExperimentConfig ReadExperimentConfig(const std::filesystem::path& file);
+ExperimentConfig ParseExperimentConfig(const nlohmann::json& document,
+                                       const std::filesystem::path& source);
+
+// Folders are checked when the datasets are used, not when the config is read, so that
+// `run --dataset` can replace datasets that are absent on this machine.
+void CheckDatasetFolders(const DatasetConfig& dataset);
+
+}  // namespace rgbdbench::harness

@@ -1,0 +1,132 @@
+#include "harness/dataset/Dataset.h"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "harness/common/Error.h"
+#include "harness/dataset/PtbDataset.h"
+#include "harness/dataset/StcDataset.h"
+
+namespace rgbdbench::harness {
+
+namespace fs = std::filesystem;
+
+const char* DatasetLayoutName(DatasetLayout layout) {
+    switch (layout) {
+        case DatasetLayout::kAuto: return "auto";
+        case DatasetLayout::kPtb: return "ptb";
+        case DatasetLayout::kStc: return "stc";
+    }
+    return "?";
+}
+
+namespace {
+
+DatasetLayout LayoutOf(const fs::path& folder) {
+    if (IsPtbSequence(folder)) return DatasetLayout::kPtb;
+    if (IsStcSequence(folder)) return DatasetLayout::kStc;
+    return DatasetLayout::kAuto;
+}
+
+Sequence LoadSequence(const fs::path& folder, DatasetLayout layout, const DatasetOptions& options) {
+    return layout == DatasetLayout::kPtb ? LoadPtbSequence(folder, options)
+                                         : LoadStcSequence(folder, options);
+}
+
+std::map<std::string, std::vector<std::string>> ReadCategories(const fs::path& file) {
+    std::ifstream in(file);
+    if (!in) throw Error(file.string() + ": cannot open categories file");
+    nlohmann::json doc;
+    try {
+        doc = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::parse_error& e) {
+        throw Error(file.string() + ": not valid JSON: " + e.what());
+    }
+    if (!doc.is_object())
+        throw Error(file.string() + ": expected {\"<sequence>\": [\"<category>\", ...], ...}");
+    std::map<std::string, std::vector<std::string>> categories;
+    for (const auto& [sequence, list] : doc.items()) {
+        if (!list.is_array())
+            throw Error(file.string() + ": /" + sequence + " must be an array of strings");
+        for (size_t i = 0; i < list.size(); ++i) {
+            if (!list[i].is_string())
+                throw Error(file.string() + ": /" + sequence + "/" + std::to_string(i) +
+                            " must be a string");
+            categories[sequence].push_back(list[i].get<std::string>());
+        }
+    }
+    return categories;
+}
+
+}  // namespace
+
+std::vector<Sequence> LoadDataset(const DatasetOptions& options) {
+    const fs::path& root = options.path;
+    if (!fs::is_directory(root)) throw Error(root.string() + ": dataset folder does not exist");
+
+    // One sequence, or a folder of sequences?
+    std::vector<std::pair<fs::path, DatasetLayout>> folders;
+    const DatasetLayout own = LayoutOf(root);
+    if (own != DatasetLayout::kAuto) {
+        folders.emplace_back(root, own);
+    } else {
+        for (const auto& entry : fs::directory_iterator(root)) {
+            if (!entry.is_directory()) continue;
+            const DatasetLayout layout = LayoutOf(entry.path());
+            if (layout != DatasetLayout::kAuto) folders.emplace_back(entry.path(), layout);
+        }
+        std::sort(folders.begin(), folders.end());
+    }
+    if (folders.empty())
+        throw Error(root.string() +
+                    ": no sequences found (expected PTB folders with frames.json or STC folders "
+                    "with RGB/ and Depth/, or one such folder)");
+    if (options.layout != DatasetLayout::kAuto) {
+        for (const auto& [folder, layout] : folders)
+            if (layout != options.layout)
+                throw Error(folder.string() + ": looks like a " + DatasetLayoutName(layout) +
+                            " sequence but the config says layout '" +
+                            DatasetLayoutName(options.layout) + "'");
+    }
+
+    if (!options.sequences.empty()) {
+        std::set<std::string> present;
+        for (const auto& f : folders) present.insert(f.first.filename().string());
+        for (const auto& wanted : options.sequences)
+            if (!present.count(wanted))
+                throw Error(root.string() + ": selected sequence '" + wanted + "' not found");
+    }
+
+    fs::path categories_file = options.categories_file;
+    if (categories_file.empty()) {
+        for (const char* name : {"categories.json", "attributes.json"})
+            if (fs::is_regular_file(root / name)) categories_file = root / name;
+    }
+    const auto categories = categories_file.empty()
+                                ? std::map<std::string, std::vector<std::string>>{}
+                                : ReadCategories(categories_file);
+
+    std::vector<Sequence> sequences;
+    for (const auto& [folder, layout] : folders) {
+        const std::string name = folder.filename().string();
+        if (!options.sequences.empty() &&
+            std::find(options.sequences.begin(), options.sequences.end(), name) ==
+                options.sequences.end())
+            continue;
+        Sequence sequence = LoadSequence(folder, layout, options);
+        if (auto it = categories.find(sequence.name); it != categories.end())
+            sequence.categories = it->second;
+        if (options.max_frames > 0 && sequence.FrameCount() > options.max_frames) {
+            sequence.frames.resize(static_cast<size_t>(options.max_frames));
+            if (sequence.HasGroundTruth())
+                sequence.ground_truth.resize(static_cast<size_t>(options.max_frames));
+        }
+        sequences.push_back(std::move(sequence));
+    }
+    return sequences;
+}
+
+}  // namespace rgbdbench::harness

@@ -1,0 +1,20 @@
+// Princeton Tracking Benchmark layout (PROTOCOLS.md): rgb/, depth/ or corrected_depth/,
+// frames.json pairing frame i with entry i (entries repeat), init.txt, optional <seq>.txt.
+#pragma once
+
+#include <filesystem>
+
+#include "harness/dataset/DatasetOptions.h"
+#include "harness/dataset/Sequence.h"
+
+namespace rgbdbench::harness {
+
+// True if the folder looks like one PTB sequence (has frames.json).
+bool IsPtbSequence(const std::filesystem::path& folder);
+
+// Reads one sequence's metadata and checks that every frame file exists. Ground truth comes
+// from <folder>/<name>.txt when present, or from options.ground_truth_dir. Categories are
+// filled in by the caller (LoadDataset).
+Sequence LoadPtbSequence(const std::filesystem::path& folder, const DatasetOptions& options);
+
+}  // namespace rgbdbench::harness

@@ -1,0 +1,286 @@
+#include "harness/eval/EvaluateRun.h"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "harness/common/Error.h"
+#include "harness/dataset/Dataset.h"
+#include "harness/results/ResultStore.h"
+#include "metrics/Evaluation.h"
+
+namespace rgbdbench::harness {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> OrderCategories(const std::vector<std::vector<std::string>>& per_sequence) {
+    static const std::vector<std::string> kPtbOrder = {
+        "human", "animal", "rigid", "large", "small", "slow", "fast",
+        "occlusion", "no_occlusion", "passive", "active"};
+    std::set<std::string> all;
+    for (const auto& list : per_sequence) all.insert(list.begin(), list.end());
+    std::vector<std::string> ordered;
+    for (const auto& name : kPtbOrder)
+        if (all.erase(name)) ordered.push_back(name);
+    ordered.insert(ordered.end(), all.begin(), all.end());
+    return ordered;
+}
+
+namespace {
+
+std::vector<metrics::MetricProfile> ResolveProfiles(const std::vector<std::string>& names) {
+    std::vector<metrics::MetricProfile> profiles;
+    for (const auto& name : names) {
+        try {
+            profiles.push_back(metrics::GetMetricProfile(name));
+        } catch (const std::exception& e) {
+            throw Error(std::string("--profile: ") + e.what());
+        }
+    }
+    return profiles;
+}
+
+// Scores the same tracked sequences under every profile.
+void ScoreUnderProfiles(ExperimentEvaluation& evaluation,
+                        const std::vector<metrics::MetricProfile>& profiles,
+                        const std::vector<VariantEvaluation>& variants,
+                        const std::vector<std::vector<metrics::TrackedSequence>>& tracked) {
+    for (const auto& profile : profiles) {
+        ProfileEvaluation scored;
+        scored.profile = profile;
+        for (size_t v = 0; v < variants.size(); ++v) {
+            VariantEvaluation variant = variants[v];
+            if (!tracked[v].empty())
+                variant.evaluation = metrics::EvaluateTracker(profile, tracked[v]);
+            scored.variants.push_back(std::move(variant));
+        }
+        evaluation.profiles.push_back(std::move(scored));
+    }
+}
+
+std::string Plural(size_t n, const char* word) {
+    return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+}
+
+}  // namespace
+
+ExperimentEvaluation EvaluateRunFolder(const fs::path& run_folder,
+                                       const std::vector<std::string>& profile_names) {
+    const ResultStore store(run_folder);
+    const RunManifest manifest = store.ReadManifest();
+    const auto profiles =
+        ResolveProfiles(profile_names.empty() ? manifest.profiles : profile_names);
+
+    ExperimentEvaluation evaluation;
+    evaluation.name = manifest.experiment;
+    std::vector<const ManifestSequence*> scored;
+    std::vector<std::string> without_gt, notes;
+    std::set<std::string> datasets;
+    int frames = 0;
+    for (const auto& s : manifest.sequences) {
+        if (s.ground_truth.empty()) {
+            without_gt.push_back(s.dataset + "/" + s.name);
+            continue;
+        }
+        scored.push_back(&s);
+        datasets.insert(s.dataset);
+        frames += s.frames;
+        if (!s.ground_truth_note.empty() &&
+            std::find(notes.begin(), notes.end(), s.ground_truth_note) == notes.end())
+            notes.push_back(s.ground_truth_note);
+    }
+    if (scored.empty())
+        throw Error(run_folder.string() +
+                    ": no sequence of this run has ground truth, so nothing can be scored (PTB "
+                    "evaluation-set ground truth is on the PTB server: submit the ptb_submission "
+                    "folder of `rgbdbench report`; or give a reference with the dataset's "
+                    "\"ground_truth\" key)");
+    std::string description;
+    for (const auto& d : datasets) description += (description.empty() ? "" : ", ") + d;
+    evaluation.dataset_description =
+        description + " (" + Plural(scored.size(), "sequence") + ", " + Plural(frames, "frame") + ")";
+    for (const auto& note : notes)
+        evaluation.ground_truth_note += (evaluation.ground_truth_note.empty() ? "" : "; ") + note;
+    if (!without_gt.empty()) {
+        std::string list;
+        for (const auto& s : without_gt) list += (list.empty() ? "" : ", ") + s;
+        evaluation.notes.push_back("not scored (no ground truth): " + list);
+    }
+    std::vector<std::vector<std::string>> categories;
+    for (const auto* s : scored) categories.push_back(s->categories);
+    evaluation.categories = OrderCategories(categories);
+
+    std::vector<VariantEvaluation> variants;
+    std::vector<std::vector<metrics::TrackedSequence>> tracked(manifest.variants.size());
+    for (size_t v = 0; v < manifest.variants.size(); ++v) {
+        const ManifestVariant& mv = manifest.variants[v];
+        VariantEvaluation variant;
+        variant.variant = mv.name;
+        variant.plugin = mv.plugin;
+        variant.tracker_type = mv.tracker_type;
+        double update_time = 0, init_time = 0;
+        long update_frames = 0;
+        for (const auto* s : scored) {
+            const fs::path path = store.JobPath(mv.id, s->dataset, s->name);
+            std::string problem;
+            const auto job = store.ReadJob(path, &problem);
+            if (!job || !job->ok || job->FrameCount() != s->frames) {
+                ++variant.jobs_failed;
+                variant.failed_sequences.push_back(
+                    s->dataset + "/" + s->name + ": " +
+                    (!problem.empty() ? problem
+                     : !job           ? std::string("not run")
+                     : !job->ok       ? job->error
+                                      : "stored result has " + std::to_string(job->FrameCount()) +
+                                      " frames, the sequence " + std::to_string(s->frames)));
+                continue;
+            }
+            ++variant.jobs_done;
+            update_time += job->UpdateTimeSeconds();
+            init_time += job->InitTimeSeconds();
+            update_frames += job->FrameCount() - 1;
+            tracked[v].push_back(
+                {s->name, s->ground_truth, job->boxes, job->confidence, s->categories});
+        }
+        variant.fps = update_time > 0 ? update_frames / update_time : 0;
+        variant.init_time_s = variant.jobs_done > 0 ? init_time / variant.jobs_done : 0;
+        variants.push_back(std::move(variant));
+    }
+    ScoreUnderProfiles(evaluation, profiles, variants, tracked);
+    return evaluation;
+}
+
+namespace {
+
+struct GroundTruthSequence {
+    std::string name;
+    std::vector<metrics::MaybeBox> boxes;
+    std::vector<std::string> categories;
+};
+
+// A folder of GT_<seq>.txt / <seq>.txt files, or any dataset folder LoadDataset reads.
+std::vector<GroundTruthSequence> ReadGroundTruth(const fs::path& folder) {
+    if (!fs::is_directory(folder)) throw Error(folder.string() + ": ground-truth folder does not exist");
+    std::vector<GroundTruthSequence> sequences;
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(folder))
+        if (entry.is_regular_file() && entry.path().extension() == ".txt") files.push_back(entry.path());
+    if (!files.empty()) {
+        std::sort(files.begin(), files.end());
+        for (const auto& file : files) {
+            std::string name = file.stem().string();
+            if (name.rfind("GT_", 0) == 0) name = name.substr(3);
+            sequences.push_back({name, ReadBoxFile(file), {}});
+        }
+        return sequences;
+    }
+    DatasetOptions options;
+    options.path = folder;
+    for (const Sequence& s : LoadDataset(options)) {
+        if (!s.HasGroundTruth()) throw Error(s.root.string() + ": sequence has no ground truth");
+        sequences.push_back({s.name, s.ground_truth, s.categories});
+    }
+    return sequences;
+}
+
+std::vector<metrics::MaybeBox> ReadTrackerFile(const fs::path& tracker_folder,
+                                               const std::string& tracker,
+                                               const std::string& sequence, BoxFormat format,
+                                               std::vector<double>* confidence) {
+    const fs::path ours = tracker_folder / (sequence + ".json");
+    if (fs::is_regular_file(ours)) {
+        std::ifstream in(ours);
+        nlohmann::json document;
+        try {
+            document = nlohmann::json::parse(in);
+        } catch (const nlohmann::json::parse_error& e) {
+            throw Error(ours.string() + ": not valid JSON: " + e.what());
+        }
+        JobResult job = JobResultFromJson(document, ours.string());
+        if (!job.ok) throw Error(ours.string() + ": the job failed: " + job.error);
+        *confidence = job.confidence;
+        return job.boxes;
+    }
+    BoxFileOptions options;
+    options.format = format;
+    for (const fs::path& candidate : {tracker_folder / (tracker + "_" + sequence + ".txt"),
+                                      tracker_folder / (sequence + ".txt")})
+        if (fs::is_regular_file(candidate)) return ReadBoxFile(candidate, options);
+    throw Error(tracker_folder.string() + ": no result for sequence '" + sequence + "' (looked for " +
+                tracker + "_" + sequence + ".txt, " + sequence + ".txt, " + sequence + ".json)");
+}
+
+}  // namespace
+
+ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
+    const auto profiles = ResolveProfiles(options.profiles);
+    if (profiles.empty()) throw Error("--profile: give at least one metric profile");
+    const auto ground_truth = ReadGroundTruth(options.ground_truth);
+    if (!fs::is_directory(options.results))
+        throw Error(options.results.string() + ": results folder does not exist");
+    std::vector<fs::path> trackers;
+    for (const auto& entry : fs::directory_iterator(options.results))
+        if (entry.is_directory()) trackers.push_back(entry.path());
+    std::sort(trackers.begin(), trackers.end());
+    if (trackers.empty())
+        throw Error(options.results.string() + ": no tracker subfolders (expected one per tracker)");
+
+    ExperimentEvaluation evaluation;
+    evaluation.name = options.results.filename().string();
+    int frames = 0;
+    std::vector<std::vector<std::string>> categories;
+    for (const auto& s : ground_truth) {
+        frames += static_cast<int>(s.boxes.size());
+        categories.push_back(s.categories);
+    }
+    evaluation.dataset_description = options.ground_truth.string() + " (" +
+                                     Plural(ground_truth.size(), "sequence") + ", " +
+                                     Plural(frames, "frame") + ")";
+    evaluation.categories = OrderCategories(categories);
+
+    std::set<std::string> truncated;  // tracker/sequence whose file had rows past the last frame
+    // Formats may differ per profile (ptb defaults to x1,y1,x2,y2), so read per profile.
+    for (const auto& profile : profiles) {
+        const BoxFormat format = options.result_format
+                                     ? *options.result_format
+                                     : (profile.name == "ptb" ? BoxFormat::kX1Y1X2Y2 : BoxFormat::kXYWH);
+        std::vector<VariantEvaluation> variants;
+        std::vector<std::vector<metrics::TrackedSequence>> tracked;
+        for (const auto& folder : trackers) {
+            VariantEvaluation variant;
+            variant.variant = folder.filename().string();
+            std::vector<metrics::TrackedSequence> sequences;
+            for (const auto& s : ground_truth) {
+                std::vector<double> confidence;
+                auto boxes = ReadTrackerFile(folder, variant.variant, s.name, format, &confidence);
+                // Rows past the last frame are dropped (three files of the STC release carry
+                // such rows after a correct first row); a result shorter than the ground truth
+                // would leave frames unscored and is an error.
+                if (boxes.size() > s.boxes.size()) {
+                    boxes.resize(s.boxes.size());
+                    if (!confidence.empty()) confidence.resize(s.boxes.size());
+                    truncated.insert(folder.filename().string() + "/" + s.name);
+                }
+                if (boxes.size() < s.boxes.size())
+                    throw Error((folder / s.name).string() + ": tracker result has " +
+                                std::to_string(boxes.size()) + " frames, ground truth " +
+                                std::to_string(s.boxes.size()));
+                sequences.push_back({s.name, s.boxes, std::move(boxes), std::move(confidence),
+                                     s.categories});
+                ++variant.jobs_done;
+            }
+            variants.push_back(std::move(variant));
+            tracked.push_back(std::move(sequences));
+        }
+        ScoreUnderProfiles(evaluation, {profile}, variants, tracked);
+    }
+    if (!truncated.empty()) {
+        std::string list;
+        for (const auto& t : truncated) list += (list.empty() ? "" : ", ") + t;
+        evaluation.notes.push_back("result rows past the last ground-truth frame were ignored in: " + list);
+    }
+    return evaluation;
+}
+
+}  // namespace rgbdbench::harness

@@ -1,0 +1,35 @@
+#include "harness/results/BoxJson.h"
+
+#include "harness/common/Error.h"
+
+namespace rgbdbench::harness {
+
+using nlohmann::json;
+
+json BoxesToJson(const std::vector<metrics::MaybeBox>& boxes) {
+    json array = json::array();
+    for (const auto& box : boxes)
+        array.push_back(box ? json::array({box->x, box->y, box->w, box->h}) : json(nullptr));
+    return array;
+}
+
+std::vector<metrics::MaybeBox> BoxesFromJson(const json& array, const std::string& where) {
+    if (!array.is_array()) throw Error(where + ": expected an array of boxes");
+    std::vector<metrics::MaybeBox> boxes;
+    boxes.reserve(array.size());
+    for (size_t i = 0; i < array.size(); ++i) {
+        const json& b = array[i];
+        if (b.is_null()) {
+            boxes.emplace_back(std::nullopt);
+        } else if (b.is_array() && b.size() == 4 && b[0].is_number() && b[1].is_number() &&
+                   b[2].is_number() && b[3].is_number()) {
+            boxes.emplace_back(metrics::Box{b[0].get<double>(), b[1].get<double>(),
+                                            b[2].get<double>(), b[3].get<double>()});
+        } else {
+            throw Error(where + "[" + std::to_string(i) + "]: must be null or [x, y, w, h]");
+        }
+    }
+    return boxes;
+}
+
+}  // namespace rgbdbench::harness

@@ -1,0 +1,38 @@
+// Where a run's results live on disk, and reading/writing them atomically:
+//   <root>/manifest.json                              the run: variants, sequences, ground truth
+//   <root>/jobs/<variant id>/<dataset>/<sequence>.json one JobResult each
+// Paths derive from the variant's identity, so every number is traceable to its inputs.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "harness/results/JobResult.h"
+#include "harness/results/RunManifest.h"
+
+namespace rgbdbench::harness {
+
+class ResultStore {
+public:
+    explicit ResultStore(std::filesystem::path root) : root_(std::move(root)) {}
+
+    const std::filesystem::path& Root() const { return root_; }
+    std::filesystem::path JobPath(const std::string& variant_id, const std::string& dataset,
+                                  const std::string& sequence) const;
+
+    // nullopt when the file does not exist. A file that cannot be parsed is reported through
+    // `problem` (and treated as absent) so that a resumed run recomputes it.
+    std::optional<JobResult> ReadJob(const std::filesystem::path& path,
+                                     std::string* problem = nullptr) const;
+    void WriteJob(const std::filesystem::path& path, const JobResult& result) const;
+
+    bool HasManifest() const;
+    RunManifest ReadManifest() const;  // throws Error naming the file
+    void WriteManifest(const RunManifest& manifest) const;
+
+private:
+    std::filesystem::path root_;
+};
+
+}  // namespace rgbdbench::harness

@@ -1,0 +1,64 @@
+#include "harness/results/RunManifest.h"
+
+#include "harness/common/Error.h"
+#include "harness/results/BoxJson.h"
+
+namespace rgbdbench::harness {
+
+using nlohmann::json;
+
+json ToJson(const RunManifest& m) {
+    json variants = json::array();
+    for (const auto& v : m.variants)
+        variants.push_back({{"name", v.name}, {"id", v.id}, {"plugin", v.plugin},
+                            {"plugin_version", v.plugin_version}, {"tracker_type", v.tracker_type},
+                            {"parameters", v.parameters}});
+    json sequences = json::array();
+    for (const auto& s : m.sequences)
+        sequences.push_back({{"dataset", s.dataset}, {"name", s.name},
+                             {"fingerprint", s.fingerprint}, {"frames", s.frames},
+                             {"ground_truth", BoxesToJson(s.ground_truth)},
+                             {"ground_truth_file", s.ground_truth_file},
+                             {"ground_truth_note", s.ground_truth_note},
+                             {"categories", s.categories}});
+    return {{"format", "rgbdbench-run"}, {"format_version", 1},
+            {"experiment", m.experiment}, {"description", m.description},
+            {"config_file", m.config_file}, {"profiles", m.profiles},
+            {"variants", variants}, {"sequences", sequences}};
+}
+
+RunManifest RunManifestFromJson(const json& d, const std::string& where) {
+    try {
+        if (!d.is_object() || d.value("format", "") != "rgbdbench-run")
+            throw Error(where + ": not an rgbdbench run manifest");
+        RunManifest m;
+        m.experiment = d.at("experiment").get<std::string>();
+        m.description = d.at("description").get<std::string>();
+        m.config_file = d.at("config_file").get<std::string>();
+        m.profiles = d.at("profiles").get<std::vector<std::string>>();
+        for (const json& v : d.at("variants"))
+            m.variants.push_back({v.at("name").get<std::string>(), v.at("id").get<std::string>(),
+                                  v.at("plugin").get<std::string>(),
+                                  v.at("plugin_version").get<std::string>(),
+                                  v.at("tracker_type").get<std::string>(), v.at("parameters")});
+        for (size_t i = 0; i < d.at("sequences").size(); ++i) {
+            const json& s = d.at("sequences")[i];
+            ManifestSequence seq;
+            seq.dataset = s.at("dataset").get<std::string>();
+            seq.name = s.at("name").get<std::string>();
+            seq.fingerprint = s.at("fingerprint").get<std::string>();
+            seq.frames = s.at("frames").get<int>();
+            seq.ground_truth = BoxesFromJson(s.at("ground_truth"),
+                                             where + ": sequences[" + std::to_string(i) + "].ground_truth");
+            seq.ground_truth_file = s.at("ground_truth_file").get<std::string>();
+            seq.ground_truth_note = s.at("ground_truth_note").get<std::string>();
+            seq.categories = s.at("categories").get<std::vector<std::string>>();
+            m.sequences.push_back(std::move(seq));
+        }
+        return m;
+    } catch (const json::exception& e) {
+        throw Error(where + ": malformed run manifest: " + e.what());
+    }
+}
+
+}  // namespace rgbdbench::harness
