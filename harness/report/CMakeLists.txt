@@ -1,0 +1,20 @@
+# Tables, reporters (Markdown, CSV, LaTeX, console, JSON, HTML), plots (SVG, PNG) and the report
+# entry point. Uses only the metrics' structs (headers), not its functions.
+add_library(rgbdbench_report STATIC
+  CompetitionRank.cpp
+  ConsoleReporter.cpp
+  CsvReporter.cpp
+  HtmlReporter.cpp
+  JsonReporter.cpp
+  LatexReporter.cpp
+  MarkdownReporter.cpp
+  ReportedScore.cpp
+  Table.cpp
+  TableBuilders.cpp
+  TableReporter.cpp
+)
+# Includes are rooted at the repository: "harness/report/Table.h", "metrics/Evaluation.h".
+target_include_directories(rgbdbench_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+target_link_libraries(rgbdbench_report
+  PUBLIC nlohmann_json::nlohmann_json opencv_core
+  PRIVATE opencv_imgproc opencv_imgcodecs)

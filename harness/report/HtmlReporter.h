@@ -1,0 +1,20 @@
+#pragma once
+
+#include <string>
+
+#include "harness/report/TableReporter.h"
+
+namespace rgbdbench::harness {
+
+// A <table> fragment (caption, header, body, notes) for the report page; best values in
+// <strong>, numeric cells class "num".
+class HtmlReporter : public TableReporter {
+public:
+    std::string FileExtension() const override { return "html"; }
+    std::string Render(const Table& table) const override;
+};
+
+// Escapes & < > " for HTML text and attribute values.
+std::string EscapeHtml(const std::string& text);
+
+}  // namespace rgbdbench::harness

@@ -1,0 +1,319 @@
+#include "harness/report/TableBuilders.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+#include <set>
+
+#include "harness/report/CompetitionRank.h"
+#include "harness/report/ReportedScore.h"
+
+namespace rgbdbench::harness {
+
+namespace {
+
+using metrics::Scores;
+using ScoreField = std::function<double(const Scores&)>;
+
+constexpr int kScoreDecimals = 3;
+constexpr int kRankDecimals = 2;
+constexpr size_t kListedFailuresMax = 8;
+
+std::string FormatThreshold(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", value);
+    return buffer;
+}
+
+std::string RowLabel(const VariantEvaluation& variant) {
+    std::string label = variant.variant;
+    if (variant.published) label += kPublishedMarker;
+    if (SomeJobsFailed(variant)) label += kIncompleteMarker;
+    return label;
+}
+
+Row VariantRow(const VariantEvaluation& variant) {
+    Row row;
+    row.cells.push_back(Cell{RowLabel(variant), std::nullopt, false});
+    row.published = variant.published;
+    row.incomplete = SomeJobsFailed(variant);
+    return row;
+}
+
+// The number of `scores` as a cell: "failed" when every job failed, "n/a" when the number is
+// not reported (ReportedScore).
+Cell ScoreCell(const VariantEvaluation& variant, const Scores& scores, double value,
+               int decimals = kScoreDecimals) {
+    if (AllJobsFailed(variant)) return Cell{"failed", std::nullopt, false};
+    const std::optional<double> reported = ReportedScore(variant, scores, value);
+    if (!reported) return Cell{"n/a", std::nullopt, false};
+    return Cell{FormatFixed(*reported, decimals), *reported, false};
+}
+
+std::string ScoreHeader(const metrics::MetricProfile& profile, TableScore score) {
+    return score == TableScore::kAuc ? "AUC"
+                                     : "Success@" + FormatThreshold(profile.success_rate_threshold);
+}
+
+ScoreField ScoreOf(TableScore score) {
+    if (score == TableScore::kAuc) return [](const Scores& s) { return s.auc; };
+    return [](const Scores& s) { return s.success_rate; };
+}
+
+std::string JoinNames(const std::vector<std::string>& names) {
+    std::string text;
+    for (size_t i = 0; i < names.size() && i < kListedFailuresMax; ++i) {
+        text += (i ? ", " : "") + names[i];
+    }
+    if (names.size() > kListedFailuresMax) {
+        text += ", ... (" + std::to_string(names.size() - kListedFailuresMax) + " more)";
+    }
+    return text;
+}
+
+// The notes every table of a profile carries: the profile, the data, the reference ground
+// truth, the markers in use, the failed jobs.
+std::vector<std::string> CommonNotes(const ExperimentEvaluation& experiment,
+                                     const ProfileEvaluation& profile) {
+    std::vector<std::string> notes;
+    std::string profile_note = "Metric profile '" + profile.profile.name + "'";
+    if (!profile.profile.description.empty()) profile_note += ": " + profile.profile.description;
+    notes.push_back(profile_note);
+    if (!experiment.dataset_description.empty()) {
+        notes.push_back("Data: " + experiment.dataset_description);
+    }
+    if (!experiment.ground_truth_note.empty()) {
+        notes.push_back("Ground truth is a reference tracker's output, not annotation: " +
+                        experiment.ground_truth_note);
+    }
+    const auto& variants = profile.variants;
+    if (std::any_of(variants.begin(), variants.end(),
+                    [](const VariantEvaluation& v) { return v.published; })) {
+        notes.push_back(std::string(kPublishedMarker) +
+                        " numbers copied from the paper, not computed here; n/a = not reported");
+    }
+    for (const VariantEvaluation& variant : variants) {
+        if (variant.jobs_failed == 0) continue;
+        const int jobs = variant.jobs_done + variant.jobs_failed;
+        std::string note = variant.variant + ": " + std::to_string(variant.jobs_failed) + " of " +
+                           std::to_string(jobs) + " jobs failed";
+        if (!variant.failed_sequences.empty()) {
+            note += " (" + JoinNames(variant.failed_sequences) + ")";
+        }
+        note += AllJobsFailed(variant)
+                    ? "; no scores"
+                    : std::string("; ") + kIncompleteMarker +
+                          " scored on the remaining sequences only, not ranked nor marked best";
+        notes.push_back(note);
+    }
+    return notes;
+}
+
+Column ScoreColumn(std::string header, Better better = Better::kHigher,
+                   int decimals = kScoreDecimals) {
+    return Column{std::move(header), better, true, decimals};
+}
+
+bool IsProfile(const metrics::MetricProfile& profile, const std::string& prefix) {
+    return profile.name.rfind(prefix, 0) == 0;
+}
+
+}  // namespace
+
+TableScore PrimaryScore(const metrics::MetricProfile& profile) {
+    if (profile.name == "ptb" || profile.success_thresholds.empty()) return TableScore::kSuccessRate;
+    return TableScore::kAuc;
+}
+
+Table BuildOverallTable(const ExperimentEvaluation& experiment, const ProfileEvaluation& profile) {
+    const metrics::MetricProfile& p = profile.profile;
+    struct ScoreColumnSpec {
+        Column column;
+        ScoreField field;
+    };
+    std::vector<ScoreColumnSpec> specs;
+    specs.push_back({ScoreColumn(ScoreHeader(p, TableScore::kSuccessRate)),
+                     [](const Scores& s) { return s.success_rate; }});
+    specs.push_back({ScoreColumn("Avg. overlap"), [](const Scores& s) { return s.average_overlap; }});
+    if (!p.success_thresholds.empty()) {
+        specs.push_back({ScoreColumn("AUC"), [](const Scores& s) { return s.auc; }});
+    }
+    if (!p.precision_thresholds_px.empty()) {
+        specs.push_back({ScoreColumn("P@" + FormatThreshold(p.precision_score_threshold_px) + "px"),
+                         [](const Scores& s) { return s.precision; }});
+    }
+    if (IsProfile(p, "ptb")) {
+        specs.push_back({ScoreColumn("Type I err.", Better::kLower),
+                         [](const Scores& s) { return s.type1_error_rate; }});
+        specs.push_back({ScoreColumn("Type II err.", Better::kLower),
+                         [](const Scores& s) { return s.type2_error_rate; }});
+    }
+    if (IsProfile(p, "vot_lt")) {
+        specs.push_back({ScoreColumn("LT Pr"), [](const Scores& s) { return s.lt_precision; }});
+        specs.push_back({ScoreColumn("LT Re"), [](const Scores& s) { return s.lt_recall; }});
+        specs.push_back({ScoreColumn("LT F"), [](const Scores& s) { return s.lt_f; }});
+    }
+
+    Table table;
+    table.id = p.name + "_overall";
+    table.title = "Overall results (profile " + p.name + ")";
+    table.columns.push_back(Column{"Variant", Better::kNone, false, 0});
+    for (const auto& spec : specs) table.columns.push_back(spec.column);
+    table.columns.push_back(ScoreColumn("FPS", Better::kHigher, 1));
+    table.columns.push_back(Column{"Failed jobs", Better::kNone, true, 0});
+
+    for (const VariantEvaluation& variant : profile.variants) {
+        Row row = VariantRow(variant);
+        const Scores& overall = variant.evaluation.overall;
+        for (const auto& spec : specs) {
+            row.cells.push_back(ScoreCell(variant, overall, spec.field(overall)));
+        }
+        const std::optional<double> fps = ReportedFps(variant);
+        row.cells.push_back(fps ? Cell{FormatFixed(*fps, 1), *fps, false}
+                            : Cell{AllJobsFailed(variant) ? "failed" : "n/a", std::nullopt, false});
+        const int jobs = variant.jobs_done + variant.jobs_failed;
+        std::string failed_text = std::to_string(variant.jobs_failed);
+        if (variant.jobs_failed > 0) failed_text += " of " + std::to_string(jobs);
+        row.cells.push_back(Cell{failed_text, static_cast<double>(variant.jobs_failed), false});
+        table.rows.push_back(std::move(row));
+    }
+    table.notes = CommonNotes(experiment, profile);
+    std::string definition = ScoreHeader(p, TableScore::kSuccessRate) +
+                             ": fraction of frames with overlap " +
+                             (p.success_rate_strict ? "> " : ">= ") +
+                             FormatThreshold(p.success_rate_threshold);
+    if (!p.success_thresholds.empty()) definition += "; AUC: mean of the success curve";
+    if (!p.precision_thresholds_px.empty()) {
+        definition += "; P@" + FormatThreshold(p.precision_score_threshold_px) +
+                      "px: fraction of frames with centre error <= " +
+                      FormatThreshold(p.precision_score_threshold_px) + " px";
+    }
+    table.notes.push_back(definition + ".");
+    MarkBestInColumns(table);
+    return table;
+}
+
+std::optional<Table> BuildCategoryRankTable(const ExperimentEvaluation& experiment,
+                                            const ProfileEvaluation& profile, TableScore score) {
+    const std::vector<std::string> categories = ReportedCategories(experiment, profile);
+    if (categories.empty()) return std::nullopt;
+    const ScoreField field = ScoreOf(score);
+    const auto& variants = profile.variants;
+
+    // ranks[v][c]: rank of variant v in category c, over the rankable variants' shown scores.
+    std::vector<std::vector<std::optional<int>>> ranks(variants.size());
+    std::vector<std::vector<Cell>> cells(variants.size());
+    for (const std::string& category : categories) {
+        std::vector<std::optional<double>> shown(variants.size());
+        for (size_t v = 0; v < variants.size(); ++v) {
+            const auto& per_category = variants[v].evaluation.per_category;
+            const auto found = per_category.find(category);
+            cells[v].push_back(found == per_category.end()
+                                   ? Cell{AllJobsFailed(variants[v]) ? "failed" : "n/a",
+                                          std::nullopt, false}
+                                   : ScoreCell(variants[v], found->second, field(found->second)));
+            const auto& value = cells[v].back().value;
+            if (value && !SomeJobsFailed(variants[v])) {
+                shown[v] = DisplayedValue(*value, kScoreDecimals);
+            }
+        }
+        const auto category_ranks = ComputeCompetitionRanks(shown, Better::kHigher);
+        for (size_t v = 0; v < variants.size(); ++v) {
+            ranks[v].push_back(category_ranks[v]);
+            Cell& cell = cells[v].back();
+            if (!cell.value) continue;
+            cell.text += category_ranks[v] ? " (" + std::to_string(*category_ranks[v]) + ")"
+                                           : " (-)";
+        }
+    }
+
+    Table table;
+    table.id = profile.profile.name + "_per_category";
+    table.title = ScoreHeader(profile.profile, score) + " per category (profile " +
+                  profile.profile.name + ")";
+    table.columns.push_back(Column{"Variant", Better::kNone, false, 0});
+    table.columns.push_back(ScoreColumn("Avg. Rank", Better::kLower, kRankDecimals));
+    for (const std::string& category : categories) table.columns.push_back(ScoreColumn(category));
+
+    std::vector<std::pair<std::optional<double>, Row>> rows;
+    for (size_t v = 0; v < variants.size(); ++v) {
+        Row row = VariantRow(variants[v]);
+        const std::optional<double> average = ComputeAverageRank(ranks[v]);
+        row.cells.push_back(average ? Cell{FormatFixed(*average, kRankDecimals), *average, false}
+                            : AllJobsFailed(variants[v]) ? Cell{"failed", std::nullopt, false}
+                                                         : Cell{"n/a", std::nullopt, false});
+        for (Cell& cell : cells[v]) row.cells.push_back(std::move(cell));
+        rows.emplace_back(average, std::move(row));
+    }
+    // Best average rank first (as in the paper); unranked variants last, in their given order.
+    std::stable_sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
+        if (!a.first || !b.first) return a.first.has_value() && !b.first.has_value();
+        return DisplayedValue(*a.first, kRankDecimals) < DisplayedValue(*b.first, kRankDecimals);
+    });
+    for (auto& entry : rows) table.rows.push_back(std::move(entry.second));
+
+    table.notes = CommonNotes(experiment, profile);
+    table.notes.push_back(
+        "Cells: " + ScoreHeader(profile.profile, score) +
+        " (rank in that category). Rank 1 = best; equal scores (as shown) share the better rank "
+        "(competition ranking: 1, 2, 2, 4). Avg. Rank = mean rank over the " +
+        std::to_string(categories.size()) + " categories.");
+    MarkBestInColumns(table);
+    return table;
+}
+
+std::optional<Table> BuildSequenceTable(const ExperimentEvaluation& experiment,
+                                        const ProfileEvaluation& profile, TableScore score) {
+    std::vector<const VariantEvaluation*> variants;
+    std::set<std::string> sequences;
+    for (const VariantEvaluation& variant : profile.variants) {
+        if (variant.evaluation.per_sequence.empty() && variant.failed_sequences.empty()) continue;
+        variants.push_back(&variant);
+        for (const auto& [name, scores] : variant.evaluation.per_sequence) sequences.insert(name);
+        sequences.insert(variant.failed_sequences.begin(), variant.failed_sequences.end());
+    }
+    if (sequences.empty()) return std::nullopt;
+    const ScoreField field = ScoreOf(score);
+
+    Table table;
+    table.id = profile.profile.name + "_per_sequence";
+    table.title = ScoreHeader(profile.profile, score) + " per sequence (profile " +
+                  profile.profile.name + ")";
+    table.columns.push_back(Column{"Sequence", Better::kNone, false, 0});
+    for (const VariantEvaluation* variant : variants) {
+        table.columns.push_back(ScoreColumn(RowLabel(*variant)));
+    }
+    for (const std::string& sequence : sequences) {
+        Row row;
+        row.cells.push_back(Cell{sequence, std::nullopt, false});
+        for (const VariantEvaluation* variant : variants) {
+            const auto& failed = variant->failed_sequences;
+            const auto found = variant->evaluation.per_sequence.find(sequence);
+            if (std::find(failed.begin(), failed.end(), sequence) != failed.end()) {
+                row.cells.push_back(Cell{"failed", std::nullopt, false});
+            } else if (found == variant->evaluation.per_sequence.end()) {
+                row.cells.push_back(Cell{"n/a", std::nullopt, false});
+            } else {
+                row.cells.push_back(ScoreCell(*variant, found->second, field(found->second)));
+            }
+        }
+        table.rows.push_back(std::move(row));
+    }
+    table.notes = CommonNotes(experiment, profile);
+    table.notes.push_back("The best variant of each sequence is marked.");
+    MarkBestInRows(table, Better::kHigher);
+    return table;
+}
+
+std::vector<ProfileTables> BuildReportTables(const ExperimentEvaluation& experiment) {
+    std::vector<ProfileTables> all;
+    for (const ProfileEvaluation& profile : experiment.profiles) {
+        const TableScore score = PrimaryScore(profile.profile);
+        all.push_back(ProfileTables{profile.profile.name, BuildOverallTable(experiment, profile),
+                                    BuildCategoryRankTable(experiment, profile, score),
+                                    BuildSequenceTable(experiment, profile, score)});
+    }
+    return all;
+}
+
+}  // namespace rgbdbench::harness
