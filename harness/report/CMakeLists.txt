@@ -1,7 +1,6 @@
 # Tables, reporters (Markdown, CSV, LaTeX, console, JSON, HTML), plots (SVG, PNG) and the report
-# entry point. Uses only the metrics' structs (headers), not its functions.
+# entry point. Uses the metrics' structs and its ranking (metrics/AverageRank.h).
 add_library(rgbdbench_report STATIC
-  CompetitionRank.cpp
   ConsoleReporter.cpp
   CsvReporter.cpp
   HtmlReporter.cpp
@@ -16,5 +15,5 @@ add_library(rgbdbench_report STATIC
 # Includes are rooted at the repository: "harness/report/Table.h", "metrics/Evaluation.h".
 target_include_directories(rgbdbench_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 target_link_libraries(rgbdbench_report
-  PUBLIC nlohmann_json::nlohmann_json opencv_core
+  PUBLIC rgbdbench_metrics nlohmann_json::nlohmann_json opencv_core
   PRIVATE opencv_imgproc opencv_imgcodecs)

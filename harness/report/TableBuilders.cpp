@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <functional>
+#include <map>
 #include <set>
 
-#include "harness/report/CompetitionRank.h"
 #include "harness/report/ReportedScore.h"
+#include "metrics/AverageRank.h"
 
 namespace rgbdbench::harness {
 
@@ -200,11 +201,12 @@ std::optional<Table> BuildCategoryRankTable(const ExperimentEvaluation& experime
     const ScoreField field = ScoreOf(score);
     const auto& variants = profile.variants;
 
-    // ranks[v][c]: rank of variant v in category c, over the rankable variants' shown scores.
+    // ranks[v]: variant v's rank in each category (metrics::RankTrackers, competition ranking)
+    // among the variants whose jobs all ran, on the scores as displayed.
     std::vector<std::vector<std::optional<int>>> ranks(variants.size());
     std::vector<std::vector<Cell>> cells(variants.size());
     for (const std::string& category : categories) {
-        std::vector<std::optional<double>> shown(variants.size());
+        std::map<std::string, double> shown;  // keyed by variant index: names may repeat
         for (size_t v = 0; v < variants.size(); ++v) {
             const auto& per_category = variants[v].evaluation.per_category;
             const auto found = per_category.find(category);
@@ -214,16 +216,19 @@ std::optional<Table> BuildCategoryRankTable(const ExperimentEvaluation& experime
                                    : ScoreCell(variants[v], found->second, field(found->second)));
             const auto& value = cells[v].back().value;
             if (value && !SomeJobsFailed(variants[v])) {
-                shown[v] = DisplayedValue(*value, kScoreDecimals);
+                shown[std::to_string(v)] = DisplayedValue(*value, kScoreDecimals);
             }
         }
-        const auto category_ranks = ComputeCompetitionRanks(shown, Better::kHigher);
+        const std::map<std::string, int> category_ranks = metrics::RankTrackers(shown);
         for (size_t v = 0; v < variants.size(); ++v) {
-            ranks[v].push_back(category_ranks[v]);
+            const auto rank = category_ranks.find(std::to_string(v));
             Cell& cell = cells[v].back();
-            if (!cell.value) continue;
-            cell.text += category_ranks[v] ? " (" + std::to_string(*category_ranks[v]) + ")"
-                                           : " (-)";
+            ranks[v].push_back(rank == category_ranks.end() ? std::nullopt
+                                                            : std::optional<int>(rank->second));
+            if (cell.value) {
+                cell.text += ranks[v].back() ? " (" + std::to_string(*ranks[v].back()) + ")"
+                                             : " (-)";
+            }
         }
     }
 
@@ -238,7 +243,15 @@ std::optional<Table> BuildCategoryRankTable(const ExperimentEvaluation& experime
     std::vector<std::pair<std::optional<double>, Row>> rows;
     for (size_t v = 0; v < variants.size(); ++v) {
         Row row = VariantRow(variants[v]);
-        const std::optional<double> average = ComputeAverageRank(ranks[v]);
+        // A mean over fewer categories than the others' would not be comparable.
+        std::vector<int> complete_ranks;
+        for (const auto& rank : ranks[v]) {
+            if (rank) complete_ranks.push_back(*rank);
+        }
+        const std::optional<double> average =
+            complete_ranks.size() == categories.size()
+                ? std::optional<double>(metrics::ComputeAverageRank(complete_ranks))
+                : std::nullopt;
         row.cells.push_back(average ? Cell{FormatFixed(*average, kRankDecimals), *average, false}
                             : AllJobsFailed(variants[v]) ? Cell{"failed", std::nullopt, false}
                                                          : Cell{"n/a", std::nullopt, false});

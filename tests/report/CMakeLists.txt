@@ -1,5 +1,4 @@
 add_executable(test_report
-  CompetitionRankTest.cpp
   ReportersTest.cpp
   TableBuildersTest.cpp
   TableTest.cpp
