@@ -3,6 +3,7 @@
 add_library(rgbdbench_report STATIC
   ConsoleReporter.cpp
   CsvReporter.cpp
+  EvaluationJson.cpp
   HtmlReporter.cpp
   JsonReporter.cpp
   LatexReporter.cpp

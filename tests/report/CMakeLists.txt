@@ -1,4 +1,5 @@
 add_executable(test_report
+  EvaluationJsonTest.cpp
   ReportersTest.cpp
   TableBuildersTest.cpp
   TableTest.cpp

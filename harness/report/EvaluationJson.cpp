@@ -1,0 +1,59 @@
+#include "harness/report/EvaluationJson.h"
+
+#include <stdexcept>
+
+#include "harness/report/ReportedScore.h"
+
+namespace rgbdbench::harness {
+
+namespace {
+
+constexpr int kEvaluationSchemaVersion = 1;
+
+nlohmann::json OrNull(const std::optional<double>& value) {
+    return value ? nlohmann::json(*value) : nlohmann::json();
+}
+
+nlohmann::json ScoresToJson(const VariantEvaluation& variant, const metrics::Scores& scores) {
+    auto reported = [&](double value) { return OrNull(ReportedScore(variant, scores, value)); };
+    return {{"auc", reported(scores.auc)},
+            {"precision20", reported(scores.precision)},
+            {"success50", reported(scores.success_rate)},
+            {"average_overlap", reported(scores.average_overlap)}};
+}
+
+}  // namespace
+
+nlohmann::json ProfileToJson(const ProfileEvaluation& profile) {
+    nlohmann::json trackers = nlohmann::json::object();
+    for (const VariantEvaluation& variant : profile.variants) {
+        if (trackers.contains(variant.variant)) {
+            throw std::invalid_argument("profile '" + profile.profile.name +
+                                        "': two variants are named '" + variant.variant + "'");
+        }
+        nlohmann::json tracker = ScoresToJson(variant, variant.evaluation.overall);
+        tracker["fps"] = OrNull(ReportedFps(variant));
+        nlohmann::json per_category = nlohmann::json::object();
+        for (const auto& [category, scores] : variant.evaluation.per_category) {
+            per_category[category] = ScoresToJson(variant, scores);
+        }
+        tracker["per_category"] = std::move(per_category);
+        tracker["failed_jobs"] = variant.jobs_failed;
+        trackers[variant.variant] = std::move(tracker);
+    }
+    return {{"profile", profile.profile.name}, {"trackers", std::move(trackers)}};
+}
+
+nlohmann::json ExperimentToJson(const ExperimentEvaluation& experiment) {
+    nlohmann::json profiles = nlohmann::json::array();
+    for (const ProfileEvaluation& profile : experiment.profiles) {
+        profiles.push_back(ProfileToJson(profile));
+    }
+    return {{"schema_version", kEvaluationSchemaVersion},
+            {"experiment", experiment.name},
+            {"dataset", experiment.dataset_description},
+            {"ground_truth_note", experiment.ground_truth_note},
+            {"profiles", std::move(profiles)}};
+}
+
+}  // namespace rgbdbench::harness
