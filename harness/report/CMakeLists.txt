@@ -8,7 +8,11 @@ add_library(rgbdbench_report STATIC
   JsonReporter.cpp
   LatexReporter.cpp
   MarkdownReporter.cpp
+  Plot.cpp
+  PlotRenderer.cpp
+  PngCanvas.cpp
   ReportedScore.cpp
+  SvgCanvas.cpp
   Table.cpp
   TableBuilders.cpp
   TableReporter.cpp

@@ -1,5 +1,7 @@
 add_executable(test_report
   EvaluationJsonTest.cpp
+  PlotRendererTest.cpp
+  PlotTest.cpp
   ReportersTest.cpp
   TableBuildersTest.cpp
   TableTest.cpp
