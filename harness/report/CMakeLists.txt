@@ -4,6 +4,7 @@ add_library(rgbdbench_report STATIC
   ConsoleReporter.cpp
   CsvReporter.cpp
   EvaluationJson.cpp
+  HtmlPage.cpp
   HtmlReporter.cpp
   JsonReporter.cpp
   LatexReporter.cpp
@@ -11,6 +12,7 @@ add_library(rgbdbench_report STATIC
   Plot.cpp
   PlotRenderer.cpp
   PngCanvas.cpp
+  Report.cpp
   ReportedScore.cpp
   SvgCanvas.cpp
   Table.cpp

@@ -2,6 +2,7 @@ add_executable(test_report
   EvaluationJsonTest.cpp
   PlotRendererTest.cpp
   PlotTest.cpp
+  ReportTest.cpp
   ReportersTest.cpp
   TableBuildersTest.cpp
   TableTest.cpp
