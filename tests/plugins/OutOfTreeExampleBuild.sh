@@ -27,6 +27,20 @@ for f in include/rgbdbench/plugin_abi.h include/rgbdbench/plugin.hpp \
   [[ -f $prefix/$f ]] || fail "$f was not installed"
 done
 
+# The plugins built in the tree, and the CLI when it was built, which must find them from the
+# installed layout (bin/ and lib/rgbdbench/plugins/) without being told where they are.
+for f in lib/rgbdbench/plugins/librgbdbench_opencv.so lib/rgbdbench/plugins/librgbdbench_example.so; do
+  [[ -f $prefix/$f ]] || fail "$f was not installed"
+done
+if [[ -x $build_dir/rgbdbench ]]; then
+  [[ -x $prefix/bin/rgbdbench ]] || fail "bin/rgbdbench was not installed"
+  listing=$(env -u RGBDBENCH_PLUGIN_PATH "$prefix/bin/rgbdbench" plugins) \
+    || fail "installed rgbdbench plugins failed: $listing"
+  for name in opencv example; do
+    grep -qw "$name" <<< "$listing" || fail "installed rgbdbench plugins does not list '$name': $listing"
+  done
+fi
+
 # Only the installed package may be found: no path back into the source or build tree.
 "$cmake" -S "$example_dir" -B "$work/build" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF > "$work/configure.log" 2>&1 \
