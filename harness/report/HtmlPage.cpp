@@ -17,18 +17,18 @@ nav a, .files a { margin-right: 1em; }
 .table-wrap { overflow-x: auto; margin: 1.2em 0 0.4em; }
 table.results { border-collapse: collapse; font-size: 14px; font-variant-numeric: tabular-nums; }
 table.results caption { text-align: left; font-weight: 600; font-size: 15px; padding: 0.3em 0; }
-table.results th, table.results td { padding: 4px 10px; border-bottom: 1px solid #e4e4e4;
-                                     white-space: nowrap; }
+table.results th, table.results td { padding: 4px 9px; border-bottom: 1px solid #e4e4e4;
+                                     white-space: nowrap; text-align: left; }
 table.results thead th { border-top: 2px solid #333; border-bottom: 1px solid #333; }
 table.results tbody tr:last-child > * { border-bottom: 2px solid #333; }
 table.results tbody th { text-align: left; font-weight: normal; }
 table.results tbody tr:nth-child(even) { background: #f7f7f7; }
-table.results .num { text-align: right; }
+table.results .num, table.results th.num { text-align: right; }
 table.results strong { color: #000; }
 ul.notes { margin: 0.3em 0 1em; padding-left: 1.2em; color: #555; font-size: 13px; }
-.figures { display: grid; grid-template-columns: repeat(auto-fill, minmax(600px, 1fr)); gap: 1.2em; }
-figure { margin: 0; border: 1px solid #e4e4e4; padding: 0.5em; background: #fff; }
-figure svg { width: 100%; height: auto; display: block; }
+.figures { display: flex; flex-wrap: wrap; gap: 1.2em; margin: 1.2em 0; }
+figure { margin: 0; border: 1px solid #e4e4e4; padding: 0.5em; background: #fff; max-width: 100%; }
+figure svg { max-width: 100%; height: auto; display: block; }
 figcaption { font-size: 13px; color: #555; }
 details { margin: 1em 0; }
 summary { cursor: pointer; font-weight: 600; }

@@ -77,7 +77,7 @@ double PngCanvas::FontScale(double size_px) const {
 }
 
 int PngCanvas::TextThickness(const TextStyle& style) const {
-    const int thickness = std::max(1, static_cast<int>(std::lround(style.size_px * scale_ / 16)));
+    const int thickness = std::max(1, static_cast<int>(std::lround(style.size_px * scale_ / 20)));
     return style.bold ? thickness + 1 : thickness;
 }
 

@@ -26,6 +26,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Longer per-sequence tables are folded away on the page (<details>).
+constexpr size_t kOpenRowsMax = 20;
+
 // Writes `bytes` to a temporary file in path's folder, then renames it onto `path`, so that a
 // reader (a browser refreshing index.html) sees the old file or the new one, never half of one.
 // (harness/common has the same for the harness, which depends on this library, not the reverse.)
@@ -106,7 +109,9 @@ std::vector<fs::path> WriteReport(const ExperimentEvaluation& experiment,
         };
         add_table(tables.overall, false);
         if (tables.per_category) add_table(*tables.per_category, false);
-        if (tables.per_sequence) add_table(*tables.per_sequence, true);
+        if (tables.per_sequence) {
+            add_table(*tables.per_sequence, tables.per_sequence->rows.size() > kOpenRowsMax);
+        }
         for (const Plot& plot : BuildProfilePlots(experiment, profile)) {
             SvgCanvas svg;
             RenderPlot(plot, svg);
