@@ -75,9 +75,6 @@ DatasetConfig ReadDataset(JsonObjectReader reader, const fs::path& base, const s
     }
     if (reader.Has("categories")) {
         o.categories_file = Resolve(base, reader.Required<std::string>("categories"));
-        if (!fs::is_regular_file(o.categories_file))
-            throw Error(reader.ErrorPrefix("categories") + o.categories_file.string() +
-                        " does not exist");
     } else {
         reader.OptionalValue("categories");
     }
@@ -173,6 +170,8 @@ void CheckDatasetFolders(const DatasetConfig& dataset) {
     if (!o.ground_truth_dir.empty() && !fs::is_directory(o.ground_truth_dir))
         throw Error(dataset.where + ".ground_truth.dir: " + o.ground_truth_dir.string() +
                     " does not exist" + (dataset.hint.empty() ? "" : " (" + dataset.hint + ")"));
+    if (!o.categories_file.empty() && !fs::is_regular_file(o.categories_file))
+        throw Error(dataset.where + ".categories: " + o.categories_file.string() + " does not exist");
 }
 
 ExperimentConfig ReadExperimentConfig(const fs::path& file) {

@@ -1,0 +1,36 @@
+# Tests of the harness: box files, dataset loaders, frame decoding, configs, the plugin loader,
+# the runner end to end and the CLI's golden numbers.
+
+# Plugins that misbehave on purpose, loaded by the tests (not installed, not in build/plugins).
+set(fixture_dir ${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins)
+foreach(fixture WrongAbiPlugin NoEntryPlugin FailingPlugin)
+  file(GLOB fixture_source ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/${fixture}.c*)
+  add_library(fixture_${fixture} MODULE ${fixture_source})
+  target_link_libraries(fixture_${fixture} PRIVATE rgbdbench::plugin_api)
+  set_target_properties(fixture_${fixture} PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${fixture_dir}
+    C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden)
+endforeach()
+
+add_executable(harness_tests
+  TestData.cpp
+  BoxFileTest.cpp
+  DatasetTest.cpp
+  FrameLoaderTest.cpp
+  ConfigTest.cpp
+  PluginLoaderTest.cpp
+  RunnerTest.cpp
+  CliTest.cpp
+)
+target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(harness_tests PRIVATE rgbdbench_harness GTest::gtest_main)
+target_compile_definitions(harness_tests PRIVATE
+  RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}"
+  RGBDBENCH_CLI="$<TARGET_FILE:rgbdbench>"
+  RGBDBENCH_PLUGIN_DIR="${RGBDBENCH_PLUGIN_OUTPUT_DIR}"
+  RGBDBENCH_WRONG_ABI_PLUGIN="$<TARGET_FILE:fixture_WrongAbiPlugin>"
+  RGBDBENCH_NO_ENTRY_PLUGIN="$<TARGET_FILE:fixture_NoEntryPlugin>"
+  RGBDBENCH_FAILING_PLUGIN="$<TARGET_FILE:fixture_FailingPlugin>")
+add_dependencies(harness_tests rgbdbench rgbdbench_example rgbdbench_opencv
+  fixture_WrongAbiPlugin fixture_NoEntryPlugin fixture_FailingPlugin)
+gtest_discover_tests(harness_tests TEST_PREFIX "harness." DISCOVERY_MODE PRE_TEST)

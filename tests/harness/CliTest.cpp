@@ -1,0 +1,107 @@
+// The CLI as a user runs it: the STC golden numbers, one-line errors, the plugin list.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <set>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include "TestData.h"
+
+namespace rgbdbench::harness {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Output {
+    int exit_code = -1;
+    std::string text;
+};
+
+Output Cli(const std::string& arguments, bool merge_stderr = true) {
+    const std::string command = std::string(RGBDBENCH_CLI) + " " + arguments + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+    Output out;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return out;
+    std::array<char, 4096> buffer{};
+    size_t n;
+    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.text.append(buffer.data(), n);
+    const int status = pclose(pipe);
+    out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return out;
+}
+
+// The OTR paper's STC table (AUC) and the folder names of the released results.
+TEST(Cli, EvalReproducesThePapersStcAucColumn) {
+    const fs::path data = testing::SharedDataDir();
+    if (data.empty() || !fs::is_directory(data / "stc" / "results"))
+        GTEST_SKIP() << "../shared/data/stc not present; this golden test needs the released STC results";
+    const Output out = Cli("eval --profile stc --gt " + (data / "stc" / "gt").string() + " --results " +
+                               (data / "stc" / "results").string() + " --json",
+                           false);
+    ASSERT_EQ(out.exit_code, 0) << out.text;
+    const auto json = nlohmann::json::parse(out.text);
+    EXPECT_EQ(json.at("profile"), "stc");
+    const std::vector<std::pair<std::string, double>> paper = {
+        {"OTR", 0.49},    {"CSR_DCF", 0.45}, {"CADMS", 0.43}, {"STC", 0.40},
+        {"DSKCF2", 0.39}, {"PT", 0.35},      {"DSKCF1", 0.34}, {"OAPF", 0.26}};
+    for (const auto& [tracker, auc] : paper) {
+        const double ours = json.at("trackers").at(tracker).at("auc").get<double>();
+        // PROTOCOLS.md: the released OAPF results give 0.249, 0.011 below the printed 0.26; every
+        // other tracker is within 0.01 of the paper.
+        EXPECT_NEAR(ours, auc, tracker == "OAPF" ? 0.0115 : 0.01) << tracker;
+    }
+    EXPECT_NEAR(json.at("trackers").at("OTR").at("precision20").get<double>(), 0.589, 0.001);
+}
+
+TEST(Cli, PrintsTheTableForHumans) {
+    const fs::path data = testing::SharedDataDir();
+    if (data.empty() || !fs::is_directory(data / "stc" / "results"))
+        GTEST_SKIP() << "../shared/data/stc not present";
+    const Output out = Cli("eval --profile stc --gt " + (data / "stc" / "gt").string() + " --results " +
+                           (data / "stc" / "results").string());
+    ASSERT_EQ(out.exit_code, 0) << out.text;
+    EXPECT_NE(out.text.find("OTR"), std::string::npos);
+    EXPECT_NE(out.text.find("0.494"), std::string::npos) << out.text;
+}
+
+TEST(Cli, BadConfigIsOneClearLine) {
+    testing::TemporaryFolder dir("cli");
+    testing::WriteText(dir.Path() / "c.json",
+                       R"({"name": "x", "datasets": [{"path": "."}], "trackers": [{"plugin": "opencv", "type": "csrt", "parameters": {"paddin": 2}}]})");
+    const Output out = Cli("run " + (dir.Path() / "c.json").string());
+    EXPECT_EQ(out.exit_code, 2);
+    EXPECT_NE(out.text.find("rgbdbench: error: " + (dir.Path() / "c.json").string() +
+                            ": trackers[0].parameters.paddin: unknown parameter of opencv/csrt"),
+              std::string::npos)
+        << out.text;
+    EXPECT_EQ(std::count(out.text.begin(), out.text.end(), '\n'), 1) << out.text;
+}
+
+TEST(Cli, MissingDatasetSaysWhatItNeeds) {
+    testing::TemporaryFolder dir("cli");
+    testing::WriteText(dir.Path() / "c.json",
+                       R"({"name": "x", "datasets": [{"path": "nowhere", "hint": "put PTB there"}], "trackers": [{"plugin": "opencv", "type": "kcf"}]})");
+    const Output out = Cli("run " + (dir.Path() / "c.json").string());
+    EXPECT_EQ(out.exit_code, 2);
+    EXPECT_NE(out.text.find("does not exist (put PTB there)"), std::string::npos) << out.text;
+}
+
+TEST(Cli, PluginsListsTrackerTypesAndDefaults) {
+    const Output out = Cli("plugins --json", false);
+    ASSERT_EQ(out.exit_code, 0) << out.text;
+    const auto json = nlohmann::json::parse(out.text);
+    std::set<std::string> names;
+    for (const auto& plugin : json.at("plugins")) names.insert(plugin.at("plugin").get<std::string>());
+    EXPECT_TRUE(names.count("opencv"));
+    EXPECT_TRUE(names.count("example"));
+}
+
+TEST(Cli, UnknownSubcommandFails) {
+    EXPECT_NE(Cli("frobnicate").exit_code, 0);
+}
+
+}  // namespace
+}  // namespace rgbdbench::harness

@@ -1,0 +1,175 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "TestData.h"
+#include "harness/common/Error.h"
+#include "harness/config/ExperimentConfig.h"
+#include "harness/eval/EvaluateRun.h"
+#include "harness/results/PtbSubmission.h"
+#include "harness/results/ResultStore.h"
+#include "harness/run/ExperimentRunner.h"
+
+namespace rgbdbench::harness {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::SyntheticSequenceSpec;
+using testing::TemporaryFolder;
+
+class RunnerTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        SyntheticSequenceSpec a, b;
+        a.name = "alpha";
+        b.name = "beta";
+        b.shift_x_px = -1;
+        b.start_x = 90;
+        testing::WritePtbSequence(dir_.Path() / "data", a);
+        testing::WritePtbSequence(dir_.Path() / "data", b);
+        testing::WriteText(dir_.Path() / "data" / "categories.json",
+                           R"({"alpha": ["rigid", "slow"], "beta": ["rigid", "fast"]})");
+    }
+
+    ExperimentConfig Config(const std::string& trackers) {
+        testing::WriteText(dir_.Path() / "exp.json",
+                           R"({"name": "e", "output": "out", "jobs": 2, "profiles": ["ptb", "vot_lt"],
+                               "datasets": [{"path": "data"}], "trackers": [)" + trackers + "]}");
+        return ReadExperimentConfig(dir_.Path() / "exp.json");
+    }
+
+    RunSummary Run(const ExperimentConfig& config, bool force = false) {
+        RunOptions options;
+        options.force = force;
+        std::ostringstream log;
+        return RunExperiment(config, registry_, options, log);
+    }
+
+    TemporaryFolder dir_{"runner"};
+    PluginRegistry registry_{{RGBDBENCH_PLUGIN_DIR}};
+};
+
+const char* kTrackers = R"({"name": "TM", "plugin": "example", "type": "template_matcher"},
+                           {"name": "KCF", "plugin": "opencv", "type": "kcf"})";
+
+TEST_F(RunnerTest, RunsStoresSkipsAndRecomputes) {
+    const ExperimentConfig config = Config(kTrackers);
+    RunSummary first = Run(config);
+    EXPECT_EQ(first.jobs_total, 4);
+    EXPECT_EQ(first.jobs_run, 4);
+    EXPECT_EQ(first.jobs_failed, 0) << (first.failures.empty() ? "" : first.failures[0]);
+    const ResultStore store(dir_.Path() / "out");
+    const auto job = store.ReadJob(store.JobPath("TM", "data", "alpha"));
+    ASSERT_TRUE(job && job->ok);
+    EXPECT_EQ(job->FrameCount(), 12);
+    EXPECT_EQ(job->time_s.size(), 12u);
+    EXPECT_EQ(job->parameters.at("search_radius_px"), nlohmann::json::parse(
+        registry_.Find("example")->FindTrackerType("template_matcher").default_parameters).at("search_radius_px"));
+
+    RunSummary second = Run(config);
+    EXPECT_EQ(second.jobs_skipped, 4);
+    EXPECT_EQ(second.jobs_run, 0);
+
+    // A half-written file (as left by a crash without atomic writes) is recomputed, not read.
+    testing::WriteText(store.JobPath("KCF", "data", "beta"), "{\"format\": \"rgbdbench-job-res");
+    RunSummary third = Run(config);
+    EXPECT_EQ(third.jobs_run, 1);
+    EXPECT_EQ(third.jobs_skipped, 3);
+
+    // Another parameter value is another job.
+    const ExperimentConfig changed = Config(
+        R"({"name": "TM", "plugin": "example", "type": "template_matcher", "parameters": {"search_radius_px": 12}},
+           {"name": "KCF", "plugin": "opencv", "type": "kcf"})");
+    RunSummary fourth = Run(changed);
+    EXPECT_EQ(fourth.jobs_run, 2);
+    EXPECT_EQ(Run(changed, /*force=*/true).jobs_run, 4);
+}
+
+TEST_F(RunnerTest, EvaluatesAgainstTheRecordedGroundTruth) {
+    Run(Config(kTrackers));
+    const ExperimentEvaluation evaluation = EvaluateRunFolder(dir_.Path() / "out", {});
+    ASSERT_EQ(evaluation.profiles.size(), 2u);
+    EXPECT_EQ(evaluation.profiles[0].profile.name, "ptb");
+    EXPECT_EQ(evaluation.categories, (std::vector<std::string>{"rigid", "slow", "fast"}));
+    for (const VariantEvaluation& v : evaluation.profiles[0].variants) {
+        EXPECT_EQ(v.jobs_done, 2);
+        EXPECT_GT(v.fps, 0);
+        // A textured square translating 1-2 px per frame is easy: every frame overlaps > 0.5.
+        EXPECT_GT(v.evaluation.overall.success_rate, 0.9) << v.variant;
+        EXPECT_EQ(v.evaluation.per_sequence.size(), 2u);
+        EXPECT_EQ(v.evaluation.per_category.at("rigid").sequence_count, 2);
+    }
+}
+
+TEST_F(RunnerTest, FailingJobsAreRecordedAndTheRestGoesOn) {
+    const std::string failing = RGBDBENCH_FAILING_PLUGIN;
+    const ExperimentConfig config = Config(
+        R"({"name": "TM", "plugin": "example", "type": "template_matcher"},
+           {"name": "Throws", "plugin": ")" + failing + R"(", "type": "throw_at_3"},
+           {"name": "NaN", "plugin": ")" + failing + R"(", "type": "nan_box"})");
+    const RunSummary summary = Run(config);
+    EXPECT_EQ(summary.jobs_run, 6);
+    EXPECT_EQ(summary.jobs_failed, 4);
+    const ResultStore store(dir_.Path() / "out");
+    const auto thrown = store.ReadJob(store.JobPath("Throws", "data", "alpha"));
+    ASSERT_TRUE(thrown);
+    EXPECT_FALSE(thrown->ok);
+    EXPECT_NE(thrown->error.find("deliberate failure at frame index 3"), std::string::npos) << thrown->error;
+    const auto nan = store.ReadJob(store.JobPath("NaN", "data", "alpha"));
+    EXPECT_NE(nan->error.find("invalid box"), std::string::npos) << nan->error;
+
+    const ExperimentEvaluation evaluation = EvaluateRunFolder(dir_.Path() / "out", {"ptb"});
+    const auto& variants = evaluation.profiles[0].variants;
+    EXPECT_EQ(variants[0].jobs_failed, 0);
+    EXPECT_EQ(variants[1].jobs_failed, 2);
+    EXPECT_EQ(variants[1].jobs_done, 0);
+    // Failed jobs run again next time (they may have failed for a passing reason).
+    EXPECT_EQ(Run(config).jobs_run, 4);
+}
+
+TEST_F(RunnerTest, DatasetOverrideAndPtbSubmission) {
+    const ExperimentConfig config = Config(R"({"name": "TM", "plugin": "example", "type": "template_matcher"})");
+    TemporaryFolder other("other");
+    SyntheticSequenceSpec c;
+    c.name = "gamma";
+    c.frames = 6;
+    testing::WritePtbSequence(other.Path(), c);
+    RunOptions options;
+    options.dataset_overrides = {other.Path() / "gamma"};
+    options.output = dir_.Path() / "out2";
+    std::ostringstream log;
+    const RunSummary summary = RunExperiment(config, registry_, options, log);
+    EXPECT_EQ(summary.jobs_total, 1);
+    EXPECT_EQ(WritePtbSubmissions(dir_.Path() / "out2", dir_.Path() / "sub"), 1);
+    std::ifstream in(dir_.Path() / "sub" / "TM" / "gamma.txt");
+    std::string first;
+    std::getline(in, first);
+    double box[4];
+    testing::SquareBox(c, 0, box);
+    EXPECT_EQ(first, FormatPtbSubmission({metrics::Box{box[0], box[1], box[2], box[3]}}).substr(0, first.size()));
+    EXPECT_EQ(FormatPtbSubmission({std::nullopt, metrics::Box{1, 2, 3, 4}}),
+              "NaN,NaN,NaN,NaN\n1.000000,2.000000,4.000000,6.000000\n");
+}
+
+TEST_F(RunnerTest, RunWithoutGroundTruthCannotBeScored) {
+    TemporaryFolder other("nogt");
+    SyntheticSequenceSpec c;
+    c.write_ground_truth = false;
+    c.frames = 4;
+    testing::WritePtbSequence(other.Path(), c);
+    RunOptions options;
+    options.dataset_overrides = {other.Path()};
+    options.output = dir_.Path() / "out3";
+    std::ostringstream log;
+    RunExperiment(Config(R"({"plugin": "example", "type": "template_matcher"})"), registry_, options, log);
+    try {
+        EvaluateRunFolder(dir_.Path() / "out3", {});
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("no sequence of this run has ground truth"), std::string::npos);
+    }
+}
+
+}  // namespace
+}  // namespace rgbdbench::harness
