@@ -40,7 +40,7 @@ TEST(PluginTable, ExamplePluginOffersTemplateMatcher) {
     EXPECT_STREQ(plugin.Table().plugin_name, "example");
     EXPECT_EQ(TypeNames(plugin.Table()), (std::set<std::string>{"template_matcher"}));
     EXPECT_EQ(Defaults(plugin, "template_matcher"),
-              nlohmann::json::parse(R"({"search_radius_px": 20, "match_threshold": 0.5})"));
+              nlohmann::json::parse(R"({"search_radius_px": 20, "match_threshold": 0.2})"));
 }
 
 // Every type's default JSON is an object, has a description, and is accepted by create().

@@ -19,14 +19,18 @@ namespace example {
 // harness shows is written from a default-constructed TemplateMatcherParameters.
 struct TemplateMatcherParameters {
     int search_radius_px = 20;     // how far (in x and in y) the target may move between frames
-    double match_threshold = 0.5;  // best NCC (-1..1) below which the target is reported absent
+    // Best NCC (-1..1) below which the target is reported absent. The target's appearance
+    // drifts away from the fixed template, so this is low: on PTB's bag1 (scored against DAL's
+    // boxes) success@0.5 is 0.70 with 0.2 but 0.11 with 0.5, which calls the target absent on
+    // most frames. Raise it to report occlusions sooner.
+    double match_threshold = 0.2;
 };
 
 // Reads a JSON object such as {"search_radius_px": 30}; missing keys keep their default.
 // Throws rgbdbench::BadParameters naming the key on an unknown key, a wrong type or a bad value.
 TemplateMatcherParameters ParseTemplateMatcherParameters(const std::string& json);
 
-// The parameters as a JSON object, e.g. {"search_radius_px": 20, "match_threshold": 0.5}.
+// The parameters as a JSON object, e.g. {"search_radius_px": 20, "match_threshold": 0.2}.
 std::string ToJson(const TemplateMatcherParameters& parameters);
 
 // The default-parameter JSON for the plugin table (valid for the life of the library).
