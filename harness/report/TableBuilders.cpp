@@ -160,7 +160,10 @@ Table BuildOverallTable(const ExperimentEvaluation& experiment, const ProfileEva
     table.title = "Overall results (profile " + p.name + ")";
     table.columns.push_back(Column{"Variant", Better::kNone, false, 0});
     for (const auto& spec : specs) table.columns.push_back(spec.column);
-    table.columns.push_back(ScoreColumn("FPS", Better::kHigher, 1));
+    // Speed only when something was timed (released result files carry none).
+    const bool any_fps = std::any_of(profile.variants.begin(), profile.variants.end(),
+                                     [](const VariantEvaluation& v) { return ReportedFps(v); });
+    if (any_fps) table.columns.push_back(ScoreColumn("FPS", Better::kHigher, 1));
     table.columns.push_back(Column{"Failed jobs", Better::kNone, true, 0});
 
     for (const VariantEvaluation& variant : profile.variants) {
@@ -170,8 +173,11 @@ Table BuildOverallTable(const ExperimentEvaluation& experiment, const ProfileEva
             row.cells.push_back(ScoreCell(variant, overall, spec.field(overall)));
         }
         const std::optional<double> fps = ReportedFps(variant);
-        row.cells.push_back(fps ? Cell{FormatFixed(*fps, 1), *fps, false}
-                            : Cell{AllJobsFailed(variant) ? "failed" : "n/a", std::nullopt, false});
+        if (any_fps) {
+            row.cells.push_back(fps ? Cell{FormatFixed(*fps, 1), *fps, false}
+                                : Cell{AllJobsFailed(variant) ? "failed" : "n/a", std::nullopt,
+                                       false});
+        }
         const int jobs = variant.jobs_done + variant.jobs_failed;
         std::string failed_text = std::to_string(variant.jobs_failed);
         if (variant.jobs_failed > 0) failed_text += " of " + std::to_string(jobs);

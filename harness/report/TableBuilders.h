@@ -22,7 +22,8 @@ enum class TableScore {
 TableScore PrimaryScore(const metrics::MetricProfile& profile);
 
 // One row per variant: success@0.5, average overlap, AUC, precision@20px (when the profile has
-// those curves), type I/II error rates (ptb), LT precision/recall/F (vot_lt), fps, failed jobs.
+// those curves), type I/II error rates (ptb), LT precision/recall/F (vot_lt), fps (when some
+// variant was timed), failed jobs.
 // A variant whose jobs all failed reads "failed" in every score cell, never 0.
 Table BuildOverallTable(const ExperimentEvaluation& experiment, const ProfileEvaluation& profile);
 

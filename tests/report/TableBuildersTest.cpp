@@ -157,6 +157,16 @@ TEST(OverallTable, ColumnsFollowTheProfile) {
                                         "LT Re", "LT F", "FPS", "Failed jobs"}));
 }
 
+TEST(OverallTable, NoFpsColumnWhenNothingWasTimed) {
+    ExperimentEvaluation experiment = SmallExperiment();
+    for (auto& variant : experiment.profiles[0].variants) variant.fps = 0;
+    const Table table = BuildOverallTable(experiment, experiment.profiles[0]);
+    const auto headers = Headers(table);
+    EXPECT_EQ(std::find(headers.begin(), headers.end(), "FPS"), headers.end());
+    EXPECT_EQ(headers.back(), "Failed jobs");
+    EXPECT_EQ(table.rows[0].cells.size(), headers.size());
+}
+
 TEST(ReportTables, EveryTableCarriesTheProfileAndTheReferenceGroundTruthNote) {
     ExperimentEvaluation experiment = SmallExperiment();
     experiment.ground_truth_note = "DAL's output on bag1";
