@@ -86,6 +86,35 @@ TEST(OpenCvTrackers, ReportAbsentWithZeroConfidenceWhenOpenCvLosesTheTarget) {
     }
 }
 
+// While the square is hidden OpenCV's KCF and MOSSE lose it: absent, confidence 0; when it
+// reappears where it was last seen they report it again. (CSRT is left out: with its default
+// psr_threshold it keeps reporting the background here, and once its update() has returned
+// false it never recovers, see OpenCvTracker.h.)
+TEST(OpenCvTrackers, KcfAndMosseReportAbsentWhileHiddenAndRecover) {
+    MovingSquareOptions options;
+    options.shift_px_per_frame = {2, 1};
+    options.hidden_from = 10;
+    options.hidden_to = 20;
+    const SyntheticSequence sequence(options);
+    const PluginLibrary plugin(kOpenCvPluginPath);
+    for (const char* type : {"kcf", "mosse"}) {
+        SCOPED_TRACE(type);
+        TrackerInstance tracker(plugin.Table(), type, "{}");
+        ASSERT_EQ(tracker.Init(sequence.Frame(0), sequence.Truth(0)), RGBDBENCH_OK);
+        for (int i = 1; i < sequence.FrameCount(); ++i) {
+            RgbdbenchResult result{};
+            ASSERT_EQ(tracker.Update(sequence.Frame(i), result), RGBDBENCH_OK);
+            if (sequence.Visible(i)) {
+                ASSERT_TRUE(result.present) << "frame " << i;
+                EXPECT_LT(CentreError(result.box, sequence.Truth(i)), 3.0) << "frame " << i;
+            } else {
+                EXPECT_FALSE(result.present) << "frame " << i;
+                EXPECT_EQ(result.confidence, 0.0) << "frame " << i;
+            }
+        }
+    }
+}
+
 TEST(OpenCvTrackers, ReportConfidenceOneWhenPresent) {
     const SyntheticSequence sequence = SlowSequence();
     const PluginLibrary plugin(kOpenCvPluginPath);

@@ -9,6 +9,11 @@
 // graded confidence or diagnostic is available without patching OpenCV; long-term Pr/Re curves of
 // these trackers therefore have a single operating point.
 //
+// OpenCV 4.6's CSRT overwrites its target centre with (-1, -1) when it reports the target lost,
+// so after one lost frame it searches the image corner and in practice never finds the target
+// again (KCF and MOSSE keep their last position and do). The wrapper cannot reach that private
+// state; it reports what OpenCV does. With the default psr_threshold (0.035) a loss is rare.
+//
 // Every Init builds a fresh OpenCV tracker: OpenCV's trackers are not safe to re-initialise
 // (KCF, for one, appends its descriptor list again on a second init()).
 #pragma once
