@@ -1,3 +1,5 @@
+// Aligned plain text for the terminal: numeric columns right-aligned, the best value followed
+// by '*'.
 #pragma once
 
 #include <string>
@@ -6,8 +8,6 @@
 
 namespace rgbdbench::harness {
 
-// Aligned plain text for the terminal: numeric columns right-aligned, the best value followed
-// by '*'.
 class ConsoleReporter : public TableReporter {
 public:
     std::string FileExtension() const override { return "txt"; }

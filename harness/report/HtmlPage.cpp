@@ -54,8 +54,7 @@ std::string RenderTables(const std::vector<Table>& tables) {
 }
 
 std::string Collapsed(const std::string& summary, const std::string& content) {
-    return "<details>\n<summary>" + EscapeHtml(summary) + "</summary>\n" + content +
-           "</details>\n";
+    return "<details>\n<summary>" + EscapeHtml(summary) + "</summary>\n" + content + "</details>\n";
 }
 
 }  // namespace
@@ -64,17 +63,20 @@ std::string RenderHtmlPage(const ExperimentEvaluation& experiment,
                            const std::vector<HtmlSection>& sections,
                            const std::vector<std::string>& files) {
     const std::string title = experiment.name.empty() ? "rgbdbench report" : experiment.name;
-    std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-                      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-                      "<title>" + EscapeHtml(title) + "</title>\n<style>" + kStyle +
-                      "</style>\n</head>\n<body>\n";
+    std::string out =
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+        "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+        "<title>" +
+        EscapeHtml(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
     out += "<h1>" + EscapeHtml(title) + "</h1>\n";
     if (!experiment.dataset_description.empty()) {
         out += "<p class=\"meta\">" + EscapeHtml(experiment.dataset_description) + "</p>\n";
     }
     if (!experiment.ground_truth_note.empty()) {
-        out += "<div class=\"warning\"><strong>Ground truth is a reference tracker's output, not "
-               "annotation:</strong> " + EscapeHtml(experiment.ground_truth_note) + "</div>\n";
+        out +=
+            "<div class=\"warning\"><strong>Ground truth is a reference tracker's output, not "
+            "annotation:</strong> " +
+            EscapeHtml(experiment.ground_truth_note) + "</div>\n";
     }
     if (sections.size() > 1) {
         out += "<nav>Profiles: ";
@@ -100,9 +102,9 @@ std::string RenderHtmlPage(const ExperimentEvaluation& experiment,
         out += RenderTables(section.tables);
         if (!section.figures.empty()) out += RenderFigures(section.figures);
         if (!section.collapsed_figures.empty()) {
-            out += Collapsed("Plots per category (" +
-                                 std::to_string(section.collapsed_figures.size()) + ")",
-                             RenderFigures(section.collapsed_figures));
+            out += Collapsed(
+                "Plots per category (" + std::to_string(section.collapsed_figures.size()) + ")",
+                RenderFigures(section.collapsed_figures));
         }
         for (const Table& table : section.collapsed_tables) {
             out += Collapsed(table.title + " (" + std::to_string(table.rows.size()) + " rows)",

@@ -21,9 +21,9 @@ struct HtmlFigure {
 struct HtmlSection {
     std::string profile;
     std::string description;
-    std::vector<Table> tables;            // shown open
-    std::vector<Table> collapsed_tables;  // long ones, in <details>
-    std::vector<HtmlFigure> figures;           // shown open (overall plots)
+    std::vector<Table> tables;                  // shown open
+    std::vector<Table> collapsed_tables;        // long ones, in <details>
+    std::vector<HtmlFigure> figures;            // shown open (overall plots)
     std::vector<HtmlFigure> collapsed_figures;  // in <details> (per-category plots)
 };
 

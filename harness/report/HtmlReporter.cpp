@@ -31,8 +31,10 @@ std::string HtmlReporter::Render(const Table& table) const {
         for (size_t c = 0; c < row.cells.size(); ++c) {
             const Cell& cell = row.cells[c];
             const std::string text = EscapeHtml(cell.text);
-            out += std::string(c == 0 ? "<th scope=\"row\">" : "<td" + std::string(cell_class(c)) + ">") +
-                   (cell.best ? "<strong>" + text + "</strong>" : text) + (c == 0 ? "</th>" : "</td>");
+            out += std::string(c == 0 ? "<th scope=\"row\">"
+                                      : "<td" + std::string(cell_class(c)) + ">") +
+                   (cell.best ? "<strong>" + text + "</strong>" : text) +
+                   (c == 0 ? "</th>" : "</td>");
         }
         out += "</tr>\n";
     }

@@ -1,3 +1,5 @@
+// A <table> fragment (caption, header, body, notes) for the report page; best values in
+// <strong>, numeric cells class "num".
 #pragma once
 
 #include <string>
@@ -6,8 +8,6 @@
 
 namespace rgbdbench::harness {
 
-// A <table> fragment (caption, header, body, notes) for the report page; best values in
-// <strong>, numeric cells class "num".
 class HtmlReporter : public TableReporter {
 public:
     std::string FileExtension() const override { return "html"; }

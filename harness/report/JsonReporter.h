@@ -1,16 +1,15 @@
+// The table as data: columns with their direction, cells with text, value (absent for failed /
+// n/a) and best flag. A document is {"schema_version": 1, "tables": [...]}.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "harness/report/TableReporter.h"
 
 namespace rgbdbench::harness {
 
-// The table as data: columns with their direction, cells with text, value (absent for failed /
-// n/a) and best flag. A document is {"schema_version": 1, "tables": [...]}.
 class JsonReporter : public TableReporter {
 public:
     std::string FileExtension() const override { return "json"; }

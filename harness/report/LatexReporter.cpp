@@ -8,10 +8,19 @@ namespace {
 
 std::string EscapeLatex(const std::string& text) {
     static const std::map<std::string, std::string> kSpecials = {
-        {"\\", "\\textbackslash{}"}, {"&", "\\&"}, {"%", "\\%"}, {"$", "\\$"},
-        {"#", "\\#"}, {"_", "\\_"}, {"{", "\\{"}, {"}", "\\}"},
-        {"~", "\\textasciitilde{}"}, {"^", "\\textasciicircum{}"}, {"<", "\\textless{}"},
-        {">", "\\textgreater{}"}, {"\n", " "},
+        {"\\", "\\textbackslash{}"},
+        {"&", "\\&"},
+        {"%", "\\%"},
+        {"$", "\\$"},
+        {"#", "\\#"},
+        {"_", "\\_"},
+        {"{", "\\{"},
+        {"}", "\\}"},
+        {"~", "\\textasciitilde{}"},
+        {"^", "\\textasciicircum{}"},
+        {"<", "\\textless{}"},
+        {">", "\\textgreater{}"},
+        {"\n", " "},
         {kPublishedMarker, "\\textsuperscript{\\textdagger}"},
         {kIncompleteMarker, "\\textsuperscript{\\textdaggerdbl}"},
     };

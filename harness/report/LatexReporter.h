@@ -1,3 +1,5 @@
+// A booktabs table float (\toprule/\midrule/\bottomrule) with caption and label, best values in
+// \textbf, LaTeX specials escaped, notes in footnotesize under the tabular.
 #pragma once
 
 #include <string>
@@ -6,8 +8,6 @@
 
 namespace rgbdbench::harness {
 
-// A booktabs table float (\toprule/\midrule/\bottomrule) with caption and label, best values in
-// \textbf, LaTeX specials escaped, notes in footnotesize under the tabular.
 class LatexReporter : public TableReporter {
 public:
     std::string FileExtension() const override { return "tex"; }

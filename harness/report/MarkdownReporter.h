@@ -1,3 +1,4 @@
+// GitHub pipe tables; the best value of a column in bold; notes as a list.
 #pragma once
 
 #include <string>
@@ -6,7 +7,6 @@
 
 namespace rgbdbench::harness {
 
-// GitHub pipe tables; the best value of a column in bold; notes as a list.
 class MarkdownReporter : public TableReporter {
 public:
     std::string FileExtension() const override { return "md"; }

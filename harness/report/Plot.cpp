@@ -12,7 +12,7 @@ namespace rgbdbench::harness {
 namespace {
 
 struct CurveSource {
-    std::string kind;                      // "success" / "precision"
+    std::string kind;                       // "success" / "precision"
     const std::vector<double>* thresholds;  // the profile's x values
     const std::vector<double>& (*curve)(const metrics::Scores&);
     double (*score)(const metrics::Scores&);  // the legend number
@@ -56,14 +56,14 @@ std::optional<Plot> BuildCurvePlot(const ExperimentEvaluation& experiment,
         const std::optional<double> score = ReportedScore(variant, *scores, source.score(*scores));
         if (values.empty() || !score) continue;
         if (values.size() != thresholds.size()) {
-            throw std::invalid_argument(
-                "variant '" + variant.variant + "', profile '" + profile.profile.name + "': " +
-                source.kind + " curve has " + std::to_string(values.size()) + " values for " +
-                std::to_string(thresholds.size()) + " thresholds");
+            throw std::invalid_argument("variant '" + variant.variant + "', profile '" +
+                                        profile.profile.name + "': " + source.kind + " curve has " +
+                                        std::to_string(values.size()) + " values for " +
+                                        std::to_string(thresholds.size()) + " thresholds");
         }
-        entries.push_back({*score, PlotCurve{LegendName(variant) + " [" +
-                                                 FormatFixed(*score, 3) + "]",
-                                             thresholds, values}});
+        entries.push_back(
+            {*score, PlotCurve{LegendName(variant) + " [" + FormatFixed(*score, 3) + "]",
+                               thresholds, values}});
     }
     if (entries.empty()) return std::nullopt;
     std::stable_sort(entries.begin(), entries.end(),
@@ -99,11 +99,10 @@ CurveSource SuccessSource(const ProfileEvaluation& profile) {
 }
 
 CurveSource PrecisionSource(const ProfileEvaluation& profile) {
-    return {"precision", &profile.profile.precision_thresholds_px,
-            [](const metrics::Scores& s) -> const std::vector<double>& {
-                return s.precision_curve;
-            },
-            [](const metrics::Scores& s) { return s.precision; }};
+    return {
+        "precision", &profile.profile.precision_thresholds_px,
+        [](const metrics::Scores& s) -> const std::vector<double>& { return s.precision_curve; },
+        [](const metrics::Scores& s) { return s.precision; }};
 }
 
 }  // namespace

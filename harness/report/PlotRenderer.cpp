@@ -36,9 +36,9 @@ std::string TickLabel(double value, double step) {
 
 Stroke CurveStroke(std::size_t index, double width_px) {
     static const Color kPalette[] = {
-        {31, 119, 180}, {214, 39, 40},  {44, 160, 44},   {255, 127, 14},
-        {148, 103, 189}, {23, 190, 207}, {140, 86, 75},   {227, 119, 194},
-        {0, 0, 0},       {188, 189, 34}, {57, 59, 121},   {127, 127, 127},
+        {31, 119, 180},  {214, 39, 40},  {44, 160, 44}, {255, 127, 14},
+        {148, 103, 189}, {23, 190, 207}, {140, 86, 75}, {227, 119, 194},
+        {0, 0, 0},       {188, 189, 34}, {57, 59, 121}, {127, 127, 127},
     };
     constexpr std::size_t kColors = sizeof kPalette / sizeof kPalette[0];
     const double w = width_px;
@@ -80,18 +80,19 @@ void RenderPlot(const Plot& plot, Canvas& canvas, const PlotStyle& style) {
     // Layout: margins from the text they hold.
     double y_tick_width = 0;
     for (double t : y_ticks) {
-        y_tick_width = std::max(y_tick_width, canvas.TextWidth(TickLabel(t, y_step), style.tick_size_px));
+        y_tick_width =
+            std::max(y_tick_width, canvas.TextWidth(TickLabel(t, y_step), style.tick_size_px));
     }
     double legend_text_width = 0;
     for (const PlotCurve& curve : plot.curves) {
-        legend_text_width = std::max(legend_text_width,
-                                     canvas.TextWidth(curve.label, style.legend_size_px));
+        legend_text_width =
+            std::max(legend_text_width, canvas.TextWidth(curve.label, style.legend_size_px));
     }
     const double left = kOuterPad + style.label_size_px + 10 + y_tick_width + kTickLength + 4;
     const double top = kOuterPad + style.title_size_px + 6 +
                        (plot.subtitle.empty() ? 0 : style.subtitle_size_px + 4) + 12;
-    const double bottom = kTickLength + 6 + style.tick_size_px + 12 + style.label_size_px +
-                          kOuterPad;
+    const double bottom =
+        kTickLength + 6 + style.tick_size_px + 12 + style.label_size_px + kOuterPad;
     const double pw = style.plot_width_px, ph = style.plot_height_px;
     const double row_height = style.legend_size_px * kLegendRowFactor;
     const double legend_x = left + pw + kLegendGap;
@@ -112,13 +113,15 @@ void RenderPlot(const Plot& plot, Canvas& canvas, const PlotStyle& style) {
 
     // Grid, curves, frame, ticks.
     const Stroke grid{kGridColor, 1, {}};
-    for (double t : x_ticks) canvas.DrawLine(to_canvas(t, plot.y_min), to_canvas(t, plot.y_max), grid);
-    for (double t : y_ticks) canvas.DrawLine(to_canvas(plot.x_min, t), to_canvas(plot.x_max, t), grid);
+    for (double t : x_ticks)
+        canvas.DrawLine(to_canvas(t, plot.y_min), to_canvas(t, plot.y_max), grid);
+    for (double t : y_ticks)
+        canvas.DrawLine(to_canvas(plot.x_min, t), to_canvas(plot.x_max, t), grid);
     for (std::size_t i = 0; i < plot.curves.size(); ++i) {
         const PlotCurve& curve = plot.curves[i];
         if (curve.x.size() != curve.y.size()) {
-            throw std::invalid_argument("plot '" + plot.id + "': curve '" + curve.label +
-                                        "' has " + std::to_string(curve.x.size()) + " x and " +
+            throw std::invalid_argument("plot '" + plot.id + "': curve '" + curve.label + "' has " +
+                                        std::to_string(curve.x.size()) + " x and " +
                                         std::to_string(curve.y.size()) + " y values");
         }
         std::vector<Point> points;
@@ -149,8 +152,7 @@ void RenderPlot(const Plot& plot, Canvas& canvas, const PlotStyle& style) {
                     Point{left + pw / 2, top + ph + kTickLength + 6 + style.tick_size_px + 12 +
                                              style.label_size_px * 0.8},
                     TextStyle{style.label_size_px, kBlack, TextAnchor::kMiddle});
-    canvas.DrawText(plot.y_label,
-                    Point{kOuterPad + style.label_size_px * 0.8, top + ph / 2},
+    canvas.DrawText(plot.y_label, Point{kOuterPad + style.label_size_px * 0.8, top + ph / 2},
                     TextStyle{style.label_size_px, kBlack, TextAnchor::kMiddle, false, true});
     const double title_baseline = kOuterPad + style.title_size_px * 0.8;
     canvas.DrawText(plot.title, Point{left + pw / 2, title_baseline},
@@ -170,10 +172,10 @@ void RenderPlot(const Plot& plot, Canvas& canvas, const PlotStyle& style) {
         const double sample_x = legend_x + kLegendPad;
         canvas.DrawLine(Point{sample_x, row_middle}, Point{sample_x + kLegendSample, row_middle},
                         CurveStroke(i, style.curve_width_px));
-        canvas.DrawText(plot.curves[i].label,
-                        Point{sample_x + kLegendSample + 8,
-                              row_middle + style.legend_size_px * 0.35},
-                        TextStyle{style.legend_size_px, kBlack, TextAnchor::kStart});
+        canvas.DrawText(
+            plot.curves[i].label,
+            Point{sample_x + kLegendSample + 8, row_middle + style.legend_size_px * 0.35},
+            TextStyle{style.legend_size_px, kBlack, TextAnchor::kStart});
     }
 }
 

@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 namespace rgbdbench::harness {
 
@@ -18,7 +17,9 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 constexpr double kCapHeightPerEm = 0.72;
 constexpr double kHersheyCapHeight = 22.0;
 
-cv::Scalar Bgr(Color color) { return cv::Scalar(color.b, color.g, color.r); }
+cv::Scalar Bgr(Color color) {
+    return cv::Scalar(color.b, color.g, color.r);
+}
 
 std::string Ascii(const std::string& text) {
     std::string ascii;
@@ -95,9 +96,9 @@ cv::Point PngCanvas::Device(Point p) const {
 }
 
 void PngCanvas::Begin(double width_px, double height_px) {
-    image_ = cv::Mat(static_cast<int>(std::ceil(height_px * scale_)),
-                     static_cast<int>(std::ceil(width_px * scale_)), CV_8UC3,
-                     cv::Scalar(255, 255, 255));
+    image_ =
+        cv::Mat(static_cast<int>(std::ceil(height_px * scale_)),
+                static_cast<int>(std::ceil(width_px * scale_)), CV_8UC3, cv::Scalar(255, 255, 255));
 }
 
 void PngCanvas::FillRect(Point top_left, double width_px, double height_px, Color color) {
@@ -145,23 +146,23 @@ void PngCanvas::DrawText(const std::string& text, Point at, const TextStyle& sty
     // Vertical text: draw horizontally into a coverage mask, turn it, blend it in.
     const int pad = thickness + 2;
     cv::Mat mask(size.height + baseline + 2 * pad, size.width + 2 * pad, CV_8UC1, cv::Scalar(0));
-    cv::putText(mask, ascii, cv::Point(pad, pad + size.height), kFont, font_scale,
-                cv::Scalar(255), thickness, cv::LINE_AA);
+    cv::putText(mask, ascii, cv::Point(pad, pad + size.height), kFont, font_scale, cv::Scalar(255),
+                thickness, cv::LINE_AA);
     cv::rotate(mask, mask, cv::ROTATE_90_COUNTERCLOCKWISE);
     // In the turned mask the baseline is the column at pad + size.height from the left and the
     // text starts at the bottom; put the anchor there.
     const int left = ax - (pad + size.height);
     const int top = ay + static_cast<int>(shift) - (mask.rows - pad);
-    const cv::Rect target = cv::Rect(left, top, mask.cols, mask.rows) &
-                            cv::Rect(0, 0, image_.cols, image_.rows);
+    const cv::Rect target =
+        cv::Rect(left, top, mask.cols, mask.rows) & cv::Rect(0, 0, image_.cols, image_.rows);
     const cv::Vec3b color(style.color.b, style.color.g, style.color.r);
     for (int y = target.y; y < target.y + target.height; ++y) {
         for (int x = target.x; x < target.x + target.width; ++x) {
             const double alpha = mask.at<std::uint8_t>(y - top, x - left) / 255.0;
             cv::Vec3b& pixel = image_.at<cv::Vec3b>(y, x);
             for (int ch = 0; ch < 3; ++ch) {
-                pixel[ch] = cv::saturate_cast<std::uint8_t>(pixel[ch] * (1 - alpha) +
-                                                            color[ch] * alpha);
+                pixel[ch] =
+                    cv::saturate_cast<std::uint8_t>(pixel[ch] * (1 - alpha) + color[ch] * alpha);
             }
         }
     }

@@ -71,8 +71,8 @@ private:
 };
 
 std::string MarkdownHeader(const ExperimentEvaluation& experiment) {
-    std::string out = "# " + (experiment.name.empty() ? "rgbdbench report" : experiment.name) +
-                      "\n\n";
+    std::string out =
+        "# " + (experiment.name.empty() ? "rgbdbench report" : experiment.name) + "\n\n";
     if (!experiment.dataset_description.empty()) out += experiment.dataset_description + "\n\n";
     if (!experiment.ground_truth_note.empty()) {
         out += "> **Ground truth is a reference tracker's output, not annotation:** " +
@@ -83,8 +83,7 @@ std::string MarkdownHeader(const ExperimentEvaluation& experiment) {
 
 }  // namespace
 
-std::vector<fs::path> WriteReport(const ExperimentEvaluation& experiment,
-                                  const fs::path& out_dir) {
+std::vector<fs::path> WriteReport(const ExperimentEvaluation& experiment, const fs::path& out_dir) {
     fs::create_directories(out_dir);
     ReportWriter writer(out_dir);
     const std::vector<ProfileTables> all_tables = BuildReportTables(experiment);
@@ -147,8 +146,8 @@ void PrintReport(const ExperimentEvaluation& experiment, std::ostream& out) {
     const ConsoleReporter console;
     bool first = true;
     for (const ProfileTables& tables : BuildReportTables(experiment)) {
-        for (const Table* table : {&tables.overall,
-                                   tables.per_category ? &*tables.per_category : nullptr}) {
+        for (const Table* table :
+             {&tables.overall, tables.per_category ? &*tables.per_category : nullptr}) {
             if (!table) continue;
             out << (first ? "" : "\n") << console.Render(*table);
             first = false;

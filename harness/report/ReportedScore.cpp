@@ -12,8 +12,8 @@ bool SomeJobsFailed(const VariantEvaluation& variant) {
     return variant.jobs_failed > 0 && variant.jobs_done > 0;
 }
 
-std::optional<double> ReportedScore(const VariantEvaluation& variant,
-                                    const metrics::Scores& scores, double value) {
+std::optional<double> ReportedScore(const VariantEvaluation& variant, const metrics::Scores& scores,
+                                    double value) {
     if (AllJobsFailed(variant)) return std::nullopt;
     const bool missing = variant.published ? value == 0 : scores.frame_count == 0;
     if (missing) return std::nullopt;

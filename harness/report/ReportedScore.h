@@ -18,8 +18,8 @@ bool SomeJobsFailed(const VariantEvaluation& variant);
 // `value` (a field of `scores`) as reported: nullopt when every job failed, when nothing was
 // scored (frame_count == 0), or, for a published variant, when the value is 0 (the paper does
 // not give it: published Scores hold only the numbers copied from the paper).
-std::optional<double> ReportedScore(const VariantEvaluation& variant,
-                                    const metrics::Scores& scores, double value);
+std::optional<double> ReportedScore(const VariantEvaluation& variant, const metrics::Scores& scores,
+                                    double value);
 // The variant's fps, or nullopt when it was not measured (all jobs failed, or published
 // without a speed).
 std::optional<double> ReportedFps(const VariantEvaluation& variant);

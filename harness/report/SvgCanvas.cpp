@@ -24,8 +24,8 @@ std::string Hex(Color color) {
 }
 
 std::string StrokeAttributes(const Stroke& stroke) {
-    std::string attributes = " fill=\"none\" stroke=\"" + Hex(stroke.color) +
-                             "\" stroke-width=\"" + Number(stroke.width_px) + "\"";
+    std::string attributes = " fill=\"none\" stroke=\"" + Hex(stroke.color) + "\" stroke-width=\"" +
+                             Number(stroke.width_px) + "\"";
     if (!stroke.dash_px.empty()) {
         attributes += " stroke-dasharray=\"";
         for (size_t i = 0; i < stroke.dash_px.size(); ++i) {

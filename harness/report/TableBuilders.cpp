@@ -122,7 +122,8 @@ bool IsProfile(const metrics::MetricProfile& profile, const std::string& prefix)
 }  // namespace
 
 TableScore PrimaryScore(const metrics::MetricProfile& profile) {
-    if (profile.name == "ptb" || profile.success_thresholds.empty()) return TableScore::kSuccessRate;
+    if (profile.name == "ptb" || profile.success_thresholds.empty())
+        return TableScore::kSuccessRate;
     return TableScore::kAuc;
 }
 
@@ -135,7 +136,8 @@ Table BuildOverallTable(const ExperimentEvaluation& experiment, const ProfileEva
     std::vector<ScoreColumnSpec> specs;
     specs.push_back({ScoreColumn(ScoreHeader(p, TableScore::kSuccessRate)),
                      [](const Scores& s) { return s.success_rate; }});
-    specs.push_back({ScoreColumn("Avg. overlap"), [](const Scores& s) { return s.average_overlap; }});
+    specs.push_back(
+        {ScoreColumn("Avg. overlap"), [](const Scores& s) { return s.average_overlap; }});
     if (!p.success_thresholds.empty()) {
         specs.push_back({ScoreColumn("AUC"), [](const Scores& s) { return s.auc; }});
     }
@@ -174,9 +176,9 @@ Table BuildOverallTable(const ExperimentEvaluation& experiment, const ProfileEva
         }
         const std::optional<double> fps = ReportedFps(variant);
         if (any_fps) {
-            row.cells.push_back(fps ? Cell{FormatFixed(*fps, 1), *fps, false}
-                                : Cell{AllJobsFailed(variant) ? "failed" : "n/a", std::nullopt,
-                                       false});
+            row.cells.push_back(
+                fps ? Cell{FormatFixed(*fps, 1), *fps, false}
+                    : Cell{AllJobsFailed(variant) ? "failed" : "n/a", std::nullopt, false});
         }
         const int jobs = variant.jobs_done + variant.jobs_failed;
         std::string failed_text = std::to_string(variant.jobs_failed);
@@ -185,10 +187,9 @@ Table BuildOverallTable(const ExperimentEvaluation& experiment, const ProfileEva
         table.rows.push_back(std::move(row));
     }
     table.notes = CommonNotes(experiment, profile);
-    std::string definition = ScoreHeader(p, TableScore::kSuccessRate) +
-                             ": fraction of frames with overlap " +
-                             (p.success_rate_strict ? "> " : ">= ") +
-                             FormatThreshold(p.success_rate_threshold);
+    std::string definition =
+        ScoreHeader(p, TableScore::kSuccessRate) + ": fraction of frames with overlap " +
+        (p.success_rate_strict ? "> " : ">= ") + FormatThreshold(p.success_rate_threshold);
     if (!p.success_thresholds.empty()) definition += "; AUC: mean of the success curve";
     if (!p.precision_thresholds_px.empty()) {
         definition += "; P@" + FormatThreshold(p.precision_score_threshold_px) +
@@ -216,10 +217,10 @@ std::optional<Table> BuildCategoryRankTable(const ExperimentEvaluation& experime
         for (size_t v = 0; v < variants.size(); ++v) {
             const auto& per_category = variants[v].evaluation.per_category;
             const auto found = per_category.find(category);
-            cells[v].push_back(found == per_category.end()
-                                   ? Cell{AllJobsFailed(variants[v]) ? "failed" : "n/a",
-                                          std::nullopt, false}
-                                   : ScoreCell(variants[v], found->second, field(found->second)));
+            cells[v].push_back(
+                found == per_category.end()
+                    ? Cell{AllJobsFailed(variants[v]) ? "failed" : "n/a", std::nullopt, false}
+                    : ScoreCell(variants[v], found->second, field(found->second)));
             const auto& value = cells[v].back().value;
             if (value && !SomeJobsFailed(variants[v])) {
                 shown[std::to_string(v)] = DisplayedValue(*value, kScoreDecimals);
@@ -232,8 +233,8 @@ std::optional<Table> BuildCategoryRankTable(const ExperimentEvaluation& experime
             ranks[v].push_back(rank == category_ranks.end() ? std::nullopt
                                                             : std::optional<int>(rank->second));
             if (cell.value) {
-                cell.text += ranks[v].back() ? " (" + std::to_string(*ranks[v].back()) + ")"
-                                             : " (-)";
+                cell.text +=
+                    ranks[v].back() ? " (" + std::to_string(*ranks[v].back()) + ")" : " (-)";
             }
         }
     }

@@ -31,8 +31,9 @@ Table BuildOverallTable(const ExperimentEvaluation& experiment, const ProfileEva
 // each cell "score (rank)", and Avg. Rank = mean rank over the categories, rows sorted by it.
 // Ranks are metrics::RankTrackers' competition ranks (ties share the better rank: 1, 2, 2, 4)
 // over the scores as displayed, so equal printed scores tie; Avg. Rank is
-// metrics::ComputeAverageRank. Variants with failed jobs are shown but not ranked. With TableScore::kAuc this is the STC
-// per-attribute AUC table. nullopt when no variant has a score in any category.
+// metrics::ComputeAverageRank. Variants with failed jobs are shown but not ranked. With
+// TableScore::kAuc this is the STC per-attribute AUC table. nullopt when no variant has a score in
+// any category.
 std::optional<Table> BuildCategoryRankTable(const ExperimentEvaluation& experiment,
                                             const ProfileEvaluation& profile, TableScore score);
 

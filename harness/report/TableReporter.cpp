@@ -25,7 +25,8 @@ std::unique_ptr<TableReporter> MakeTableReporter(const std::string& format) {
     if (format == "json") return std::make_unique<JsonReporter>();
     if (format == "html") return std::make_unique<HtmlReporter>();
     std::string valid;
-    for (const std::string& name : TableReporterFormats()) valid += (valid.empty() ? "" : ", ") + name;
+    for (const std::string& name : TableReporterFormats())
+        valid += (valid.empty() ? "" : ", ") + name;
     throw std::invalid_argument("unknown table format '" + format + "' (valid: " + valid + ")");
 }
 

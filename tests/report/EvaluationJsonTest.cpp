@@ -1,10 +1,9 @@
-#include "harness/report/EvaluationJson.h"
-
 #include <gtest/gtest.h>
 
 #include <set>
 
 #include "TestEvaluations.h"
+#include "harness/report/EvaluationJson.h"
 
 namespace rgbdbench::harness {
 namespace {
@@ -22,9 +21,9 @@ TEST(EvaluationJson, ProfileShapeForEvalJson) {
     EXPECT_EQ(json["profile"], "ptb");
     EXPECT_EQ(Keys(json["trackers"]), (std::set<std::string>{"otr_1", "csr&co", "broken"}));
     const nlohmann::json& otr = json["trackers"]["otr_1"];
-    EXPECT_EQ(Keys(otr), (std::set<std::string>{"auc", "precision20", "success50",
-                                                "average_overlap", "fps", "per_category",
-                                                "failed_jobs"}));
+    EXPECT_EQ(Keys(otr),
+              (std::set<std::string>{"auc", "precision20", "success50", "average_overlap", "fps",
+                                     "per_category", "failed_jobs"}));
     EXPECT_DOUBLE_EQ(otr["auc"].get<double>(), 0.6);
     EXPECT_DOUBLE_EQ(otr["precision20"].get<double>(), 0.9);
     EXPECT_DOUBLE_EQ(otr["success50"].get<double>(), 0.8);

@@ -1,5 +1,3 @@
-#include "harness/report/PlotRenderer.h"
-
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
@@ -8,6 +6,7 @@
 
 #include "TestEvaluations.h"
 #include "XmlCheck.h"
+#include "harness/report/PlotRenderer.h"
 #include "harness/report/PngCanvas.h"
 #include "harness/report/SvgCanvas.h"
 
@@ -71,7 +70,8 @@ TEST(PlotRenderer, NiceTicks) {
     const std::vector<double> unit = NiceTicks(0, 1, 10);
     ASSERT_EQ(unit.size(), 11u);
     EXPECT_NEAR(unit[3], 0.3, 1e-12);
-    EXPECT_EQ(NiceTicks(0, 50, 10), (std::vector<double>{0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50}));
+    EXPECT_EQ(NiceTicks(0, 50, 10),
+              (std::vector<double>{0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50}));
     EXPECT_EQ(NiceTicks(0, 20, 10).size(), 11u);
     EXPECT_THROW(NiceTicks(1, 1, 10), std::invalid_argument);
 }
@@ -97,8 +97,8 @@ TEST(PngCanvas, RenderedPlotShowsTheFirstCurveColour) {
     EXPECT_GT(decoded.cols, 1000);  // 480 px of axes at scale 2, plus margins and legend
     const Color first = CurveStroke(0, 2).color;
     cv::Mat mask;
-    cv::inRange(decoded, cv::Scalar(first.b, first.g, first.r), cv::Scalar(first.b, first.g, first.r),
-                mask);
+    cv::inRange(decoded, cv::Scalar(first.b, first.g, first.r),
+                cv::Scalar(first.b, first.g, first.r), mask);
     EXPECT_GT(cv::countNonZero(mask), 500);
 }
 

@@ -1,8 +1,7 @@
-#include "harness/report/Plot.h"
-
 #include <gtest/gtest.h>
 
 #include "TestEvaluations.h"
+#include "harness/report/Plot.h"
 
 namespace rgbdbench::harness {
 namespace {
@@ -49,8 +48,8 @@ TEST(Plot, MarksIncompleteAndPublishedVariantsInAscii) {
     variants[0].jobs_failed = 1;
     variants[1].published = true;
     const auto plot = BuildSuccessPlot(experiment, experiment.profiles[0]);
-    EXPECT_EQ(Labels(*plot), (std::vector<std::string>{"otr_1 (incomplete) [0.600]",
-                                                       "csr&co (paper) [0.500]"}));
+    EXPECT_EQ(Labels(*plot),
+              (std::vector<std::string>{"otr_1 (incomplete) [0.600]", "csr&co (paper) [0.500]"}));
 }
 
 TEST(Plot, NoPlotWithoutThresholds) {

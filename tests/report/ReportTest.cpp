@@ -1,5 +1,3 @@
-#include "harness/report/Report.h"
-
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -9,6 +7,7 @@
 #include "TestEvaluations.h"
 #include "XmlCheck.h"
 #include "harness/report/EvaluationJson.h"
+#include "harness/report/Report.h"
 
 namespace rgbdbench::harness {
 namespace {
@@ -67,8 +66,7 @@ TEST_F(ReportTest, FilesRenderTheSameNumbers) {
     const std::string markdown = ReadText(dir_ / "report.md");
     EXPECT_NE(markdown.find("| broken | failed | failed |"), std::string::npos);
     EXPECT_NE(markdown.find("| otr\\_1 | **0.800** |"), std::string::npos);
-    EXPECT_NE(ReadText(dir_ / "tables/ptb_overall.csv").find("broken,failed,"),
-              std::string::npos);
+    EXPECT_NE(ReadText(dir_ / "tables/ptb_overall.csv").find("broken,failed,"), std::string::npos);
     EXPECT_EQ(nlohmann::json::parse(ReadText(dir_ / "evaluation.json")),
               ExperimentToJson(experiment));
     const cv::Mat png = cv::imread((dir_ / "plots/ptb_success_overall.png").string());
@@ -81,8 +79,9 @@ TEST_F(ReportTest, HtmlHasEveryTableAndInlinesEveryPlot) {
     experiment.ground_truth_note = "DAL <reference>";
     WriteReport(experiment, dir_);
     const std::string html = ReadText(dir_ / "index.html");
-    for (const char* title : {"Overall results (profile ptb)", "Success@0.5 per category (profile ptb)",
-                              "Success@0.5 per sequence (profile ptb)"}) {
+    for (const char* title :
+         {"Overall results (profile ptb)", "Success@0.5 per category (profile ptb)",
+          "Success@0.5 per sequence (profile ptb)"}) {
         EXPECT_NE(html.find(std::string("<caption>") + title + "</caption>"), std::string::npos)
             << title;
     }

@@ -27,18 +27,19 @@ const char* kRankNote =
 
 TEST(MarkdownReporter, PipeTableWithBoldBestAndNotes) {
     const std::string expected = std::string() +
-        "### Success@0.5 per category (profile ptb)\n"
-        "\n"
-        "| Variant | Avg. Rank | human | rigid |\n"
-        "| :--- | ---: | ---: | ---: |\n"
-        "| otr\\_1 | **1.50** | **0.900 (1)** | 0.500 (2) |\n"
-        "| csr&co \"50%\", #2 | **1.50** | 0.700 (2) | **0.600 (1)** |\n"
-        "| broken | failed | failed | failed |\n"
-        "\n"
-        "- Metric profile 'ptb': test profile, IoU >= 0.5\n"
-        "- Data: 2 sequences\n"
-        "- broken: 2 of 2 jobs failed (a, b); no scores\n"
-        "- " + kRankNote + "\n";
+                                 "### Success@0.5 per category (profile ptb)\n"
+                                 "\n"
+                                 "| Variant | Avg. Rank | human | rigid |\n"
+                                 "| :--- | ---: | ---: | ---: |\n"
+                                 "| otr\\_1 | **1.50** | **0.900 (1)** | 0.500 (2) |\n"
+                                 "| csr&co \"50%\", #2 | **1.50** | 0.700 (2) | **0.600 (1)** |\n"
+                                 "| broken | failed | failed | failed |\n"
+                                 "\n"
+                                 "- Metric profile 'ptb': test profile, IoU >= 0.5\n"
+                                 "- Data: 2 sequences\n"
+                                 "- broken: 2 of 2 jobs failed (a, b); no scores\n"
+                                 "- " +
+                                 kRankNote + "\n";
     EXPECT_EQ(MarkdownReporter().Render(CategoryTable()), expected);
 }
 
@@ -67,7 +68,8 @@ TEST(CsvReporter, QuotesLineBreaks) {
 }
 
 TEST(LatexReporter, BooktabsWithBoldBestAndEscapedSpecials) {
-    const std::string expected = std::string() +
+    const std::string expected =
+        std::string() +
         "% Success@0.5 per category (profile ptb) (needs \\usepackage{booktabs})\n"
         "\\begin{table}[t]\n"
         "\\centering\n"
@@ -88,7 +90,8 @@ TEST(LatexReporter, BooktabsWithBoldBestAndEscapedSpecials) {
         "Metric profile 'ptb': test profile, IoU \\textgreater{}= 0.5\\par\n"
         "Data: 2 sequences\\par\n"
         "broken: 2 of 2 jobs failed (a, b); no scores\\par\n" +
-        kRankNote + "\\par\n"
+        kRankNote +
+        "\\par\n"
         "}\n"
         "\\end{table}\n";
     EXPECT_EQ(LatexReporter().Render(CategoryTable()), expected);
@@ -126,9 +129,8 @@ TEST(ConsoleReporter, AlignsColumnsAndMarksTheBest) {
 TEST(JsonReporter, TableAsData) {
     const nlohmann::json json = JsonReporter::ToJson(CategoryTable());
     EXPECT_EQ(json["id"], "ptb_per_category");
-    EXPECT_EQ(json["columns"][1], (nlohmann::json{{"header", "Avg. Rank"},
-                                                  {"better", "lower"},
-                                                  {"numeric", true}}));
+    EXPECT_EQ(json["columns"][1],
+              (nlohmann::json{{"header", "Avg. Rank"}, {"better", "lower"}, {"numeric", true}}));
     EXPECT_EQ(json["rows"][0]["cells"][2],
               (nlohmann::json{{"text", "0.900 (1)"}, {"value", 0.9}, {"best", true}}));
     // The failed variant's cells have no value: null, not 0.
@@ -141,7 +143,8 @@ TEST(JsonReporter, TableAsData) {
 
 TEST(HtmlReporter, EscapesAndMarksTheBest) {
     const std::string html = HtmlReporter().Render(CategoryTable());
-    EXPECT_NE(html.find("<th scope=\"row\">csr&amp;co &quot;50%&quot;, #2</th>"), std::string::npos);
+    EXPECT_NE(html.find("<th scope=\"row\">csr&amp;co &quot;50%&quot;, #2</th>"),
+              std::string::npos);
     EXPECT_NE(html.find("<td class=\"num\"><strong>0.900 (1)</strong></td>"), std::string::npos);
     EXPECT_NE(html.find("<td class=\"num\">failed</td>"), std::string::npos);
 }

@@ -1,10 +1,9 @@
-#include "harness/report/TableBuilders.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include "TestEvaluations.h"
+#include "harness/report/TableBuilders.h"
 
 namespace rgbdbench::harness {
 namespace {
@@ -84,11 +83,11 @@ TEST(CategoryRankTable, BestMarksFollowRankOneAndSkipTheUnranked) {
     const Table table =
         *BuildCategoryRankTable(experiment, experiment.profiles[0], TableScore::kSuccessRate);
     auto best = [&](size_t row, size_t column) { return table.rows[row].cells[column].best; };
-    EXPECT_TRUE(best(0, 1));                                  // C has the best Avg. Rank
+    EXPECT_TRUE(best(0, 1));  // C has the best Avg. Rank
     EXPECT_FALSE(best(1, 1));
-    EXPECT_TRUE(best(1, 2) && best(2, 2) && !best(0, 2));     // rigid: A and B tie
-    EXPECT_TRUE(best(0, 3) && best(2, 3) && !best(1, 3));     // animal: B and C tie
-    EXPECT_FALSE(best(4, 2) || best(4, 3) || best(4, 4));     // E's 0.99 is not comparable
+    EXPECT_TRUE(best(1, 2) && best(2, 2) && !best(0, 2));  // rigid: A and B tie
+    EXPECT_TRUE(best(0, 3) && best(2, 3) && !best(1, 3));  // animal: B and C tie
+    EXPECT_FALSE(best(4, 2) || best(4, 3) || best(4, 4));  // E's 0.99 is not comparable
 }
 
 TEST(CategoryRankTable, AucVariantForStcAttributes) {
@@ -116,9 +115,9 @@ TEST(OverallTable, FailedJobsReadFailedNeverZero) {
               (std::vector<std::string>{"Variant", "Success@0.5", "Avg. overlap", "AUC", "P@20px",
                                         "Type I err.", "Type II err.", "FPS", "Failed jobs"}));
     const Row& broken = table.rows[2];
-    EXPECT_EQ(Texts(broken), (std::vector<std::string>{"broken", "failed", "failed", "failed",
-                                                       "failed", "failed", "failed", "failed",
-                                                       "2 of 2"}));
+    EXPECT_EQ(Texts(broken),
+              (std::vector<std::string>{"broken", "failed", "failed", "failed", "failed", "failed",
+                                        "failed", "failed", "2 of 2"}));
     for (size_t c = 1; c + 1 < broken.cells.size(); ++c) {
         EXPECT_FALSE(broken.cells[c].value) << "column " << c;
     }
@@ -137,14 +136,13 @@ TEST(OverallTable, PublishedRowsAreMarkedAndTheirMissingNumbersAreNotAvailable) 
     const Table table = BuildOverallTable(experiment, experiment.profiles[0]);
     const Row& row = table.rows.back();
     EXPECT_TRUE(row.published);
-    EXPECT_EQ(Texts(row), (std::vector<std::string>{std::string("OTR") + kPublishedMarker, "0.770",
-                                                    "n/a", "n/a", "n/a", "n/a", "n/a", "n/a",
-                                                    "0"}));
-    EXPECT_NE(std::find_if(table.notes.begin(), table.notes.end(),
-                           [](const std::string& note) {
-                               return note.rfind(kPublishedMarker, 0) == 0;
-                           }),
-              table.notes.end());
+    EXPECT_EQ(Texts(row),
+              (std::vector<std::string>{std::string("OTR") + kPublishedMarker, "0.770", "n/a",
+                                        "n/a", "n/a", "n/a", "n/a", "n/a", "0"}));
+    EXPECT_NE(
+        std::find_if(table.notes.begin(), table.notes.end(),
+                     [](const std::string& note) { return note.rfind(kPublishedMarker, 0) == 0; }),
+        table.notes.end());
 }
 
 TEST(OverallTable, ColumnsFollowTheProfile) {
@@ -193,9 +191,9 @@ TEST(SequenceTable, FailedSequencesReadFailedAndTheBestOfEachSequenceIsMarked) {
     csr.evaluation.per_sequence.erase("b");
     const Table table =
         *BuildSequenceTable(experiment, experiment.profiles[0], TableScore::kSuccessRate);
-    EXPECT_EQ(Headers(table), (std::vector<std::string>{"Sequence", "otr_1",
-                                                        std::string("csr&co") + kIncompleteMarker,
-                                                        "broken"}));
+    EXPECT_EQ(Headers(table),
+              (std::vector<std::string>{"Sequence", "otr_1",
+                                        std::string("csr&co") + kIncompleteMarker, "broken"}));
     EXPECT_EQ(Texts(table.rows[0]), (std::vector<std::string>{"a", "0.900", "0.700", "failed"}));
     EXPECT_EQ(Texts(table.rows[1]), (std::vector<std::string>{"b", "0.500", "failed", "failed"}));
     EXPECT_TRUE(table.rows[0].cells[1].best);

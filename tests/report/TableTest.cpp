@@ -1,20 +1,25 @@
-#include "harness/report/Table.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "harness/report/Table.h"
+
 namespace rgbdbench::harness {
 namespace {
 
-Cell Number(double value) { return Cell{FormatFixed(value, 3), value, false}; }
-Cell Label(const std::string& text) { return Cell{text, std::nullopt, false}; }
+Cell Number(double value) {
+    return Cell{FormatFixed(value, 3), value, false};
+}
+Cell Label(const std::string& text) {
+    return Cell{text, std::nullopt, false};
+}
 
 Table ThreeRows() {
     Table table;
     table.id = "t";
     table.columns = {Column{"Variant"}, Column{"AUC", Better::kHigher, true, 3},
-                     Column{"Error", Better::kLower, true, 3}, Column{"Jobs", Better::kNone, true, 0}};
+                     Column{"Error", Better::kLower, true, 3},
+                     Column{"Jobs", Better::kNone, true, 0}};
     table.rows = {Row{{Label("a"), Number(0.7341), Number(0.2), Number(3)}},
                   Row{{Label("b"), Number(0.7339), Number(0.1), Number(1)}},
                   Row{{Label("c"), Number(0.5), Label("failed"), Number(2)}}};
