@@ -1,9 +1,9 @@
 # `cmake --install <build> --prefix P` installs what a plugin author and a user need:
-#   P/include/rgbdbench/{plugin_abi.h,plugin.hpp}    the plugin ABI and its C++ helper
-#   P/lib/cmake/rgbdbench/                            find_package(rgbdbench): the INTERFACE target
-#                                                     rgbdbench::plugin_api and rgbdbench_add_plugin()
-#   P/bin/rgbdbench                                   the CLI (when it is built)
-#   P/lib/rgbdbench/plugins/                          the plugins built in this tree
+#   P/include/rgbdbench/{plugin_abi.h,plugin.hpp}  the plugin ABI and its C++ helper
+#   P/lib/cmake/rgbdbench/                          find_package(rgbdbench): the INTERFACE target
+#                                                   rgbdbench::plugin_api, rgbdbench_add_plugin()
+#   P/bin/rgbdbench                                 the CLI (when it is built)
+#   P/lib/rgbdbench/plugins/                        the plugins built in this tree
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 

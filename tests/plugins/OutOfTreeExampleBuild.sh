@@ -29,7 +29,8 @@ done
 
 # The plugins built in the tree, and the CLI when it was built, which must find them from the
 # installed layout (bin/ and lib/rgbdbench/plugins/) without being told where they are.
-for f in lib/rgbdbench/plugins/librgbdbench_opencv.so lib/rgbdbench/plugins/librgbdbench_example.so; do
+for f in lib/rgbdbench/plugins/librgbdbench_opencv.so \
+         lib/rgbdbench/plugins/librgbdbench_example.so; do
   [[ -f $prefix/$f ]] || fail "$f was not installed"
 done
 if [[ -x $build_dir/rgbdbench ]]; then
@@ -37,7 +38,8 @@ if [[ -x $build_dir/rgbdbench ]]; then
   listing=$(env -u RGBDBENCH_PLUGIN_PATH "$prefix/bin/rgbdbench" plugins) \
     || fail "installed rgbdbench plugins failed: $listing"
   for name in opencv example; do
-    grep -qw "$name" <<< "$listing" || fail "installed rgbdbench plugins does not list '$name': $listing"
+    grep -qw "$name" <<< "$listing" \
+      || fail "installed rgbdbench plugins does not list '$name': $listing"
   done
 fi
 
@@ -63,7 +65,8 @@ fi
 "$cmake" -S "$example_dir" -B "$work/build2" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$prefix" -DRGBDBENCH_PLUGIN_OUTPUT_DIR="$work/elsewhere" > /dev/null 2>&1 \
   || fail "configuring with RGBDBENCH_PLUGIN_OUTPUT_DIR"
-"$cmake" --build "$work/build2" -j2 > /dev/null 2>&1 || fail "building with RGBDBENCH_PLUGIN_OUTPUT_DIR"
+"$cmake" --build "$work/build2" -j2 > /dev/null 2>&1 \
+  || fail "building with RGBDBENCH_PLUGIN_OUTPUT_DIR"
 [[ -f $work/elsewhere/librgbdbench_example.so ]] || fail "RGBDBENCH_PLUGIN_OUTPUT_DIR was ignored"
 
 echo "out-of-tree build of the example against $prefix: OK"

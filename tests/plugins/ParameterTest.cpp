@@ -2,12 +2,11 @@
 // it lists as known.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "PluginLibrary.h"
 #include "PluginPaths.h"
@@ -22,9 +21,7 @@ struct BadParametersCase {
     std::vector<std::string> message_contains;  // each must appear in create()'s error
 };
 
-void PrintTo(const BadParametersCase& c, std::ostream* os) {
-    *os << c.type << " " << c.parameters;
-}
+void PrintTo(const BadParametersCase& c, std::ostream* os) { *os << c.type << " " << c.parameters; }
 
 class BadParameters : public ::testing::TestWithParam<BadParametersCase> {};
 
@@ -44,17 +41,24 @@ const char* const kExample = kExamplePluginPath;
 INSTANTIATE_TEST_SUITE_P(
     UnknownKey, BadParameters,
     ::testing::Values(
-        BadParametersCase{kOpenCv, "csrt", R"({"foo": 1})",
+        BadParametersCase{kOpenCv,
+                          "csrt",
+                          R"({"foo": 1})",
                           {"unknown parameter 'foo' for opencv/csrt; known: use_hog, "}},
-        BadParametersCase{kOpenCv, "kcf", R"({"detect_thresh": 0.3, "sigmaa": 0.2})",
+        BadParametersCase{kOpenCv,
+                          "kcf",
+                          R"({"detect_thresh": 0.3, "sigmaa": 0.2})",
                           {"unknown parameter 'sigmaa' for opencv/kcf; known: detect_thresh"}},
-        BadParametersCase{kOpenCv, "mosse", R"({"padding": 2})",
+        BadParametersCase{kOpenCv,
+                          "mosse",
+                          R"({"padding": 2})",
                           {"unknown parameter 'padding' for opencv/mosse; known: (none)"}},
         // Present in OpenCV's Params, but read by nothing in OpenCV: not exposed.
         BadParametersCase{kOpenCv, "csrt", R"({"hog_clip": 0.2})", {"'hog_clip'"}},
-        BadParametersCase{kOpenCv, "kcf", R"({"compress_feature": true})",
-                          {"'compress_feature'"}},
-        BadParametersCase{kExample, "template_matcher", R"({"radius": 5})",
+        BadParametersCase{kOpenCv, "kcf", R"({"compress_feature": true})", {"'compress_feature'"}},
+        BadParametersCase{kExample,
+                          "template_matcher",
+                          R"({"radius": 5})",
                           {"unknown parameter 'radius' for example/template_matcher",
                            "search_radius_px", "match_threshold"}}));
 
@@ -63,42 +67,49 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadParametersCase{kOpenCv, "csrt", R"({"padding": "3"})", {"'padding'", "number"}},
         BadParametersCase{kOpenCv, "csrt", R"({"use_hog": 1})", {"'use_hog'", "true or false"}},
-        BadParametersCase{kOpenCv, "csrt", R"({"admm_iterations": 2.5})",
-                          {"'admm_iterations'", "integer"}},
+        BadParametersCase{
+            kOpenCv, "csrt", R"({"admm_iterations": 2.5})", {"'admm_iterations'", "integer"}},
         BadParametersCase{kOpenCv, "csrt", R"({"window_function": 3})", {"'window_function'"}},
         BadParametersCase{kOpenCv, "kcf", R"({"resize": "yes"})", {"'resize'"}},
         BadParametersCase{kOpenCv, "kcf", R"({"max_patch_size": 1e12})", {"'max_patch_size'"}},
         BadParametersCase{kOpenCv, "kcf", R"({"sigma": null})", {"'sigma'"}},
         BadParametersCase{kOpenCv, "kcf", R"({"desc_pca": 2})", {"'desc_pca'"}},
-        BadParametersCase{kExample, "template_matcher", R"({"search_radius_px": "ten"})",
+        BadParametersCase{kExample,
+                          "template_matcher",
+                          R"({"search_radius_px": "ten"})",
                           {"'search_radius_px'", "integer"}},
-        BadParametersCase{kExample, "template_matcher", R"({"search_radius_px": 7.5})",
-                          {"'search_radius_px'"}},
-        BadParametersCase{kExample, "template_matcher", R"({"match_threshold": "high"})",
+        BadParametersCase{
+            kExample, "template_matcher", R"({"search_radius_px": 7.5})", {"'search_radius_px'"}},
+        BadParametersCase{kExample,
+                          "template_matcher",
+                          R"({"match_threshold": "high"})",
                           {"'match_threshold'", "number"}}));
 
 INSTANTIATE_TEST_SUITE_P(
     BadValue, BadParameters,
     ::testing::Values(
-        BadParametersCase{kOpenCv, "csrt", R"({"number_of_scales": 32})",
-                          {"'number_of_scales'", "odd"}},
-        BadParametersCase{kOpenCv, "csrt", R"({"window_function": "hamming"})",
-                          {"'window_function'", "hann"}},
-        BadParametersCase{kOpenCv, "csrt",
+        BadParametersCase{
+            kOpenCv, "csrt", R"({"number_of_scales": 32})", {"'number_of_scales'", "odd"}},
+        BadParametersCase{
+            kOpenCv, "csrt", R"({"window_function": "hamming"})", {"'window_function'", "hann"}},
+        BadParametersCase{kOpenCv,
+                          "csrt",
                           R"({"use_hog": false, "use_color_names": false, "use_gray": false})",
                           {"'use_hog'", "no features"}},
         BadParametersCase{kOpenCv, "csrt", R"({"background_ratio": 0})", {"'background_ratio'"}},
         // CUSTOM needs a feature-extractor callback that JSON cannot carry.
-        BadParametersCase{kOpenCv, "kcf", R"({"desc_pca": "custom"})",
-                          {"'desc_pca'", "\"gray+cn\""}},
-        BadParametersCase{kOpenCv, "kcf", R"({"desc_pca": "gray", "compressed_size": 2})",
+        BadParametersCase{
+            kOpenCv, "kcf", R"({"desc_pca": "custom"})", {"'desc_pca'", "\"gray+cn\""}},
+        BadParametersCase{kOpenCv,
+                          "kcf",
+                          R"({"desc_pca": "gray", "compressed_size": 2})",
                           {"'compressed_size'", "1..1"}},
-        BadParametersCase{kOpenCv, "kcf", R"({"desc_pca": "none", "desc_npca": "none"})",
-                          {"'desc_npca'"}},
-        BadParametersCase{kExample, "template_matcher", R"({"search_radius_px": 0})",
-                          {"'search_radius_px'"}},
-        BadParametersCase{kExample, "template_matcher", R"({"match_threshold": 1.5})",
-                          {"'match_threshold'"}}));
+        BadParametersCase{
+            kOpenCv, "kcf", R"({"desc_pca": "none", "desc_npca": "none"})", {"'desc_npca'"}},
+        BadParametersCase{
+            kExample, "template_matcher", R"({"search_radius_px": 0})", {"'search_radius_px'"}},
+        BadParametersCase{
+            kExample, "template_matcher", R"({"match_threshold": 1.5})", {"'match_threshold'"}}));
 
 INSTANTIATE_TEST_SUITE_P(
     NotAJsonObject, BadParameters,
@@ -106,10 +117,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadParametersCase{kOpenCv, "csrt", R"({"padding": )", {"opencv/csrt", "JSON"}},
         BadParametersCase{kOpenCv, "kcf", R"([1, 2])", {"opencv/kcf", "object"}},
         BadParametersCase{kOpenCv, "mosse", R"(3)", {"opencv/mosse", "object"}},
-        BadParametersCase{kExample, "template_matcher", R"({"match_threshold": )",
+        BadParametersCase{kExample,
+                          "template_matcher",
+                          R"({"match_threshold": )",
                           {"example/template_matcher", "JSON"}},
-        BadParametersCase{kExample, "template_matcher", R"([0.5])",
-                          {"example/template_matcher"}}));
+        BadParametersCase{kExample, "template_matcher", R"([0.5])", {"example/template_matcher"}}));
 
 // The keys the unknown-key message lists as known are exactly those of the default JSON, and
 // each one, set alone to its default, is accepted.
@@ -130,8 +142,7 @@ TEST(Parameters, KnownKeysAreTheDefaultKeysAndEachIsAccepted) {
         std::set<std::string> default_keys;
         for (const auto& [key, value] : defaults.items()) {
             default_keys.insert(key);
-            const TrackerInstance alone(plugin.Table(), type,
-                                        nlohmann::json{{key, value}}.dump());
+            const TrackerInstance alone(plugin.Table(), type, nlohmann::json{{key, value}}.dump());
             EXPECT_TRUE(alone.Created()) << key << ": " << alone.CreateError();
         }
         EXPECT_EQ(known, default_keys);

@@ -2,9 +2,9 @@
 // one tracker instance. Deliberately independent of the harness's own loader.
 #pragma once
 
-#include <string>
-
 #include <rgbdbench/plugin_abi.h>
+
+#include <string>
 
 namespace rgbdbench::tests {
 

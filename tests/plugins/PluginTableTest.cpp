@@ -2,11 +2,10 @@
 // default-parameter JSON; and, for the OpenCV plugin, that those defaults are OpenCV's own.
 #include <gtest/gtest.h>
 
-#include <set>
-#include <string>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/tracking.hpp>
+#include <set>
+#include <string>
 
 #include "PluginLibrary.h"
 #include "PluginPaths.h"

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 namespace rgbdbench::tests {
@@ -47,8 +46,8 @@ SyntheticSequence::SyntheticSequence(const MovingSquareOptions& o) : options_(o)
         }
         rgb_.push_back(rgb);
         depth_.push_back(depth);
-        truth_.push_back({double(placed.x), double(placed.y), double(placed.width),
-                          double(placed.height)});
+        truth_.push_back(
+            {double(placed.x), double(placed.y), double(placed.width), double(placed.height)});
         visible_.push_back(!hidden);
     }
 }

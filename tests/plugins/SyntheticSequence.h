@@ -4,10 +4,10 @@
 // rgb_stride_bytes or depth_stride_bytes sees a sheared image.
 #pragma once
 
-#include <vector>
+#include <rgbdbench/plugin_abi.h>
 
 #include <opencv2/core.hpp>
-#include <rgbdbench/plugin_abi.h>
+#include <vector>
 
 namespace rgbdbench::tests {
 

@@ -49,13 +49,13 @@ TEST_P(FollowsMovingSquare, EveryFrame) {
 // MOSSE searches only inside its own box (no padding) and OpenCV's version gives up at a
 // peak-to-sidelobe ratio of 5.7: on this texture it loses a 48 px square moving (4, 2) px per
 // frame from the first update, so it gets the gentler (2, 1).
-INSTANTIATE_TEST_SUITE_P(
-    Trackers, FollowsMovingSquare,
-    ::testing::Values(TrackerCase{kOpenCvPluginPath, "csrt", {4, 2}},
-                      TrackerCase{kOpenCvPluginPath, "kcf", {4, 2}},
-                      TrackerCase{kOpenCvPluginPath, "mosse", {2, 1}},
-                      TrackerCase{kExamplePluginPath, "template_matcher", {4, 2}}),
-    [](const auto& info) { return std::string(info.param.type); });
+INSTANTIATE_TEST_SUITE_P(Trackers, FollowsMovingSquare,
+                         ::testing::Values(TrackerCase{kOpenCvPluginPath, "csrt", {4, 2}},
+                                           TrackerCase{kOpenCvPluginPath, "kcf", {4, 2}},
+                                           TrackerCase{kOpenCvPluginPath, "mosse", {2, 1}},
+                                           TrackerCase{
+                                               kExamplePluginPath, "template_matcher", {4, 2}}),
+                         [](const auto& info) { return std::string(info.param.type); });
 
 // A slow sequence every tracker follows (see FollowsMovingSquare for how fast each can go).
 SyntheticSequence SlowSequence() {
@@ -69,9 +69,8 @@ SyntheticSequence SlowSequence() {
 TEST(OpenCvTrackers, ReportAbsentWithZeroConfidenceWhenOpenCvLosesTheTarget) {
     const SyntheticSequence sequence{MovingSquareOptions{}};
     const PluginLibrary plugin(kOpenCvPluginPath);
-    for (const auto& [type, parameters] :
-         {std::pair{"csrt", R"({"psr_threshold": 1e30})"},
-          std::pair{"kcf", R"({"detect_thresh": 1e30})"}}) {
+    for (const auto& [type, parameters] : {std::pair{"csrt", R"({"psr_threshold": 1e30})"},
+                                           std::pair{"kcf", R"({"detect_thresh": 1e30})"}}) {
         SCOPED_TRACE(type);
         TrackerInstance tracker(plugin.Table(), type, parameters);
         ASSERT_TRUE(tracker.Created()) << tracker.CreateError();

@@ -2,9 +2,8 @@
 
 #include <charconv>
 #include <cmath>
-#include <stdexcept>
-
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 namespace example {
 namespace {
@@ -49,9 +48,9 @@ TemplateMatcherParameters ParseTemplateMatcherParameters(const std::string& json
     const size_t start = json.find_first_not_of(" \t\r\n");
     cv::FileStorage storage;
     try {
-        storage.open(start == std::string::npos ? json : json.substr(start),
-                     cv::FileStorage::READ | cv::FileStorage::MEMORY |
-                         cv::FileStorage::FORMAT_JSON);
+        storage.open(
+            start == std::string::npos ? json : json.substr(start),
+            cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_JSON);
     } catch (const cv::Exception& e) {
         throw rgbdbench::BadParameters(std::string("parameters for ") + kName +
                                        " are not a valid JSON object: " + e.msg);
@@ -126,9 +125,9 @@ rgbdbench::TrackResult TemplateMatcher::Update(const RgbdbenchFrame& frame) {
     // clipped to the image. It always holds the template at position_, so matchTemplate has at
     // least one position to score.
     const int r = parameters_.search_radius_px;
-    const cv::Rect window = cv::Rect(position_.x - r, position_.y - r, template_.cols + 2 * r,
-                                     template_.rows + 2 * r) &
-                            cv::Rect(0, 0, frame.width, frame.height);
+    const cv::Rect window =
+        cv::Rect(position_.x - r, position_.y - r, template_.cols + 2 * r, template_.rows + 2 * r) &
+        cv::Rect(0, 0, frame.width, frame.height);
     if (window.width < template_.cols || window.height < template_.rows)
         throw std::runtime_error("the frame is smaller than the template");
 
@@ -144,11 +143,11 @@ rgbdbench::TrackResult TemplateMatcher::Update(const RgbdbenchFrame& frame) {
     if (found) position_ = window.tl() + best_at;
 
     rgbdbench::TrackResult result =
-        found ? rgbdbench::TrackResult::At({position_.x + box_offset_.x,
-                                            position_.y + box_offset_.y, box_size_.width,
-                                            box_size_.height},
-                                           best)
-              : rgbdbench::TrackResult::Absent(best);
+        found
+            ? rgbdbench::TrackResult::At({position_.x + box_offset_.x, position_.y + box_offset_.y,
+                                          box_size_.width, box_size_.height},
+                                         best)
+            : rgbdbench::TrackResult::Absent(best);
     // Diagnostics: optional named numbers, the same names every frame, kept with the results.
     // This one shows how to read depth: the depth at the centre of the (last known) box.
     result.diagnostics.emplace_back(

@@ -8,17 +8,16 @@
 // comes back. No scale change, no model update: replace Init/Update with your own algorithm.
 #pragma once
 
-#include <string>
-
 #include <opencv2/core.hpp>
 #include <rgbdbench/plugin.hpp>
+#include <string>
 
 namespace example {
 
 // The tracker's parameters. Each default is defined here, once; the default-parameter JSON the
 // harness shows is written from a default-constructed TemplateMatcherParameters.
 struct TemplateMatcherParameters {
-    int search_radius_px = 20;     // how far (in x and in y) the target may move between frames
+    int search_radius_px = 20;  // how far (in x and in y) the target may move between frames
     // Best NCC (-1..1) below which the target is reported absent. The target's appearance
     // drifts away from the fixed template, so this is low: on PTB's bag1 (scored against DAL's
     // boxes) success@0.5 is 0.70 with 0.2 but 0.11 with 0.5, which calls the target absent on
@@ -46,10 +45,10 @@ public:
 
 private:
     TemplateMatcherParameters parameters_;
-    cv::Mat template_;          // grey levels of the target in the first frame
-    cv::Point position_;        // top-left pixel of the template where the target was last seen
-    cv::Point2d box_offset_;    // initial box's top-left minus the template's (sub-pixel part)
-    cv::Size2d box_size_;       // size of the initial box, reported unchanged
+    cv::Mat template_;        // grey levels of the target in the first frame
+    cv::Point position_;      // top-left pixel of the template where the target was last seen
+    cv::Point2d box_offset_;  // initial box's top-left minus the template's (sub-pixel part)
+    cv::Size2d box_size_;     // size of the initial box, reported unchanged
 };
 
 }  // namespace example

@@ -1,4 +1,5 @@
-# The "opencv" plugin: OpenCV contrib's CSRT, KCF and MOSSE trackers (build/plugins/librgbdbench_opencv.so).
+# The "opencv" plugin: OpenCV contrib's CSRT, KCF and MOSSE trackers
+# (build/plugins/librgbdbench_opencv.so).
 rgbdbench_add_plugin(rgbdbench_opencv SOURCES
   OpenCvPlugin.cpp
   OpenCvTracker.cpp

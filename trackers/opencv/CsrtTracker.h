@@ -1,9 +1,8 @@
 // opencv/csrt: OpenCV's CSR-DCF tracker (Lukezic et al., CVPR 2017), cv::TrackerCSRT.
 #pragma once
 
-#include <string>
-
 #include <opencv2/tracking.hpp>
+#include <string>
 
 #include "OpenCvTracker.h"
 #include "ParameterTable.h"

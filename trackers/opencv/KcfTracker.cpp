@@ -35,10 +35,9 @@ Params Validated(const ParameterTable<Params>& table, const Params& p) {
                   "in [0, 1]");
     table.Require(p.max_patch_size >= 1, "max_patch_size", ">= 1");
     if (p.desc_pca != 0)
-        table.Require(p.compressed_size >= 1 && p.compressed_size <= Channels(p.desc_pca),
-                      "compressed_size",
-                      ("in 1.." + std::to_string(Channels(p.desc_pca)) +
-                       ", the channels of desc_pca"));
+        table.Require(
+            p.compressed_size >= 1 && p.compressed_size <= Channels(p.desc_pca), "compressed_size",
+            ("in 1.." + std::to_string(Channels(p.desc_pca)) + ", the channels of desc_pca"));
     return p;
 }
 
@@ -48,29 +47,30 @@ Params Validated(const ParameterTable<Params>& table, const Params& p) {
 // whenever desc_pca is not "none"); it is not exposed, so setting it cannot look as if it did
 // something.
 const ParameterTable<Params>& KcfParameterTable() {
-    static const ParameterTable<Params> table("opencv/kcf", {
-        {"detect_thresh", &Params::detect_thresh,
-         "below this peak of the response the target is reported absent"},
-        {"sigma", &Params::sigma, "Gaussian kernel bandwidth"},
-        {"lambda", &Params::lambda, "regularisation"},
-        {"interp_factor", &Params::interp_factor, "model learning rate per frame"},
-        {"output_sigma_factor", &Params::output_sigma_factor,
-         "width of the desired response, relative to sqrt(target area)"},
-        {"pca_learning_rate", &Params::pca_learning_rate,
-         "learning rate of the feature compression per frame"},
-        {"resize", &Params::resize, "halve the image when the target exceeds max_patch_size"},
-        {"split_coeff", &Params::split_coeff,
-         "keep the filter as numerator and denominator"},
-        {"wrap_kernel", &Params::wrap_kernel, "wrap the kernel values around"},
-        {"max_patch_size", &Params::max_patch_size,
-         "target area above which resize halves the image, px^2"},
-        {"compressed_size", &Params::compressed_size,
-         "channels after PCA compression of desc_pca"},
-        {"desc_pca", NamedChoice<Params>{&Params::desc_pca, DescriptorChoices()},
-         "features that are PCA-compressed: \"none\", \"gray\", \"cn\" or \"gray+cn\""},
-        {"desc_npca", NamedChoice<Params>{&Params::desc_npca, DescriptorChoices()},
-         "features used uncompressed: \"none\", \"gray\", \"cn\" or \"gray+cn\""},
-    });
+    static const ParameterTable<Params> table(
+        "opencv/kcf",
+        {
+            {"detect_thresh", &Params::detect_thresh,
+             "below this peak of the response the target is reported absent"},
+            {"sigma", &Params::sigma, "Gaussian kernel bandwidth"},
+            {"lambda", &Params::lambda, "regularisation"},
+            {"interp_factor", &Params::interp_factor, "model learning rate per frame"},
+            {"output_sigma_factor", &Params::output_sigma_factor,
+             "width of the desired response, relative to sqrt(target area)"},
+            {"pca_learning_rate", &Params::pca_learning_rate,
+             "learning rate of the feature compression per frame"},
+            {"resize", &Params::resize, "halve the image when the target exceeds max_patch_size"},
+            {"split_coeff", &Params::split_coeff, "keep the filter as numerator and denominator"},
+            {"wrap_kernel", &Params::wrap_kernel, "wrap the kernel values around"},
+            {"max_patch_size", &Params::max_patch_size,
+             "target area above which resize halves the image, px^2"},
+            {"compressed_size", &Params::compressed_size,
+             "channels after PCA compression of desc_pca"},
+            {"desc_pca", NamedChoice<Params>{&Params::desc_pca, DescriptorChoices()},
+             "features that are PCA-compressed: \"none\", \"gray\", \"cn\" or \"gray+cn\""},
+            {"desc_npca", NamedChoice<Params>{&Params::desc_npca, DescriptorChoices()},
+             "features used uncompressed: \"none\", \"gray\", \"cn\" or \"gray+cn\""},
+        });
     return table;
 }
 

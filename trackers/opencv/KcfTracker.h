@@ -2,9 +2,8 @@
 // colour-names features (Danelljan et al., CVPR 2014), cv::TrackerKCF.
 #pragma once
 
-#include <string>
-
 #include <opencv2/tracking.hpp>
+#include <string>
 
 #include "OpenCvTracker.h"
 #include "ParameterTable.h"

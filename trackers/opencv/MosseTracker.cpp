@@ -8,8 +8,7 @@ namespace rgbdbench::trackers {
 
 const char* MosseDefaultParametersJson() { return "{}"; }
 
-MosseTracker::MosseTracker(const std::string& parameters_json)
-    : OpenCvTracker(InputImage::kGray) {
+MosseTracker::MosseTracker(const std::string& parameters_json) : OpenCvTracker(InputImage::kGray) {
     const nlohmann::json parameters = ParseJsonObject(parameters_json, "opencv/mosse");
     if (!parameters.empty())
         throw UnknownParameter(parameters.items().begin().key(), "opencv/mosse", "(none)");

@@ -3,10 +3,9 @@
 // lost when the peak-to-sidelobe ratio drops below 5.7 (fixed inside OpenCV).
 #pragma once
 
-#include <string>
-
 #include <opencv2/tracking.hpp>  // must come before tracking_legacy.hpp
 #include <opencv2/tracking/tracking_legacy.hpp>
+#include <string>
 
 #include "OpenCvTracker.h"
 

@@ -19,7 +19,6 @@
 #pragma once
 
 #include <functional>
-
 #include <opencv2/core.hpp>
 #include <opencv2/tracking.hpp>
 #include <rgbdbench/plugin.hpp>
@@ -58,11 +57,11 @@ class ModernOpenCvTracker : public OpenCvTracker {
 protected:
     using Factory = std::function<cv::Ptr<cv::Tracker>()>;
     enum class Training {
-        kInInit,             // init() learns the model from the first frame (CSRT)
-        kInFirstUpdate,      // init() only sets up; the first update() learns from the frame it
-                             // is given without searching it (KCF). Start() then calls update()
-                             // on the first frame, or the model would be learnt from the second
-                             // frame at the first frame's box and lag one frame behind.
+        kInInit,         // init() learns the model from the first frame (CSRT)
+        kInFirstUpdate,  // init() only sets up; the first update() learns from the frame it
+                         // is given without searching it (KCF). Start() then calls update()
+                         // on the first frame, or the model would be learnt from the second
+                         // frame at the first frame's box and lag one frame behind.
     };
     ModernOpenCvTracker(Factory create, Training training)
         : OpenCvTracker(InputImage::kBgr), create_(std::move(create)), training_(training) {}

@@ -9,14 +9,13 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
+#include <rgbdbench/plugin.hpp>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <variant>
 #include <vector>
-
-#include <nlohmann/json.hpp>
-#include <rgbdbench/plugin.hpp>
 
 namespace rgbdbench::trackers {
 
@@ -169,8 +168,7 @@ private:
         if (!fits) throw BadParameters(Wrong(key, "an integer", v));
         p.*m = static_cast<int>(v.get<int64_t>());
     }
-    void Read(const nlohmann::json& v, float Params::*m, const std::string& key,
-              Params& p) const {
+    void Read(const nlohmann::json& v, float Params::*m, const std::string& key, Params& p) const {
         if (!v.is_number()) throw BadParameters(Wrong(key, "a number", v));
         const float value = static_cast<float>(v.get<double>());
         if (!std::isfinite(value)) throw BadParameters(Wrong(key, "a finite 32-bit float", v));
