@@ -1,19 +1,12 @@
 #include "harness/cli/Summary.h"
 
-#include "harness/report/ConsoleReporter.h"
 #include "harness/report/EvaluationJson.h"
-#include "harness/report/TableBuilders.h"
+#include "harness/report/Report.h"
 
 namespace rgbdbench::cli {
 
 void PrintTables(const harness::ExperimentEvaluation& evaluation, std::ostream& out) {
-    const harness::ConsoleReporter console;
-    for (const auto& profile : evaluation.profiles) {
-        out << console.Render(harness::BuildOverallTable(evaluation, profile)) << "\n";
-        if (auto table = harness::BuildCategoryRankTable(evaluation, profile,
-                                                         harness::PrimaryScore(profile.profile)))
-            out << console.Render(*table) << "\n";
-    }
+    harness::PrintReport(evaluation, out);
 }
 
 void PrintJson(const harness::ExperimentEvaluation& evaluation, std::ostream& out) {

@@ -53,6 +53,7 @@ nlohmann::json ExperimentToJson(const ExperimentEvaluation& experiment) {
             {"experiment", experiment.name},
             {"dataset", experiment.dataset_description},
             {"ground_truth_note", experiment.ground_truth_note},
+            {"notes", experiment.notes},
             {"profiles", std::move(profiles)}};
 }
 

@@ -87,6 +87,7 @@ std::vector<std::string> CommonNotes(const ExperimentEvaluation& experiment,
         notes.push_back("Ground truth is a reference tracker's output, not annotation: " +
                         experiment.ground_truth_note);
     }
+    notes.insert(notes.end(), experiment.notes.begin(), experiment.notes.end());
     const auto& variants = profile.variants;
     if (std::any_of(variants.begin(), variants.end(),
                     [](const VariantEvaluation& v) { return v.published; })) {
