@@ -9,6 +9,7 @@ add_library(rgbdbench_report STATIC
   JsonReporter.cpp
   LatexReporter.cpp
   MarkdownReporter.cpp
+  MarkupEscape.cpp
   Plot.cpp
   PlotRenderer.cpp
   PngCanvas.cpp

@@ -1,4 +1,5 @@
 #include "harness/report/HtmlPage.h"
+#include "harness/report/MarkupEscape.h"
 
 #include "harness/report/HtmlReporter.h"
 
@@ -37,9 +38,9 @@ summary { cursor: pointer; font-weight: 600; }
 std::string RenderFigures(const std::vector<HtmlFigure>& figures) {
     std::string out = "<div class=\"figures\">\n";
     for (const HtmlFigure& figure : figures) {
-        out += "<figure>\n" + figure.svg_element + "<figcaption>" + EscapeHtml(figure.caption) +
-               " &mdash; <a href=\"" + EscapeHtml(figure.svg_file) + "\">SVG</a> <a href=\"" +
-               EscapeHtml(figure.png_file) + "\">PNG</a></figcaption>\n</figure>\n";
+        out += "<figure>\n" + figure.svg_element + "<figcaption>" + EscapeMarkup(figure.caption) +
+               " &mdash; <a href=\"" + EscapeMarkup(figure.svg_file) + "\">SVG</a> <a href=\"" +
+               EscapeMarkup(figure.png_file) + "\">PNG</a></figcaption>\n</figure>\n";
     }
     return out + "</div>\n";
 }
@@ -54,7 +55,7 @@ std::string RenderTables(const std::vector<Table>& tables) {
 }
 
 std::string Collapsed(const std::string& summary, const std::string& content) {
-    return "<details>\n<summary>" + EscapeHtml(summary) + "</summary>\n" + content + "</details>\n";
+    return "<details>\n<summary>" + EscapeMarkup(summary) + "</summary>\n" + content + "</details>\n";
 }
 
 }  // namespace
@@ -67,37 +68,37 @@ std::string RenderHtmlPage(const ExperimentEvaluation& experiment,
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
         "<title>" +
-        EscapeHtml(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
-    out += "<h1>" + EscapeHtml(title) + "</h1>\n";
+        EscapeMarkup(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
+    out += "<h1>" + EscapeMarkup(title) + "</h1>\n";
     if (!experiment.dataset_description.empty()) {
-        out += "<p class=\"meta\">" + EscapeHtml(experiment.dataset_description) + "</p>\n";
+        out += "<p class=\"meta\">" + EscapeMarkup(experiment.dataset_description) + "</p>\n";
     }
     if (!experiment.ground_truth_note.empty()) {
         out +=
             "<div class=\"warning\"><strong>Ground truth is a reference tracker's output, not "
             "annotation:</strong> " +
-            EscapeHtml(experiment.ground_truth_note) + "</div>\n";
+            EscapeMarkup(experiment.ground_truth_note) + "</div>\n";
     }
     if (sections.size() > 1) {
         out += "<nav>Profiles: ";
         for (const HtmlSection& section : sections) {
-            out += "<a href=\"#profile-" + EscapeHtml(section.profile) + "\">" +
-                   EscapeHtml(section.profile) + "</a>";
+            out += "<a href=\"#profile-" + EscapeMarkup(section.profile) + "\">" +
+                   EscapeMarkup(section.profile) + "</a>";
         }
         out += "</nav>\n";
     }
     if (!files.empty()) {
         out += "<p class=\"files\">Files: ";
         for (const std::string& file : files) {
-            out += "<a href=\"" + EscapeHtml(file) + "\">" + EscapeHtml(file) + "</a>";
+            out += "<a href=\"" + EscapeMarkup(file) + "\">" + EscapeMarkup(file) + "</a>";
         }
         out += "</p>\n";
     }
     for (const HtmlSection& section : sections) {
-        out += "<section id=\"profile-" + EscapeHtml(section.profile) + "\">\n<h2>Profile " +
-               EscapeHtml(section.profile) + "</h2>\n";
+        out += "<section id=\"profile-" + EscapeMarkup(section.profile) + "\">\n<h2>Profile " +
+               EscapeMarkup(section.profile) + "</h2>\n";
         if (!section.description.empty()) {
-            out += "<p class=\"meta\">" + EscapeHtml(section.description) + "</p>\n";
+            out += "<p class=\"meta\">" + EscapeMarkup(section.description) + "</p>\n";
         }
         out += RenderTables(section.tables);
         if (!section.figures.empty()) out += RenderFigures(section.figures);

@@ -14,7 +14,5 @@ public:
     std::string Render(const Table& table) const override;
 };
 
-// Escapes & < > " for HTML text and attribute values.
-std::string EscapeHtml(const std::string& text);
 
 }  // namespace rgbdbench::harness

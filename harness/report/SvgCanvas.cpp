@@ -1,4 +1,5 @@
 #include "harness/report/SvgCanvas.h"
+#include "harness/report/MarkupEscape.h"
 
 #include <cstdio>
 
@@ -38,20 +39,6 @@ std::string StrokeAttributes(const Stroke& stroke) {
 
 }  // namespace
 
-std::string EscapeXml(const std::string& text) {
-    std::string escaped;
-    for (char c : text) {
-        switch (c) {
-            case '&': escaped += "&amp;"; break;
-            case '<': escaped += "&lt;"; break;
-            case '>': escaped += "&gt;"; break;
-            case '"': escaped += "&quot;"; break;
-            case '\'': escaped += "&apos;"; break;
-            default: escaped += c;
-        }
-    }
-    return escaped;
-}
 
 double SvgCanvas::TextWidth(const std::string& text, double size_px) const {
     // Advance widths of DejaVu Sans (the widest of the listed fonts), in em, by character class.
@@ -103,7 +90,7 @@ void SvgCanvas::DrawPolyline(const std::vector<Point>& points, const Stroke& str
         coordinates += (coordinates.empty() ? "" : " ") + Number(p.x) + "," + Number(p.y);
     }
     body_ += "<polyline points=\"" + coordinates + "\"" + StrokeAttributes(stroke) +
-             " stroke-linejoin=\"round\"><title>" + EscapeXml(name) + "</title></polyline>\n";
+             " stroke-linejoin=\"round\"><title>" + EscapeMarkup(name) + "</title></polyline>\n";
 }
 
 void SvgCanvas::DrawText(const std::string& text, Point at, const TextStyle& style) {
@@ -116,7 +103,7 @@ void SvgCanvas::DrawText(const std::string& text, Point at, const TextStyle& sty
     if (style.vertical) {
         element += " transform=\"rotate(-90 " + Number(at.x) + " " + Number(at.y) + ")\"";
     }
-    body_ += element + ">" + EscapeXml(text) + "</text>\n";
+    body_ += element + ">" + EscapeMarkup(text) + "</text>\n";
 }
 
 std::string SvgCanvas::Element() const {

@@ -29,7 +29,5 @@ private:
     std::string body_;
 };
 
-// Escapes & < > " ' for XML text and attribute values.
-std::string EscapeXml(const std::string& text);
 
 }  // namespace rgbdbench::harness

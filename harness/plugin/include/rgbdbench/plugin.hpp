@@ -116,7 +116,10 @@ inline RgbdbenchInstance* Create(const TypeEntry* entries, int count, const char
                 return instance.release();
             }
         }
-        CopyError("unknown tracker type '" + wanted + "'", error, capacity);
+        std::string offered;
+        for (int i = 0; i < count; ++i) offered += std::string(i ? ", " : "") + entries[i].type.name;
+        CopyError("unknown tracker type '" + wanted + "'; this plugin offers: " + offered, error,
+                  capacity);
     } catch (const std::exception& e) {
         CopyError(e.what(), error, capacity);
     } catch (...) {
