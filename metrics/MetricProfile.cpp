@@ -23,11 +23,14 @@ MetricProfile BaseProfile(std::string name, std::string description) {
     return profile;
 }
 
+// PTB's own evaluation defines only success@0.5 (IoU >= 0.5). The success curve uses IoU > t like
+// the other profiles: with >= every failed frame (overlap 0) would pass at t = 0 and inflate
+// the AUC by up to 1/21.
 MetricProfile PtbProfile() {
     MetricProfile p = BaseProfile(
         "ptb", "PTB: continuous pixels, success@0.5 with IoU >= 0.5, both-absent frames = 1, "
-               "frames pooled, type I/II error rates");
-    p.success_strict = false;
+               "frames pooled, type I/II error rates; success curve with IoU > t");
+    p.success_strict = true;
     p.success_rate_strict = false;
     return p;
 }
@@ -69,7 +72,7 @@ MetricProfile VotLtProfile() {
         "vot_lt", "VOT-LT: precision/recall/F at the confidence threshold maximising F, "
                   "per-sequence curves averaged; continuous pixels");
     p.averaging = Averaging::kPerSequence;
-    p.success_strict = false;
+    p.success_strict = true;  // as ptb: a failed frame never passes at t = 0
     p.success_rate_strict = false;
     return p;
 }

@@ -37,6 +37,7 @@ TEST(MetricProfile, ProtocolOptions) {
     EXPECT_EQ(ptb.pixel_convention, PixelConvention::kContinuous);
     EXPECT_EQ(ptb.averaging, Averaging::kFramesPooled);
     EXPECT_FALSE(ptb.success_rate_strict);
+    EXPECT_TRUE(ptb.success_strict);
     EXPECT_TRUE(ptb.both_absent_counts_as_one);
 
     const MetricProfile stc = GetMetricProfile("stc");
