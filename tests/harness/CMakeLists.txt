@@ -3,7 +3,7 @@
 
 # Plugins that misbehave on purpose, loaded by the tests (not installed, not in build/plugins).
 set(fixture_dir ${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins)
-foreach(fixture WrongAbiPlugin NoEntryPlugin FailingPlugin)
+foreach(fixture WrongAbiPlugin NoEntryPlugin MisbehavingPlugin)
   file(GLOB fixture_source ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/${fixture}.c*)
   add_library(fixture_${fixture} MODULE ${fixture_source})
   target_link_libraries(fixture_${fixture} PRIVATE rgbdbench::plugin_api)
@@ -21,6 +21,7 @@ add_executable(harness_tests
   PluginLoaderTest.cpp
   RunnerTest.cpp
   CliTest.cpp
+  ResumeTest.cpp
 )
 target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harness_tests PRIVATE rgbdbench_harness GTest::gtest_main)
@@ -30,7 +31,7 @@ target_compile_definitions(harness_tests PRIVATE
   RGBDBENCH_PLUGIN_DIR="${RGBDBENCH_PLUGIN_OUTPUT_DIR}"
   RGBDBENCH_WRONG_ABI_PLUGIN="$<TARGET_FILE:fixture_WrongAbiPlugin>"
   RGBDBENCH_NO_ENTRY_PLUGIN="$<TARGET_FILE:fixture_NoEntryPlugin>"
-  RGBDBENCH_FAILING_PLUGIN="$<TARGET_FILE:fixture_FailingPlugin>")
+  RGBDBENCH_MISBEHAVING_PLUGIN="$<TARGET_FILE:fixture_MisbehavingPlugin>")
 add_dependencies(harness_tests rgbdbench rgbdbench_example rgbdbench_opencv
-  fixture_WrongAbiPlugin fixture_NoEntryPlugin fixture_FailingPlugin)
+  fixture_WrongAbiPlugin fixture_NoEntryPlugin fixture_MisbehavingPlugin)
 gtest_discover_tests(harness_tests TEST_PREFIX "harness." DISCOVERY_MODE PRE_TEST)

@@ -91,6 +91,22 @@ TEST(PtbDataset, FramesJsonProblemsAreNamed) {
               std::string::npos);
 }
 
+TEST(PtbDataset, EmptySequenceIsRefused) {
+    TemporaryFolder dir("ptb");
+    const fs::path folder = testing::WritePtbSequence(dir.Path(), {});
+    WriteText(folder / "frames.json",
+              "{\"length\": 0, \"K\": [[1,0,0],[0,1,0],[0,0,1]], \"imageTimestamp\": [], "
+              "\"imageFrameID\": [], \"depthTimestamp\": [], \"depthFrameID\": []}");
+    EXPECT_NE(LoadError(folder).find("frames.json: 'length' must be a positive integer"), std::string::npos);
+}
+
+TEST(StcDataset, EmptySequenceIsRefused) {
+    TemporaryFolder dir("stc");
+    fs::create_directories(dir.Path() / "empty" / "RGB");
+    fs::create_directories(dir.Path() / "empty" / "Depth");
+    EXPECT_NE(LoadError(dir.Path() / "empty").find("RGB: no %08d.png frames"), std::string::npos);
+}
+
 TEST(StcDataset, ReadsNumberedFramesAndGroundTruth) {
     TemporaryFolder dir("stc");
     SyntheticSequenceSpec spec;

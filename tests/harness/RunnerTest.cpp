@@ -103,7 +103,7 @@ TEST_F(RunnerTest, EvaluatesAgainstTheRecordedGroundTruth) {
 }
 
 TEST_F(RunnerTest, FailingJobsAreRecordedAndTheRestGoesOn) {
-    const std::string failing = RGBDBENCH_FAILING_PLUGIN;
+    const std::string failing = RGBDBENCH_MISBEHAVING_PLUGIN;
     const ExperimentConfig config = Config(
         R"({"name": "TM", "plugin": "example", "type": "template_matcher"},
            {"name": "Throws", "plugin": ")" + failing + R"(", "type": "throw_at_3"},
@@ -150,6 +150,14 @@ TEST_F(RunnerTest, DatasetOverrideAndPtbSubmission) {
     EXPECT_EQ(first, FormatPtbSubmission({metrics::Box{box[0], box[1], box[2], box[3]}}).substr(0, first.size()));
     EXPECT_EQ(FormatPtbSubmission({std::nullopt, metrics::Box{1, 2, 3, 4}}),
               "NaN,NaN,NaN,NaN\n1.000000,2.000000,4.000000,6.000000\n");
+}
+
+TEST_F(RunnerTest, InitialBoxOutsideTheImageFailsTheJobWithAReason) {
+    testing::WriteText(dir_.Path() / "data" / "alpha" / "init.txt", "500,20,30,30\n");
+    const RunSummary summary = Run(Config(R"({"name": "TM", "plugin": "example", "type": "template_matcher"})"));
+    ASSERT_EQ(summary.jobs_failed, 1);
+    EXPECT_NE(summary.failures[0].find("alpha: initial box (500"), std::string::npos) << summary.failures[0];
+    EXPECT_NE(summary.failures[0].find("outside the 160x120 image"), std::string::npos) << summary.failures[0];
 }
 
 TEST_F(RunnerTest, RunWithoutGroundTruthCannotBeScored) {
