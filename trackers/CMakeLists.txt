@@ -1,3 +1,5 @@
 # One folder per plugin; each builds a shared library into build/plugins/.
+add_subdirectory(common)
 add_subdirectory(opencv)
 add_subdirectory(example)
+add_subdirectory(otr)

@@ -7,4 +7,5 @@ rgbdbench_add_plugin(rgbdbench_opencv SOURCES
   KcfTracker.cpp
   MosseTracker.cpp)
 target_link_libraries(rgbdbench_opencv PRIVATE
-  opencv_core opencv_imgproc opencv_tracking nlohmann_json::nlohmann_json)
+  opencv_core opencv_imgproc opencv_tracking nlohmann_json::nlohmann_json
+  rgbdbench_tracker_common)

@@ -1,0 +1,2 @@
+# Tests of the tracker libraries, mirroring trackers/.
+add_subdirectory(otr)

@@ -1,0 +1,17 @@
+# trackers/otr: properties of the CSR-DCF components (core/) and of the tracker on synthetic
+# sequences. The colour-names test reads ${RGBDBENCH_SHARED_DATA_DIR}/colornames/w2crs.txt and
+# skips without it.
+add_executable(otr_tests
+  SyntheticImages.cpp
+  FhogTest.cpp
+  ColorNamesTest.cpp
+  CorrelationFilterTest.cpp
+  ScaleEstimatorTest.cpp
+  SegmentationTest.cpp
+  PresenceTestTest.cpp
+  OtrParametersTest.cpp
+  OtrTrackerTest.cpp)
+target_link_libraries(otr_tests PRIVATE rgbdbench_otr_tracker GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(otr_tests PRIVATE
+  RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}")
+gtest_discover_tests(otr_tests TEST_PREFIX "trackers.otr." DISCOVERY_MODE PRE_TEST)

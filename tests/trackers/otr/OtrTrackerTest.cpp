@@ -1,0 +1,127 @@
+// The tracker on synthetic RGB-D sequences of a moving textured square.
+#include "OtrTracker.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "SyntheticImages.h"
+
+namespace rgbdbench::otr {
+namespace {
+
+using testing::MakeFrame;
+using testing::RenderSquare;
+using testing::Scene;
+
+double Iou(const RgbdbenchBox& a, const RgbdbenchBox& b) {
+    const double x1 = std::max(a.x, b.x), y1 = std::max(a.y, b.y);
+    const double x2 = std::min(a.x + a.w, b.x + b.w), y2 = std::min(a.y + a.h, b.y + b.h);
+    const double inter = std::max(0.0, x2 - x1) * std::max(0.0, y2 - y1);
+    return inter / (a.w * a.h + b.w * b.h - inter);
+}
+
+std::string ParametersWithTable() {
+    const std::string table = std::string(RGBDBENCH_SHARED_DATA_DIR) + "/colornames/w2crs.txt";
+    if (!std::filesystem::exists(table)) return "{}";
+    return "{\"color_names_path\": \"" + table + "\"}";
+}
+
+const cv::Size kSize(320, 240);
+constexpr int kSide = 48;
+
+// Top-left of the square at frame i: a smooth path across the image.
+cv::Point2d Path(int i) { return {60 + 2.5 * i, 70 + 30 * std::sin(i * 0.08)}; }
+
+TEST(OtrTracker, TracksAMovingSquare) {
+    OtrTracker tracker(ParametersWithTable());
+    Scene s = RenderSquare(kSize, Path(0).x, Path(0).y, kSide, true);
+    tracker.Init(MakeFrame(s.rgb, s.depth, 0), RgbdbenchBox{Path(0).x, Path(0).y, kSide, kSide});
+    double min_iou = 1.0;
+    for (int i = 1; i < 60; ++i) {
+        s = RenderSquare(kSize, Path(i).x, Path(i).y, kSide, true);
+        const TrackResult r = tracker.Update(MakeFrame(s.rgb, s.depth, i));
+        ASSERT_TRUE(r.present) << "frame " << i;
+        ASSERT_EQ(r.diagnostics.size(), 4u);
+        EXPECT_EQ(r.diagnostics[0].first, "peak_response");
+        min_iou = std::min(min_iou, Iou(r.box, RgbdbenchBox{Path(i).x, Path(i).y, kSide, kSide}));
+    }
+    EXPECT_GT(min_iou, 0.7);
+}
+
+TEST(OtrTracker, FollowsAScaleChange) {
+    OtrTracker tracker("{}");  // HOG + gray only
+    const cv::Point2d c(160, 120);
+    auto box = [&](double side) { return RgbdbenchBox{c.x - side / 2, c.y - side / 2, side, side}; };
+    Scene s = RenderSquare(kSize, c.x - 30, c.y - 30, 60, true);
+    tracker.Init(MakeFrame(s.rgb, s.depth, 0), box(60));
+    double side = 60;
+    TrackResult r;
+    for (int i = 1; i <= 25; ++i) {
+        side *= 1.01;
+        const int is = static_cast<int>(std::lround(side));
+        s = RenderSquare(kSize, c.x - is / 2.0, c.y - is / 2.0, is, true);
+        r = tracker.Update(MakeFrame(s.rgb, s.depth, i));
+        ASSERT_TRUE(r.present) << "frame " << i;
+    }
+    EXPECT_NEAR(r.box.w / side, 1.0, 0.08);
+}
+
+TEST(OtrTracker, ReportsAbsentWhileTheTargetIsReplacedByBackgroundAndRecovers) {
+    OtrTracker tracker(ParametersWithTable());
+    const cv::Point2d at(130, 90);
+    Scene s = RenderSquare(kSize, at.x, at.y, kSide, true);
+    tracker.Init(MakeFrame(s.rgb, s.depth, 0), RgbdbenchBox{at.x, at.y, kSide, kSide});
+    int frame = 1;
+    for (; frame < 20; ++frame) {
+        s = RenderSquare(kSize, at.x + (frame % 3), at.y, kSide, true);
+        ASSERT_TRUE(tracker.Update(MakeFrame(s.rgb, s.depth, frame)).present) << frame;
+    }
+    double visible_confidence = 0;
+    {
+        s = RenderSquare(kSize, at.x, at.y, kSide, true);
+        visible_confidence = tracker.Update(MakeFrame(s.rgb, s.depth, frame++)).confidence;
+    }
+    int absent = 0;
+    double gone_confidence = 1e9;
+    for (int k = 0; k < 10; ++k, ++frame) {
+        s = RenderSquare(kSize, at.x, at.y, kSide, false);
+        const TrackResult r = tracker.Update(MakeFrame(s.rgb, s.depth, frame));
+        absent += r.present ? 0 : 1;
+        gone_confidence = std::min(gone_confidence, r.confidence);
+    }
+    EXPECT_GE(absent, 9) << "of 10 frames without the target";
+    EXPECT_LT(gone_confidence, 0.67);
+    EXPECT_GT(visible_confidence, 0.67);
+    // Back where it was lost.
+    int present_again = 0;
+    TrackResult last;
+    for (int k = 0; k < 5; ++k, ++frame) {
+        s = RenderSquare(kSize, at.x, at.y, kSide, true);
+        last = tracker.Update(MakeFrame(s.rgb, s.depth, frame));
+        present_again += last.present ? 1 : 0;
+    }
+    EXPECT_GE(present_again, 4);
+    EXPECT_GT(Iou(last.box, RgbdbenchBox{at.x, at.y, kSide, kSide}), 0.7);
+}
+
+TEST(OtrTracker, WorksWithoutDepth) {
+    OtrTracker tracker("{}");
+    Scene s = RenderSquare(kSize, Path(0).x, Path(0).y, kSide, true);
+    tracker.Init(MakeFrame(s.rgb, cv::Mat(), 0), RgbdbenchBox{Path(0).x, Path(0).y, kSide, kSide});
+    TrackResult r;
+    for (int i = 1; i < 30; ++i) {
+        s = RenderSquare(kSize, Path(i).x, Path(i).y, kSide, true);
+        r = tracker.Update(MakeFrame(s.rgb, cv::Mat(), i));
+    }
+    ASSERT_TRUE(r.present);
+    EXPECT_GT(Iou(r.box, RgbdbenchBox{Path(29).x, Path(29).y, kSide, kSide}), 0.6);
+}
+
+TEST(OtrTracker, BadColorNamesPathIsABadParameter) {
+    EXPECT_THROW(OtrTracker(R"({"color_names_path": "/nonexistent/w2crs.txt"})"), BadParameters);
+}
+
+}  // namespace
+}  // namespace rgbdbench::otr

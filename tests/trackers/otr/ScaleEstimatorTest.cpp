@@ -1,0 +1,46 @@
+// DSST recovers a known scale change.
+#include "core/ScaleEstimator.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "SyntheticImages.h"
+
+namespace rgbdbench::otr {
+namespace {
+
+// image magnified by factor about centre.
+cv::Mat Rescaled(const cv::Mat& image, cv::Point2f centre, double factor) {
+    const cv::Mat m = cv::getRotationMatrix2D(centre, 0.0, factor);
+    cv::Mat out;
+    cv::warpAffine(image, out, m, image.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+    return out;
+}
+
+TEST(ScaleEstimator, RecoversAKnownScaleChange) {
+    const cv::Mat image = testing::Texture(cv::Size(320, 240), 21, 2.5);
+    const cv::Point2f centre(160, 120);
+    const cv::Size2f target(64, 80);
+    ScaleEstimator dsst;
+    dsst.Init(image, centre, target, 1.0f);
+    EXPECT_NEAR(dsst.Estimate(image, centre, 1.0f), 1.0f, 1e-6);
+    for (double factor : {1.10, 0.90, 1.2}) {
+        const float estimate = dsst.Estimate(Rescaled(image, centre, factor), centre, 1.0f);
+        // Within one scale step (1.02) of the truth.
+        EXPECT_NEAR(estimate / factor, 1.0, 0.021) << "true factor " << factor;
+    }
+}
+
+TEST(ScaleEstimator, EstimatesRelativeToTheCurrentScale) {
+    const cv::Mat image = testing::Texture(cv::Size(320, 240), 22, 2.5);
+    const cv::Point2f centre(150, 110);
+    ScaleEstimator dsst;
+    dsst.Init(image, centre, cv::Size2f(50, 50), 1.0f);
+    // The target is now 1.1 times larger and the tracker already believes 1.1: no change.
+    const cv::Mat bigger = Rescaled(image, centre, 1.1);
+    EXPECT_NEAR(dsst.Estimate(bigger, centre, 1.1f), 1.0f, 0.021f);
+}
+
+}  // namespace
+}  // namespace rgbdbench::otr

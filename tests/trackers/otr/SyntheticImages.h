@@ -1,0 +1,25 @@
+// Small synthetic inputs for the otr tests: textures, and RGB-D sequences of a moving square.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <rgbdbench/plugin_abi.h>
+
+namespace rgbdbench::otr::testing {
+
+// Smooth random colour texture (CV_8UC3), reproducible from seed; blur_px sets the grain.
+cv::Mat Texture(cv::Size size, int seed, double blur_px = 2.0);
+// Smooth random CV_32F map with zero mean.
+cv::Mat RandomMap(cv::Size size, int seed, double blur_px = 1.5);
+
+// An RGB-D frame over mats that must outlive it (rgb CV_8UC3 R,G,B; depth CV_16UC1 or empty).
+RgbdbenchFrame MakeFrame(const cv::Mat& rgb, const cv::Mat& depth, int index);
+
+// A scene: textured background at background_mm, a textured square target of side side_px
+// at target_mm with its top-left at (x, y); visible=false draws only the background.
+struct Scene {
+    cv::Mat rgb, depth;
+};
+Scene RenderSquare(cv::Size size, double x, double y, int side_px, bool visible,
+                   double target_mm = 1200, double background_mm = 3000);
+
+}  // namespace rgbdbench::otr::testing

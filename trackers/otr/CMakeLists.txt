@@ -1,0 +1,26 @@
+# The "otr" plugin (build/plugins/librgbdbench_otr.so) and the libraries it is made of:
+#   rgbdbench_dcf  (core/) reusable CSR-DCF components: fHOG, colour names, features, ADMM
+#                  filter learning, DSST scale, colour+depth segmentation, presence test;
+#   rgbdbench_otr_tracker  the tracker and its parameters (tests link it directly).
+add_library(rgbdbench_dcf STATIC
+  core/Fhog.cpp
+  core/ColorNames.cpp
+  core/Features.cpp
+  core/Patch.cpp
+  core/CorrelationFilter.cpp
+  core/ScaleEstimator.cpp
+  core/Segmentation.cpp
+  core/PresenceTest.cpp)
+target_include_directories(rgbdbench_dcf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rgbdbench_dcf PUBLIC opencv_core opencv_imgproc)
+set_target_properties(rgbdbench_dcf PROPERTIES CXX_VISIBILITY_PRESET hidden
+                                               VISIBILITY_INLINES_HIDDEN ON)
+
+add_library(rgbdbench_otr_tracker STATIC OtrParameters.cpp OtrTracker.cpp)
+target_include_directories(rgbdbench_otr_tracker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rgbdbench_otr_tracker PUBLIC rgbdbench_dcf rgbdbench_tracker_common)
+set_target_properties(rgbdbench_otr_tracker PROPERTIES CXX_VISIBILITY_PRESET hidden
+                                                       VISIBILITY_INLINES_HIDDEN ON)
+
+rgbdbench_add_plugin(rgbdbench_otr SOURCES OtrPlugin.cpp)
+target_link_libraries(rgbdbench_otr PRIVATE rgbdbench_otr_tracker)

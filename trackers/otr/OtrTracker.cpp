@@ -1,0 +1,266 @@
+#include "OtrTracker.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <iostream>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "core/Patch.h"
+
+namespace rgbdbench::otr {
+
+namespace {
+
+FeatureOptions MakeFeatureOptions(const OtrParameters& p) {
+    FeatureOptions o;
+    o.use_hog = p.use_hog;
+    o.use_color_names = p.use_color_names;
+    o.use_gray = p.use_gray;
+    o.use_depth = p.use_depth_channel;
+    o.depth_range_mm = p.depth_channel_range_mm;
+    return o;
+}
+
+ScaleOptions MakeScaleOptions(const OtrParameters& p) {
+    ScaleOptions o;
+    o.scales = p.scale_count;
+    o.step = p.scale_step;
+    o.sigma_factor = p.scale_sigma_factor;
+    o.model_max_area_px = p.scale_model_max_area_px;
+    o.learning_rate = p.scale_learning_rate;
+    o.lambda = p.scale_lambda;
+    o.cell_px = p.scale_cell_px;
+    return o;
+}
+
+SegmentationOptions MakeSegmentationOptions(const OtrParameters& p) {
+    SegmentationOptions o;
+    o.color_bins = p.color_bins;
+    o.color_learning_rate = p.color_learning_rate;
+    o.use_depth = p.use_depth_prior;
+    o.depth_bins = p.depth_bins;
+    o.depth_bin_mm = p.depth_bin_mm;
+    o.depth_min_mm = p.depth_min_mm;
+    o.depth_fg_window_sigma_bins = p.depth_fg_window_sigma_bins;
+    o.depth_fg_learning_rate = p.depth_fg_learning_rate;
+    o.depth_bg_learning_rate = p.depth_bg_learning_rate;
+    o.histogram_regulariser = p.histogram_regulariser;
+    o.location_prior_min = p.location_prior_min;
+    o.location_prior_max = p.location_prior_max;
+    o.area_px = p.segmentation_area_px;
+    o.mrf_max_iterations = p.mrf_max_iterations;
+    o.mrf_convergence = p.mrf_convergence;
+    return o;
+}
+
+PresenceOptions MakePresenceOptions(const OtrParameters& p) {
+    PresenceOptions o;
+    o.history_frames = p.presence_history_frames;
+    o.ratio_threshold = p.presence_ratio_threshold;
+    o.area_ratio_threshold = p.presence_area_ratio_threshold;
+    o.lost_needs_both_cues = p.presence_lost_needs_both_cues;
+    return o;
+}
+
+// The frame's pixels without copying (rows step by the strides).
+cv::Mat RgbView(const RgbdbenchFrame& f) {
+    return cv::Mat(f.height, f.width, CV_8UC3, const_cast<uint8_t*>(f.rgb),
+                   static_cast<size_t>(f.rgb_stride_bytes));
+}
+cv::Mat DepthView(const RgbdbenchFrame& f) {
+    if (f.depth == nullptr) return cv::Mat();
+    return cv::Mat(f.height, f.width, CV_16UC1, const_cast<uint16_t*>(f.depth),
+                   static_cast<size_t>(f.depth_stride_bytes));
+}
+
+void CheckFrame(const RgbdbenchFrame& f) {
+    if (f.rgb == nullptr || f.width < 8 || f.height < 8)
+        throw std::invalid_argument("otr: frame without colour or smaller than 8x8");
+}
+
+}  // namespace
+
+OtrTracker::OtrTracker(const std::string& parameters_json)
+    : OtrTracker(ParseOtrParameters(parameters_json)) {}
+
+OtrTracker::OtrTracker(const OtrParameters& p)
+    : params_(p),
+      scale_estimator_(MakeScaleOptions(p)),
+      segmenter_(MakeSegmentationOptions(p)),
+      presence_(MakePresenceOptions(p)) {
+    if (p.use_color_names) {
+        if (p.color_names_path.empty()) {
+            static std::atomic<bool> said{false};  // one line per process, not per sequence
+            if (!said.exchange(true))
+                std::cerr << "otr: no color_names_path given; tracking with HOG + gray only\n";
+        } else {
+            try {
+                table_ = std::make_shared<const ColorNamesTable>(
+                    ColorNamesTable::Load(p.color_names_path));
+            } catch (const std::exception& e) {
+                throw BadParameters(std::string("parameter 'color_names_path' for otr/otr: ") +
+                                    e.what());
+            }
+        }
+    }
+    features_ = std::make_unique<FeatureExtractor>(MakeFeatureOptions(p), table_);
+    admm_.lambda = p.admm_lambda;
+    admm_.mu0 = p.admm_mu0;
+    admm_.beta = p.admm_beta;
+    admm_.mu_max = p.admm_mu_max;
+    admm_.iterations = p.admm_iterations;
+}
+
+OtrTracker::Patch OtrTracker::Cut(const cv::Mat& rgb, const cv::Mat& depth, cv::Point2f centre,
+                                  float scale) const {
+    Patch patch;
+    const cv::Size2f region(g_.region_px.width * scale, g_.region_px.height * scale);
+    patch.rgb = ExtractPatch(rgb, centre, region, g_.template_px, PatchBorder::kReplicate);
+    if (!depth.empty())
+        patch.depth = ExtractPatch(depth, centre, region, g_.template_px, PatchBorder::kZero);
+    const float k = static_cast<float>(g_.template_px.width) / region.width;
+    const cv::Size2f box(base_size_.width * scale * k, base_size_.height * scale * k);
+    patch.box = cv::Rect2f((g_.template_px.width - box.width) / 2,
+                           (g_.template_px.height - box.height) / 2, box.width, box.height);
+    return patch;
+}
+
+std::vector<cv::Mat> OtrTracker::FeatureSpectra(const Patch& patch) const {
+    std::vector<cv::Mat> channels = features_->Extract(patch.rgb, patch.depth);
+    for (auto& c : channels) c = c.mul(window_);
+    return Fft(channels);
+}
+
+cv::Mat OtrTracker::LearningMask(const Patch& patch, const SegmentationResult* seg) const {
+    // The box in filter space, and the segmentation inside it.
+    cv::Mat box_mask = cv::Mat::zeros(g_.template_px, CV_32F);
+    const cv::Rect ibox = cv::Rect(cv::Point(static_cast<int>(std::floor(patch.box.x)),
+                                             static_cast<int>(std::floor(patch.box.y))),
+                                   cv::Point(static_cast<int>(std::ceil(patch.box.br().x)),
+                                             static_cast<int>(std::ceil(patch.box.br().y)))) &
+                          cv::Rect(0, 0, g_.template_px.width, g_.template_px.height);
+    box_mask(ibox).setTo(1.0f);
+    cv::Mat box_small, mask_small;
+    cv::resize(box_mask, box_small, g_.map_size, 0, 0, cv::INTER_AREA);
+    box_small = box_small > 0.5f;
+    box_small.convertTo(box_small, CV_32F, 1.0 / 255.0);
+    if (seg == nullptr || !params_.use_segmentation_mask) return box_small;
+    cv::Mat m;
+    seg->mask.convertTo(m, CV_32F);
+    m = m.mul(box_mask);
+    cv::resize(m, mask_small, g_.map_size, 0, 0, cv::INTER_AREA);
+    mask_small = mask_small > 0.5f;
+    mask_small.convertTo(mask_small, CV_32F, 1.0 / 255.0);
+    const double box_cells = std::max(1.0, cv::sum(box_small)[0]);
+    if (cv::sum(mask_small)[0] < params_.mask_min_area_ratio * box_cells) return box_small;
+    return mask_small;
+}
+
+void OtrTracker::Learn(const Patch& patch, const SegmentationResult* seg, bool first) {
+    const std::vector<cv::Mat> spectra = FeatureSpectra(patch);
+    const cv::Mat mask = LearningMask(patch, seg);
+    std::vector<cv::Mat> h = LearnConstrainedFilter(spectra, label_fft_, mask, admm_);
+    std::vector<float> w = ChannelReliability(spectra, h);
+    if (first) {
+        filter_ = std::move(h);
+        weights_ = std::move(w);
+        return;
+    }
+    Blend(filter_, h, params_.filter_learning_rate);
+    const float r = params_.channel_weight_learning_rate;
+    float sum = 0;
+    for (size_t d = 0; d < weights_.size(); ++d) sum += weights_[d] = (1 - r) * weights_[d] + r * w[d];
+    for (auto& v : weights_) v /= sum > 0 ? sum : 1.0f;
+}
+
+void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
+    CheckFrame(frame);
+    if (!(box.w >= 1 && box.h >= 1) || !std::isfinite(box.x) || !std::isfinite(box.y))
+        throw std::invalid_argument("otr: initial box must be finite with w, h >= 1");
+    const cv::Mat rgb = RgbView(frame), depth = DepthView(frame);
+    centre_ = cv::Point2f(static_cast<float>(box.x + box.w / 2), static_cast<float>(box.y + box.h / 2));
+    base_size_ = cv::Size2f(static_cast<float>(box.w), static_cast<float>(box.h));
+    scale_ = 1.0f;
+    min_scale_ = std::max(4.0f / base_size_.width, 4.0f / base_size_.height);
+    max_scale_ = std::min(frame.width / base_size_.width, frame.height / base_size_.height);
+    max_scale_ = std::max(max_scale_, 1.0f);
+
+    // Template geometry (CSR-DCF).
+    const float pad = params_.padding * std::sqrt(base_size_.area());
+    const float side = std::floor((base_size_.width + pad + base_size_.height + pad) / 2);
+    g_.rescale = std::min(1.0f, params_.template_size_px / side);
+    const float area = base_size_.area() * g_.rescale * g_.rescale;
+    g_.cell_px = std::min(params_.max_cell_px,
+                          std::max(1, static_cast<int>(std::ceil(area / params_.cell_area_px))));
+    const int cells = std::max(4, static_cast<int>(std::floor(side * g_.rescale / g_.cell_px)));
+    g_.map_size = cv::Size(cells, cells);
+    g_.template_px = cv::Size(cells * g_.cell_px, cells * g_.cell_px);
+    g_.region_px = cv::Size2f(g_.template_px.width / g_.rescale, g_.template_px.height / g_.rescale);
+    FeatureOptions fo = features_->Options();
+    fo.cell_px = g_.cell_px;
+    features_ = std::make_unique<FeatureExtractor>(fo, table_);
+    window_ = HannWindow(g_.map_size);
+    label_fft_ = Fft(GaussianLabel(g_.map_size, params_.label_sigma_cells));
+
+    const Patch patch = Cut(rgb, depth, centre_, scale_);
+    segmenter_ = ColourDepthSegmenter(MakeSegmentationOptions(params_));
+    segmenter_.Init(patch.rgb, patch.depth, patch.box);
+    const SegmentationResult seg = segmenter_.Segment(patch.rgb, patch.depth, patch.box);
+    Learn(patch, &seg, true);
+    scale_estimator_ = ScaleEstimator(MakeScaleOptions(params_));
+    scale_estimator_.Init(rgb, centre_, base_size_, scale_);
+    presence_ = PresenceTest(MakePresenceOptions(params_));
+    initialised_ = true;
+}
+
+RgbdbenchBox OtrTracker::CurrentBox() const {
+    const double w = base_size_.width * scale_, h = base_size_.height * scale_;
+    return RgbdbenchBox{centre_.x - w / 2, centre_.y - h / 2, w, h};
+}
+
+TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
+    if (!initialised_) throw std::logic_error("otr: update before init");
+    CheckFrame(frame);
+    const cv::Mat rgb = RgbView(frame), depth = DepthView(frame);
+
+    // Localisation at the last position and scale.
+    const Patch search = Cut(rgb, depth, centre_, scale_);
+    const cv::Mat response = WeightedResponse(FeatureSpectra(search), filter_, weights_);
+    const Peak peak = FindPeak(response);
+    const float step = g_.cell_px / g_.rescale * scale_;
+    cv::Point2f centre = centre_ + peak.displacement * step;
+    centre.x = std::clamp(centre.x, 0.0f, static_cast<float>(frame.width - 1));
+    centre.y = std::clamp(centre.y, 0.0f, static_cast<float>(frame.height - 1));
+
+    // Scale, then segmentation at the new estimate.
+    const float scale = std::clamp(scale_ * scale_estimator_.Estimate(rgb, centre, scale_),
+                                   min_scale_, max_scale_);
+    const float old_scale = scale_;
+    scale_ = scale;  // Cut uses scale_ for the box size
+    const Patch here = Cut(rgb, depth, centre, scale);
+    scale_ = old_scale;
+    const SegmentationResult seg = segmenter_.Segment(here.rgb, here.depth, here.box);
+
+    PresenceDecision decision;
+    if (params_.use_presence_test) decision = presence_.Decide(peak.value, seg.box_area_ratio);
+    TrackResult result;
+    if (decision.present) {
+        centre_ = centre;
+        scale_ = scale;
+        Learn(here, &seg, false);
+        segmenter_.Update(here.rgb, here.depth, here.box);
+        scale_estimator_.Update(rgb, centre_, scale_);
+        result = TrackResult::At(CurrentBox(), decision.q);
+    } else {
+        result = TrackResult::Absent(decision.q);
+    }
+    result.diagnostics = {{"peak_response", peak.value},
+                          {"q_t", decision.q},
+                          {"mask_area_ratio", seg.box_area_ratio},
+                          {"scale", scale}};
+    return result;
+}
+
+}  // namespace rgbdbench::otr

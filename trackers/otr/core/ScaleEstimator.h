@@ -1,0 +1,50 @@
+// DSST scale estimation (Danelljan et al., BMVC 2014) as CSR-DCF uses it: a 1D correlation
+// filter over a pyramid of the (unpadded) target patch at n scales, fHOG features per scale.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+namespace rgbdbench::otr {
+
+struct ScaleOptions {
+    int scales = 33;
+    float step = 1.02f;
+    float sigma_factor = 0.25f;  // label sigma = scales / sqrt(33) * sigma_factor (sqrt(33)/4)
+    float model_max_area_px = 512.0f;
+    float learning_rate = 0.025f;
+    float lambda = 0.01f;
+    int cell_px = 4;
+};
+
+class ScaleEstimator {
+public:
+    explicit ScaleEstimator(ScaleOptions options = {});
+
+    // Learns the model from image (CV_8UC3) around centre for a target of base_size_px at
+    // relative scale `scale`. Sets up the model size from base_size_px.
+    void Init(const cv::Mat& image, cv::Point2f centre, cv::Size2f base_size_px, float scale);
+    // The scale factor (relative to `scale`) that best explains image at centre: one of
+    // step^k, k = -(n-1)/2 .. (n-1)/2.
+    float Estimate(const cv::Mat& image, cv::Point2f centre, float scale) const;
+    // Blends a model learnt at (centre, scale) into the current one.
+    void Update(const cv::Mat& image, cv::Point2f centre, float scale);
+
+    const std::vector<float>& Factors() const { return factors_; }
+
+private:
+    // Rows = feature dimensions, cols = scales, CV_32F, Hann-windowed over scales.
+    cv::Mat Samples(const cv::Mat& image, cv::Point2f centre, float scale) const;
+    void Learn(const cv::Mat& samples, cv::Mat& num, cv::Mat& den) const;
+
+    ScaleOptions options_;
+    std::vector<float> factors_;
+    std::vector<float> window_;
+    cv::Mat label_fft_;       // 1 x scales, CV_32FC2
+    cv::Size2f base_size_px_;
+    cv::Size model_size_;
+    cv::Mat num_;             // dims x scales CV_32FC2
+    cv::Mat den_;             // 1 x scales CV_32F
+};
+
+}  // namespace rgbdbench::otr

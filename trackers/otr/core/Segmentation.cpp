@@ -1,0 +1,276 @@
+#include "Segmentation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+namespace rgbdbench::otr {
+
+namespace {
+
+void Normalise(std::vector<float>& h, float regulariser) {
+    const double sum = std::accumulate(h.begin(), h.end(), 0.0);
+    for (auto& v : h) v = (sum > 0 ? static_cast<float>(v / sum) : 0.0f) + regulariser;
+    const double again = std::accumulate(h.begin(), h.end(), 0.0);
+    for (auto& v : h) v = static_cast<float>(v / again);
+}
+
+void BlendInto(std::vector<float>& model, const std::vector<float>& sample, float rate) {
+    for (size_t i = 0; i < model.size(); ++i) model[i] = (1 - rate) * model[i] + rate * sample[i];
+}
+
+// Epanechnikov weight of (x, y) for box: 1 - r^2, r the box-normalised distance to its centre.
+float Epanechnikov(float x, float y, const cv::Rect2f& box) {
+    const float cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+    const float dx = (x - cx) / (box.width / 2), dy = (y - cy) / (box.height / 2);
+    return std::max(0.0f, 1.0f - dx * dx - dy * dy);
+}
+
+// Gaussian kernel of half-size h, sigma h/3, normalised to sum 1 without its centre; the centre
+// is then centre_weight.
+cv::Mat MrfKernel(int h, float centre_weight) {
+    cv::Mat k(2 * h + 1, 2 * h + 1, CV_32F);
+    const double s2 = std::pow(h / 3.0, 2);
+    for (int y = -h; y <= h; ++y)
+        for (int x = -h; x <= h; ++x)
+            k.at<float>(y + h, x + h) = static_cast<float>(std::exp(-(x * x + y * y) / (2 * s2)));
+    k.at<float>(h, h) = 0.0f;
+    k /= cv::sum(k)[0];
+    k.at<float>(h, h) = centre_weight;
+    return k;
+}
+
+void NormalisePair(cv::Mat& a, cv::Mat& b) {
+    cv::Mat s = a + b;
+    cv::divide(a, s, a);
+    cv::divide(b, s, b);
+}
+
+}  // namespace
+
+ColourDepthSegmenter::ColourDepthSegmenter(SegmentationOptions options) : options_(options) {
+    if (options_.color_bins < 1 || options_.color_bins > 64 || options_.depth_bins < 1 ||
+        options_.depth_bin_mm <= 0 || options_.area_px < 16)
+        throw std::invalid_argument("ColourDepthSegmenter: bad bin counts or area");
+}
+
+cv::Mat ColourDepthSegmenter::ColorBins(const cv::Mat& rgb) const {
+    cv::Mat hsv;
+    cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);  // H 0..179, S and V 0..255
+    const int n = options_.color_bins;
+    cv::Mat bins(rgb.size(), CV_32S);
+    for (int y = 0; y < hsv.rows; ++y) {
+        const uchar* p = hsv.ptr<uchar>(y);
+        int* b = bins.ptr<int>(y);
+        for (int x = 0; x < hsv.cols; ++x) {
+            const int h = std::min(n - 1, p[3 * x] * n / 180);
+            const int s = p[3 * x + 1] * n / 256, v = p[3 * x + 2] * n / 256;
+            b[x] = h + n * (s + n * v);
+        }
+    }
+    return bins;
+}
+
+ColourDepthSegmenter::Histograms ColourDepthSegmenter::Extract(const cv::Mat& rgb,
+                                                               const cv::Mat& depth,
+                                                               const cv::Rect2f& box,
+                                                               int depth_peak_bin) const {
+    const int nc = options_.color_bins * options_.color_bins * options_.color_bins;
+    Histograms h;
+    h.color_fg.assign(nc, 0.0f);
+    h.color_bg.assign(nc, 0.0f);
+    h.depth_fg.assign(options_.depth_bins, 0.0f);
+    h.depth_bg.assign(options_.depth_bins, 0.0f);
+    const cv::Mat bins = ColorBins(rgb);
+    const bool with_depth = !depth.empty();
+    for (int y = 0; y < rgb.rows; ++y) {
+        const int* b = bins.ptr<int>(y);
+        const uint16_t* d = with_depth ? depth.ptr<uint16_t>(y) : nullptr;
+        for (int x = 0; x < rgb.cols; ++x) {
+            const bool inside = box.contains(cv::Point2f(x + 0.5f, y + 0.5f));
+            const float w = inside ? Epanechnikov(x + 0.5f, y + 0.5f, box) : 0.0f;
+            if (inside) h.color_fg[b[x]] += w;
+            else h.color_bg[b[x]] += 1.0f;
+            // Missing depth goes into no bin at all (never into bin 0).
+            if (d != nullptr && d[x] >= options_.depth_min_mm) {
+                const int db = std::min(options_.depth_bins - 1,
+                                        static_cast<int>(d[x] / options_.depth_bin_mm));
+                if (inside) h.depth_fg[db] += w;
+                else h.depth_bg[db] += 1.0f;
+            }
+        }
+    }
+    if (with_depth) {
+        // Keep the foreground depth histogram to the mode near the previous foreground peak.
+        const int peak = depth_peak_bin >= 0
+                             ? depth_peak_bin
+                             : static_cast<int>(std::max_element(h.depth_fg.begin(),
+                                                                 h.depth_fg.end()) -
+                                                h.depth_fg.begin());
+        const float s = options_.depth_fg_window_sigma_bins;
+        for (int i = 0; i < options_.depth_bins; ++i)
+            h.depth_fg[i] *= std::exp(-0.5f * (i - peak) * (i - peak) / (s * s));
+    }
+    const float reg = options_.histogram_regulariser;
+    Normalise(h.color_fg, reg);
+    Normalise(h.color_bg, reg);
+    Normalise(h.depth_fg, reg);
+    Normalise(h.depth_bg, reg);
+    return h;
+}
+
+void ColourDepthSegmenter::Init(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box) {
+    Histograms h = Extract(rgb, depth, box, -1);
+    color_fg_ = std::move(h.color_fg);
+    color_bg_ = std::move(h.color_bg);
+    depth_fg_ = std::move(h.depth_fg);
+    depth_bg_ = std::move(h.depth_bg);
+    has_depth_model_ = !depth.empty();
+}
+
+void ColourDepthSegmenter::Update(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box) {
+    if (color_fg_.empty()) throw std::logic_error("ColourDepthSegmenter::Update before Init");
+    const int peak = has_depth_model_
+                         ? static_cast<int>(std::max_element(depth_fg_.begin(), depth_fg_.end()) -
+                                            depth_fg_.begin())
+                         : -1;
+    Histograms h = Extract(rgb, depth, box, peak);
+    BlendInto(color_fg_, h.color_fg, options_.color_learning_rate);
+    BlendInto(color_bg_, h.color_bg, options_.color_learning_rate);
+    if (!depth.empty()) {
+        if (has_depth_model_) {
+            BlendInto(depth_fg_, h.depth_fg, options_.depth_fg_learning_rate);
+            BlendInto(depth_bg_, h.depth_bg, options_.depth_bg_learning_rate);
+        } else {
+            depth_fg_ = h.depth_fg;
+            depth_bg_ = h.depth_bg;
+            has_depth_model_ = true;
+        }
+    }
+}
+
+cv::Mat ColourDepthSegmenter::DepthPrior(const cv::Mat& depth) const {
+    if (depth.empty() || !options_.use_depth || !has_depth_model_)
+        return cv::Mat(depth.empty() ? cv::Size(1, 1) : depth.size(), CV_32F, cv::Scalar(0.5));
+    cv::Mat p(depth.size(), CV_32F);
+    for (int y = 0; y < depth.rows; ++y) {
+        const uint16_t* d = depth.ptr<uint16_t>(y);
+        float* q = p.ptr<float>(y);
+        for (int x = 0; x < depth.cols; ++x) {
+            if (d[x] < options_.depth_min_mm) {
+                q[x] = 0.0f;
+                continue;
+            }
+            const int b = std::min(options_.depth_bins - 1,
+                                   static_cast<int>(d[x] / options_.depth_bin_mm));
+            q[x] = depth_fg_[b] / (depth_fg_[b] + depth_bg_[b]);
+        }
+    }
+    return p;
+}
+
+cv::Mat ColourDepthSegmenter::LocationPrior(cv::Size size, const cv::Rect2f& box) const {
+    cv::Mat p(size, CV_32F);
+    for (int y = 0; y < size.height; ++y)
+        for (int x = 0; x < size.width; ++x)
+            p.at<float>(y, x) =
+                std::clamp(Epanechnikov(x + 0.5f, y + 0.5f, box), options_.location_prior_min,
+                           options_.location_prior_max);
+    return p;
+}
+
+SegmentationResult ColourDepthSegmenter::Segment(const cv::Mat& rgb, const cv::Mat& depth,
+                                                 const cv::Rect2f& box) const {
+    if (color_fg_.empty()) throw std::logic_error("ColourDepthSegmenter::Segment before Init");
+    // Work on a copy of about area_px pixels.
+    const double factor =
+        std::min(1.0, std::sqrt(options_.area_px / (static_cast<double>(rgb.cols) * rgb.rows)));
+    const cv::Size small(std::max(4, static_cast<int>(rgb.cols * factor)),
+                         std::max(4, static_cast<int>(rgb.rows * factor)));
+    const float fx = static_cast<float>(small.width) / rgb.cols;
+    const float fy = static_cast<float>(small.height) / rgb.rows;
+    const cv::Rect2f sbox(box.x * fx, box.y * fy, box.width * fx, box.height * fy);
+    cv::Mat srgb, sdepth;
+    cv::resize(rgb, srgb, small, 0, 0, cv::INTER_AREA);
+    if (!depth.empty()) cv::resize(depth, sdepth, small, 0, 0, cv::INTER_NEAREST);
+
+    const cv::Mat loc = LocationPrior(small, sbox);
+    cv::Mat prior_o = loc.clone(), prior_b = 1.0f - loc;
+    if (!sdepth.empty() && options_.use_depth && has_depth_model_) {
+        const cv::Mat pd = DepthPrior(sdepth);
+        prior_o = pd.mul(loc);
+        prior_b = (1.0f - pd).mul(1.0f - loc);
+    }
+    const float tiny = std::numeric_limits<float>::epsilon();
+    prior_o += tiny;
+    prior_b += tiny;
+    NormalisePair(prior_o, prior_b);
+
+    // Colour likelihoods and their Bayes posterior.
+    const cv::Mat bins = ColorBins(srgb);
+    cv::Mat like_o(small, CV_32F), like_b(small, CV_32F);
+    for (int y = 0; y < small.height; ++y)
+        for (int x = 0; x < small.width; ++x) {
+            const int b = bins.at<int>(y, x);
+            like_o.at<float>(y, x) = color_fg_[b] * prior_o.at<float>(y, x);
+            like_b.at<float>(y, x) = color_bg_[b] * prior_b.at<float>(y, x);
+        }
+    cv::Mat prob_o = like_o + tiny, prob_b = like_b + tiny;
+    NormalisePair(prob_o, prob_b);
+
+    // Kristan et al.: alternate smoothing of the priors and of the posteriors.
+    const int hsize = std::max(1, static_cast<int>(std::lround(small.width * 3.0 / 50.0)));
+    const cv::Mat lambda = MrfKernel(hsize, 0.0f), lambda2 = MrfKernel(hsize, 1.0f);
+    cv::Mat s_o, s_b, ssum_o, ssum_b, q_o, q_b, qsum_o, qsum_b, log_o, log_b;
+    double log_like = std::numeric_limits<double>::max();
+    for (int it = 0; it < options_.mrf_max_iterations; ++it) {
+        const cv::Mat p_io = prior_o.mul(prob_o) + tiny, p_ib = prior_b.mul(prob_b) + tiny;
+        cv::filter2D(prior_o, s_o, -1, lambda, cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
+        cv::filter2D(prior_b, s_b, -1, lambda, cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
+        s_o = s_o.mul(prior_o);
+        s_b = s_b.mul(prior_b);
+        NormalisePair(s_o, s_b);
+        cv::filter2D(s_o, ssum_o, -1, lambda2, cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
+        cv::filter2D(s_b, ssum_b, -1, lambda2, cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
+        cv::filter2D(p_io, q_o, -1, lambda, cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
+        cv::filter2D(p_ib, q_b, -1, lambda, cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
+        q_o = q_o.mul(p_io);
+        q_b = q_b.mul(p_ib);
+        NormalisePair(q_o, q_b);
+        cv::filter2D(q_o, qsum_o, -1, lambda2, cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
+        cv::filter2D(q_b, qsum_b, -1, lambda2, cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
+        prior_o = (qsum_o + ssum_o) * 0.25f;
+        prior_b = (qsum_b + ssum_b) * 0.25f;
+        NormalisePair(prior_o, prior_b);
+        cv::log(qsum_o + tiny, log_o);
+        cv::log(qsum_b + tiny, log_b);
+        const double ll = -cv::sum(log_o + log_b)[0] / (2.0 * small.area());
+        if (std::abs(log_like - ll) < options_.mrf_convergence) break;
+        log_like = ll;
+    }
+    cv::Mat fg = qsum_o.clone();
+    NormalisePair(fg, qsum_b);
+    SegmentationResult result;
+    cv::resize(fg, result.foreground, rgb.size(), 0, 0, cv::INTER_LINEAR);
+    if (!depth.empty() && options_.use_depth && has_depth_model_)  // missing depth: never target
+        result.foreground.setTo(0.0f, depth < options_.depth_min_mm);
+    double maxv = 0.0;
+    cv::minMaxLoc(result.foreground, nullptr, &maxv);
+    result.mask = result.foreground > 0.5 * maxv;
+    result.mask /= 255;
+    if (maxv <= 0) result.mask.setTo(0);
+    const cv::Rect ibox = cv::Rect(cv::Point(static_cast<int>(std::floor(box.x)),
+                                             static_cast<int>(std::floor(box.y))),
+                                   cv::Point(static_cast<int>(std::ceil(box.br().x)),
+                                             static_cast<int>(std::ceil(box.br().y)))) &
+                          cv::Rect(0, 0, rgb.cols, rgb.rows);
+    const double area = std::max(1.0f, box.area());
+    result.box_area_ratio =
+        ibox.area() > 0 ? static_cast<float>(cv::countNonZero(result.mask(ibox)) / area) : 0.0f;
+    return result;
+}
+
+}  // namespace rgbdbench::otr

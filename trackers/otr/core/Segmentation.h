@@ -1,0 +1,73 @@
+// Colour + depth segmentation of the target in its patch (CSR-rgbd++, Kart et al., ECCVW 2018,
+// on CSR-DCF's segmentation): HSV histograms of foreground (the box, Epanechnikov-weighted) and
+// background (the rest of the patch), a depth prior from 1D depth histograms, a location prior
+// from the box, and Kristan et al.'s (ACCV 2014) MRF regularisation of the posteriors.
+//
+// Everything here is in patch coordinates: rgb CV_8UC3 (R,G,B), depth CV_16UC1 in mm of the
+// same size (0 = missing) or empty, box the target box inside the patch.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+namespace rgbdbench::otr {
+
+struct SegmentationOptions {
+    int color_bins = 8;                  // per HSV channel (8^3 = 512 bins)
+    float color_learning_rate = 0.04f;
+    bool use_depth = true;               // depth prior (when the frame has depth)
+    int depth_bins = 101;                // of depth_bin_mm each, from 0 mm
+    float depth_bin_mm = 100.0f;
+    float depth_min_mm = 100.0f;         // depth below this is missing: never foreground
+    float depth_fg_window_sigma_bins = 3.3f;  // Gaussian around the previous foreground peak
+    float depth_fg_learning_rate = 0.15f;
+    float depth_bg_learning_rate = 0.15f;
+    float histogram_regulariser = 1e-4f;      // added to every normalised bin
+    float location_prior_min = 0.5f;
+    float location_prior_max = 0.9f;
+    float area_px = 1000.0f;             // the MRF runs on the patch resized to about this area
+    int mrf_max_iterations = 50;
+    float mrf_convergence = 0.1f;        // stop when the mean log-likelihood changes less
+};
+
+struct SegmentationResult {
+    cv::Mat mask;              // CV_8U, patch size, 1 = target
+    cv::Mat foreground;        // CV_32F, patch size, MRF foreground probability
+    float box_area_ratio = 0;  // mask pixels inside the box / box area
+};
+
+class ColourDepthSegmenter {
+public:
+    explicit ColourDepthSegmenter(SegmentationOptions options = {});
+
+    // Builds the histograms from scratch.
+    void Init(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box);
+    // Segments the patch with the current histograms.
+    SegmentationResult Segment(const cv::Mat& rgb, const cv::Mat& depth,
+                               const cv::Rect2f& box) const;
+    // Blends histograms extracted at box into the model (learning rates above).
+    void Update(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box);
+
+    // Per-pixel p_d = h_fg / (h_fg + h_bg) of the patch's depth (CV_32F, patch size); 0 where
+    // depth is missing. Empty depth or use_depth off: 0.5 everywhere.
+    cv::Mat DepthPrior(const cv::Mat& depth) const;
+    // Epanechnikov kernel over box, normalised to max 1, clipped to [min, max] (CV_32F).
+    cv::Mat LocationPrior(cv::Size size, const cv::Rect2f& box) const;
+
+    const std::vector<float>& DepthForeground() const { return depth_fg_; }
+    const std::vector<float>& DepthBackground() const { return depth_bg_; }
+
+private:
+    struct Histograms {
+        std::vector<float> color_fg, color_bg, depth_fg, depth_bg;
+    };
+    Histograms Extract(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box,
+                       int depth_peak_bin) const;
+    cv::Mat ColorBins(const cv::Mat& rgb) const;  // CV_32S bin index per pixel
+
+    SegmentationOptions options_;
+    std::vector<float> color_fg_, color_bg_, depth_fg_, depth_bg_;
+    bool has_depth_model_ = false;
+};
+
+}  // namespace rgbdbench::otr
