@@ -13,6 +13,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(RGBDBENCH_BUILD_TESTS "Build the tests" ON)
+option(RGBDBENCH_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 
 # The CLI lands at build/rgbdbench, plugins in build/plugins/ (the CLI looks there by default).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -39,6 +40,10 @@ if(RGBDBENCH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(RGBDBENCH_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 include(cmake/Install.cmake)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 #include "harness/common/Error.h"
 
@@ -90,10 +91,9 @@ metrics::MaybeBox ParseBoxLine(const std::string& line, const BoxFileOptions& op
     return box;
 }
 
-std::vector<metrics::MaybeBox> ReadBoxFile(const std::filesystem::path& path,
-                                           const BoxFileOptions& options) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(path.string() + ": cannot open box file");
+std::vector<metrics::MaybeBox> ReadBoxText(const std::string& text, const BoxFileOptions& options,
+                                           const std::string& where) {
+    std::istringstream in(text);
     std::vector<metrics::MaybeBox> boxes;
     std::string line;
     int line_number = 0;
@@ -105,14 +105,22 @@ std::vector<metrics::MaybeBox> ReadBoxFile(const std::filesystem::path& path,
             continue;
         }
         if (blank_run_start != 0)
-            throw Error(path.string() + ":" + std::to_string(blank_run_start) +
+            throw Error(where + ":" + std::to_string(blank_run_start) +
                         ": empty line inside the file (every frame needs a line; use NaN,NaN,NaN,NaN "
                         "for an absent target)");
-        boxes.push_back(
-            ParseBoxLine(line, options, path.string() + ":" + std::to_string(line_number)));
+        boxes.push_back(ParseBoxLine(line, options, where + ":" + std::to_string(line_number)));
     }
-    if (boxes.empty()) throw Error(path.string() + ": no boxes in file");
+    if (boxes.empty()) throw Error(where + ": no boxes in file");
     return boxes;
+}
+
+std::vector<metrics::MaybeBox> ReadBoxFile(const std::filesystem::path& path,
+                                           const BoxFileOptions& options) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(path.string() + ": cannot open box file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return ReadBoxText(text.str(), options, path.string());
 }
 
 }  // namespace rgbdbench::harness

@@ -27,6 +27,10 @@ struct BoxFileOptions {
 std::vector<metrics::MaybeBox> ReadBoxFile(const std::filesystem::path& path,
                                            const BoxFileOptions& options = {});
 
+// The same for text already in memory; `where` names its source in messages ("<file>:<line>").
+std::vector<metrics::MaybeBox> ReadBoxText(const std::string& text, const BoxFileOptions& options,
+                                           const std::string& where);
+
 // Parses one line (exposed for tests and fuzzing); `where` prefixes error messages.
 metrics::MaybeBox ParseBoxLine(const std::string& line, const BoxFileOptions& options,
                                const std::string& where);

@@ -1,6 +1,7 @@
 #include "harness/dataset/PtbDataset.h"
 
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "harness/common/Error.h"
@@ -16,44 +17,66 @@ bool IsPtbSequence(const fs::path& folder) { return fs::is_regular_file(folder /
 
 namespace {
 
-const json& RequireKey(const json& doc, const char* key, const fs::path& file) {
-    if (!doc.contains(key)) throw Error(file.string() + ": missing key '" + key + "'");
+const json& RequireKey(const json& doc, const char* key, const std::string& file) {
+    if (!doc.contains(key)) throw Error(file + ": missing key '" + key + "'");
     return doc[key];
 }
 
-std::vector<long long> ReadIntegerArray(const json& doc, const char* key, const fs::path& file,
+std::vector<long long> ReadIntegerArray(const json& doc, const char* key, const std::string& file,
                                         size_t needed) {
     const json& array = RequireKey(doc, key, file);
-    if (!array.is_array()) throw Error(file.string() + ": '" + key + "' is not an array");
+    if (!array.is_array()) throw Error(file + ": '" + key + "' is not an array");
     if (array.size() < needed)
-        throw Error(file.string() + ": '" + key + "' has " + std::to_string(array.size()) +
+        throw Error(file + ": '" + key + "' has " + std::to_string(array.size()) +
                     " entries but length is " + std::to_string(needed));
     std::vector<long long> values;
     values.reserve(needed);
     for (size_t i = 0; i < needed; ++i) {
         if (!array[i].is_number_integer())
-            throw Error(file.string() + ": " + key + "[" + std::to_string(i) +
+            throw Error(file + ": " + key + "[" + std::to_string(i) +
                         "] is not an integer");
         values.push_back(array[i].get<long long>());
     }
     return values;
 }
 
-Intrinsics ReadIntrinsics(const json& doc, const fs::path& file) {
+Intrinsics ReadIntrinsics(const json& doc, const std::string& file) {
     const json& k = RequireKey(doc, "K", file);
     auto at = [&](int r, int c) -> double {
         if (!k.is_array() || k.size() != 3 || !k[r].is_array() || k[r].size() != 3 ||
             !k[r][c].is_number())
-            throw Error(file.string() + ": 'K' must be a 3x3 array of numbers");
+            throw Error(file + ": 'K' must be a 3x3 array of numbers");
         return k[r][c].get<double>();
     };
     Intrinsics intrinsics{at(0, 0), at(1, 1), at(0, 2), at(1, 2)};
     if (!(intrinsics.fx > 0) || !(intrinsics.fy > 0))
-        throw Error(file.string() + ": 'K' has non-positive focal lengths");
+        throw Error(file + ": 'K' has non-positive focal lengths");
     return intrinsics;
 }
 
 }  // namespace
+
+PtbFrameList ParsePtbFramesJson(const std::string& text, const std::string& where) {
+    json doc;
+    try {
+        doc = json::parse(text);
+    } catch (const json::parse_error& e) {
+        throw Error(where + ": not valid JSON: " + e.what());
+    }
+    if (!doc.is_object()) throw Error(where + ": expected a JSON object");
+    const json& length_value = RequireKey(doc, "length", where);
+    if (!length_value.is_number_integer() || length_value.get<long long>() < 1 ||
+        length_value.get<long long>() > 10000000)
+        throw Error(where + ": 'length' must be a positive integer (at most 10^7)");
+    const size_t length = length_value.get<size_t>();
+    PtbFrameList list;
+    list.image_timestamp = ReadIntegerArray(doc, "imageTimestamp", where, length);
+    list.image_id = ReadIntegerArray(doc, "imageFrameID", where, length);
+    list.depth_timestamp = ReadIntegerArray(doc, "depthTimestamp", where, length);
+    list.depth_id = ReadIntegerArray(doc, "depthFrameID", where, length);
+    list.intrinsics = ReadIntrinsics(doc, where);
+    return list;
+}
 
 Sequence LoadPtbSequence(const fs::path& folder, const DatasetOptions& options) {
     Sequence sequence;
@@ -63,24 +86,13 @@ Sequence LoadPtbSequence(const fs::path& folder, const DatasetOptions& options) 
     sequence.root = folder;
 
     const fs::path frames_file = folder / "frames.json";
-    std::ifstream in(frames_file);
+    std::ifstream in(frames_file, std::ios::binary);
     if (!in) throw Error(frames_file.string() + ": cannot open");
-    json doc;
-    try {
-        doc = json::parse(in);
-    } catch (const json::parse_error& e) {
-        throw Error(frames_file.string() + ": not valid JSON: " + e.what());
-    }
-    if (!doc.is_object()) throw Error(frames_file.string() + ": expected a JSON object");
-    const json& length_value = RequireKey(doc, "length", frames_file);
-    if (!length_value.is_number_integer() || length_value.get<long long>() < 1)
-        throw Error(frames_file.string() + ": 'length' must be a positive integer");
-    const size_t length = length_value.get<size_t>();
-    const auto image_ts = ReadIntegerArray(doc, "imageTimestamp", frames_file, length);
-    const auto image_id = ReadIntegerArray(doc, "imageFrameID", frames_file, length);
-    const auto depth_ts = ReadIntegerArray(doc, "depthTimestamp", frames_file, length);
-    const auto depth_id = ReadIntegerArray(doc, "depthFrameID", frames_file, length);
-    sequence.intrinsics = options.intrinsics ? *options.intrinsics : ReadIntrinsics(doc, frames_file);
+    std::ostringstream text;
+    text << in.rdbuf();
+    const PtbFrameList list = ParsePtbFramesJson(text.str(), frames_file.string());
+    const size_t length = list.image_id.size();
+    sequence.intrinsics = options.intrinsics ? *options.intrinsics : list.intrinsics;
 
     fs::path depth_folder;
     switch (options.depth) {
@@ -102,9 +114,10 @@ Sequence LoadPtbSequence(const fs::path& folder, const DatasetOptions& options) 
     for (size_t i = 0; i < length; ++i) {
         FramePaths& paths = sequence.frames[i];
         paths.rgb = folder / "rgb" /
-                    ("r-" + std::to_string(image_ts[i]) + "-" + std::to_string(image_id[i]) + ".png");
-        paths.depth = depth_folder / ("d-" + std::to_string(depth_ts[i]) + "-" +
-                                      std::to_string(depth_id[i]) + ".png");
+                    ("r-" + std::to_string(list.image_timestamp[i]) + "-" +
+                     std::to_string(list.image_id[i]) + ".png");
+        paths.depth = depth_folder / ("d-" + std::to_string(list.depth_timestamp[i]) + "-" +
+                                      std::to_string(list.depth_id[i]) + ".png");
         for (const fs::path* p : {&paths.rgb, &paths.depth})
             if (!fs::is_regular_file(*p))
                 throw Error(p->string() + ": missing (frame " + std::to_string(i + 1) +

@@ -1,0 +1,21 @@
+// Our job result files and run manifests (JobResultFromJson, RunManifestFromJson).
+#include <nlohmann/json.hpp>
+
+#include "FuzzTarget.h"
+#include "harness/results/JobResult.h"
+#include "harness/results/RunManifest.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    using namespace rgbdbench::harness;
+    return rgbdbench::fuzz::RunParser(data, size, [](const std::string& text) {
+        const nlohmann::json document = nlohmann::json::parse(text, nullptr, false);
+        if (document.is_discarded()) return;
+        try {
+            const JobResult job = JobResultFromJson(document, "job.json");
+            if (job.confidence.size() != job.boxes.size() || job.time_s.size() != job.boxes.size())
+                __builtin_trap();
+        } catch (const Error&) {
+        }
+        RunManifestFromJson(document, "manifest.json");
+    });
+}
