@@ -8,13 +8,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
+mkdir -p build-fuzz
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g -O1"
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRGBDBENCH_FUZZ=ON \
   -DRGBDBENCH_BUILD_TESTS=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > build-fuzz.log
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > build-fuzz/configure.log
 targets=(FuzzBoxText:box_text FuzzFramesJson:frames_json FuzzResultJson:result_json FuzzExperimentConfig:experiment_config)
-cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]%%:*}" >> build-fuzz.log
+cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]%%:*}" >> build-fuzz/configure.log
 status=0
 for entry in "${targets[@]}"; do
   target=${entry%%:*}; seeds=tests/fuzz/corpus/${entry##*:}

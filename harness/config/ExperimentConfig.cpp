@@ -1,9 +1,11 @@
 #include "harness/config/ExperimentConfig.h"
 
+#include <algorithm>
 #include <fstream>
 
 #include "harness/common/Error.h"
 #include "harness/config/JsonReader.h"
+#include "harness/synth/SuiteWriter.h"
 #include "metrics/MetricProfile.h"
 
 namespace rgbdbench::harness {
@@ -80,6 +82,24 @@ DatasetConfig ReadDataset(JsonObjectReader reader, const fs::path& base, const s
     }
     if (reader.Has("intrinsics")) o.intrinsics = ReadIntrinsics(reader.Object("intrinsics"));
     else reader.OptionalValue("intrinsics");
+    if (reader.Has("synthesize")) {
+        JsonObjectReader synth = reader.Object("synthesize");
+        SynthesisConfig s;
+        s.suite = synth.Optional<std::string>("suite", s.suite);
+        const std::vector<std::string> suites = synth::SuiteNames();
+        if (std::find(suites.begin(), suites.end(), s.suite) == suites.end()) {
+            std::string known;
+            for (const std::string& name : suites) known += (known.empty() ? "" : ", ") + name;
+            throw Error(synth.ErrorPrefix("suite") + "'" + s.suite + "' is not one of: " + known);
+        }
+        const int seed = synth.Optional<int>("seed", static_cast<int>(s.seed));
+        if (seed < 0) throw Error(synth.ErrorPrefix("seed") + "must be >= 0");
+        s.seed = static_cast<uint32_t>(seed);
+        synth.Finish();
+        config.synthesize = s;
+    } else {
+        reader.OptionalValue("synthesize");
+    }
     reader.Finish();
     return config;
 }
@@ -174,13 +194,24 @@ void CheckDatasetFolders(const DatasetConfig& dataset) {
         throw Error(dataset.where + ".categories: " + o.categories_file.string() + " does not exist");
 }
 
+bool PrepareSynthesizedDataset(const DatasetConfig& dataset, std::ostream& log) {
+    if (!dataset.synthesize) return false;
+    synth::SynthParams params;
+    params.seed = dataset.synthesize->seed;
+    try {
+        return synth::EnsureSynthesizedSuite(dataset.options.path, dataset.synthesize->suite, params, log);
+    } catch (const std::exception& e) {
+        throw Error(dataset.where + ".synthesize: " + e.what());
+    }
+}
+
 ExperimentConfig ReadExperimentConfig(const fs::path& file) {
     std::ifstream in(file);
     if (!in) throw Error(file.string() + ": cannot open config");
     json document;
     try {
         document = json::parse(in);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
         throw Error(file.string() + ": not valid JSON: " + e.what());
     }
     return ParseExperimentConfig(document, file);

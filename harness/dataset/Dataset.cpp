@@ -42,7 +42,7 @@ std::map<std::string, std::vector<std::string>> ReadCategories(const fs::path& f
     nlohmann::json doc;
     try {
         doc = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
         throw Error(file.string() + ": not valid JSON: " + e.what());
     }
     if (!doc.is_object())

@@ -60,7 +60,7 @@ PtbFrameList ParsePtbFramesJson(const std::string& text, const std::string& wher
     json doc;
     try {
         doc = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
         throw Error(where + ": not valid JSON: " + e.what());
     }
     if (!doc.is_object()) throw Error(where + ": expected a JSON object");

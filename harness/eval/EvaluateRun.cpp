@@ -194,7 +194,7 @@ std::vector<metrics::MaybeBox> ReadTrackerFile(const fs::path& tracker_folder,
         nlohmann::json document;
         try {
             document = nlohmann::json::parse(in);
-        } catch (const nlohmann::json::parse_error& e) {
+        } catch (const nlohmann::json::exception& e) {
             throw Error(ours.string() + ": not valid JSON: " + e.what());
         }
         JobResult job = JobResultFromJson(document, ours.string());

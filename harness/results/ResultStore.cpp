@@ -18,7 +18,7 @@ json ReadJsonFile(const fs::path& path) {
     if (!in) throw Error(path.string() + ": cannot open");
     try {
         return json::parse(in);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
         throw Error(path.string() + ": not valid JSON: " + e.what());
     }
 }

@@ -84,6 +84,10 @@ TEST(PtbDataset, FramesJsonProblemsAreNamed) {
     EXPECT_NE(LoadError(folder).find("frames.json: missing key 'imageTimestamp'"), std::string::npos);
     WriteText(folder / "frames.json", "{\"length\": 12, ");
     EXPECT_NE(LoadError(folder).find("frames.json: not valid JSON"), std::string::npos);
+    // Found by FuzzFramesJson: a number too large for a double is an out_of_range, not a
+    // parse_error, inside the JSON library.
+    WriteText(folder / "frames.json", "{\"K\": 1E100082111111111111111111111111]");
+    EXPECT_NE(LoadError(folder).find("frames.json: not valid JSON"), std::string::npos);
     WriteText(folder / "frames.json",
               "{\"length\": 3, \"K\": [[1,0,0],[0,1,0],[0,0,1]], \"imageTimestamp\": [0,1], "
               "\"imageFrameID\": [1,2,3], \"depthTimestamp\": [0,1,2], \"depthFrameID\": [1,2,3]}");
