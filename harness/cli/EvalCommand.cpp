@@ -15,6 +15,8 @@ struct EvalOptions {
     std::filesystem::path ground_truth;
     std::vector<std::string> profiles;
     std::string result_format;
+    std::string gt_format = "xywh";
+    std::string gt_note;
     bool json = false;
 };
 
@@ -36,6 +38,13 @@ Action AddEvalCommand(CLI::App& app) {
                    "Box format of tracker files with --gt: xywh or x1y1x2y2 (default: x1y1x2y2 "
                    "for the ptb profile, else xywh)")
         ->check(CLI::IsMember({"xywh", "x1y1x2y2"}));
+    app.add_option("--gt-format", o->gt_format,
+                   "Box format of the --gt files: xywh (default) or x1y1x2y2 (e.g. a reference "
+                   "tracker's PTB-format output used as ground truth)")
+        ->check(CLI::IsMember({"xywh", "x1y1x2y2"}));
+    app.add_option("--gt-note", o->gt_note,
+                   "Say under every table what the --gt boxes are when they are not annotations "
+                   "(e.g. \"DAL's published boxes\")");
     app.add_flag("--json", o->json, "Print the numbers as JSON instead of tables");
     return [o] {
         harness::ExperimentEvaluation evaluation;
@@ -48,6 +57,9 @@ Action AddEvalCommand(CLI::App& app) {
             options.ground_truth = o->ground_truth;
             options.results = o->results;
             options.profiles = o->profiles;
+            options.ground_truth_format =
+                o->gt_format == "xywh" ? harness::BoxFormat::kXYWH : harness::BoxFormat::kX1Y1X2Y2;
+            options.ground_truth_note = o->gt_note;
             if (!o->result_format.empty())
                 options.result_format = o->result_format == "xywh" ? harness::BoxFormat::kXYWH
                                                                    : harness::BoxFormat::kX1Y1X2Y2;

@@ -160,7 +160,7 @@ struct GroundTruthSequence {
 };
 
 // A folder of GT_<seq>.txt / <seq>.txt files, or any dataset folder LoadDataset reads.
-std::vector<GroundTruthSequence> ReadGroundTruth(const fs::path& folder) {
+std::vector<GroundTruthSequence> ReadGroundTruth(const fs::path& folder, BoxFormat format) {
     if (!fs::is_directory(folder)) throw Error(folder.string() + ": ground-truth folder does not exist");
     std::vector<GroundTruthSequence> sequences;
     std::vector<fs::path> files;
@@ -171,7 +171,9 @@ std::vector<GroundTruthSequence> ReadGroundTruth(const fs::path& folder) {
         for (const auto& file : files) {
             std::string name = file.stem().string();
             if (name.rfind("GT_", 0) == 0) name = name.substr(3);
-            sequences.push_back({name, ReadBoxFile(file), {}});
+            BoxFileOptions options;
+            options.format = format;
+            sequences.push_back({name, ReadBoxFile(file, options), {}});
         }
         return sequences;
     }
@@ -216,7 +218,7 @@ std::vector<metrics::MaybeBox> ReadTrackerFile(const fs::path& tracker_folder,
 ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
     const auto profiles = ResolveProfiles(options.profiles);
     if (profiles.empty()) throw Error("--profile: give at least one metric profile");
-    const auto ground_truth = ReadGroundTruth(options.ground_truth);
+    const auto ground_truth = ReadGroundTruth(options.ground_truth, options.ground_truth_format);
     if (!fs::is_directory(options.results))
         throw Error(options.results.string() + ": results folder does not exist");
     std::vector<fs::path> trackers;
@@ -238,6 +240,7 @@ ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
                                      Plural(ground_truth.size(), "sequence") + ", " +
                                      Plural(frames, "frame") + ")";
     evaluation.categories = OrderCategories(categories);
+    evaluation.ground_truth_note = options.ground_truth_note;
 
     std::set<std::string> truncated;  // tracker/sequence whose file had rows past the last frame
     // Formats may differ per profile (ptb defaults to x1,y1,x2,y2), so read per profile.

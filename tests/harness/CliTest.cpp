@@ -67,6 +67,21 @@ TEST(Cli, PrintsTheTableForHumans) {
     EXPECT_NE(out.text.find("0.494"), std::string::npos) << out.text;
 }
 
+// shared/data/README.md: DAL and DIMP agree on bag1 at mean IoU 0.92 (both x1,y1,x2,y2 files).
+TEST(Cli, EvalWithAReferenceTrackerAsGroundTruth) {
+    const fs::path data = testing::SharedDataDir();
+    if (data.empty() || !fs::is_directory(data / "ptb" / "results" / "DAL"))
+        GTEST_SKIP() << "../shared/data/ptb/results not present";
+    const Output out = Cli("eval --profile ptb --gt " + (data / "ptb" / "results" / "DAL").string() +
+                               " --gt-format x1y1x2y2 --gt-note reference --results " +
+                               (data / "ptb" / "results").string() + " --json",
+                           false);
+    ASSERT_EQ(out.exit_code, 0) << out.text;
+    const auto json = nlohmann::json::parse(out.text);
+    EXPECT_NEAR(json.at("trackers").at("DIMP").at("average_overlap").get<double>(), 0.92, 0.005);
+    EXPECT_DOUBLE_EQ(json.at("trackers").at("DAL").at("average_overlap").get<double>(), 1.0);
+}
+
 TEST(Cli, BadConfigIsOneClearLine) {
     testing::TemporaryFolder dir("cli");
     testing::WriteText(dir.Path() / "c.json",
