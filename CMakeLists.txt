@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(RGBDBENCH_BUILD_TESTS "Build the tests" ON)
 option(RGBDBENCH_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
+option(RGBDBENCH_BUILD_BENCH "Build the Google Benchmark timings in bench/ (not run by ctest)" ON)
 
 # The CLI lands at build/rgbdbench, plugins in build/plugins/ (the CLI looks there by default).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -40,6 +41,10 @@ if(RGBDBENCH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(RGBDBENCH_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()
 
 if(RGBDBENCH_FUZZ)

@@ -62,6 +62,8 @@ const ParameterTable<P>& Table() {
          "mask/box below: area cue"},
         {"presence_lost_needs_both_cues", &P::presence_lost_needs_both_cues,
          "lost only when both cues fire"},
+        {"redetection_growth", &P::redetection_growth, "search region growth per lost frame"},
+        {"redetection_max_factor", &P::redetection_max_factor, "largest search region factor"},
     });
     return table;
 }
@@ -115,6 +117,8 @@ OtrParameters ParseOtrParameters(const std::string& json) {
     t.Require(p.presence_history_frames >= 1, "presence_history_frames", ">= 1");
     t.Require(p.presence_ratio_threshold >= 0, "presence_ratio_threshold", ">= 0");
     t.Require(p.presence_area_ratio_threshold >= 0, "presence_area_ratio_threshold", ">= 0");
+    t.Require(p.redetection_growth >= 1, "redetection_growth", ">= 1");
+    t.Require(p.redetection_max_factor >= 1, "redetection_max_factor", ">= 1");
     return p;
 }
 

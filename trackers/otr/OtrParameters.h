@@ -69,6 +69,13 @@ struct OtrParameters {
     float presence_ratio_threshold = 0.67f;
     float presence_area_ratio_threshold = 0.11f;
     bool presence_lost_needs_both_cues = false;  // false: the paper's "passes both tests"
+
+    // Re-detection while lost (FuCoLoT-style, with the current filter only: OTR-3D-VS has no
+    // snapshots): the filter, zero-padded, is correlated without a cosine window over a region
+    // centred at the last confident position and grown by redetection_growth^k (k = frames
+    // since lost), at most redetection_max_factor times the template region.
+    float redetection_growth = 1.07f;
+    float redetection_max_factor = 2.0f;  // not in ALGORITHM.md: our cap on the region
 };
 
 // defaults overridden by the JSON object text. Throws rgbdbench::BadParameters naming the key

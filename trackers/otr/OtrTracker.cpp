@@ -212,7 +212,32 @@ void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
     scale_estimator_ = ScaleEstimator(MakeScaleOptions(params_));
     scale_estimator_.Init(rgb, centre_, base_size_, scale_);
     presence_ = PresenceTest(MakePresenceOptions(params_));
+    lost_frames_ = 0;
     initialised_ = true;
+}
+
+Peak OtrTracker::Redetect(const cv::Mat& rgb, const cv::Mat& depth, float factor) const {
+    const int map = g_.map_size.width;
+    int big = std::max(map, static_cast<int>(std::lround(map * factor)));
+    big += (big - map) % 2;  // an even margin keeps both centres on the same cell
+    const float grow = static_cast<float>(big) / map;
+    const cv::Size2f region(g_.region_px.width * scale_ * grow, g_.region_px.height * scale_ * grow);
+    const cv::Size big_px(big * g_.cell_px, big * g_.cell_px);
+    const cv::Mat patch_rgb = ExtractPatch(rgb, centre_, region, big_px, PatchBorder::kReplicate);
+    cv::Mat patch_depth;
+    if (!depth.empty()) patch_depth = ExtractPatch(depth, centre_, region, big_px, PatchBorder::kZero);
+    const std::vector<cv::Mat> spectra = Fft(features_->Extract(patch_rgb, patch_depth));
+    // The filter in space (its support is the target box, centred like the target in the
+    // patch), zero-padded around it to the large map, so that a zero shift still means "at
+    // the patch centre".
+    const int offset = (big - map) / 2;
+    std::vector<cv::Mat> padded(filter_.size());
+    for (size_t d = 0; d < filter_.size(); ++d) {
+        cv::Mat p = cv::Mat::zeros(big, big, CV_32F);
+        InverseFftReal(filter_[d]).copyTo(p(cv::Rect(offset, offset, map, map)));
+        padded[d] = Fft(p);
+    }
+    return FindPeak(WeightedResponse(spectra, padded, weights_));
 }
 
 RgbdbenchBox OtrTracker::CurrentBox() const {
@@ -225,28 +250,37 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     CheckFrame(frame);
     const cv::Mat rgb = RgbView(frame), depth = DepthView(frame);
 
-    // Localisation at the last position and scale.
-    const Patch search = Cut(rgb, depth, centre_, scale_);
-    const cv::Mat response = WeightedResponse(FeatureSpectra(search), filter_, weights_);
-    const Peak peak = FindPeak(response);
     const float step = g_.cell_px / g_.rescale * scale_;
-    cv::Point2f centre = centre_ + peak.displacement * step;
+    Peak peak;
+    float scale = scale_;
+    cv::Point2f centre;
+    if (lost_frames_ == 0) {
+        // Localisation at the last position and scale.
+        const Patch search = Cut(rgb, depth, centre_, scale_);
+        peak = FindPeak(WeightedResponse(FeatureSpectra(search), filter_, weights_));
+        centre = centre_ + peak.displacement * step;
+    } else {
+        const float factor = std::min(params_.redetection_max_factor,
+                                      std::pow(params_.redetection_growth,
+                                               static_cast<float>(lost_frames_)));
+        peak = Redetect(rgb, depth, factor);
+        centre = centre_ + peak.displacement * step;
+    }
     centre.x = std::clamp(centre.x, 0.0f, static_cast<float>(frame.width - 1));
     centre.y = std::clamp(centre.y, 0.0f, static_cast<float>(frame.height - 1));
 
-    // Scale, then segmentation at the new estimate.
-    const float scale = std::clamp(scale_ * scale_estimator_.Estimate(rgb, centre, scale_),
-                                   min_scale_, max_scale_);
-    const float old_scale = scale_;
-    scale_ = scale;  // Cut uses scale_ for the box size
+    // Scale (not while lost: there is no target to measure), then segmentation there.
+    if (lost_frames_ == 0)
+        scale = std::clamp(scale_ * scale_estimator_.Estimate(rgb, centre, scale_), min_scale_,
+                           max_scale_);
     const Patch here = Cut(rgb, depth, centre, scale);
-    scale_ = old_scale;
     const SegmentationResult seg = segmenter_.Segment(here.rgb, here.depth, here.box);
 
     PresenceDecision decision;
     if (params_.use_presence_test) decision = presence_.Decide(peak.value, seg.box_area_ratio);
     TrackResult result;
     if (decision.present) {
+        lost_frames_ = 0;
         centre_ = centre;
         scale_ = scale;
         Learn(here, &seg, false);
@@ -254,6 +288,7 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
         scale_estimator_.Update(rgb, centre_, scale_);
         result = TrackResult::At(CurrentBox(), decision.q);
     } else {
+        ++lost_frames_;
         result = TrackResult::Absent(decision.q);
     }
     result.diagnostics = {{"peak_response", peak.value},

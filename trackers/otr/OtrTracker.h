@@ -5,7 +5,8 @@
 //
 // Per frame: localise at the last position -> DSST scale at the new position -> segment there
 // -> presence test -> if present, learn (filter, channel weights, histograms, scale model).
-// While lost, the search stays at the last confident position and scale.
+// While lost, the filter searches (zero-padded, no window) a region around the last confident
+// position that grows every lost frame; the presence test at its best peak ends the loss.
 #pragma once
 
 #include <memory>
@@ -52,6 +53,8 @@ private:
     cv::Mat LearningMask(const Patch& patch, const SegmentationResult* segmentation) const;
     void Learn(const Patch& patch, const SegmentationResult* segmentation, bool first);
     RgbdbenchBox CurrentBox() const;
+    // The filter's best peak over the grown search region around centre_ (re-detection).
+    Peak Redetect(const cv::Mat& rgb, const cv::Mat& depth, float factor) const;
 
     OtrParameters params_;
     std::shared_ptr<const ColorNamesTable> table_;
@@ -69,6 +72,7 @@ private:
     cv::Point2f centre_;
     cv::Size2f base_size_;
     float scale_ = 1, min_scale_ = 0, max_scale_ = 0;
+    int lost_frames_ = 0;
     bool initialised_ = false;
 };
 

@@ -35,7 +35,7 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_EQ(p.presence_history_frames, 30);
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
-    EXPECT_EQ(defaults.size(), 48u);
+    EXPECT_EQ(defaults.size(), 50u);
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 
