@@ -10,6 +10,9 @@ add_subdirectory(report)
 
 # Everything of the harness but main(): datasets, plugin loading, configs, running, results,
 # evaluation. The tests link this library.
+# The renderer of the embedded benchmark (synth/) needs Eigen.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
 add_library(rgbdbench_harness STATIC
   common/AtomicFile.cpp
   common/Hash.cpp
@@ -36,13 +39,22 @@ add_library(rgbdbench_harness STATIC
   run/ProgressBar.cpp
   run/Variant.cpp
   eval/EvaluateRun.cpp
+  synth/ContactSheet.cpp
+  synth/KinectDepthModel.cpp
+  synth/Mesh.cpp
+  synth/PlyMesh.cpp
+  synth/Primitives.cpp
+  synth/Rasterizer.cpp
+  synth/Suite.cpp
+  synth/SuiteWriter.cpp
+  synth/Texture.cpp
 )
 target_include_directories(rgbdbench_harness PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rgbdbench_harness PRIVATE RGBDBENCH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rgbdbench_harness PUBLIC
   rgbdbench_metrics rgbdbench_report rgbdbench::plugin_api
   opencv_core opencv_imgproc opencv_imgcodecs
-  nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS})
+  nlohmann_json::nlohmann_json Threads::Threads Eigen3::Eigen ${CMAKE_DL_LIBS})
 
 # The CLI: build/rgbdbench.
 add_executable(rgbdbench
@@ -52,7 +64,9 @@ add_executable(rgbdbench
   cli/ReportCommand.cpp
   cli/ReportWriter.cpp
   cli/RunCommand.cpp
+  cli/ShowCommand.cpp
   cli/Summary.cpp
+  cli/SynthCommand.cpp
 )
 target_compile_definitions(rgbdbench PRIVATE RGBDBENCH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rgbdbench PRIVATE rgbdbench_harness CLI11::CLI11)

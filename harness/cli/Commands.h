@@ -22,6 +22,8 @@ Action AddRunCommand(CLI::App& app, const PluginOptions& plugins);
 Action AddEvalCommand(CLI::App& app);
 Action AddReportCommand(CLI::App& app);
 Action AddPluginsCommand(CLI::App& app, const PluginOptions& plugins);
+Action AddSynthCommand(CLI::App& app);
+Action AddShowCommand(CLI::App& app);
 
 // --plugin-dir folders, then the default search path.
 std::vector<std::filesystem::path> PluginFolders(const PluginOptions& options);

@@ -39,6 +39,10 @@ int main(int argc, char** argv) {
         [&](CLI::App& c) { return cli::AddReportCommand(c); });
     add("plugins", "List the tracker plugins found and their default parameters",
         [&](CLI::App& c) { return cli::AddPluginsCommand(c, plugin_options); });
+    add("synth", "Render a suite of RGB-D sequences with exact ground truth (PTB layout)",
+        [&](CLI::App& c) { return cli::AddSynthCommand(c); });
+    add("show", "Write a contact sheet PNG of a sequence: RGB beside depth, ground truth and tracker boxes",
+        [&](CLI::App& c) { return cli::AddShowCommand(c); });
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

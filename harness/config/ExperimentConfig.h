@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,9 +14,18 @@
 
 namespace rgbdbench::harness {
 
+// A dataset rendered by the harness itself (harness/synth/): `run` renders the suite into the
+// dataset's path when it is missing or stale (its stamp names another generator version, suite
+// or seed) and reuses it otherwise.
+struct SynthesisConfig {
+    std::string suite = "default";  // synth::SuiteNames()
+    uint32_t seed = 1;
+};
+
 struct DatasetConfig {
     std::string name;  // label in results paths and tables; default: the folder name
     DatasetOptions options;
+    std::optional<SynthesisConfig> synthesize;  // render into options.path before loading
     std::string hint;  // appended to the error when the folder is missing (where to get it)
     std::string where; // "<file>: datasets[i]", for messages about this entry
 };
@@ -51,5 +61,9 @@ ExperimentConfig ParseExperimentConfig(const nlohmann::json& document,
 // Folders are checked when the datasets are used, not when the config is read, so that
 // `run --dataset` can replace datasets that are absent on this machine.
 void CheckDatasetFolders(const DatasetConfig& dataset);
+
+// Renders a "synthesize" dataset into its path unless the rendering there is current; does
+// nothing for other datasets. Returns true when it rendered.
+bool PrepareSynthesizedDataset(const DatasetConfig& dataset, std::ostream& log);
 
 }  // namespace rgbdbench::harness

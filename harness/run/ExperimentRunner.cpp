@@ -39,10 +39,12 @@ struct LoadedDataset {
     std::vector<Sequence> sequences;
 };
 
-std::vector<LoadedDataset> LoadDatasets(const std::vector<DatasetConfig>& configs) {
+std::vector<LoadedDataset> LoadDatasets(const std::vector<DatasetConfig>& configs,
+                                        std::ostream& log) {
     std::vector<LoadedDataset> datasets;
     std::set<std::string> names;
     for (const DatasetConfig& config : configs) {
+        PrepareSynthesizedDataset(config, log);
         CheckDatasetFolders(config);
         if (!names.insert(config.name).second)
             throw Error(config.where + ": a second dataset named '" + config.name +
@@ -76,7 +78,7 @@ RunManifest MakeManifest(const ExperimentConfig& config, const std::vector<Varia
 RunSummary RunExperiment(const ExperimentConfig& config, const PluginRegistry& plugins,
                          const RunOptions& options, std::ostream& log) {
     const std::vector<Variant> variants = ExpandVariants(config, plugins);
-    const std::vector<LoadedDataset> datasets = LoadDatasets(EffectiveDatasets(config, options));
+    const std::vector<LoadedDataset> datasets = LoadDatasets(EffectiveDatasets(config, options), log);
     const ResultStore store(options.output ? *options.output : config.output);
     store.WriteManifest(MakeManifest(config, variants, datasets));
 

@@ -35,3 +35,22 @@ target_compile_definitions(harness_tests PRIVATE
 add_dependencies(harness_tests rgbdbench rgbdbench_example rgbdbench_opencv
   fixture_WrongAbiPlugin fixture_NoEntryPlugin fixture_MisbehavingPlugin)
 gtest_discover_tests(harness_tests TEST_PREFIX "harness." DISCOVERY_MODE PRE_TEST)
+
+# Tests of the renderer of the embedded benchmark (harness/synth/): its own executable, so that
+# the smoke suite it renders once is shared by its tests only.
+add_executable(synth_tests
+  TestData.cpp
+  synth/SynthFixture.cpp
+  synth/KinectDepthModelTest.cpp
+  synth/PlyMeshTest.cpp
+  synth/RasterizerTest.cpp
+  synth/SuiteCacheTest.cpp
+  synth/SuiteWriterTest.cpp
+)
+target_include_directories(synth_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/synth)
+target_link_libraries(synth_tests PRIVATE rgbdbench_harness GTest::gtest_main)
+target_compile_definitions(synth_tests PRIVATE
+  RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}"
+  RGBDBENCH_CLI="$<TARGET_FILE:rgbdbench>")
+add_dependencies(synth_tests rgbdbench)
+gtest_discover_tests(synth_tests TEST_PREFIX "synth." DISCOVERY_MODE PRE_TEST)

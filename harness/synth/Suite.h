@@ -1,0 +1,38 @@
+// The rendered benchmark's sequences as scripts: for every frame, the scene in front of the
+// camera. A suite ("default", "smoke") is a list of scripts built from a seed; rendering and
+// writing them is SynthesizeSuite's job (SuiteWriter.h).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "harness/synth/Scene.h"
+
+namespace rgbdbench::synth {
+
+constexpr uint8_t kTargetId = 1;
+
+// Invariant: frame_count >= 1; frame_at(i) for 0 <= i < frame_count contains exactly one object
+// with id kTargetId whose mesh is target_mesh.
+struct SequenceScript {
+    std::string name;
+    std::string tests;                    // what the sequence exercises, one line
+    std::vector<std::string> categories;  // PTB categories: rigid, large/small, slow/fast, ...
+    int frame_count = 0;
+    MeshPtr target_mesh;
+    std::function<FrameScene(int frame)> frame_at;
+};
+
+// "default" (12 sequences, 100-120 frames, 640x480) and "smoke" (3 short 320x240 sequences).
+std::vector<std::string> SuiteNames();
+
+// Deterministic for (suite, seed): textures and scene layout draw from generators seeded by the
+// seed and the sequence name. Throws harness::Error for an unknown suite (listing the known).
+std::vector<SequenceScript> MakeSuite(const std::string& suite, uint32_t seed);
+
+// The target's pose in the camera frame at a frame of a script (what poses.txt stores).
+Eigen::Isometry3d TargetCameraFromObject(const FrameScene& scene);
+
+}  // namespace rgbdbench::synth

@@ -1,0 +1,249 @@
+#include "harness/synth/SuiteWriter.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <mutex>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <thread>
+
+#include "harness/common/AtomicFile.h"
+#include "harness/common/Error.h"
+#include "harness/synth/Rasterizer.h"
+
+namespace rgbdbench::synth {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kStampFile = "synth.json";
+
+std::mt19937 FrameRng(uint32_t seed, const std::string& name, int frame) {
+    uint32_t h = 2166136261u;
+    for (char c : name) h = (h ^ static_cast<uint8_t>(c)) * 16777619u;
+    std::seed_seq seq{seed, h, static_cast<uint32_t>(frame)};
+    return std::mt19937(seq);
+}
+
+void WritePng(const fs::path& path, const cv::Mat& image) {
+    // Fast compression: the suite is a cache, regenerated in seconds.
+    if (!cv::imwrite(path.string(), image,
+                     {cv::IMWRITE_PNG_COMPRESSION, 1, cv::IMWRITE_PNG_STRATEGY,
+                      cv::IMWRITE_PNG_STRATEGY_RLE}))
+        throw harness::Error(path.string() + ": cannot write PNG");
+}
+
+std::string Number(double v) {
+    std::ostringstream out;
+    out << std::setprecision(9) << v;
+    return out.str();
+}
+
+}  // namespace
+
+json SynthStamp(const std::string& suite, const SynthParams& params) {
+    const KinectDepthParams& d = params.depth;
+    return {{"generator", "rgbdbench synth"},
+            {"version", kSynthGeneratorVersion},
+            {"suite", suite},
+            {"seed", params.seed},
+            {"rgb_noise_sigma", params.rgb_noise_sigma},
+            {"visibility_threshold", params.visibility_threshold},
+            {"min_visible_px", params.min_visible_px},
+            {"depth",
+             {{"noise_a_m", d.noise_a_m},
+              {"noise_b_m", d.noise_b_m},
+              {"noise_z0_m", d.noise_z0_m},
+              {"min_range_m", d.min_range_m},
+              {"max_range_m", d.max_range_m},
+              {"edge_jump_m", d.edge_jump_m},
+              {"edge_band_px", d.edge_band_px},
+              {"dropout_fraction", d.dropout_fraction}}}};
+}
+
+SequenceTruth ComputeTruth(const FrameScene& scene, const RenderedFrame& frame, const Mesh& target,
+                           const SynthParams& params) {
+    SequenceTruth truth;
+    cv::compare(frame.object_id, kTargetId, truth.mask, cv::CMP_EQ);
+    const int visible_px = cv::countNonZero(truth.mask);
+    const int margin = std::max(scene.camera.width_px, scene.camera.height_px);
+    const cv::Mat alone =
+        RenderSilhouette(target, TargetCameraFromObject(scene), scene.camera, margin);
+    const int alone_px = cv::countNonZero(alone);
+    truth.visible_fraction = alone_px > 0 ? static_cast<double>(visible_px) / alone_px : 0.0;
+    truth.visible = visible_px >= params.min_visible_px &&
+                    truth.visible_fraction >= params.visibility_threshold;
+    if (truth.visible) truth.box = cv::boundingRect(truth.mask);
+    return truth;
+}
+
+void WriteSyntheticSequence(const SequenceScript& script, const fs::path& folder,
+                            const SynthParams& params) {
+    if (script.frame_count < 1 || !script.target_mesh || !script.frame_at)
+        throw harness::Error("synth: sequence '" + script.name + "' is incomplete");
+    for (const char* sub : {"rgb", "depth", "mask"}) fs::create_directories(folder / sub);
+    json frames = {{"format", "rgbdbench synth v" + std::to_string(kSynthGeneratorVersion)}};
+    std::vector<long long> image_ts, image_id, depth_ts, depth_id;
+    std::ostringstream gt, poses, visibility;
+    FrameScene first_scene;
+    for (int i = 0; i < script.frame_count; ++i) {
+        const FrameScene scene = script.frame_at(i);
+        if (i == 0) first_scene = scene;
+        const RenderedFrame frame = RenderScene(scene);
+        const SequenceTruth truth = ComputeTruth(scene, frame, *script.target_mesh, params);
+        if (i == 0 && !truth.visible)
+            throw harness::Error("synth: sequence '" + script.name +
+                                 "': the target is not visible in frame 1");
+        std::mt19937 rng = FrameRng(params.seed, script.name, i);
+        cv::Mat rgb = frame.rgb.clone();
+        if (params.rgb_noise_sigma > 0) {
+            cv::RNG cv_rng((static_cast<uint64_t>(rng()) << 32) | rng());
+            cv::Mat noise(rgb.size(), CV_16SC3);
+            cv_rng.fill(noise, cv::RNG::NORMAL, 0.0, params.rgb_noise_sigma);
+            cv::Mat wide;
+            rgb.convertTo(wide, CV_16SC3);
+            wide += noise;
+            wide.convertTo(rgb, CV_8UC3);  // saturating
+        }
+        cv::Mat depth_mm = ApplyKinectDepthModel(frame.depth_m, params.depth, rng);
+        for (auto it = depth_mm.begin<uint16_t>(); it != depth_mm.end<uint16_t>(); ++it)
+            *it = static_cast<uint16_t>((*it << 3) | (*it >> 13));  // PTB's bit rotation
+
+        // 30 Hz timestamps in microseconds; depth arrives 4 ms after colour, like PTB's pairs.
+        const long long ts = 1000000LL + 33333LL * i;
+        image_ts.push_back(ts);
+        image_id.push_back(i + 1);
+        depth_ts.push_back(ts + 4000);
+        depth_id.push_back(i + 1);
+        cv::Mat bgr;
+        cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+        WritePng(folder / "rgb" / ("r-" + std::to_string(ts) + "-" + std::to_string(i + 1) + ".png"), bgr);
+        WritePng(folder / "depth" / ("d-" + std::to_string(ts + 4000) + "-" + std::to_string(i + 1) + ".png"),
+                 depth_mm);
+        WritePng(folder / "mask" / ("m-" + std::to_string(i + 1) + ".png"), truth.mask);
+
+        if (truth.visible)
+            gt << truth.box.x << "," << truth.box.y << "," << truth.box.width << ","
+               << truth.box.height << "\n";
+        else
+            gt << "NaN,NaN,NaN,NaN\n";
+        if (i == 0) {
+            std::ostringstream init;
+            init << truth.box.x << "," << truth.box.y << "," << truth.box.width << ","
+                 << truth.box.height << "\n";
+            harness::WriteFileAtomically(folder / "init.txt", init.str());
+        }
+        const Eigen::Isometry3d pose = TargetCameraFromObject(scene);
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 4; ++c)
+                poses << Number(pose.matrix()(r, c)) << (r == 2 && c == 3 ? "\n" : " ");
+        visibility << Number(truth.visible_fraction) << "\n";
+    }
+    const PinholeCamera& k = first_scene.camera;
+    frames["K"] = {{k.fx, 0.0, k.cx}, {0.0, k.fy, k.cy}, {0.0, 0.0, 1.0}};
+    frames["imageTimestamp"] = image_ts;
+    frames["imageFrameID"] = image_id;
+    frames["depthTimestamp"] = depth_ts;
+    frames["depthFrameID"] = depth_id;
+    frames["length"] = script.frame_count;
+    harness::WriteFileAtomically(folder / "frames.json", frames.dump(1) + "\n");
+    harness::WriteFileAtomically(folder / (script.name + ".txt"), gt.str());
+    harness::WriteFileAtomically(folder / "poses.txt", poses.str());
+    harness::WriteFileAtomically(folder / "visibility.txt", visibility.str());
+}
+
+double SynthesizeSuite(const std::string& suite, const fs::path& out_dir, const SynthParams& params,
+                       std::ostream& log) {
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<SequenceScript> scripts = MakeSuite(suite, params.seed);
+    fs::create_directories(out_dir);
+    fs::remove(out_dir / kStampFile);
+    const int threads = std::max(
+        1, std::min<int>(static_cast<int>(scripts.size()),
+                         params.threads > 0 ? params.threads
+                                            : static_cast<int>(std::thread::hardware_concurrency())));
+    std::atomic<size_t> next{0};
+    std::mutex mutex;
+    std::string first_error;
+    auto work = [&] {
+        for (size_t i = next++; i < scripts.size(); i = next++) {
+            try {
+                WriteSyntheticSequence(scripts[i], out_dir / scripts[i].name, params);
+                std::lock_guard<std::mutex> lock(mutex);
+                log << "synth: " << scripts[i].name << " (" << scripts[i].frame_count << " frames)\n";
+            } catch (const std::exception& e) {
+                std::lock_guard<std::mutex> lock(mutex);
+                if (first_error.empty()) first_error = e.what();
+            }
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+    if (!first_error.empty()) throw harness::Error(first_error);
+
+    json categories = json::object(), sequences = json::array();
+    for (const SequenceScript& s : scripts) {
+        categories[s.name] = s.categories;
+        sequences.push_back({{"name", s.name}, {"frames", s.frame_count}, {"tests", s.tests},
+                             {"categories", s.categories}});
+    }
+    harness::WriteFileAtomically(out_dir / "categories.json", categories.dump(1) + "\n");
+    json stamp = SynthStamp(suite, params);
+    stamp["sequences"] = sequences;
+    harness::WriteFileAtomically(out_dir / kStampFile, stamp.dump(1) + "\n");
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+bool IsSuiteCurrent(const fs::path& out_dir, const std::string& suite, const SynthParams& params) {
+    std::ifstream in(out_dir / kStampFile);
+    if (!in) return false;
+    json stamp;
+    try {
+        stamp = json::parse(in);
+    } catch (const json::parse_error&) {
+        return false;
+    }
+    if (!stamp.is_object()) return false;
+    stamp.erase("sequences");
+    if (stamp != SynthStamp(suite, params)) return false;
+    for (const SequenceScript& s : MakeSuite(suite, params.seed))
+        if (!fs::is_regular_file(out_dir / s.name / "frames.json")) return false;
+    return true;
+}
+
+bool EnsureSynthesizedSuite(const fs::path& out_dir, const std::string& suite,
+                            const SynthParams& params, std::ostream& log, bool force) {
+    if (!force && IsSuiteCurrent(out_dir, suite, params)) return false;
+    if (fs::exists(out_dir) && !fs::is_empty(out_dir) && !fs::exists(out_dir / kStampFile))
+        throw harness::Error(out_dir.string() + ": exists and was not rendered by rgbdbench synth "
+                             "(no " + std::string(kStampFile) + "); refusing to replace it");
+    const fs::path parent = out_dir.has_parent_path() ? out_dir.parent_path() : fs::path(".");
+    const fs::path partial =
+        parent / ("." + out_dir.filename().string() + ".partial-" + std::to_string(getpid()));
+    log << "synth: rendering suite '" << suite << "' (seed " << params.seed << ") into "
+        << out_dir.string() << "\n";
+    fs::remove_all(partial);
+    try {
+        const double seconds = SynthesizeSuite(suite, partial, params, log);
+        fs::remove_all(out_dir);
+        fs::rename(partial, out_dir);
+        log << "synth: rendered in " << std::fixed << std::setprecision(1) << seconds << " s\n";
+    } catch (...) {
+        std::error_code ec;
+        fs::remove_all(partial, ec);
+        throw;
+    }
+    return true;
+}
+
+}  // namespace rgbdbench::synth

@@ -1,0 +1,143 @@
+// The config's "synthesize" key: render when missing or stale, reuse when current, never replace
+// a folder that is not ours; and the CLI commands synth and show.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "SynthFixture.h"
+#include "TestData.h"
+#include "harness/common/Error.h"
+#include "harness/config/ExperimentConfig.h"
+#include "harness/dataset/Dataset.h"
+#include "harness/synth/ContactSheet.h"
+
+namespace rgbdbench::synth {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+harness::DatasetConfig SmokeDataset(const fs::path& path, int seed) {
+    const json document = {{"name", "t"},
+                           {"datasets", {{{"path", path.string()},
+                                          {"synthesize", {{"suite", "smoke"}, {"seed", seed}}}}}},
+                           {"trackers", {{{"plugin", "opencv"}, {"type", "csrt"}}}}};
+    return harness::ParseExperimentConfig(document, "/cfg/x.json").datasets.at(0);
+}
+
+TEST(SynthCache, RendersWhenMissingReusesWhenCurrentRerendersWhenStale) {
+    testing::TemporaryFolder tmp("synth-cache");
+    const fs::path path = tmp.Path() / "cache" / "smoke";
+    std::ostringstream log;
+    EXPECT_TRUE(harness::PrepareSynthesizedDataset(SmokeDataset(path, 1), log));
+    EXPECT_TRUE(IsSuiteCurrent(path, "smoke", SynthParams{}));
+    const auto written = fs::last_write_time(path / "synth.json");
+    EXPECT_FALSE(harness::PrepareSynthesizedDataset(SmokeDataset(path, 1), log));
+    EXPECT_EQ(fs::last_write_time(path / "synth.json"), written);
+    EXPECT_EQ(harness::LoadDataset(SmokeDataset(path, 1).options).size(), 3u);
+
+    // Another seed is stale: rendered again, and the stamp says so.
+    EXPECT_TRUE(harness::PrepareSynthesizedDataset(SmokeDataset(path, 4), log));
+    EXPECT_TRUE(IsSuiteCurrent(path, "smoke", [] { SynthParams p; p.seed = 4; return p; }()));
+    EXPECT_FALSE(IsSuiteCurrent(path, "smoke", SynthParams{}));
+
+    // An interrupted render (no stamp written) is not current.
+    fs::remove(path / "synth.json");
+    EXPECT_FALSE(IsSuiteCurrent(path, "smoke", [] { SynthParams p; p.seed = 4; return p; }()));
+    // ...but a folder without stamp is not ours to delete.
+    try {
+        harness::PrepareSynthesizedDataset(SmokeDataset(path, 4), log);
+        FAIL() << "replaced a folder without a stamp";
+    } catch (const harness::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("datasets[0].synthesize"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("refusing"), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(fs::exists(path / "smoke_turn" / "frames.json"));
+    for (const auto& entry : fs::directory_iterator(path.parent_path()))
+        EXPECT_EQ(entry.path().filename().string().find(".smoke.partial"), std::string::npos);
+}
+
+TEST(SynthCache, ConfigChecksTheSynthesizeEntry) {
+    auto error = [](const json& synthesize) {
+        const json document = {{"name", "t"},
+                               {"datasets", {{{"path", "d"}, {"synthesize", synthesize}}}},
+                               {"trackers", {{{"plugin", "opencv"}, {"type", "csrt"}}}}};
+        try {
+            harness::ParseExperimentConfig(document, "/cfg/x.json");
+        } catch (const harness::Error& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    EXPECT_NE(error({{"suite", "huge"}}).find("datasets[0].synthesize.suite: 'huge' is not one of: default, smoke"),
+              std::string::npos)
+        << error({{"suite", "huge"}});
+    EXPECT_NE(error({{"seed", -1}}).find("synthesize.seed"), std::string::npos);
+    EXPECT_NE(error({{"seeds", 1}}).find("unknown key"), std::string::npos);
+    EXPECT_EQ(error(json::object()), "");
+    const json plain = {{"name", "t"}, {"datasets", {{{"path", "d"}}}},
+                        {"trackers", {{{"plugin", "opencv"}, {"type", "csrt"}}}}};
+    EXPECT_FALSE(harness::ParseExperimentConfig(plain, "/cfg/x.json").datasets[0].synthesize);
+}
+
+TEST(ContactSheet, TilesRgbBesideDepthWithTheBoxesDrawn) {
+    harness::DatasetOptions options;
+    options.path = testing::SmokeSuiteDir() / "smoke_turn";
+    const auto sequences = harness::LoadDataset(options);
+    ASSERT_EQ(sequences.size(), 1u);
+    ContactSheetParams params;
+    params.frames = 4;
+    params.columns = 2;
+    params.scale = 0.5;
+    TrackerBoxes tracker{"shifted", {}};
+    for (const auto& box : sequences[0].ground_truth) {
+        metrics::MaybeBox b = box;
+        if (b) b->x += 20;
+        tracker.boxes.push_back(b);
+    }
+    const cv::Mat sheet = MakeContactSheet(sequences[0], {tracker}, params);
+    // Tiles of 160x120 RGB + 160x120 depth, 2 x 2 with 4 px gaps, 24 px legend.
+    EXPECT_EQ(sheet.cols, 2 * 320 + 4);
+    EXPECT_EQ(sheet.rows, 24 + 2 * (120 + 4));
+    cv::Mat green, red;
+    cv::inRange(sheet, cv::Scalar(50, 200, 50), cv::Scalar(70, 240, 70), green);
+    cv::inRange(sheet, cv::Scalar(30, 30, 230), cv::Scalar(50, 50, 250), red);
+    EXPECT_GT(cv::countNonZero(green), 100);
+    EXPECT_GT(cv::countNonZero(red), 100);
+    params.frames = 0;
+    EXPECT_THROW(MakeContactSheet(sequences[0], {}, params), harness::Error);
+}
+
+int RunCli(const std::string& arguments, std::string* output) {
+    const std::string command = std::string(RGBDBENCH_CLI) + " " + arguments + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    char buffer[512];
+    while (fgets(buffer, sizeof buffer, pipe)) *output += buffer;
+    return WEXITSTATUS(pclose(pipe));
+}
+
+TEST(SynthCli, SynthRendersThenSkipsAndShowWritesASheet) {
+    testing::TemporaryFolder tmp("synth-cli");
+    const fs::path out = tmp.Path() / "smoke";
+    std::string text;
+    ASSERT_EQ(RunCli("synth --suite smoke --seed 1 --out " + out.string(), &text), 0) << text;
+    EXPECT_NE(text.find("rendered in"), std::string::npos) << text;
+    EXPECT_TRUE(IsSuiteCurrent(out, "smoke", SynthParams{}));
+    text.clear();
+    ASSERT_EQ(RunCli("synth --suite smoke --seed 1 --out " + out.string(), &text), 0) << text;
+    EXPECT_NE(text.find("already holds"), std::string::npos) << text;
+    text.clear();
+    EXPECT_EQ(RunCli("synth --suite nope --out " + out.string(), &text), 2) << text;
+    EXPECT_NE(text.find("unknown suite 'nope'"), std::string::npos) << text;
+    text.clear();
+    const fs::path sheet = tmp.Path() / "sheet.png";
+    ASSERT_EQ(RunCli("show " + (out / "smoke_occlusion").string() + " --frames 3 --columns 3 --out " + sheet.string(), &text), 0)
+        << text;
+    const cv::Mat image = cv::imread(sheet.string());
+    EXPECT_EQ(image.cols, 3 * (2 * 160) + 2 * 4);
+}
+
+}  // namespace
+}  // namespace rgbdbench::synth
