@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <memory>
+#include <opencv2/core/utility.hpp>
 
 #include "harness/cli/Commands.h"
 #include "harness/cli/ReportWriter.h"
@@ -19,6 +20,7 @@ struct RunCommandOptions {
     int jobs = 0;
     bool force = false;
     bool no_report = false;
+    int opencv_threads = -1;
 };
 
 }  // namespace
@@ -33,9 +35,15 @@ Action AddRunCommand(CLI::App& app, const PluginOptions& plugins) {
     app.add_option("-j,--jobs", o->jobs, "Parallel jobs (default: the config's \"jobs\")")
         ->check(CLI::PositiveNumber);
     app.add_flag("--force", o->force, "Recompute every job, even those already stored");
+    app.add_option("--opencv-threads", o->opencv_threads,
+                   "Threads of OpenCV's parallel loops inside the trackers (process-wide; 1 "
+                   "measures single-core speed; default: OpenCV's own choice)")
+        ->check(CLI::PositiveNumber);
     app.add_flag("--no-report", o->no_report, "Do not evaluate and write the report afterwards");
     return [o, &plugins] {
         const harness::ExperimentConfig config = harness::ReadExperimentConfig(o->config);
+        // Plugins share the process's libopencv_core, so this reaches OpenCV inside them too.
+        if (o->opencv_threads > 0) cv::setNumThreads(o->opencv_threads);
         const harness::PluginRegistry registry(PluginFolders(plugins));
         harness::RunOptions options;
         if (o->jobs > 0) options.jobs = o->jobs;
