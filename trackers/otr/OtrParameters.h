@@ -68,7 +68,9 @@ struct OtrParameters {
     int presence_history_frames = 30;
     float presence_ratio_threshold = 0.67f;
     float presence_area_ratio_threshold = 0.11f;
-    bool presence_lost_needs_both_cues = false;  // false: the paper's "passes both tests"
+    // true: lost only when both cues fire (ALGORITHM.md: "q_t < 0.67 and the mask-area cue
+    // fires"); false: lost when either fires (the paper's "present only if it passes both").
+    bool presence_lost_needs_both_cues = true;
 
     // Re-detection while lost (FuCoLoT-style, with the current filter only: OTR-3D-VS has no
     // snapshots): the filter, zero-padded, is correlated without a cosine window over a region

@@ -10,8 +10,12 @@ add_executable(otr_tests
   SegmentationTest.cpp
   PresenceTestTest.cpp
   OtrParametersTest.cpp
-  OtrTrackerTest.cpp)
-target_link_libraries(otr_tests PRIVATE rgbdbench_otr_tracker GTest::gtest_main nlohmann_json::nlohmann_json)
+  OtrTrackerTest.cpp
+  OtrPluginTest.cpp)
+target_link_libraries(otr_tests PRIVATE
+  rgbdbench_otr_tracker GTest::gtest_main nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(otr_tests PRIVATE
-  RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}")
+  RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}"
+  RGBDBENCH_OTR_PLUGIN_PATH="$<TARGET_FILE:rgbdbench_otr>")
+add_dependencies(otr_tests rgbdbench_otr)  # loaded, not linked
 gtest_discover_tests(otr_tests TEST_PREFIX "trackers.otr." DISCOVERY_MODE PRE_TEST)

@@ -1,8 +1,9 @@
 // Target presence test (FuCoLoT's response ratio + CSR-rgbd++'s mask-area cue, as in OTR):
 // q_t = R_t / mean(R over the last history_frames frames judged visible), and the ratio of the
-// segmentation mask's area to the box area. The target is present when q_t >= ratio_threshold
-// and the area ratio >= area_ratio_threshold (the paper: "passes both tests"); with
-// lost_needs_both_cues it is lost only when both cues fire.
+// segmentation mask's area to the box area. The response cue fires when q_t < ratio_threshold,
+// the area cue when the area ratio < area_ratio_threshold. With lost_needs_both_cues (the
+// default, ALGORITHM.md's rule) the target is lost only when both fire; without it, when either
+// fires (the paper's wording: present only if it "passes both tests").
 #pragma once
 
 #include <cstddef>
@@ -14,7 +15,7 @@ struct PresenceOptions {
     int history_frames = 30;
     float ratio_threshold = 0.67f;
     float area_ratio_threshold = 0.11f;
-    bool lost_needs_both_cues = false;
+    bool lost_needs_both_cues = true;
 };
 
 struct PresenceDecision {
