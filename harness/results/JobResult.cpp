@@ -71,10 +71,11 @@ JobResult JobResultFromJson(const json& document, const std::string& where) {
     try {
         if (!document.is_object() || document.value("format", "") != "rgbdbench-job-result")
             throw Error(where + ": not an rgbdbench job result");
-        if (document.value("format_version", 0) != kJobResultFormatVersion)
-            throw Error(where + ": job result format version " +
-                        std::to_string(document.value("format_version", 0)) + ", expected " +
-                        std::to_string(kJobResultFormatVersion));
+        const int version = IntegerFromJson(document.at("format_version"), where + ": format_version",
+                                            0, 1 << 30);
+        if (version != kJobResultFormatVersion)
+            throw Error(where + ": job result format version " + std::to_string(version) +
+                        ", expected " + std::to_string(kJobResultFormatVersion));
         JobResult r;
         r.job_key = document.at("job_key").get<std::string>();
         r.experiment = document.at("experiment").get<std::string>();

@@ -31,6 +31,9 @@ RunManifest RunManifestFromJson(const json& d, const std::string& where) {
     try {
         if (!d.is_object() || d.value("format", "") != "rgbdbench-run")
             throw Error(where + ": not an rgbdbench run manifest");
+        if (IntegerFromJson(d.at("format_version"), where + ": format_version", 0, 1 << 30) != 1)
+            throw Error(where + ": run manifest format version " + d.at("format_version").dump() +
+                        ", expected 1");
         RunManifest m;
         m.experiment = d.at("experiment").get<std::string>();
         m.description = d.at("description").get<std::string>();
@@ -47,7 +50,8 @@ RunManifest RunManifestFromJson(const json& d, const std::string& where) {
             seq.dataset = s.at("dataset").get<std::string>();
             seq.name = s.at("name").get<std::string>();
             seq.fingerprint = s.at("fingerprint").get<std::string>();
-            seq.frames = s.at("frames").get<int>();
+            seq.frames = IntegerFromJson(s.at("frames"), where + ": sequences[" + std::to_string(i) +
+                                         "].frames", 1, 1 << 30);
             seq.ground_truth = BoxesFromJson(s.at("ground_truth"),
                                              where + ": sequences[" + std::to_string(i) + "].ground_truth");
             seq.ground_truth_file = s.at("ground_truth_file").get<std::string>();
