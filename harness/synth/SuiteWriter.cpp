@@ -114,8 +114,11 @@ void WriteSyntheticSequence(const SequenceScript& script, const fs::path& folder
             wide.convertTo(rgb, CV_8UC3);  // saturating
         }
         cv::Mat depth_mm = ApplyKinectDepthModel(frame.depth_m, params.depth, rng);
-        for (auto it = depth_mm.begin<uint16_t>(); it != depth_mm.end<uint16_t>(); ++it)
-            *it = static_cast<uint16_t>((*it << 3) | (*it >> 13));  // PTB's bit rotation
+        for (int y = 0; y < depth_mm.rows; ++y) {  // PTB's bit rotation
+            uint16_t* row = depth_mm.ptr<uint16_t>(y);
+            for (int x = 0; x < depth_mm.cols; ++x)
+                row[x] = static_cast<uint16_t>((row[x] << 3) | (row[x] >> 13));
+        }
 
         // 30 Hz timestamps in microseconds; depth arrives 4 ms after colour, like PTB's pairs.
         const long long ts = 1000000LL + 33333LL * i;

@@ -54,4 +54,15 @@ target_compile_definitions(synth_tests PRIVATE
   RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}"
   RGBDBENCH_CLI="$<TARGET_FILE:rgbdbench>")
 add_dependencies(synth_tests rgbdbench)
-gtest_discover_tests(synth_tests TEST_PREFIX "synth." DISCOVERY_MODE PRE_TEST)
+# The smoke suite is rendered once per ctest run (a fixture) and shared by every test process;
+# run on its own, synth_tests renders it into a temporary folder.
+set(synth_fixture_dir ${CMAKE_CURRENT_BINARY_DIR}/synth_fixture)
+add_test(NAME synth.RenderSmokeSuite
+         COMMAND rgbdbench synth --suite smoke --force --out ${synth_fixture_dir}/smoke)
+add_test(NAME synth.RenderExactSmokeSuite
+         COMMAND rgbdbench synth --suite smoke --exact-depth --force --out ${synth_fixture_dir}/smoke_exact)
+set_tests_properties(synth.RenderSmokeSuite synth.RenderExactSmokeSuite PROPERTIES
+                     FIXTURES_SETUP synth_smoke)
+gtest_discover_tests(synth_tests TEST_PREFIX "synth." DISCOVERY_MODE PRE_TEST
+                     PROPERTIES FIXTURES_REQUIRED synth_smoke
+                                ENVIRONMENT RGBDBENCH_SYNTH_FIXTURE=${synth_fixture_dir})

@@ -27,11 +27,14 @@ harness::DatasetConfig SmokeDataset(const fs::path& path, int seed) {
     return harness::ParseExperimentConfig(document, "/cfg/x.json").datasets.at(0);
 }
 
-TEST(SynthCache, RendersWhenMissingReusesWhenCurrentRerendersWhenStale) {
+TEST(SynthCache, ReusesWhenCurrentRerendersWhenStaleNeverReplacesForeignFolders) {
     testing::TemporaryFolder tmp("synth-cache");
     const fs::path path = tmp.Path() / "cache" / "smoke";
     std::ostringstream log;
-    EXPECT_TRUE(harness::PrepareSynthesizedDataset(SmokeDataset(path, 1), log));
+    // Current: the fixture's rendering (seed 1) is reused. (A missing folder is rendered: the
+    // CLI test below.)
+    fs::create_directories(path.parent_path());
+    fs::copy(testing::SmokeSuiteDir(), path, fs::copy_options::recursive);
     EXPECT_TRUE(IsSuiteCurrent(path, "smoke", SynthParams{}));
     const auto written = fs::last_write_time(path / "synth.json");
     EXPECT_FALSE(harness::PrepareSynthesizedDataset(SmokeDataset(path, 1), log));

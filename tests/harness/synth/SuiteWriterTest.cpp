@@ -156,23 +156,23 @@ std::map<std::string, std::string> ReadTree(const fs::path& root) {
 
 TEST(SynthSuite, SameSeedGivesByteIdenticalOutputAndAnotherSeedDoesNot) {
     testing::TemporaryFolder tmp("synth-seed");
-    SynthParams params;
-    params.threads = 2;
-    std::ostringstream log;
-    SynthesizeSuite("smoke", tmp.Path() / "again", params, log);
-    const auto first = ReadTree(SmokeSuiteDir());
+    const SynthParams params;
+    const std::vector<SequenceScript> scripts = MakeSuite("smoke", params.seed);
+    const SequenceScript& script = scripts[1];  // smoke_occlusion: occluder, NaN rows
+    WriteSyntheticSequence(script, tmp.Path() / "again", params);
+    const auto first = ReadTree(SmokeSuiteDir() / script.name);
     const auto second = ReadTree(tmp.Path() / "again");
     ASSERT_EQ(first.size(), second.size());
-    ASSERT_GT(first.size(), 100u);
+    ASSERT_GT(first.size(), 3u * script.frame_count);
     for (const auto& [name, content] : first) {
         ASSERT_TRUE(second.count(name)) << name;
         EXPECT_TRUE(second.at(name) == content) << name << " differs";
     }
-    params.seed = 2;
-    const std::vector<SequenceScript> scripts = MakeSuite("smoke", 2);
-    WriteSyntheticSequence(scripts[0], tmp.Path() / "seed2" / scripts[0].name, params);
+    SynthParams other_seed;
+    other_seed.seed = 2;
+    WriteSyntheticSequence(MakeSuite("smoke", 2)[1], tmp.Path() / "seed2", other_seed);
     const auto other = ReadTree(tmp.Path() / "seed2");
-    const std::string rgb = scripts[0].name + "/rgb/r-1000000-1.png";
+    const std::string rgb = "rgb/r-1000000-1.png";
     ASSERT_TRUE(other.count(rgb));
     EXPECT_FALSE(other.at(rgb) == first.at(rgb));
 }

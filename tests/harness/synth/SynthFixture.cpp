@@ -1,5 +1,6 @@
 #include "SynthFixture.h"
 
+#include <cstdlib>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
@@ -18,27 +19,31 @@ TemporaryFolder& Root() {
     return folder;
 }
 
+// The folder ctest's fixture rendered (RGBDBENCH_SYNTH_FIXTURE/<name>) when it holds exactly
+// this rendering, else a fresh rendering in a temporary folder.
+fs::path RenderedOnce(const std::string& name, const synth::SynthParams& params) {
+    if (const char* fixture = std::getenv("RGBDBENCH_SYNTH_FIXTURE")) {
+        const fs::path dir = fs::path(fixture) / name;
+        if (synth::IsSuiteCurrent(dir, "smoke", params)) return dir;
+    }
+    const fs::path out = Root().Path() / name;
+    std::ostringstream log;
+    synth::SynthesizeSuite("smoke", out, params, log);
+    return out;
+}
+
 }  // namespace
 
 const fs::path& SmokeSuiteDir() {
-    static const fs::path dir = [] {
-        const fs::path out = Root().Path() / "smoke";
-        std::ostringstream log;
-        synth::SynthesizeSuite("smoke", out, synth::SynthParams{}, log);
-        return out;
-    }();
+    static const fs::path dir = RenderedOnce("smoke", synth::SynthParams{});
     return dir;
 }
 
 const fs::path& ExactSmokeSuiteDir() {
     static const fs::path dir = [] {
-        const fs::path out = Root().Path() / "smoke_exact";
         synth::SynthParams params;
         params.depth = synth::ExactDepthParams();
-        params.rgb_noise_sigma = 0;
-        std::ostringstream log;
-        synth::SynthesizeSuite("smoke", out, params, log);
-        return out;
+        return RenderedOnce("smoke_exact", params);
     }();
     return dir;
 }

@@ -11,7 +11,8 @@
 
 namespace rgbdbench::testing {
 
-// <tmp>/smoke (default params) and <tmp>/smoke_exact (ExactDepthParams, no RGB noise).
+// The smoke suite with default params, and with ExactDepthParams (what `synth --exact-depth`
+// writes).
 const std::filesystem::path& SmokeSuiteDir();
 const std::filesystem::path& ExactSmokeSuiteDir();
 
