@@ -34,6 +34,7 @@ add_library(rgbdbench_harness STATIC
   results/PtbSubmission.cpp
   results/ResultStore.cpp
   results/RunManifest.cpp
+  run/ExperimentPlan.cpp
   run/ExperimentRunner.cpp
   run/JobRunner.cpp
   run/ProgressBar.cpp
@@ -60,6 +61,7 @@ target_link_libraries(rgbdbench_harness PUBLIC
 add_executable(rgbdbench
   cli/main.cpp
   cli/EvalCommand.cpp
+  cli/PlanCommand.cpp
   cli/PluginsCommand.cpp
   cli/ReportCommand.cpp
   cli/ReportWriter.cpp

@@ -19,6 +19,7 @@ struct PluginOptions {
 using Action = std::function<int()>;
 
 Action AddRunCommand(CLI::App& app, const PluginOptions& plugins);
+Action AddPlanCommand(CLI::App& app, const PluginOptions& plugins);
 Action AddEvalCommand(CLI::App& app);
 Action AddReportCommand(CLI::App& app);
 Action AddPluginsCommand(CLI::App& app, const PluginOptions& plugins);

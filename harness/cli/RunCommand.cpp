@@ -21,6 +21,7 @@ struct RunCommandOptions {
     bool force = false;
     bool no_report = false;
     int opencv_threads = -1;
+    std::string shard;
 };
 
 }  // namespace
@@ -35,6 +36,9 @@ Action AddRunCommand(CLI::App& app, const PluginOptions& plugins) {
     app.add_option("-j,--jobs", o->jobs, "Parallel jobs (default: the config's \"jobs\")")
         ->check(CLI::PositiveNumber);
     app.add_flag("--force", o->force, "Recompute every job, even those already stored");
+    app.add_option("--shard", o->shard,
+                   "Run only slice K/N of the job list (jobs at positions j with j % N == K; "
+                   "stable across re-runs): one slice per Slurm array task");
     app.add_option("--opencv-threads", o->opencv_threads,
                    "Threads of OpenCV's parallel loops inside the trackers (process-wide; 1 "
                    "measures single-core speed; default: OpenCV's own choice)")
@@ -50,12 +54,14 @@ Action AddRunCommand(CLI::App& app, const PluginOptions& plugins) {
         options.force = o->force;
         options.dataset_overrides = o->datasets;
         if (!o->out.empty()) options.output = o->out;
+        if (!o->shard.empty()) options.shard = harness::ParseShard(o->shard);
         options.interactive_progress = isatty(STDERR_FILENO) != 0;
         const harness::RunSummary summary = harness::RunExperiment(config, registry, options, std::cerr);
         for (const auto& failure : summary.failures) std::cerr << "failed: " << failure << "\n";
         std::cerr << summary.jobs_run << " jobs run (" << summary.jobs_failed << " failed), "
                   << summary.jobs_skipped << " skipped as already done\n";
-        if (!o->no_report)
+        // A shard sees only its own jobs; the report comes from `rgbdbench report` once all are done.
+        if (!o->no_report && !options.shard)
             WriteRunReport(summary.output, summary.output / "report", config.profiles, true, std::cerr);
         return summary.jobs_failed == 0 ? 0 : 1;
     };

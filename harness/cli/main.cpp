@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
     };
     add("run", "Run an experiment config (jobs already done are skipped)",
         [&](CLI::App& c) { return cli::AddRunCommand(c, plugin_options); });
+    add("plan", "Print the job list of a config (or of one --shard K/N) and what is already done",
+        [&](CLI::App& c) { return cli::AddPlanCommand(c, plugin_options); });
     add("eval", "Evaluate a run folder, or a folder of tracker results against ground truth",
         [&](CLI::App& c) { return cli::AddEvalCommand(c); });
     add("report", "Write tables, plots, an HTML page and a PTB submission for a run",

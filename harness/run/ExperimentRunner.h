@@ -1,5 +1,5 @@
-// Running an experiment: load datasets, expand variants, plan jobs, skip those whose stored
-// result is current, run the rest in parallel, write each result atomically.
+// Running an experiment: plan the jobs (ExperimentPlan), skip those whose stored result is
+// current, run the rest in parallel, write each result atomically.
 #pragma once
 
 #include <filesystem>
@@ -10,6 +10,7 @@
 
 #include "harness/config/ExperimentConfig.h"
 #include "harness/plugin/PluginRegistry.h"
+#include "harness/run/ExperimentPlan.h"
 
 namespace rgbdbench::harness {
 
@@ -18,21 +19,18 @@ struct RunOptions {
     bool force = false;                                   // recompute every job
     std::vector<std::filesystem::path> dataset_overrides; // replace the config's datasets
     std::optional<std::filesystem::path> output;          // overrides the config's "output"
+    std::optional<Shard> shard;                           // run only slice K of N
     bool interactive_progress = false;                    // redraw a progress line (terminal)
 };
 
 struct RunSummary {
     std::filesystem::path output;
-    int jobs_total = 0;
+    int jobs_total = 0;    // in this slice
     int jobs_skipped = 0;  // stored result was current
     int jobs_run = 0;
     int jobs_failed = 0;
     std::vector<std::string> failures;  // "<variant> on <dataset>/<sequence>: <error>"
 };
-
-// The datasets a run will use: the config's, or --dataset folders (layout auto-detected).
-std::vector<DatasetConfig> EffectiveDatasets(const ExperimentConfig& config,
-                                             const RunOptions& options);
 
 RunSummary RunExperiment(const ExperimentConfig& config, const PluginRegistry& plugins,
                          const RunOptions& options, std::ostream& log);

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "TestData.h"
@@ -9,6 +10,7 @@
 #include "harness/eval/EvaluateRun.h"
 #include "harness/results/PtbSubmission.h"
 #include "harness/results/ResultStore.h"
+#include "harness/run/ExperimentPlan.h"
 #include "harness/run/ExperimentRunner.h"
 
 namespace rgbdbench::harness {
@@ -158,6 +160,56 @@ TEST_F(RunnerTest, InitialBoxOutsideTheImageFailsTheJobWithAReason) {
     ASSERT_EQ(summary.jobs_failed, 1);
     EXPECT_NE(summary.failures[0].find("alpha: initial box (500"), std::string::npos) << summary.failures[0];
     EXPECT_NE(summary.failures[0].find("outside the 160x120 image"), std::string::npos) << summary.failures[0];
+}
+
+TEST_F(RunnerTest, ShardsPartitionTheJobListAndMergeIntoTheSameResults) {
+    const ExperimentConfig config = Config(kTrackers);
+    std::set<int> positions;
+    int total = 0;
+    for (int k = 0; k < 3; ++k) {
+        PlanOptions plan_options;
+        plan_options.shard = Shard{k, 3};
+        std::ostringstream log;
+        const auto plan = PlanExperiment(config, registry_, plan_options, log);
+        EXPECT_EQ(plan->total_jobs, 4);
+        for (const PlannedJob& job : plan->jobs) {
+            EXPECT_EQ(job.position % 3, k);
+            EXPECT_TRUE(positions.insert(job.position).second) << "job in two shards";
+        }
+        total += static_cast<int>(plan->jobs.size());
+        RunOptions options;
+        options.shard = Shard{k, 3};
+        options.output = dir_.Path() / "sharded";
+        EXPECT_EQ(RunExperiment(config, registry_, options, log).jobs_failed, 0);
+    }
+    EXPECT_EQ(total, 4);
+    EXPECT_EQ(positions.size(), 4u);
+    RunOptions local;
+    local.output = dir_.Path() / "local";
+    std::ostringstream log;
+    RunExperiment(config, registry_, local, log);
+    const auto sharded = EvaluateRunFolder(dir_.Path() / "sharded", {"ptb"});
+    const auto unsharded = EvaluateRunFolder(dir_.Path() / "local", {"ptb"});
+    ASSERT_EQ(sharded.profiles[0].variants.size(), unsharded.profiles[0].variants.size());
+    for (size_t v = 0; v < sharded.profiles[0].variants.size(); ++v) {
+        const auto& a = sharded.profiles[0].variants[v];
+        const auto& b = unsharded.profiles[0].variants[v];
+        EXPECT_EQ(a.jobs_done, 2);
+        EXPECT_DOUBLE_EQ(a.evaluation.overall.average_overlap, b.evaluation.overall.average_overlap)
+            << a.variant;  // deterministic trackers: the same boxes either way
+    }
+    // Re-planning after the sharded run: everything is done.
+    PlanOptions again;
+    again.output = dir_.Path() / "sharded";
+    EXPECT_EQ(PlanExperiment(config, registry_, again, log)->DoneCount(), 4);
+}
+
+TEST(Shard, ParsesKOverN) {
+    const Shard shard = ParseShard("2/5");
+    EXPECT_EQ(shard.index, 2);
+    EXPECT_EQ(shard.count, 5);
+    for (const char* bad : {"5/5", "-1/3", "1", "1/0", "a/b", "1/3x"})
+        EXPECT_THROW(ParseShard(bad), Error) << bad;
 }
 
 TEST_F(RunnerTest, RunWithoutGroundTruthCannotBeScored) {

@@ -1,0 +1,153 @@
+#include "harness/run/ExperimentPlan.h"
+
+#include <cstdio>
+#include <set>
+
+#include "harness/common/Error.h"
+#include "harness/dataset/Dataset.h"
+#include "harness/results/JobKey.h"
+#include "harness/results/ResultStore.h"
+
+namespace rgbdbench::harness {
+
+namespace fs = std::filesystem;
+
+Shard ParseShard(const std::string& text) {
+    int index = -1, count = 0;
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%d/%d%c", &index, &count, &tail) != 2 || count < 1 ||
+        index < 0 || index >= count)
+        throw Error("--shard: expected K/N with 0 <= K < N (e.g. 0/4), found '" + text + "'");
+    return {index, count};
+}
+
+int ExperimentPlan::DoneCount() const {
+    int done = 0;
+    for (const auto& job : jobs) done += job.done ? 1 : 0;
+    return done;
+}
+
+std::vector<DatasetConfig> EffectiveDatasets(const ExperimentConfig& config,
+                                             const std::vector<fs::path>& overrides) {
+    if (overrides.empty()) return config.datasets;
+    std::vector<DatasetConfig> datasets;
+    for (const fs::path& path : overrides) {
+        DatasetConfig dataset;
+        dataset.options.path = fs::absolute(path).lexically_normal();
+        dataset.name = dataset.options.path.filename().string();
+        dataset.where = "--dataset " + path.string();
+        datasets.push_back(std::move(dataset));
+    }
+    return datasets;
+}
+
+namespace {
+
+std::vector<LoadedDataset> LoadDatasets(const std::vector<DatasetConfig>& configs,
+                                        std::ostream& log) {
+    std::vector<LoadedDataset> datasets;
+    std::set<std::string> names;
+    for (const DatasetConfig& config : configs) {
+        PrepareSynthesizedDataset(config, log);
+        CheckDatasetFolders(config);
+        if (!names.insert(config.name).second)
+            throw Error(config.where + ": a second dataset named '" + config.name +
+                        "' (set \"name\" to tell them apart)");
+        datasets.push_back({config.name, LoadDataset(config.options)});
+    }
+    return datasets;
+}
+
+RunManifest MakeManifest(const ExperimentConfig& config, const std::vector<Variant>& variants,
+                         const std::vector<LoadedDataset>& datasets) {
+    RunManifest manifest;
+    manifest.experiment = config.name;
+    manifest.description = config.description;
+    manifest.config_file = config.source.string();
+    manifest.profiles = config.profiles;
+    for (const Variant& v : variants)
+        manifest.variants.push_back(
+            {v.name, v.id, v.plugin->Name(), v.plugin->Version(), v.tracker_type, v.parameters});
+    for (const LoadedDataset& dataset : datasets)
+        for (const Sequence& s : dataset.sequences)
+            manifest.sequences.push_back({dataset.name, s.name, SequenceFingerprint(s),
+                                          s.FrameCount(), s.ground_truth,
+                                          s.ground_truth_file.string(), s.ground_truth_note,
+                                          s.categories});
+    return manifest;
+}
+
+}  // namespace
+
+std::unique_ptr<ExperimentPlan> PlanExperiment(const ExperimentConfig& config,
+                                               const PluginRegistry& plugins,
+                                               const PlanOptions& options, std::ostream& log) {
+    auto plan = std::make_unique<ExperimentPlan>();
+    plan->output = options.output ? *options.output : config.output;
+    plan->variants = ExpandVariants(config, plugins);
+    plan->datasets = LoadDatasets(EffectiveDatasets(config, options.dataset_overrides), log);
+    plan->manifest = MakeManifest(config, plan->variants, plan->datasets);
+    const ResultStore store(plan->output);
+    const Shard shard = options.shard.value_or(Shard{});
+    int position = 0;
+    for (const Variant& variant : plan->variants) {
+        for (const LoadedDataset& dataset : plan->datasets) {
+            for (const Sequence& sequence : dataset.sequences) {
+                const int here = position++;
+                if (here % shard.count != shard.index) continue;
+                PlannedJob planned;
+                planned.position = here;
+                Job& job = planned.job;
+                job.variant = &variant;
+                job.sequence = &sequence;
+                job.experiment = config.name;
+                job.dataset = dataset.name;
+                job.sequence_fingerprint = SequenceFingerprint(sequence);
+                job.key = ComputeJobKey(variant.plugin->BinaryHash(), variant.tracker_type,
+                                        variant.parameters, job.sequence_fingerprint);
+                job.result_path = store.JobPath(variant.id, dataset.name, sequence.name);
+                if (!options.force) {
+                    const auto stored = store.ReadJob(job.result_path, &planned.stored_problem);
+                    planned.done = stored && stored->ok && stored->job_key == job.key;
+                }
+                plan->jobs.push_back(std::move(planned));
+            }
+        }
+    }
+    plan->total_jobs = position;
+    return plan;
+}
+
+void PrintPlan(const ExperimentPlan& plan, std::ostream& out) {
+    for (const PlannedJob& planned : plan.jobs) {
+        const Job& job = planned.job;
+        char line[64];
+        std::snprintf(line, sizeof line, "%5d  %-7s ", planned.position,
+                      planned.done ? "done" : "pending");
+        out << line << job.variant->name << "  " << job.dataset << "/" << job.sequence->name << "  "
+            << job.sequence->FrameCount() << " frames\n";
+    }
+    long frames = 0;
+    for (const PlannedJob& planned : plan.jobs)
+        if (!planned.done) frames += planned.job.sequence->FrameCount();
+    out << plan.jobs.size() << " of " << plan.total_jobs << " jobs in this slice (" << plan.variants.size()
+        << " tracker variants), " << plan.DoneCount() << " done, "
+        << plan.jobs.size() - static_cast<size_t>(plan.DoneCount()) << " pending (" << frames
+        << " frames) -> " << plan.output.string() << "\n";
+}
+
+nlohmann::json PlanToJson(const ExperimentPlan& plan) {
+    nlohmann::json jobs = nlohmann::json::array();
+    for (const PlannedJob& planned : plan.jobs)
+        jobs.push_back({{"position", planned.position},
+                        {"variant", planned.job.variant->name},
+                        {"dataset", planned.job.dataset},
+                        {"sequence", planned.job.sequence->name},
+                        {"frames", planned.job.sequence->FrameCount()},
+                        {"key", planned.job.key},
+                        {"done", planned.done}});
+    return {{"output", plan.output.string()}, {"total_jobs", plan.total_jobs},
+            {"slice_jobs", plan.jobs.size()}, {"done", plan.DoneCount()}, {"jobs", jobs}};
+}
+
+}  // namespace rgbdbench::harness
