@@ -121,25 +121,30 @@ int RunCli(const std::string& arguments, std::string* output) {
     return WEXITSTATUS(pclose(pipe));
 }
 
-TEST(SynthCli, SynthRendersThenSkipsAndShowWritesASheet) {
+// Rendering through the CLI is what ctest's fixture does (synth.RenderSmokeSuite); here the CLI
+// finds that rendering current, refuses an unknown suite and draws a contact sheet from it.
+TEST(SynthCli, SynthSkipsACurrentSuiteAndShowWritesASheet) {
     testing::TemporaryFolder tmp("synth-cli");
     const fs::path out = tmp.Path() / "smoke";
+    fs::copy(testing::SmokeSuiteDir(), out, fs::copy_options::recursive);
     std::string text;
     ASSERT_EQ(RunCli("synth --suite smoke --seed 1 --out " + out.string(), &text), 0) << text;
-    EXPECT_NE(text.find("rendered in"), std::string::npos) << text;
-    EXPECT_TRUE(IsSuiteCurrent(out, "smoke", SynthParams{}));
-    text.clear();
-    ASSERT_EQ(RunCli("synth --suite smoke --seed 1 --out " + out.string(), &text), 0) << text;
-    EXPECT_NE(text.find("already holds"), std::string::npos) << text;
+    EXPECT_NE(text.find("already holds suite 'smoke' (seed 1)"), std::string::npos) << text;
     text.clear();
     EXPECT_EQ(RunCli("synth --suite nope --out " + out.string(), &text), 2) << text;
     EXPECT_NE(text.find("unknown suite 'nope'"), std::string::npos) << text;
     text.clear();
     const fs::path sheet = tmp.Path() / "sheet.png";
-    ASSERT_EQ(RunCli("show " + (out / "smoke_occlusion").string() + " --frames 3 --columns 3 --out " + sheet.string(), &text), 0)
+    ASSERT_EQ(RunCli("show " + (out / "smoke_occlusion").string() + " --frames 3 --columns 3 --out " +
+                         sheet.string(),
+                     &text),
+              0)
         << text;
     const cv::Mat image = cv::imread(sheet.string());
     EXPECT_EQ(image.cols, 3 * (2 * 160) + 2 * 4);
+    text.clear();
+    EXPECT_EQ(RunCli("show " + out.string() + " --out " + sheet.string(), &text), 2) << text;
+    EXPECT_NE(text.find("expected one sequence, found"), std::string::npos) << text;
 }
 
 }  // namespace
