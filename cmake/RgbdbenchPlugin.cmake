@@ -8,4 +8,6 @@ function(rgbdbench_add_plugin target)
     LIBRARY_OUTPUT_DIRECTORY ${RGBDBENCH_PLUGIN_OUTPUT_DIR}
     CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON)
+  # Every plugin of the tree is installed (cmake/Install.cmake reads this list).
+  set_property(GLOBAL APPEND PROPERTY RGBDBENCH_PLUGIN_TARGETS ${target})
 endfunction()
