@@ -104,7 +104,18 @@ DatasetConfig ReadDataset(JsonObjectReader reader, const fs::path& base, const s
     return config;
 }
 
-TrackerConfig ReadTracker(JsonObjectReader reader, const std::string& path) {
+// Tracker parameters named *_path hold file paths: relative ones are resolved against the config
+// file's folder like every other path in a config, so a plugin never depends on the working
+// directory. Empty strings stay empty (no file).
+json ResolvePathParameter(const std::string& key, const json& value, const fs::path& base) {
+    const std::string suffix = "_path";
+    const bool is_path = key.size() > suffix.size() &&
+                         key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0;
+    if (!is_path || !value.is_string() || value.get<std::string>().empty()) return value;
+    return Resolve(base, value.get<std::string>()).string();
+}
+
+TrackerConfig ReadTracker(JsonObjectReader reader, const std::string& path, const fs::path& base) {
     TrackerConfig config;
     config.json_path = path;
     config.plugin = reader.Required<std::string>("plugin");
@@ -114,7 +125,8 @@ TrackerConfig ReadTracker(JsonObjectReader reader, const std::string& path) {
         if (!parameters->is_object())
             throw Error(reader.ErrorPrefix("parameters") + "expected an object, found " +
                         JsonTypeName(*parameters));
-        config.parameters = *parameters;
+        for (const auto& [key, value] : parameters->items())
+            config.parameters[key] = ResolvePathParameter(key, value, base);
     }
     if (const json* sweep = reader.OptionalValue("sweep")) {
         if (!sweep->is_object())
@@ -125,7 +137,8 @@ TrackerConfig ReadTracker(JsonObjectReader reader, const std::string& path) {
                 throw Error(where + "expected a non-empty array of values");
             if (config.parameters.contains(key))
                 throw Error(where + "is both set in parameters and swept");
-            config.sweep[key] = values.get<std::vector<json>>();
+            for (const json& value : values)
+                config.sweep[key].push_back(ResolvePathParameter(key, value, base));
         }
     }
     reader.Finish();
@@ -159,7 +172,8 @@ ExperimentConfig ParseExperimentConfig(const json& document, const fs::path& sou
         throw Error(reader.ErrorPrefix("trackers") + "expected a non-empty array");
     for (size_t i = 0; i < trackers.size(); ++i) {
         const std::string path = "trackers[" + std::to_string(i) + "]";
-        config.trackers.push_back(ReadTracker(JsonObjectReader(trackers[i], where, path), path));
+        config.trackers.push_back(
+            ReadTracker(JsonObjectReader(trackers[i], where, path), path, base));
     }
 
     config.profiles = reader.Optional<std::vector<std::string>>("profiles", config.profiles);

@@ -55,6 +55,22 @@ TEST(ExperimentConfig, FullDatasetEntry) {
     EXPECT_EQ(c.trackers[0].sweep.at("s").size(), 2u);
 }
 
+TEST(ExperimentConfig, PathParametersAreRelativeToTheConfigFile) {
+    const ExperimentConfig c = ParseExperimentConfig(json::parse(R"({"name": "t", "datasets": [{"path": "d"}],
+        "trackers": [{"plugin": "p", "type": "t",
+                      "parameters": {"color_names_path": "../data/w2crs.txt", "model_path": "",
+                                     "padding_path_px": 3, "other": "../x"},
+                      "sweep": {"table_path": ["/abs/t.txt", "rel/t.txt"]}}]})"),
+                                                       "/cfg/sub/x.json");
+    const auto& p = c.trackers[0].parameters;
+    EXPECT_EQ(p.at("color_names_path"), "/cfg/data/w2crs.txt");
+    EXPECT_EQ(p.at("model_path"), "");         // empty: no file
+    EXPECT_EQ(p.at("padding_path_px"), 3);     // not a *_path key
+    EXPECT_EQ(p.at("other"), "../x");          // untouched
+    EXPECT_EQ(c.trackers[0].sweep.at("table_path")[0], "/abs/t.txt");
+    EXPECT_EQ(c.trackers[0].sweep.at("table_path")[1], "/cfg/sub/rel/t.txt");
+}
+
 TEST(ExperimentConfig, ErrorsNameTheJsonPath) {
     EXPECT_NE(ParseError(R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t"}], "colour": 1})")
                   .find("/cfg/x.json: colour: unknown key"),
