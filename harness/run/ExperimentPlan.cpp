@@ -1,6 +1,7 @@
 #include "harness/run/ExperimentPlan.h"
 
 #include <cstdio>
+#include <map>
 #include <set>
 
 #include "harness/common/Error.h"
@@ -89,6 +90,12 @@ std::unique_ptr<ExperimentPlan> PlanExperiment(const ExperimentConfig& config,
     plan->manifest = MakeManifest(config, plan->variants, plan->datasets);
     const ResultStore store(plan->output);
     const Shard shard = options.shard.value_or(Shard{});
+    // One fingerprint per sequence (it stats every frame file), shared by all variants; the
+    // manifest lists the sequences in this same dataset-then-sequence order.
+    std::map<const Sequence*, std::string> fingerprints;
+    for (size_t d = 0, m = 0; d < plan->datasets.size(); ++d)
+        for (const Sequence& sequence : plan->datasets[d].sequences)
+            fingerprints[&sequence] = plan->manifest.sequences[m++].fingerprint;
     int position = 0;
     for (const Variant& variant : plan->variants) {
         for (const LoadedDataset& dataset : plan->datasets) {
@@ -102,7 +109,7 @@ std::unique_ptr<ExperimentPlan> PlanExperiment(const ExperimentConfig& config,
                 job.sequence = &sequence;
                 job.experiment = config.name;
                 job.dataset = dataset.name;
-                job.sequence_fingerprint = SequenceFingerprint(sequence);
+                job.sequence_fingerprint = fingerprints.at(&sequence);
                 job.key = ComputeJobKey(variant.plugin->BinaryHash(), variant.tracker_type,
                                         variant.parameters, job.sequence_fingerprint);
                 job.result_path = store.JobPath(variant.id, dataset.name, sequence.name);
