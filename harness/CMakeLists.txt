@@ -16,6 +16,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(rgbdbench_harness STATIC
   common/AtomicFile.cpp
   common/Hash.cpp
+  common/JsonFile.cpp
   dataset/BoxFile.cpp
   dataset/Dataset.cpp
   dataset/FrameLoader.cpp

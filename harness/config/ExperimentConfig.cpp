@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "harness/common/Error.h"
+#include "harness/common/JsonFile.h"
 #include "harness/config/JsonReader.h"
 #include "harness/synth/SuiteWriter.h"
 #include "metrics/MetricProfile.h"
@@ -220,15 +221,7 @@ bool PrepareSynthesizedDataset(const DatasetConfig& dataset, std::ostream& log) 
 }
 
 ExperimentConfig ReadExperimentConfig(const fs::path& file) {
-    std::ifstream in(file);
-    if (!in) throw Error(file.string() + ": cannot open config");
-    json document;
-    try {
-        document = json::parse(in);
-    } catch (const json::exception& e) {
-        throw Error(file.string() + ": not valid JSON: " + e.what());
-    }
-    return ParseExperimentConfig(document, file);
+    return ParseExperimentConfig(ReadJsonFile(file, "config"), file);
 }
 
 }  // namespace rgbdbench::harness

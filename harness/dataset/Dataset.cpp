@@ -7,6 +7,7 @@
 #include <set>
 
 #include "harness/common/Error.h"
+#include "harness/common/JsonFile.h"
 #include "harness/dataset/PtbDataset.h"
 #include "harness/dataset/StcDataset.h"
 
@@ -37,14 +38,7 @@ Sequence LoadSequence(const fs::path& folder, DatasetLayout layout, const Datase
 }
 
 std::map<std::string, std::vector<std::string>> ReadCategories(const fs::path& file) {
-    std::ifstream in(file);
-    if (!in) throw Error(file.string() + ": cannot open categories file");
-    nlohmann::json doc;
-    try {
-        doc = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-        throw Error(file.string() + ": not valid JSON: " + e.what());
-    }
+    const nlohmann::json doc = ReadJsonFile(file, "categories file");
     if (!doc.is_object())
         throw Error(file.string() + ": expected {\"<sequence>\": [\"<category>\", ...], ...}");
     std::map<std::string, std::vector<std::string>> categories;

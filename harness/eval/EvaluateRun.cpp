@@ -6,6 +6,7 @@
 #include <set>
 
 #include "harness/common/Error.h"
+#include "harness/common/JsonFile.h"
 #include "harness/dataset/Dataset.h"
 #include "harness/results/ResultStore.h"
 #include "metrics/Evaluation.h"
@@ -192,14 +193,7 @@ std::vector<metrics::MaybeBox> ReadTrackerFile(const fs::path& tracker_folder,
                                                std::vector<double>* confidence) {
     const fs::path ours = tracker_folder / (sequence + ".json");
     if (fs::is_regular_file(ours)) {
-        std::ifstream in(ours);
-        nlohmann::json document;
-        try {
-            document = nlohmann::json::parse(in);
-        } catch (const nlohmann::json::exception& e) {
-            throw Error(ours.string() + ": not valid JSON: " + e.what());
-        }
-        JobResult job = JobResultFromJson(document, ours.string());
+        JobResult job = JobResultFromJson(ReadJsonFile(ours, "job result"), ours.string());
         if (!job.ok) throw Error(ours.string() + ": the job failed: " + job.error);
         *confidence = job.confidence;
         return job.boxes;

@@ -1,29 +1,13 @@
 #include "harness/results/ResultStore.h"
 
-#include <fstream>
-#include <sstream>
-
 #include "harness/common/AtomicFile.h"
 #include "harness/common/Error.h"
+#include "harness/common/JsonFile.h"
 
 namespace rgbdbench::harness {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-namespace {
-
-json ReadJsonFile(const fs::path& path) {
-    std::ifstream in(path);
-    if (!in) throw Error(path.string() + ": cannot open");
-    try {
-        return json::parse(in);
-    } catch (const json::exception& e) {
-        throw Error(path.string() + ": not valid JSON: " + e.what());
-    }
-}
-
-}  // namespace
 
 fs::path ResultStore::JobPath(const std::string& variant_id, const std::string& dataset,
                               const std::string& sequence) const {
