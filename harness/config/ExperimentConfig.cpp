@@ -116,6 +116,35 @@ json ResolvePathParameter(const std::string& key, const json& value, const fs::p
     return Resolve(base, value.get<std::string>()).string();
 }
 
+// "sweep": [{"name": "OTR-VS", "parameters": {"view_specific": false}}, ...]: explicit points,
+// for variants that are not a grid (an ablation). A point may not repeat a key the entry's own
+// "parameters" set: the entry holds what all points share.
+std::vector<SweepPoint> ReadSweepPoints(const json& sweep, const JsonObjectReader& tracker,
+                                        const json& shared, const fs::path& base) {
+    if (sweep.empty()) throw Error(tracker.ErrorPrefix("sweep") + "expected a non-empty array");
+    std::vector<SweepPoint> points;
+    for (size_t i = 0; i < sweep.size(); ++i) {
+        SweepPoint point;
+        point.json_path = tracker.PathOf("sweep") + "[" + std::to_string(i) + "]";
+        JsonObjectReader reader(sweep[i], tracker.Where(), point.json_path);
+        point.name = reader.Optional<std::string>("name", "");
+        if (const json* parameters = reader.OptionalValue("parameters")) {
+            if (!parameters->is_object())
+                throw Error(reader.ErrorPrefix("parameters") + "expected an object, found " +
+                            JsonTypeName(*parameters));
+            for (const auto& [key, value] : parameters->items()) {
+                if (shared.contains(key))
+                    throw Error(reader.ErrorPrefix("parameters") + key +
+                                ": is both set in the entry's parameters and in a sweep point");
+                point.parameters[key] = ResolvePathParameter(key, value, base);
+            }
+        }
+        reader.Finish();
+        points.push_back(std::move(point));
+    }
+    return points;
+}
+
 TrackerConfig ReadTracker(JsonObjectReader reader, const std::string& path, const fs::path& base) {
     TrackerConfig config;
     config.json_path = path;
@@ -130,16 +159,23 @@ TrackerConfig ReadTracker(JsonObjectReader reader, const std::string& path, cons
             config.parameters[key] = ResolvePathParameter(key, value, base);
     }
     if (const json* sweep = reader.OptionalValue("sweep")) {
-        if (!sweep->is_object())
-            throw Error(reader.ErrorPrefix("sweep") + "expected an object {\"parameter\": [values]}");
-        for (const auto& [key, values] : sweep->items()) {
-            const std::string where = reader.ErrorPrefix("sweep") + key + ": ";
-            if (!values.is_array() || values.empty())
-                throw Error(where + "expected a non-empty array of values");
-            if (config.parameters.contains(key))
-                throw Error(where + "is both set in parameters and swept");
-            for (const json& value : values)
-                config.sweep[key].push_back(ResolvePathParameter(key, value, base));
+        if (sweep->is_array()) {
+            config.points = ReadSweepPoints(*sweep, reader, config.parameters, base);
+        } else if (sweep->is_object()) {
+            for (const auto& [key, values] : sweep->items()) {
+                const std::string where = reader.ErrorPrefix("sweep") + key + ": ";
+                if (!values.is_array() || values.empty())
+                    throw Error(where + "expected a non-empty array of values");
+                if (config.parameters.contains(key))
+                    throw Error(where + "is both set in parameters and swept");
+                for (const json& value : values)
+                    config.sweep[key].push_back(ResolvePathParameter(key, value, base));
+            }
+        } else {
+            throw Error(reader.ErrorPrefix("sweep") +
+                        "expected an object {\"parameter\": [values]} (a grid) or an array of "
+                        "points [{\"name\": ..., \"parameters\": {...}}], found " +
+                        JsonTypeName(*sweep));
         }
     }
     reader.Finish();

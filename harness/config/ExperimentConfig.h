@@ -30,13 +30,22 @@ struct DatasetConfig {
     std::string where; // "<file>: datasets[i]", for messages about this entry
 };
 
+// One explicit point of a list sweep: a named parameter set, e.g. an ablation variant.
+struct SweepPoint {
+    std::string name;  // variant display name; empty: "<tracker name>[k1=v1,...]"
+    nlohmann::json parameters = nlohmann::json::object();  // on top of the entry's parameters
+    std::string json_path;  // e.g. "trackers[2].sweep[1]"
+};
+
 struct TrackerConfig {
     std::string name;    // display name; default "<plugin>/<type>"
     std::string plugin;  // declared plugin name, or a path to the library
     std::string type;    // tracker type within the plugin
     nlohmann::json parameters = nlohmann::json::object();  // overrides of the plugin defaults
-    // Grid sweep: parameter -> values; expands into one variant per combination.
+    // Grid sweep ("sweep": {...}): parameter -> values; one variant per combination.
     std::map<std::string, std::vector<nlohmann::json>> sweep;
+    // List sweep ("sweep": [...]): one variant per point. At most one of sweep / points is set.
+    std::vector<SweepPoint> points;
     std::string json_path;  // e.g. "trackers[2]", for messages about this entry
 };
 

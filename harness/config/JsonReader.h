@@ -20,6 +20,7 @@ public:
     JsonObjectReader(const nlohmann::json& object, std::string where, std::string path);
 
     bool Has(const std::string& key) const;
+    const std::string& Where() const { return where_; }
     // The JSON path of a key of this object, e.g. "trackers[0].type".
     std::string PathOf(const std::string& key) const;
     std::string ErrorPrefix(const std::string& key) const;

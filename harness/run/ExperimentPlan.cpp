@@ -110,8 +110,9 @@ std::unique_ptr<ExperimentPlan> PlanExperiment(const ExperimentConfig& config,
                 job.experiment = config.name;
                 job.dataset = dataset.name;
                 job.sequence_fingerprint = fingerprints.at(&sequence);
+                job.parameters = JobParameters(variant, dataset.name, sequence.name);
                 job.key = ComputeJobKey(variant.plugin->BinaryHash(), variant.tracker_type,
-                                        variant.parameters, job.sequence_fingerprint);
+                                        job.parameters, job.sequence_fingerprint);
                 job.result_path = store.JobPath(variant.id, dataset.name, sequence.name);
                 if (!options.force) {
                     const auto stored = store.ReadJob(job.result_path, &planned.stored_problem);

@@ -16,6 +16,7 @@ struct Job {
     std::string experiment;
     std::string dataset;
     std::string sequence_fingerprint;
+    nlohmann::json parameters;  // JobParameters(*variant, dataset, sequence->name)
     std::string key;
     std::filesystem::path result_path;
 };

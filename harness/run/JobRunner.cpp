@@ -54,7 +54,7 @@ JobResult RunJob(const Job& job, int read_ahead_frames, const std::function<void
     result.plugin_file = variant.plugin->Path().string();
     result.plugin_hash = variant.plugin->BinaryHash();
     result.tracker_type = variant.tracker_type;
-    result.parameters = variant.parameters;
+    result.parameters = job.parameters;
     result.dataset = job.dataset;
     result.sequence = sequence.name;
     result.sequence_fingerprint = job.sequence_fingerprint;
@@ -62,7 +62,7 @@ JobResult RunJob(const Job& job, int read_ahead_frames, const std::function<void
     result.created_utc = UtcNow();
     try {
         const int n = sequence.FrameCount();
-        TrackerInstance tracker(variant.plugin, variant.tracker_type, variant.parameters.dump());
+        TrackerInstance tracker(variant.plugin, variant.tracker_type, job.parameters.dump());
         FramePrefetcher frames(sequence, n, read_ahead_frames);
         result.boxes.reserve(static_cast<size_t>(n));
         for (int i = 0; i < n; ++i) {

@@ -1,5 +1,6 @@
 #include "harness/run/Variant.h"
 
+#include <map>
 #include <set>
 
 #include "harness/common/Error.h"
@@ -44,7 +45,38 @@ std::string ValueText(const json& value) {
     return value.is_string() ? value.get<std::string>() : value.dump();
 }
 
+std::string SubstitutePlaceholders(const std::string& text, const std::string& key,
+                                   const std::map<std::string, std::string>& values) {
+    std::string out;
+    for (size_t i = 0; i < text.size();) {
+        if (text[i] != '{') {
+            out += text[i++];
+            continue;
+        }
+        const size_t close = text.find('}', i);
+        const std::string name = close == std::string::npos ? "" : text.substr(i + 1, close - i - 1);
+        const auto found = values.find(name);
+        if (found == values.end())
+            throw Error("parameter '" + key + "': \"" + text + "\" holds '" +
+                        text.substr(i, close == std::string::npos ? std::string::npos : close - i + 1) +
+                        "'; the placeholders are {variant}, {dataset} and {sequence}");
+        out += found->second;
+        i = close + 1;
+    }
+    return out;
+}
+
 }  // namespace
+
+json JobParameters(const Variant& variant, const std::string& dataset, const std::string& sequence) {
+    const std::map<std::string, std::string> values{
+        {"variant", variant.id}, {"dataset", dataset}, {"sequence", sequence}};
+    json parameters = variant.parameters;
+    for (auto& item : parameters.items())
+        if (item.value().is_string() && item.value().get<std::string>().find('{') != std::string::npos)
+            item.value() = SubstitutePlaceholders(item.value().get<std::string>(), item.key(), values);
+    return parameters;
+}
 
 std::vector<Variant> ExpandVariants(const ExperimentConfig& config, const PluginRegistry& plugins) {
     const std::string file = config.source.string();
@@ -74,13 +106,43 @@ std::vector<Variant> ExpandVariants(const ExperimentConfig& config, const Plugin
                                    std::to_string(i) + "]",
                                defaults, key, values[i], label);
 
-        // Grid over the swept keys (std::map order), odometer style.
-        std::vector<size_t> index(tracker.sweep.size(), 0);
-        while (true) {
+        auto add = [&](Variant variant) {
+            variant.id = SafeFileName(variant.name);
+            variant.parameters = defaults;
+            variant.parameters.update(variant.overrides);
+            if (!names.insert(variant.name).second || !ids.insert(variant.id).second)
+                throw Error(file + ": " + tracker.json_path + ": a second tracker variant named '" +
+                            variant.name + "' (give each tracker entry a distinct \"name\")");
+            variants.push_back(std::move(variant));
+        };
+        auto base = [&] {
             Variant variant;
             variant.plugin = plugin;
             variant.tracker_type = type->name;
             variant.overrides = tracker.parameters;
+            return variant;
+        };
+
+        // A list sweep: one variant per point, named by the point or by its parameters.
+        for (const SweepPoint& point : tracker.points) {
+            Variant variant = base();
+            std::string suffix;
+            for (const auto& item : point.parameters.items()) {
+                CheckParameter(file + ": " + point.json_path + ".parameters." + item.key(),
+                               defaults, item.key(), item.value(), label);
+                variant.overrides[item.key()] = item.value();
+                suffix += (suffix.empty() ? "" : ",") + item.key() + "=" + ValueText(item.value());
+            }
+            variant.name = !point.name.empty() ? point.name
+                                               : tracker.name + (suffix.empty() ? "" : "[" + suffix + "]");
+            add(std::move(variant));
+        }
+        if (!tracker.points.empty()) continue;
+
+        // Grid over the swept keys (std::map order), odometer style.
+        std::vector<size_t> index(tracker.sweep.size(), 0);
+        while (true) {
+            Variant variant = base();
             std::string suffix;
             size_t k = 0;
             for (const auto& [key, values] : tracker.sweep) {
@@ -89,13 +151,7 @@ std::vector<Variant> ExpandVariants(const ExperimentConfig& config, const Plugin
                 ++k;
             }
             variant.name = tracker.name + (suffix.empty() ? "" : "[" + suffix + "]");
-            variant.id = SafeFileName(variant.name);
-            variant.parameters = defaults;
-            variant.parameters.update(variant.overrides);
-            if (!names.insert(variant.name).second || !ids.insert(variant.id).second)
-                throw Error(file + ": " + tracker.json_path + ": a second tracker variant named '" +
-                            variant.name + "' (give each tracker entry a distinct \"name\")");
-            variants.push_back(std::move(variant));
+            add(std::move(variant));
             // Advance the odometer.
             size_t digit = 0;
             auto it = tracker.sweep.begin();

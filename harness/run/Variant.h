@@ -27,6 +27,13 @@ struct Variant {
 // sweeps in key order, and rejects two variants with the same name.
 std::vector<Variant> ExpandVariants(const ExperimentConfig& config, const PluginRegistry& plugins);
 
+// The parameters one job hands its tracker: the variant's, with "{variant}", "{dataset}" and
+// "{sequence}" in string values replaced by the variant's id, the dataset's and the sequence's
+// name (e.g. "export_model_path": "models/{variant}/{sequence}.ply" writes one file per job).
+// Throws Error naming the parameter for any other "{...}" so that a typo is not a file name.
+nlohmann::json JobParameters(const Variant& variant, const std::string& dataset,
+                             const std::string& sequence);
+
 // "CSRT[padding=2]" -> "CSRT_padding-2_": letters, digits, '-', '_', '.' only.
 std::string SafeFileName(const std::string& name);
 

@@ -96,6 +96,18 @@ TEST(ExperimentConfig, ErrorsNameTheJsonPath) {
     EXPECT_NE(ParseError(R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t", "sweep": {"a": []}}]})")
                   .find("trackers[0].sweep: a: expected a non-empty array"),
               std::string::npos);
+    EXPECT_NE(ParseError(R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t", "sweep": [{"nme": "x"}]}]})")
+                  .find("trackers[0].sweep[0].nme: unknown key"),
+              std::string::npos);
+    EXPECT_NE(ParseError(R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t", "parameters": {"a": 1}, "sweep": [{"parameters": {"a": 2}}]}]})")
+                  .find("trackers[0].sweep[0].parameters: a: is both set in the entry's parameters and in a sweep point"),
+              std::string::npos);
+    EXPECT_NE(ParseError(R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t", "sweep": 3}]})")
+                  .find("trackers[0].sweep: expected an object"),
+              std::string::npos);
+    EXPECT_NE(ParseError(R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t", "sweep": []}]})")
+                  .find("trackers[0].sweep: expected a non-empty array"),
+              std::string::npos);
     EXPECT_NE(ParseError(R"({"name": "t", "jobs": 0, "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t"}]})")
                   .find("jobs: must be >= 1"),
               std::string::npos);

@@ -91,6 +91,49 @@ TEST(Variant, SweepExpandsIntoAGridOfNamedVariants) {
     EXPECT_DOUBLE_EQ(variants[1].parameters.at("match_threshold").get<double>(), 0.4);
 }
 
+TEST(Variant, ListSweepGivesOneVariantPerPointWithItsName) {
+    const PluginRegistry registry({RGBDBENCH_PLUGIN_DIR});
+    const auto variants = ExpandVariants(
+        ConfigWithTracker(R"({"name": "TM", "plugin": "example", "type": "template_matcher",
+                              "parameters": {"match_threshold": 0.4},
+                              "sweep": [{"name": "TM-wide", "parameters": {"search_radius_px": 32}},
+                                        {"parameters": {"search_radius_px": 8}},
+                                        {"name": "TM-default"}]})"),
+        registry);
+    ASSERT_EQ(variants.size(), 3u);
+    EXPECT_EQ(variants[0].name, "TM-wide");
+    EXPECT_EQ(variants[0].parameters.at("search_radius_px"), 32);
+    EXPECT_EQ(variants[0].overrides.at("search_radius_px"), 32);
+    EXPECT_EQ(variants[1].name, "TM[search_radius_px=8]");
+    EXPECT_EQ(variants[2].name, "TM-default");
+    EXPECT_FALSE(variants[2].overrides.contains("search_radius_px"));
+    for (const auto& v : variants)  // the entry's shared parameters reach every point
+        EXPECT_DOUBLE_EQ(v.parameters.at("match_threshold").get<double>(), 0.4);
+}
+
+TEST(Variant, JobParametersFillInThePlaceholdersOfStringParameters) {
+    Variant variant;
+    variant.id = "OTR-VS";
+    variant.parameters = {{"export_model_path", "/out/{variant}/{dataset}/{sequence}.ply"},
+                          {"note", "no braces"}, {"padding", 3}};
+    const nlohmann::json p = JobParameters(variant, "synth", "book_turn");
+    EXPECT_EQ(p.at("export_model_path"), "/out/OTR-VS/synth/book_turn.ply");
+    EXPECT_EQ(p.at("note"), "no braces");
+    EXPECT_EQ(p.at("padding"), 3);
+    variant.parameters = {{"export_model_path", "/out/{seqence}.ply"}};
+    try {
+        JobParameters(variant, "synth", "book_turn");
+        FAIL() << "a misspelt placeholder must not become a file name";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("parameter 'export_model_path'"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("'{seqence}'; the placeholders are {variant}, {dataset} and {sequence}"),
+                  std::string::npos)
+            << e.what();
+    }
+    variant.parameters = {{"x", "open {brace"}};
+    EXPECT_THROW(JobParameters(variant, "d", "s"), Error);
+}
+
 TEST(Variant, UnknownOrMistypedParametersNameTheJsonPath) {
     const PluginRegistry registry({RGBDBENCH_PLUGIN_DIR});
     auto error_of = [&](const std::string& tracker) {
@@ -106,6 +149,12 @@ TEST(Variant, UnknownOrMistypedParametersNameTheJsonPath) {
               std::string::npos);
     EXPECT_NE(error_of(R"({"plugin": "example", "type": "template_matcher", "sweep": {"radius": [1]}})")
                   .find("trackers[0].sweep.radius[0]: unknown parameter"),
+              std::string::npos);
+    EXPECT_NE(error_of(R"({"plugin": "example", "type": "template_matcher", "sweep": [{"parameters": {"radius": 1}}]})")
+                  .find("trackers[0].sweep[0].parameters.radius: unknown parameter"),
+              std::string::npos);
+    EXPECT_NE(error_of(R"({"plugin": "example", "type": "template_matcher", "sweep": [{"name": "A"}, {"name": "A"}]})")
+                  .find("a second tracker variant named 'A'"),
               std::string::npos);
     EXPECT_NE(error_of(R"({"plugin": "example", "type": "template_matcher", "parameters": {"search_radius_px": "8"}})")
                   .find("trackers[0].parameters.search_radius_px: expected integer"),
