@@ -1,6 +1,7 @@
 # The "otr" plugin (build/plugins/librgbdbench_otr.so) and the libraries it is made of:
 #   rgbdbench_dcf  (core/) reusable CSR-DCF components: fHOG, colour names, features, ADMM
-#                  filter learning, DSST scale, colour+depth segmentation, presence test;
+#                  filter learning, DSST scale, colour+depth segmentation, presence test,
+#                  view-specific snapshots and re-detection;
 #   rgbdbench_otr_tracker  the tracker and its parameters (tests link it directly).
 add_library(rgbdbench_dcf STATIC
   core/Fhog.cpp
@@ -10,7 +11,9 @@ add_library(rgbdbench_dcf STATIC
   core/CorrelationFilter.cpp
   core/ScaleEstimator.cpp
   core/Segmentation.cpp
-  core/PresenceTest.cpp)
+  core/PresenceTest.cpp
+  core/ViewSnapshots.cpp
+  core/Redetector.cpp)
 target_include_directories(rgbdbench_dcf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rgbdbench_dcf PUBLIC opencv_core opencv_imgproc)
 set_target_properties(rgbdbench_dcf PROPERTIES CXX_VISIBILITY_PRESET hidden

@@ -9,6 +9,8 @@ add_executable(otr_tests
   ScaleEstimatorTest.cpp
   SegmentationTest.cpp
   PresenceTestTest.cpp
+  ViewSnapshotsTest.cpp
+  RedetectorTest.cpp
   OtrParametersTest.cpp
   OtrTrackerTest.cpp
   OtrPluginTest.cpp)

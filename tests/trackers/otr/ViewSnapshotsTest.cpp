@@ -1,0 +1,154 @@
+// View-specific snapshots: the creation rule, the evaluation that picks the filter of the view
+// at hand, adoption, and the bound on the set.
+#include "core/ViewSnapshots.h"
+
+#include <gtest/gtest.h>
+
+#include "SyntheticImages.h"
+
+namespace rgbdbench::otr {
+namespace {
+
+using testing::RandomMap;
+
+const cv::Size kMap(40, 40);
+
+// The feature channels of one "view" of the target: a random pattern per channel.
+std::vector<cv::Mat> View(int seed, int channels = 6) {
+    std::vector<cv::Mat> c;
+    for (int i = 0; i < channels; ++i) c.push_back(RandomMap(kMap, seed * 100 + i));
+    return c;
+}
+
+std::vector<cv::Mat> Windowed(std::vector<cv::Mat> channels) {
+    const cv::Mat w = HannWindow(kMap);
+    for (auto& c : channels) c = c.mul(w);
+    return channels;
+}
+
+// A filter learnt on one view, constrained to the central box like the tracker's.
+FilterModel LearnOn(const std::vector<cv::Mat>& view) {
+    cv::Mat mask = cv::Mat::zeros(kMap, CV_32F);
+    mask(cv::Rect(12, 12, 16, 16)).setTo(1.0f);
+    const auto spectra = Fft(Windowed(view));
+    FilterModel m;
+    m.spectra = LearnConstrainedFilter(spectra, Fft(GaussianLabel(kMap, 1.0)), mask);
+    m.weights = ChannelReliability(spectra, m.spectra);
+    return m;
+}
+
+double MaxAbsDifference(const FilterModel& a, const FilterModel& b) {
+    double worst = 0;
+    for (size_t d = 0; d < a.spectra.size(); ++d)
+        worst = std::max(worst, cv::norm(a.spectra[d], b.spectra[d], cv::NORM_INF));
+    return worst;
+}
+
+TEST(ViewSnapshots, StoresOnlyWhenPresentFitPassedAndTheAspectMovedMoreThanTau) {
+    ViewSnapshots set;  // tau_rho = 0.2
+    set.Reset(1.0f);
+    const FilterModel f = LearnOn(View(1));
+    EXPECT_FALSE(set.Offer(f, 1.15f, true, true)) << "|delta rho| = 0.15 <= tau";
+    EXPECT_FALSE(set.Offer(f, 1.3f, false, true)) << "target absent";
+    EXPECT_FALSE(set.Offer(f, 1.3f, true, false)) << "pre-image fit failed";
+    EXPECT_EQ(set.Size(), 0u);
+    EXPECT_FLOAT_EQ(set.ReferenceAspect(), 1.0f) << "a refused offer leaves rho_0 alone";
+    EXPECT_TRUE(set.Offer(f, 1.3f, true, true));
+    EXPECT_EQ(set.Size(), 1u);
+    EXPECT_FLOAT_EQ(set.ReferenceAspect(), 1.3f);
+    EXPECT_FLOAT_EQ(set[0].aspect, 1.3f);
+    // rho_0 moved with the snapshot: 1.45 is 0.15 from it, 1.09 is 0.21.
+    EXPECT_FALSE(set.Offer(f, 1.45f, true, true));
+    EXPECT_TRUE(set.Offer(f, 1.09f, true, true));
+    EXPECT_EQ(set.Size(), 2u);
+    // Both directions and a non-finite aspect.
+    EXPECT_FALSE(set.Offer(f, std::nanf(""), true, true));
+    set.Reset(2.0f);
+    EXPECT_EQ(set.Size(), 0u);
+    EXPECT_TRUE(set.Offer(f, 1.7f, true, true));
+}
+
+TEST(ViewSnapshots, ASnapshotIsAFrozenCopyOfTheCurrentFilter) {
+    ViewSnapshots set;
+    set.Reset(1.0f);
+    FilterModel current = LearnOn(View(1));
+    ASSERT_TRUE(set.Offer(current, 0.5f, true, true));
+    const FilterModel before = set[0].model.Clone();
+    Blend(current.spectra, LearnOn(View(2)).spectra, 0.5f);  // in place, as the tracker does
+    EXPECT_EQ(MaxAbsDifference(set[0].model, before), 0.0);
+    EXPECT_GT(MaxAbsDifference(current, before), 0.0);
+}
+
+TEST(ViewSnapshots, TheSnapshotOfViewAWinsOnViewAOverTheCurrentFilterOfViewB) {
+    const auto a = View(1), b = View(2), c = View(3);
+    ViewSnapshots set;
+    set.Reset(1.0f);
+    ASSERT_TRUE(set.Offer(LearnOn(a), 0.6f, true, true));
+    ASSERT_TRUE(set.Offer(LearnOn(c), 1.4f, true, true));
+    const FilterModel current = LearnOn(b);
+
+    FilterChoice on_a = set.Evaluate(Fft(Windowed(a)), current);
+    EXPECT_EQ(on_a.index, 0);
+    EXPECT_NEAR(on_a.peak.displacement.x, 0, 0.3);
+    EXPECT_NEAR(on_a.peak.displacement.y, 0, 0.3);
+    EXPECT_EQ(set.Evaluate(Fft(Windowed(c)), current).index, 1);
+    EXPECT_EQ(set.Evaluate(Fft(Windowed(b)), current).index, -1) << "the current view keeps it";
+}
+
+TEST(ViewSnapshots, EvaluationIsDueEveryNthFrameOnceThereIsASnapshot) {
+    ViewSnapshotOptions o;
+    o.evaluation_interval_frames = 5;
+    ViewSnapshots set(o);
+    set.Reset(1.0f);
+    EXPECT_FALSE(set.EvaluationDue(5)) << "nothing to compare with";
+    ASSERT_TRUE(set.Offer(LearnOn(View(1)), 2.0f, true, true));
+    for (int frame = 1; frame <= 20; ++frame)
+        EXPECT_EQ(set.EvaluationDue(frame), frame % 5 == 0) << frame;
+}
+
+TEST(ViewSnapshots, AdoptingASnapshotKeepsTheReplacedFilterInTheSet) {
+    ViewSnapshots set;
+    set.Reset(1.0f);
+    const FilterModel a = LearnOn(View(1)), b = LearnOn(View(2));
+    ASSERT_TRUE(set.Offer(a, 0.5f, true, true));
+    FilterModel current = b.Clone();
+    set.Adopt(0, current, 0.9f);
+    EXPECT_EQ(MaxAbsDifference(current, a), 0.0);
+    EXPECT_EQ(current.weights, a.weights);
+    ASSERT_EQ(set.Size(), 2u);
+    EXPECT_EQ(MaxAbsDifference(set[1].model, b), 0.0);
+    EXPECT_FLOAT_EQ(set[1].aspect, 0.9f);
+    // The adopted filter goes on learning without touching the snapshot it came from.
+    Blend(current.spectra, b.spectra, 0.5f);
+    EXPECT_EQ(MaxAbsDifference(set[0].model, a), 0.0);
+    EXPECT_THROW(set.Adopt(2, current, 1.0f), std::out_of_range);
+}
+
+TEST(ViewSnapshots, AFullSetReplacesTheSnapshotOfTheNearestAspect) {
+    ViewSnapshotOptions o;
+    o.max_count = 2;
+    ViewSnapshots set(o);
+    set.Reset(1.0f);
+    const FilterModel f = LearnOn(View(1));
+    ASSERT_TRUE(set.Offer(f, 1.3f, true, true));
+    ASSERT_TRUE(set.Offer(f, 1.6f, true, true));
+    ASSERT_TRUE(set.Offer(f, 0.9f, true, true));
+    ASSERT_EQ(set.Size(), 2u);
+    EXPECT_FLOAT_EQ(set[0].aspect, 0.9f) << "replaced 1.3, the nearest";
+    EXPECT_FLOAT_EQ(set[1].aspect, 1.6f);
+}
+
+TEST(ViewSnapshots, RejectsMeaninglessOptions) {
+    ViewSnapshotOptions o;
+    o.evaluation_interval_frames = 0;
+    EXPECT_THROW(ViewSnapshots{o}, std::invalid_argument);
+    o = {};
+    o.aspect_threshold = -1;
+    EXPECT_THROW(ViewSnapshots{o}, std::invalid_argument);
+    o = {};
+    o.max_count = -1;
+    EXPECT_THROW(ViewSnapshots{o}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rgbdbench::otr

@@ -1,0 +1,91 @@
+#include "Redetector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace rgbdbench::otr {
+
+Redetector::Redetector(RedetectionOptions options) : options_(options) {
+    if (!(options_.growth >= 1) || !(options_.max_factor >= 1))
+        throw std::invalid_argument("Redetector: growth and max_factor must be >= 1");
+}
+
+float Redetector::SearchFactor(int lost_frames) const {
+    return std::min(options_.max_factor,
+                    std::pow(options_.growth, static_cast<float>(std::max(0, lost_frames))));
+}
+
+int Redetector::RegionMapSide(int map_side, float factor) {
+    int side = std::max(map_side, static_cast<int>(std::lround(map_side * factor)));
+    side += (side - map_side) % 2;
+    return side;
+}
+
+std::vector<cv::Mat> ZeroPadFilter(const std::vector<cv::Mat>& filter_fft, cv::Size region) {
+    std::vector<cv::Mat> padded(filter_fft.size());
+    for (size_t d = 0; d < filter_fft.size(); ++d) {
+        const cv::Size map = filter_fft[d].size();
+        const int mx = region.width - map.width, my = region.height - map.height;
+        if (mx < 0 || my < 0 || mx % 2 != 0 || my % 2 != 0)
+            throw std::invalid_argument("ZeroPadFilter: region " + std::to_string(region.width) +
+                                        "x" + std::to_string(region.height) +
+                                        " must exceed the filter's " + std::to_string(map.width) +
+                                        "x" + std::to_string(map.height) + " by even margins");
+        // The learnt filter's support is the target box around the map's centre (the mask
+        // constraint), so placing the map in the middle of the region keeps it centred there.
+        cv::Mat p = cv::Mat::zeros(region, CV_32F);
+        InverseFftReal(filter_fft[d]).copyTo(p(cv::Rect(mx / 2, my / 2, map.width, map.height)));
+        padded[d] = Fft(p);
+    }
+    return padded;
+}
+
+FilterChoice Redetector::Search(const std::vector<cv::Mat>& region_fft, const FilterModel& current,
+                                const ViewSnapshots* snapshots) const {
+    if (region_fft.empty()) throw std::invalid_argument("Redetector::Search: no channels");
+    const cv::Size region = region_fft[0].size();
+    auto peak_of = [&](const FilterModel& m) {
+        return FindPeak(WeightedResponse(region_fft, ZeroPadFilter(m.spectra, region), m.weights));
+    };
+    FilterChoice best;
+    best.peak = peak_of(current);
+    const size_t n = snapshots == nullptr ? 0 : snapshots->Size();
+    for (size_t i = 0; i < n; ++i) {
+        const Peak p = peak_of((*snapshots)[i].model);
+        if (p.value > best.peak.value) {
+            best.index = static_cast<int>(i);
+            best.peak = p;
+        }
+    }
+    return best;
+}
+
+std::optional<float> MedianDepthMm(const cv::Mat& depth, const cv::Rect2f& box, float min_mm) {
+    if (depth.empty()) return std::nullopt;
+    CV_Assert(depth.type() == CV_16UC1);
+    const cv::Rect r = cv::Rect(cv::Point(static_cast<int>(std::floor(box.x)),
+                                          static_cast<int>(std::floor(box.y))),
+                                cv::Point(static_cast<int>(std::ceil(box.br().x)),
+                                          static_cast<int>(std::ceil(box.br().y)))) &
+                       cv::Rect(0, 0, depth.cols, depth.rows);
+    std::vector<uint16_t> valid;
+    valid.reserve(static_cast<size_t>(std::max(0, r.area())));
+    for (int y = r.y; y < r.y + r.height; ++y) {
+        const uint16_t* row = depth.ptr<uint16_t>(y);
+        for (int x = r.x; x < r.x + r.width; ++x)
+            if (row[x] > 0 && row[x] >= min_mm) valid.push_back(row[x]);
+    }
+    if (valid.empty()) return std::nullopt;
+    const auto mid = valid.begin() + static_cast<std::ptrdiff_t>(valid.size() / 2);
+    std::nth_element(valid.begin(), mid, valid.end());
+    return static_cast<float>(*mid);
+}
+
+std::optional<float> DepthRatioScale(std::optional<float> d0_mm, std::optional<float> dt_mm) {
+    if (!d0_mm || !dt_mm || !(*d0_mm > 0) || !(*dt_mm > 0)) return std::nullopt;
+    return *d0_mm / *dt_mm;
+}
+
+}  // namespace rgbdbench::otr

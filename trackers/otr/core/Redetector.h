@@ -1,0 +1,62 @@
+// Re-detection of a lost target (FuCoLoT, Lukezic et al., ACCV 2018, as used by OTR; see
+// ALGORITHM.md section 5). While lost, the search region around the last confident position
+// grows by alpha_s per lost frame: region side = template side * min(max_factor, alpha_s^k).
+// Each candidate filter (the current one and every view-specific snapshot) is zero-padded in
+// space to the region's feature-map size and correlated with the region's features through
+// the FFT, without a cosine window, so that a target anywhere in the region can answer. The
+// best response maximum over all candidates gives the position and the filter h^(m).
+//
+// The scale of the re-detected target is not searched: it follows from depth, s = D_0 / D_t,
+// the median target depth at initialisation over the median depth in the box now.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "CorrelationFilter.h"
+#include "FilterModel.h"
+#include "ViewSnapshots.h"
+
+namespace rgbdbench::otr {
+
+struct RedetectionOptions {
+    float growth = 1.07f;     // alpha_s: region side factor per lost frame
+    float max_factor = 2.0f;  // ours: the largest region, in template sides
+};
+
+class Redetector {
+public:
+    explicit Redetector(RedetectionOptions options = {});
+
+    // min(max_factor, growth^lost_frames), >= 1.
+    float SearchFactor(int lost_frames) const;
+    // The region's feature-map side for a template map of map_side cells: map_side * factor
+    // rounded, at least map_side, with an even margin (region - map) so that the template's
+    // centre cell and the region's centre cell coincide.
+    static int RegionMapSide(int map_side, float factor);
+
+    // The best of current and every snapshot (snapshots may be null) on the region's feature
+    // spectra (no window; a square region of RegionMapSide cells). index -1 is current, >= 0 a
+    // snapshot; peak.displacement is in cells from the region's centre.
+    FilterChoice Search(const std::vector<cv::Mat>& region_features_fft, const FilterModel& current,
+                        const ViewSnapshots* snapshots) const;
+
+    const RedetectionOptions& Options() const { return options_; }
+
+private:
+    RedetectionOptions options_;
+};
+
+// The filter spectra (feature-map size) zero-padded in space to region (every side at least the
+// map's, margins even), centred so that a zero displacement still means "at the centre".
+std::vector<cv::Mat> ZeroPadFilter(const std::vector<cv::Mat>& filter_fft, cv::Size region);
+
+// The median of the depths >= min_mm inside box (clipped to the image); nullopt when the box
+// holds none. depth: CV_16UC1 in mm.
+std::optional<float> MedianDepthMm(const cv::Mat& depth, const cv::Rect2f& box, float min_mm);
+
+// s = d0 / dt, the scale (relative to the initial box) of a target first seen at median depth
+// d0 and now at dt, under a pinhole camera; nullopt unless both are known.
+std::optional<float> DepthRatioScale(std::optional<float> d0_mm, std::optional<float> dt_mm);
+
+}  // namespace rgbdbench::otr

@@ -1,0 +1,71 @@
+#include "ViewSnapshots.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace rgbdbench::otr {
+
+ViewSnapshots::ViewSnapshots(ViewSnapshotOptions options) : options_(options) {
+    if (!(options_.aspect_threshold >= 0) || options_.evaluation_interval_frames < 1 ||
+        options_.max_count < 0)
+        throw std::invalid_argument(
+            "ViewSnapshots: aspect_threshold must be >= 0, evaluation_interval_frames >= 1, "
+            "max_count >= 0");
+}
+
+void ViewSnapshots::Reset(float initial_aspect) {
+    snapshots_.clear();
+    reference_aspect_ = initial_aspect;
+}
+
+bool ViewSnapshots::Offer(const FilterModel& current, float aspect, bool present,
+                          bool fit_passed) {
+    if (!present || !fit_passed || !std::isfinite(aspect) || current.Empty()) return false;
+    if (!(std::abs(reference_aspect_ - aspect) > options_.aspect_threshold)) return false;
+    Store(ViewSnapshot{current.Clone(), aspect});
+    reference_aspect_ = aspect;
+    return true;
+}
+
+bool ViewSnapshots::EvaluationDue(int frame) const {
+    return !snapshots_.empty() && frame > 0 && frame % options_.evaluation_interval_frames == 0;
+}
+
+FilterChoice ViewSnapshots::Evaluate(const std::vector<cv::Mat>& features_fft,
+                                     const FilterModel& current) const {
+    FilterChoice best;
+    best.peak = FindPeak(WeightedResponse(features_fft, current.spectra, current.weights));
+    for (std::size_t i = 0; i < snapshots_.size(); ++i) {
+        const FilterModel& m = snapshots_[i].model;
+        const Peak p = FindPeak(WeightedResponse(features_fft, m.spectra, m.weights));
+        if (p.value > best.peak.value) {
+            best.index = static_cast<int>(i);
+            best.peak = p;
+        }
+    }
+    return best;
+}
+
+void ViewSnapshots::Adopt(int index, FilterModel& current, float current_aspect) {
+    if (index < 0 || static_cast<std::size_t>(index) >= snapshots_.size())
+        throw std::out_of_range("ViewSnapshots::Adopt: no snapshot " + std::to_string(index));
+    FilterModel winner = snapshots_[static_cast<std::size_t>(index)].model.Clone();
+    Store(ViewSnapshot{std::move(current), current_aspect});
+    current = std::move(winner);
+}
+
+void ViewSnapshots::Store(ViewSnapshot snapshot) {
+    if (options_.max_count == 0 || snapshots_.size() < static_cast<std::size_t>(options_.max_count)) {
+        snapshots_.push_back(std::move(snapshot));
+        return;
+    }
+    std::size_t nearest = 0;
+    for (std::size_t i = 1; i < snapshots_.size(); ++i)
+        if (std::abs(snapshots_[i].aspect - snapshot.aspect) <
+            std::abs(snapshots_[nearest].aspect - snapshot.aspect))
+            nearest = i;
+    snapshots_[nearest] = std::move(snapshot);
+}
+
+}  // namespace rgbdbench::otr

@@ -1,0 +1,79 @@
+// OTR's view-specific DCFs (Kart et al., CVPR 2019, section 3.3; ALGORITHM.md section 5): a set
+// of frozen copies ("snapshots") of the current filter, each stored when the target's aspect
+// ratio rho = w/h (of the box fitted on the projected pre-image) has moved more than tau_rho
+// away from the aspect of the last snapshot. Every N_R frames all snapshots and the current
+// filter are correlated at the predicted position; a winning snapshot becomes the current
+// filter, and the filter it replaces joins the set (as in the authors' code, so no view learnt
+// so far is forgotten). The set also supplies the filters that re-detection tries.
+//
+// Invariant: Size() <= options.max_count when max_count > 0; snapshots are never blended.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "CorrelationFilter.h"
+#include "FilterModel.h"
+
+namespace rgbdbench::otr {
+
+struct ViewSnapshotOptions {
+    float aspect_threshold = 0.20f;     // tau_rho: |rho_0 - rho_t| above it stores a snapshot
+    int evaluation_interval_frames = 5;  // N_R: frames between evaluations of all snapshots
+    // Ours, not the paper's: at most this many snapshots (0: unbounded). A full set replaces
+    // the snapshot whose aspect is nearest the newcomer's: the view it most nearly repeats.
+    // It bounds the cost of evaluation and re-detection, both linear in the set size.
+    int max_count = 0;
+};
+
+struct ViewSnapshot {
+    FilterModel model;
+    float aspect = 0;  // rho = w/h of the target when stored
+};
+
+// The result of correlating several filters with one patch: which one has the highest
+// response maximum and its peak. index -1 is the current filter, >= 0 a snapshot.
+struct FilterChoice {
+    int index = -1;
+    Peak peak;
+};
+
+class ViewSnapshots {
+public:
+    explicit ViewSnapshots(ViewSnapshotOptions options = {});
+
+    // A new sequence: no snapshots; rho_0 = initial_aspect.
+    void Reset(float initial_aspect);
+
+    // The creation rule: stores a copy of current (with aspect) when the target is present,
+    // the pre-image fit passed and |rho_0 - aspect| > tau_rho; then rho_0 <- aspect.
+    // Returns whether it stored one.
+    bool Offer(const FilterModel& current, float aspect, bool present, bool fit_passed);
+
+    // Whether frame (frames since initialisation, the first update is 1) is an evaluation
+    // frame: every N_R-th frame, and only when there is a snapshot to compare with.
+    bool EvaluationDue(int frame) const;
+
+    // Correlates the current filter and every snapshot with the feature spectra of one patch
+    // (windowed, the feature-map size) and returns the best. Ties keep the current filter.
+    FilterChoice Evaluate(const std::vector<cv::Mat>& features_fft,
+                          const FilterModel& current) const;
+
+    // Makes snapshot index the current filter: current becomes a copy of it, and the filter
+    // it replaces (whose view is current_aspect) joins the set.
+    void Adopt(int index, FilterModel& current, float current_aspect);
+
+    std::size_t Size() const { return snapshots_.size(); }
+    const ViewSnapshot& operator[](std::size_t i) const { return snapshots_[i]; }
+    float ReferenceAspect() const { return reference_aspect_; }
+    const ViewSnapshotOptions& Options() const { return options_; }
+
+private:
+    void Store(ViewSnapshot snapshot);
+
+    ViewSnapshotOptions options_;
+    std::vector<ViewSnapshot> snapshots_;
+    float reference_aspect_ = 1;  // rho_0
+};
+
+}  // namespace rgbdbench::otr
