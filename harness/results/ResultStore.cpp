@@ -1,5 +1,8 @@
 #include "harness/results/ResultStore.h"
 
+#include <fstream>
+#include <iterator>
+
 #include "harness/common/AtomicFile.h"
 #include "harness/common/Error.h"
 #include "harness/common/JsonFile.h"
@@ -39,7 +42,29 @@ RunManifest ResultStore::ReadManifest() const {
 }
 
 void ResultStore::WriteManifest(const RunManifest& manifest) const {
-    WriteFileAtomically(root_ / "manifest.json", ToJson(manifest).dump(1) + "\n");
+    const fs::path path = root_ / "manifest.json";
+    const std::string text = ToJson(manifest).dump(1) + "\n";
+    std::ifstream in(path, std::ios::binary);
+    if (in) {
+        const std::string stored{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        // A sibling shard of the same sweep wrote it: leave it, so that the N shards of a job
+        // array do not rewrite one file under each other's readers.
+        if (stored == text) return;
+        // An unreadable manifest is replaced, as is one of this experiment from an earlier
+        // version of its config (trackers added, data changed): the run now describes the config.
+        const json document = json::parse(stored, nullptr, false);
+        std::optional<RunManifest> previous;
+        try {
+            if (!document.is_discarded()) previous = RunManifestFromJson(document, path.string());
+        } catch (const Error&) {
+        }
+        if (previous && previous->experiment != manifest.experiment)
+            throw Error(path.string() + ": this folder holds experiment '" + previous->experiment +
+                        "' (" + previous->config_file + "), not '" + manifest.experiment + "' (" +
+                        manifest.config_file +
+                        "): give this run another output folder (--out), or remove that one");
+    }
+    WriteFileAtomically(path, text);
 }
 
 }  // namespace rgbdbench::harness

@@ -29,6 +29,10 @@ public:
 
     bool HasManifest() const;
     RunManifest ReadManifest() const;  // throws Error naming the file
+    // Every run and every shard writes the manifest; several shards may do so at once. A stored
+    // manifest identical to `manifest` is left untouched; one of another experiment (name)
+    // is refused with an Error naming both, so that two experiments never mix in one folder;
+    // any other is replaced.
     void WriteManifest(const RunManifest& manifest) const;
 
 private:
