@@ -41,6 +41,7 @@ add_library(rgbdbench_harness STATIC
   run/ProgressBar.cpp
   run/Variant.cpp
   eval/EvaluateRun.cpp
+  eval/PublishedResults.cpp
   synth/ContactSheet.cpp
   synth/KinectDepthModel.cpp
   synth/Mesh.cpp

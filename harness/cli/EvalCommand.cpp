@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "harness/cli/Commands.h"
+#include "harness/cli/ReportWriter.h"
 #include "harness/cli/Summary.h"
 #include "harness/common/Error.h"
 #include "harness/eval/EvaluateRun.h"
@@ -17,6 +18,7 @@ struct EvalOptions {
     std::string result_format;
     std::string gt_format = "xywh";
     std::string gt_note;
+    std::vector<std::string> published;
     bool json = false;
 };
 
@@ -45,6 +47,9 @@ Action AddEvalCommand(CLI::App& app) {
     app.add_option("--gt-note", o->gt_note,
                    "Say under every table what the --gt boxes are when they are not annotations "
                    "(e.g. \"DAL's published boxes\")");
+    app.add_option("--published", o->published,
+                   "Published numbers to show beside ours, FILE#TABLE (e.g. "
+                   "configs/published/otr_cvpr2019.json#stc_table2); repeatable");
     app.add_flag("--json", o->json, "Print the numbers as JSON instead of tables");
     return [o] {
         harness::ExperimentEvaluation evaluation;
@@ -65,6 +70,7 @@ Action AddEvalCommand(CLI::App& app) {
                                                                    : harness::BoxFormat::kX1Y1X2Y2;
             evaluation = harness::EvaluateResultFolders(options);
         }
+        AddPublishedTables(evaluation, o->published);
         if (o->json) PrintJson(evaluation, std::cout);
         else PrintTables(evaluation, std::cout);
         return 0;

@@ -12,6 +12,7 @@ struct ReportOptions {
     std::filesystem::path run;
     std::filesystem::path out;
     std::vector<std::string> profiles;
+    std::vector<std::string> published;
 };
 
 }  // namespace
@@ -21,9 +22,12 @@ Action AddReportCommand(CLI::App& app) {
     app.add_option("run", o->run, "Run folder written by `rgbdbench run`")->required();
     app.add_option("--out", o->out, "Report folder (default: <run>/report)");
     app.add_option("--profile", o->profiles, "Metric profile(s) (default: the run's own)");
+    app.add_option("--published", o->published,
+                   "Published numbers to show beside ours, FILE#TABLE (e.g. "
+                   "configs/published/otr_cvpr2019.json#ptb_table1); repeatable");
     return [o] {
         const auto out = o->out.empty() ? o->run / "report" : o->out;
-        WriteRunReport(o->run, out, o->profiles, false, std::cerr);
+        WriteRunReport(o->run, out, o->profiles, o->published, false, std::cerr);
         return 0;
     };
 }

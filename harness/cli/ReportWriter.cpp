@@ -5,14 +5,24 @@
 #include "harness/cli/Summary.h"
 #include "harness/common/Error.h"
 #include "harness/eval/EvaluateRun.h"
+#include "harness/eval/PublishedResults.h"
 #include "harness/report/Report.h"
 #include "harness/results/PtbSubmission.h"
 #include "harness/results/ResultStore.h"
 
 namespace rgbdbench::cli {
 
+void AddPublishedTables(harness::ExperimentEvaluation& evaluation,
+                        const std::vector<std::string>& published) {
+    for (const std::string& reference : published)
+        harness::AddPublishedTable(
+            evaluation, harness::ReadPublishedTable(harness::ParsePublishedReference(reference)));
+}
+
 bool WriteRunReport(const std::filesystem::path& run_folder, const std::filesystem::path& out,
-                    const std::vector<std::string>& profiles, bool print_tables, std::ostream& log) {
+                    const std::vector<std::string>& profiles,
+                    const std::vector<std::string>& published, bool print_tables,
+                    std::ostream& log) {
     const int submissions = harness::WritePtbSubmissions(run_folder, out / "ptb_submission");
     log << "PTB submission: " << submissions << " files in " << (out / "ptb_submission").string()
         << "\n";
@@ -25,7 +35,8 @@ bool WriteRunReport(const std::filesystem::path& run_folder, const std::filesyst
                "uploading the submission to the PTB server, or give a reference ground truth)\n";
         return false;
     }
-    const harness::ExperimentEvaluation evaluation = harness::EvaluateRunFolder(run_folder, profiles);
+    harness::ExperimentEvaluation evaluation = harness::EvaluateRunFolder(run_folder, profiles);
+    AddPublishedTables(evaluation, published);
     harness::WriteReport(evaluation, out);
     if (print_tables) PrintTables(evaluation, std::cout);
     log << "report: " << (out / "index.html").string() << "\n";

@@ -62,7 +62,8 @@ Action AddRunCommand(CLI::App& app, const PluginOptions& plugins) {
                   << summary.jobs_skipped << " skipped as already done\n";
         // A shard sees only its own jobs; the report comes from `rgbdbench report` once all are done.
         if (!o->no_report && !options.shard)
-            WriteRunReport(summary.output, summary.output / "report", config.profiles, true, std::cerr);
+            WriteRunReport(summary.output, summary.output / "report", config.profiles,
+                           config.published, true, std::cerr);
         return summary.jobs_failed == 0 ? 0 : 1;
     };
 }

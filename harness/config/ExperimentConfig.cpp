@@ -6,6 +6,7 @@
 #include "harness/common/Error.h"
 #include "harness/common/JsonFile.h"
 #include "harness/config/JsonReader.h"
+#include "harness/eval/PublishedResults.h"
 #include "harness/synth/SuiteWriter.h"
 #include "metrics/MetricProfile.h"
 
@@ -219,6 +220,19 @@ ExperimentConfig ParseExperimentConfig(const json& document, const fs::path& sou
             metrics::GetMetricProfile(config.profiles[i]);
         } catch (const std::exception& e) {
             throw Error(where + ": profiles[" + std::to_string(i) + "]: " + e.what());
+        }
+    }
+    const auto published = reader.Optional<std::vector<std::string>>("published", {});
+    for (size_t i = 0; i < published.size(); ++i) {
+        const std::string path = "published[" + std::to_string(i) + "]";
+        try {
+            PublishedReference reference = ParsePublishedReference(published[i]);
+            reference.file = Resolve(base, reference.file.string());
+            if (!fs::is_regular_file(reference.file))
+                throw Error(reference.file.string() + " does not exist");
+            config.published.push_back(reference.file.string() + "#" + reference.table);
+        } catch (const Error& e) {
+            throw Error(where + ": " + path + ": " + e.what());
         }
     }
     config.output = reader.Has("output") ? Resolve(base, reader.Required<std::string>("output"))

@@ -55,6 +55,9 @@ struct ExperimentConfig {
     std::vector<DatasetConfig> datasets;
     std::vector<TrackerConfig> trackers;
     std::vector<std::string> profiles{"ptb", "stc"};
+    // Published tables shown beside ours in the report, "FILE#TABLE" with FILE resolved against
+    // the config file (harness/eval/PublishedResults.h).
+    std::vector<std::string> published;
     std::filesystem::path output;  // default results/<name>
     int jobs = 1;                  // parallel jobs
     int read_ahead_frames = 8;     // frames decoded ahead of the tracker

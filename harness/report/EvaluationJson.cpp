@@ -27,9 +27,11 @@ nlohmann::json ScoresToJson(const VariantEvaluation& variant, const metrics::Sco
 nlohmann::json ProfileToJson(const ProfileEvaluation& profile) {
     nlohmann::json trackers = nlohmann::json::object();
     for (const VariantEvaluation& variant : profile.variants) {
-        if (trackers.contains(variant.variant)) {
+        // A paper's row may carry the name of one of ours (OTR beside our OTR).
+        const std::string key = variant.published ? variant.variant + " (published)" : variant.variant;
+        if (trackers.contains(key)) {
             throw std::invalid_argument("profile '" + profile.profile.name +
-                                        "': two variants are named '" + variant.variant + "'");
+                                        "': two variants are named '" + key + "'");
         }
         nlohmann::json tracker = ScoresToJson(variant, variant.evaluation.overall);
         tracker["fps"] = OrNull(ReportedFps(variant));
@@ -39,7 +41,8 @@ nlohmann::json ProfileToJson(const ProfileEvaluation& profile) {
         }
         tracker["per_category"] = std::move(per_category);
         tracker["failed_jobs"] = variant.jobs_failed;
-        trackers[variant.variant] = std::move(tracker);
+        tracker["published"] = variant.published;
+        trackers[key] = std::move(tracker);
     }
     return {{"profile", profile.profile.name}, {"trackers", std::move(trackers)}};
 }

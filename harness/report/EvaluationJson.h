@@ -13,7 +13,8 @@ namespace rgbdbench::harness {
 //                               "average_overlap": .., "fps": ..,
 //                               "per_category": {"<category>": {"auc": .., "precision20": ..,
 //                                                "success50": .., "average_overlap": ..}},
-//                               "failed_jobs": <int>}, ...}}
+//                               "failed_jobs": <int>, "published": <bool>}, ...}}
+// A published variant (numbers copied from a paper) is keyed "<variant> (published)".
 // success50 is the profile's success rate (success@0.5), precision20 its precision at
 // precision_score_threshold_px (20 px). A number that is not reported (every job failed,
 // nothing scored, a published variant without it, fps not measured) is null, never 0.

@@ -249,7 +249,15 @@ std::optional<Table> BuildCategoryRankTable(const ExperimentEvaluation& experime
     for (const std::string& category : categories) table.columns.push_back(ScoreColumn(category));
 
     std::vector<std::pair<std::optional<double>, Row>> rows;
+    int without_scores = 0;
     for (size_t v = 0; v < variants.size(); ++v) {
+        // A variant with no category score at all (e.g. released results beside a paper's
+        // attribute table) would be a row of n/a: counted in a note instead.
+        if (!AllJobsFailed(variants[v]) &&
+            std::none_of(cells[v].begin(), cells[v].end(), [](const Cell& c) { return c.value; })) {
+            ++without_scores;
+            continue;
+        }
         Row row = VariantRow(variants[v]);
         // A mean over fewer categories than the others' would not be comparable.
         std::vector<int> complete_ranks;
@@ -274,6 +282,11 @@ std::optional<Table> BuildCategoryRankTable(const ExperimentEvaluation& experime
     for (auto& entry : rows) table.rows.push_back(std::move(entry.second));
 
     table.notes = CommonNotes(experiment, profile);
+    if (without_scores > 0) {
+        table.notes.push_back(std::to_string(without_scores) +
+                              " variant(s) without a score in any of these categories are not "
+                              "listed.");
+    }
     table.notes.push_back(
         "Cells: " + ScoreHeader(profile.profile, score) +
         " (rank in that category). Rank 1 = best; equal scores (as shown) share the better rank "

@@ -24,11 +24,13 @@ add_executable(harness_tests
   ResumeTest.cpp
   ResultJsonTest.cpp
   SharedResultsFolderTest.cpp
+  PublishedResultsTest.cpp
 )
 target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harness_tests PRIVATE rgbdbench_harness GTest::gtest_main)
 target_compile_definitions(harness_tests PRIVATE
   RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}"
+  RGBDBENCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs"
   RGBDBENCH_CLI="$<TARGET_FILE:rgbdbench>"
   RGBDBENCH_PLUGIN_DIR="${RGBDBENCH_PLUGIN_OUTPUT_DIR}"
   RGBDBENCH_WRONG_ABI_PLUGIN="$<TARGET_FILE:fixture_WrongAbiPlugin>"

@@ -23,13 +23,14 @@ TEST(EvaluationJson, ProfileShapeForEvalJson) {
     const nlohmann::json& otr = json["trackers"]["otr_1"];
     EXPECT_EQ(Keys(otr),
               (std::set<std::string>{"auc", "precision20", "success50", "average_overlap", "fps",
-                                     "per_category", "failed_jobs"}));
+                                     "per_category", "failed_jobs", "published"}));
     EXPECT_DOUBLE_EQ(otr["auc"].get<double>(), 0.6);
     EXPECT_DOUBLE_EQ(otr["precision20"].get<double>(), 0.9);
     EXPECT_DOUBLE_EQ(otr["success50"].get<double>(), 0.8);
     EXPECT_DOUBLE_EQ(otr["average_overlap"].get<double>(), 0.8 - 0.1);
     EXPECT_DOUBLE_EQ(otr["fps"].get<double>(), 25.0);
     EXPECT_EQ(otr["failed_jobs"], 0);
+    EXPECT_EQ(otr["published"], false);
     EXPECT_EQ(Keys(otr["per_category"]), (std::set<std::string>{"human", "rigid"}));
     EXPECT_EQ(Keys(otr["per_category"]["human"]),
               (std::set<std::string>{"auc", "precision20", "success50", "average_overlap"}));
