@@ -35,8 +35,10 @@ add_library(rgbdbench_harness STATIC
   results/PtbSubmission.cpp
   results/ResultStore.cpp
   results/RunManifest.cpp
+  run/ChildFailure.cpp
   run/ExperimentPlan.cpp
   run/ExperimentRunner.cpp
+  run/IsolatedJob.cpp
   run/JobRunner.cpp
   run/ProgressBar.cpp
   run/Variant.cpp
@@ -68,6 +70,7 @@ add_executable(rgbdbench
   cli/ReportCommand.cpp
   cli/ReportWriter.cpp
   cli/RunCommand.cpp
+  cli/RunJobCommand.cpp
   cli/ShowCommand.cpp
   cli/Summary.cpp
   cli/SynthCommand.cpp

@@ -19,6 +19,8 @@ struct PluginOptions {
 using Action = std::function<int()>;
 
 Action AddRunCommand(CLI::App& app, const PluginOptions& plugins);
+// The hidden child mode of `run --isolate` (RunJobCommand.cpp).
+Action AddRunJobCommand(CLI::App& app, const PluginOptions& plugins);
 Action AddPlanCommand(CLI::App& app, const PluginOptions& plugins);
 Action AddEvalCommand(CLI::App& app);
 Action AddReportCommand(CLI::App& app);

@@ -8,6 +8,7 @@
 #include "harness/cli/ReportWriter.h"
 #include "harness/config/ExperimentConfig.h"
 #include "harness/run/ExperimentRunner.h"
+#include "harness/run/IsolatedJob.h"
 
 namespace rgbdbench::cli {
 
@@ -22,7 +23,22 @@ struct RunCommandOptions {
     bool no_report = false;
     int opencv_threads = -1;
     std::string shard;
+    bool isolate = false;
+    double frame_timeout_s = harness::IsolationOptions{}.frame_timeout_s;
 };
+
+// The child's command line: the same plugin folders, config, datasets, output and OpenCV
+// threads, so that it plans exactly the parent's job list (RunJobCommand.cpp).
+std::vector<std::string> ChildCommand(const RunCommandOptions& o, const PluginOptions& plugins) {
+    std::vector<std::string> command = {"rgbdbench"};
+    for (const auto& folder : plugins.folders) command.insert(command.end(), {"--plugin-dir", folder.string()});
+    command.insert(command.end(), {"run-job", o.config.string()});
+    for (const auto& dataset : o.datasets) command.insert(command.end(), {"--dataset", dataset.string()});
+    if (!o.out.empty()) command.insert(command.end(), {"--out", o.out.string()});
+    if (o.opencv_threads > 0)
+        command.insert(command.end(), {"--opencv-threads", std::to_string(o.opencv_threads)});
+    return command;
+}
 
 }  // namespace
 
@@ -43,6 +59,15 @@ Action AddRunCommand(CLI::App& app, const PluginOptions& plugins) {
                    "Threads of OpenCV's parallel loops inside the trackers (process-wide; 1 "
                    "measures single-core speed; default: OpenCV's own choice)")
         ->check(CLI::PositiveNumber);
+    CLI::Option* isolate = app.add_flag(
+        "--isolate", o->isolate,
+        "Run each job in its own process: a tracker that crashes, aborts or exceeds the "
+        "per-frame time limit fails that job only (the reason is stored) and the run goes on");
+    app.add_option("--frame-timeout", o->frame_timeout_s,
+                   "With --isolate: kill a job when one frame (frame 0 includes creating the "
+                   "tracker) takes longer than this many seconds; 0: no limit (default: 300)")
+        ->check(CLI::NonNegativeNumber)
+        ->needs(isolate);
     app.add_flag("--no-report", o->no_report, "Do not evaluate and write the report afterwards");
     return [o, &plugins] {
         const harness::ExperimentConfig config = harness::ReadExperimentConfig(o->config);
@@ -56,6 +81,11 @@ Action AddRunCommand(CLI::App& app, const PluginOptions& plugins) {
         if (!o->out.empty()) options.output = o->out;
         if (!o->shard.empty()) options.shard = harness::ParseShard(o->shard);
         options.interactive_progress = isatty(STDERR_FILENO) != 0;
+        if (o->isolate) {
+            options.isolation.emplace();
+            options.isolation->command = ChildCommand(*o, plugins);
+            options.isolation->frame_timeout_s = o->frame_timeout_s;
+        }
         const harness::RunSummary summary = harness::RunExperiment(config, registry, options, std::cerr);
         for (const auto& failure : summary.failures) std::cerr << "failed: " << failure << "\n";
         std::cerr << summary.jobs_run << " jobs run (" << summary.jobs_failed << " failed), "

@@ -33,6 +33,12 @@ int main(int argc, char** argv) {
     };
     add("run", "Run an experiment config (jobs already done are skipped)",
         [&](CLI::App& c) { return cli::AddRunCommand(c, plugin_options); });
+    {
+        // No description and no group: left out of --help, it is for `run --isolate` only.
+        CLI::App* child = app.add_subcommand("run-job", "");
+        child->group("");
+        actions[child] = cli::AddRunJobCommand(*child, plugin_options);
+    }
     add("plan", "Print the job list of a config (or of one --shard K/N) and what is already done",
         [&](CLI::App& c) { return cli::AddPlanCommand(c, plugin_options); });
     add("eval", "Evaluate a run folder, or a folder of tracker results against ground truth",

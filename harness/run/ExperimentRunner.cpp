@@ -28,7 +28,7 @@ RunSummary RunExperiment(const ExperimentConfig& config, const PluginRegistry& p
     RunSummary summary;
     summary.output = store.Root();
     summary.jobs_total = static_cast<int>(plan->jobs.size());
-    std::vector<const Job*> pending;
+    std::vector<const PlannedJob*> pending;
     std::int64_t pending_frames = 0;
     for (const PlannedJob& planned : plan->jobs) {
         if (!planned.stored_problem.empty()) log << "warning: recomputing " << planned.stored_problem << "\n";
@@ -36,7 +36,7 @@ RunSummary RunExperiment(const ExperimentConfig& config, const PluginRegistry& p
             ++summary.jobs_skipped;
             continue;
         }
-        pending.push_back(&planned.job);
+        pending.push_back(&planned);
         pending_frames += planned.job.sequence->FrameCount();
     }
     log << config.name << ": " << summary.jobs_total << " jobs";
@@ -55,12 +55,23 @@ RunSummary RunExperiment(const ExperimentConfig& config, const PluginRegistry& p
     std::mutex summary_mutex;
     auto work = [&] {
         for (size_t i = next++; i < pending.size(); i = next++) {
-            const Job& job = *pending[i];
-            JobResult result = RunJob(job, config.read_ahead_frames, [&] { progress.FrameDone(); });
+            const Job& job = pending[i]->job;
             const std::string label =
                 job.variant->name + " on " + job.dataset + "/" + job.sequence->name;
+            JobResult result;
+            bool stored = false;
+            if (options.isolation) {
+                IsolatedJobOutcome outcome = RunJobIsolated(
+                    job, pending[i]->position, *options.isolation, store,
+                    [&] { progress.FrameDone(); },
+                    [&](const std::string& line) { progress.Message(label + ": " + line); });
+                result = std::move(outcome.result);
+                stored = outcome.stored_by_child;
+            } else {
+                result = RunJob(job, config.read_ahead_frames, [&] { progress.FrameDone(); });
+            }
             try {
-                store.WriteJob(job.result_path, result);
+                if (!stored) store.WriteJob(job.result_path, result);
             } catch (const Error& e) {
                 result.ok = false;
                 result.error = e.what();

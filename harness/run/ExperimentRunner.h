@@ -11,6 +11,7 @@
 #include "harness/config/ExperimentConfig.h"
 #include "harness/plugin/PluginRegistry.h"
 #include "harness/run/ExperimentPlan.h"
+#include "harness/run/IsolatedJob.h"
 
 namespace rgbdbench::harness {
 
@@ -21,6 +22,9 @@ struct RunOptions {
     std::optional<std::filesystem::path> output;          // overrides the config's "output"
     std::optional<Shard> shard;                           // run only slice K of N
     bool interactive_progress = false;                    // redraw a progress line (terminal)
+    // Run each job in its own process (IsolatedJob.h): a crash, an abort or a hang fails that
+    // job only. Each worker thread drives one child at a time.
+    std::optional<IsolationOptions> isolation;
 };
 
 struct RunSummary {

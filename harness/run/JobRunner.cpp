@@ -42,9 +42,8 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-JobResult RunJob(const Job& job, int read_ahead_frames, const std::function<void()>& on_frame) {
+JobResult JobResultFor(const Job& job) {
     const Variant& variant = *job.variant;
-    const Sequence& sequence = *job.sequence;
     JobResult result;
     result.job_key = job.key;
     result.experiment = job.experiment;
@@ -56,10 +55,17 @@ JobResult RunJob(const Job& job, int read_ahead_frames, const std::function<void
     result.tracker_type = variant.tracker_type;
     result.parameters = job.parameters;
     result.dataset = job.dataset;
-    result.sequence = sequence.name;
+    result.sequence = job.sequence->name;
     result.sequence_fingerprint = job.sequence_fingerprint;
     result.harness_version = RGBDBENCH_VERSION;
     result.created_utc = UtcNow();
+    return result;
+}
+
+JobResult RunJob(const Job& job, int read_ahead_frames, const std::function<void()>& on_frame) {
+    const Variant& variant = *job.variant;
+    const Sequence& sequence = *job.sequence;
+    JobResult result = JobResultFor(job);
     try {
         const int n = sequence.FrameCount();
         TrackerInstance tracker(variant.plugin, variant.tracker_type, job.parameters.dump());

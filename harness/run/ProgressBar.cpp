@@ -27,6 +27,13 @@ void ProgressBar::JobDone(const std::string& label, bool ok, double tracker_fps)
     Draw(line);
 }
 
+void ProgressBar::Message(const std::string& line) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (interactive_) out_ << "\r\033[K";
+    out_ << line << "\n" << std::flush;
+    if (interactive_) Draw("");
+}
+
 void ProgressBar::Finish() {
     std::lock_guard<std::mutex> lock(mutex_);
     if (interactive_) out_ << "\n";

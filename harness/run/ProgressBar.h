@@ -15,6 +15,8 @@ public:
     ProgressBar(std::ostream& out, int total_jobs, std::int64_t total_frames, bool interactive);
     void FrameDone();
     void JobDone(const std::string& label, bool ok, double tracker_fps);
+    // A line from elsewhere (an isolated job's stderr), printed whole above the progress line.
+    void Message(const std::string& line);
     void Finish();
 
 private:

@@ -22,6 +22,7 @@ add_executable(harness_tests
   RunnerTest.cpp
   CliTest.cpp
   ResumeTest.cpp
+  IsolateTest.cpp
   ResultJsonTest.cpp
   SharedResultsFolderTest.cpp
   PublishedResultsTest.cpp
