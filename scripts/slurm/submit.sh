@@ -18,6 +18,8 @@
 #   RGBDBENCH_OPENCV_THREADS  OpenCV threads per job (run --opencv-threads; default: cores per
 #                             task / jobs per task, at least 1)
 #   RGBDBENCH_ARRAY_LIMIT     at most this many tasks at once (sbatch --array=...%LIMIT)
+#   RGBDBENCH_RUN_OPTIONS     more options for every shard's `rgbdbench run`, split at spaces,
+#                             e.g. "--isolate --frame-timeout 600"
 # Prints "ARRAY_JOB_ID REPORT_JOB_ID" on stdout (what happens on stderr). Before submitting it
 # runs `rgbdbench plan` here, which checks the config and plugins and renders synthesized
 # datasets once, so that the shards only read them.
@@ -63,6 +65,7 @@ done
 opencv_threads=${RGBDBENCH_OPENCV_THREADS:-$(( cpus / jobs > 0 ? cpus / jobs : 1 ))}
 [[ $opencv_threads =~ ^[1-9][0-9]*$ ]] || die "RGBDBENCH_OPENCV_THREADS must be a positive number, found '$opencv_threads'"
 limit=${RGBDBENCH_ARRAY_LIMIT:-}
+read -r -a run_options <<< "${RGBDBENCH_RUN_OPTIONS:-}"
 [ -z "$limit" ] || [[ $limit =~ ^[1-9][0-9]*$ ]] || die "RGBDBENCH_ARRAY_LIMIT must be a positive number, found '$limit'"
 
 # The plan's last line reads "<in slice> of <total> jobs in this slice (...), <d> done, <p> pending ...".
@@ -81,7 +84,7 @@ array_spec="0-$((shards - 1))${limit:+%$limit}"
 array_id=$(sbatch --parsable --array="$array_spec" --cpus-per-task="$cpus" \
   --output="$results/slurm/shard-%A_%a.out" "${sbatch_options[@]}" \
   "$here/array.sbatch" "$rgbdbench" "$config" "$results" "$shards" "$config_sha256" \
-  -j "$jobs" --opencv-threads "$opencv_threads") || die "sbatch refused the array (message above)"
+  -j "$jobs" --opencv-threads "$opencv_threads" "${run_options[@]}") || die "sbatch refused the array (message above)"
 array_id=${array_id%%;*}  # --parsable prints "id" or "id;cluster"
 report_id=$(sbatch --parsable --dependency="afterany:$array_id" \
   --output="$results/slurm/report-%j.out" "${sbatch_options[@]}" \
