@@ -64,7 +64,7 @@ Action AddRunCommand(CLI::App& app, const PluginOptions& plugins) {
         "Run each job in its own process: a tracker that crashes, aborts or exceeds the "
         "per-frame time limit fails that job only (the reason is stored) and the run goes on");
     app.add_option("--frame-timeout", o->frame_timeout_s,
-                   "With --isolate: kill a job when one frame (frame 0 includes creating the "
+                   "With --isolate: kill a job when one frame (the first includes creating the "
                    "tracker) takes longer than this many seconds; 0: no limit (default: 300)")
         ->check(CLI::NonNegativeNumber)
         ->needs(isolate);

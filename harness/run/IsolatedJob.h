@@ -5,8 +5,8 @@
 // The child re-plans the same config, checks that the job at its position has the key the
 // parent planned, runs it with RunJob and stores the result itself (atomically, through
 // ResultStore), reporting progress on file descriptor 3 one line at a time:
-//   "ready"      the job is set up; the clock of frame 0 starts
-//   "frame <i>"  frame i is done
+//   "ready"      the job is set up; the clock of the first frame starts
+//   "frame <i>"  the frame with index i (0: the initialisation frame) is done
 //   "stored"     the result file is written
 // The parent restarts the per-frame clock at every line and kills the child when a frame takes
 // longer than the limit; when the child dies without storing a result, the parent stores a
@@ -30,7 +30,7 @@ struct IsolationOptions {
     // --parent. element 0 is only the name the child shows in `ps`: the program is `executable`.
     std::filesystem::path executable = "/proc/self/exe";  // the running binary, even if replaced on disk
     std::vector<std::string> command;
-    // A frame (frame 0 counts the tracker's creation) that takes longer is killed; 0: no limit.
+    // A frame (the first counts the tracker's creation) that takes longer is killed; 0: no limit.
     double frame_timeout_s = 300;
     // The child's own start-up (loading plugins and data, before "ready") may take this long or
     // the frame limit, whichever is larger; unlimited when frame_timeout_s is 0.
