@@ -2,6 +2,8 @@
 #   rgbdbench_dcf  (core/) reusable CSR-DCF components: fHOG, colour names, features, ADMM
 #                  filter learning, DSST scale, colour+depth segmentation, presence test,
 #                  view-specific snapshots and re-detection;
+#   rgbdbench_preimage (preimage/) the 3D pre-image: surfel model of the target, depth
+#                  pre-processing, projective ICP, fusion, projection to a mask, PLY export;
 #   rgbdbench_otr_tracker  the tracker and its parameters (tests link it directly).
 add_library(rgbdbench_dcf STATIC
   core/Fhog.cpp
@@ -19,9 +21,25 @@ target_link_libraries(rgbdbench_dcf PUBLIC opencv_core opencv_imgproc)
 set_target_properties(rgbdbench_dcf PROPERTIES CXX_VISIBILITY_PRESET hidden
                                                VISIBILITY_INLINES_HIDDEN ON)
 
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+add_library(rgbdbench_preimage STATIC
+  preimage/SurfelModel.cpp
+  preimage/DepthPreprocessing.cpp
+  preimage/ModelRendering.cpp
+  preimage/ProjectiveIcp.cpp
+  preimage/SurfelFusion.cpp
+  preimage/ModelProjection.cpp
+  preimage/Preimage.cpp
+  preimage/PlyExport.cpp)
+target_include_directories(rgbdbench_preimage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rgbdbench_preimage PUBLIC opencv_core opencv_imgproc Eigen3::Eigen)
+set_target_properties(rgbdbench_preimage PROPERTIES CXX_VISIBILITY_PRESET hidden
+                                                    VISIBILITY_INLINES_HIDDEN ON)
+
 add_library(rgbdbench_otr_tracker STATIC OtrParameters.cpp OtrTracker.cpp)
 target_include_directories(rgbdbench_otr_tracker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rgbdbench_otr_tracker PUBLIC rgbdbench_dcf rgbdbench_tracker_common)
+target_link_libraries(rgbdbench_otr_tracker PUBLIC rgbdbench_dcf rgbdbench_preimage
+                                                   rgbdbench_tracker_common)
 set_target_properties(rgbdbench_otr_tracker PROPERTIES CXX_VISIBILITY_PRESET hidden
                                                        VISIBILITY_INLINES_HIDDEN ON)
 

@@ -12,7 +12,7 @@ using trackers::ParameterTable;
 
 const ParameterTable<P>& Table() {
     static const ParameterTable<P> table("otr/otr", {
-        {"variant", &P::variant, "paper variant; only \"otr_3d_vs\" so far"},
+        {"preimage", &P::preimage, "3D pre-image (OTR-VS); false: OTR-3D-VS"},
         {"padding", &P::padding, "template side = mean(w,h) + padding*sqrt(wh)"},
         {"template_size_px", &P::template_size_px, "max template side after rescaling, px"},
         {"max_cell_px", &P::max_cell_px, "largest HOG cell, px"},
@@ -64,6 +64,46 @@ const ParameterTable<P>& Table() {
          "lost only when both cues fire"},
         {"redetection_growth", &P::redetection_growth, "search region growth per lost frame"},
         {"redetection_max_factor", &P::redetection_max_factor, "largest search region factor"},
+        {"preimage_bilateral_sigma_space_px", &P::preimage_bilateral_sigma_space_px,
+         "depth bilateral spatial sigma, px"},
+        {"preimage_bilateral_sigma_depth_m", &P::preimage_bilateral_sigma_depth_m,
+         "depth bilateral range sigma, m"},
+        {"preimage_bilateral_radius_px", &P::preimage_bilateral_radius_px,
+         "depth bilateral radius, px; 0: off"},
+        {"preimage_normal_max_depth_jump_m", &P::preimage_normal_max_depth_jump_m,
+         "no normal across a larger depth step, m"},
+        {"preimage_crop_margin_px", &P::preimage_crop_margin_px,
+         "crop margin around the model's predicted box, px"},
+        {"preimage_max_depth_from_median_m", &P::preimage_max_depth_from_median_m,
+         "masked pixels farther from the median depth are background, m"},
+        {"icp_pyramid_levels", &P::icp_pyramid_levels, "ICP pyramid levels (1-3)"},
+        {"icp_iterations_coarse", &P::icp_iterations_coarse, "ICP iterations, coarsest level"},
+        {"icp_iterations_middle", &P::icp_iterations_middle, "ICP iterations, middle level"},
+        {"icp_iterations_fine", &P::icp_iterations_fine, "ICP iterations, finest level"},
+        {"icp_max_distance_m", &P::icp_max_distance_m, "ICP inlier distance, m"},
+        {"icp_max_normal_angle_deg", &P::icp_max_normal_angle_deg, "ICP inlier normal angle, deg"},
+        {"icp_use_photometric", &P::icp_use_photometric, "add the photometric ICP term"},
+        {"icp_geometric_weight", &P::icp_geometric_weight,
+         "geometric (m) vs photometric (gray) weight"},
+        {"icp_error_threshold", &P::icp_error_threshold, "tau_ICP on sqrt(sum r^2)/N, m"},
+        {"icp_min_inliers", &P::icp_min_inliers, "fewer ICP inliers fail the fit"},
+        {"icp_min_inlier_ratio", &P::icp_min_inlier_ratio,
+         "inliers / associated points below fail the fit"},
+        {"fusion_search_radius_px", &P::fusion_search_radius_px, "fusion match search radius, px"},
+        {"fusion_max_depth_delta_m", &P::fusion_max_depth_delta_m, "fusion match |dz|, m"},
+        {"fusion_max_normal_angle_deg", &P::fusion_max_normal_angle_deg,
+         "fusion match normal angle, deg"},
+        {"fusion_confidence_sigma", &P::fusion_confidence_sigma, "radial confidence weight sigma"},
+        {"fusion_min_abs_normal_z", &P::fusion_min_abs_normal_z, "radius |n_z| floor"},
+        {"fusion_growth_radius_px", &P::fusion_growth_radius_px,
+         "new surfels only this near the model, px"},
+        {"surfel_stable_confidence", &P::surfel_stable_confidence, "confidence of stable surfels"},
+        {"surfel_clean_after_frames", &P::surfel_clean_after_frames,
+         "unstable surfels not updated this long are removed"},
+        {"projection_dilation_px", &P::projection_dilation_px, "projected mask dilation, px"},
+        {"projection_min_area_px", &P::projection_min_area_px,
+         "smaller projected masks are not learnt from, px"},
+        {"export_model_path", &P::export_model_path, "PLY of the model at the end; empty: none"},
     });
     return table;
 }
@@ -73,7 +113,6 @@ const ParameterTable<P>& Table() {
 OtrParameters ParseOtrParameters(const std::string& json) {
     const auto& t = Table();
     P p = t.Parse(json, P{});
-    t.Require(p.variant == "otr_3d_vs", "variant", "\"otr_3d_vs\" (the only variant so far)");
     t.Require(p.padding >= 0, "padding", ">= 0");
     t.Require(p.template_size_px >= 16, "template_size_px", ">= 16");
     t.Require(p.max_cell_px >= 1, "max_cell_px", ">= 1");
@@ -119,6 +158,37 @@ OtrParameters ParseOtrParameters(const std::string& json) {
     t.Require(p.presence_area_ratio_threshold >= 0, "presence_area_ratio_threshold", ">= 0");
     t.Require(p.redetection_growth >= 1, "redetection_growth", ">= 1");
     t.Require(p.redetection_max_factor >= 1, "redetection_max_factor", ">= 1");
+    t.Require(p.preimage_bilateral_sigma_space_px > 0, "preimage_bilateral_sigma_space_px", "> 0");
+    t.Require(p.preimage_bilateral_sigma_depth_m > 0, "preimage_bilateral_sigma_depth_m", "> 0");
+    t.Require(p.preimage_bilateral_radius_px >= 0 && p.preimage_bilateral_radius_px <= 20,
+              "preimage_bilateral_radius_px", "in [0, 20]");
+    t.Require(p.preimage_normal_max_depth_jump_m > 0, "preimage_normal_max_depth_jump_m", "> 0");
+    t.Require(p.preimage_crop_margin_px >= 0, "preimage_crop_margin_px", ">= 0");
+    t.Require(p.preimage_max_depth_from_median_m > 0, "preimage_max_depth_from_median_m", "> 0");
+    t.Require(p.icp_pyramid_levels >= 1 && p.icp_pyramid_levels <= 3, "icp_pyramid_levels",
+              "in [1, 3]");
+    t.Require(p.icp_iterations_coarse >= 0, "icp_iterations_coarse", ">= 0");
+    t.Require(p.icp_iterations_middle >= 0, "icp_iterations_middle", ">= 0");
+    t.Require(p.icp_iterations_fine >= 1, "icp_iterations_fine", ">= 1");
+    t.Require(p.icp_max_distance_m > 0, "icp_max_distance_m", "> 0");
+    t.Require(p.icp_max_normal_angle_deg > 0 && p.icp_max_normal_angle_deg <= 90,
+              "icp_max_normal_angle_deg", "in (0, 90]");
+    t.Require(p.icp_geometric_weight > 0, "icp_geometric_weight", "> 0");
+    t.Require(p.icp_error_threshold > 0, "icp_error_threshold", "> 0");
+    t.Require(p.icp_min_inliers >= 6, "icp_min_inliers", ">= 6 (a pose has 6 unknowns)");
+    rate(p.icp_min_inlier_ratio, "icp_min_inlier_ratio");
+    t.Require(p.fusion_search_radius_px >= 0, "fusion_search_radius_px", ">= 0");
+    t.Require(p.fusion_max_depth_delta_m > 0, "fusion_max_depth_delta_m", "> 0");
+    t.Require(p.fusion_max_normal_angle_deg > 0 && p.fusion_max_normal_angle_deg <= 180,
+              "fusion_max_normal_angle_deg", "in (0, 180]");
+    t.Require(p.fusion_confidence_sigma > 0, "fusion_confidence_sigma", "> 0");
+    t.Require(p.fusion_min_abs_normal_z > 0 && p.fusion_min_abs_normal_z <= 1,
+              "fusion_min_abs_normal_z", "in (0, 1]");
+    t.Require(p.fusion_growth_radius_px >= 0, "fusion_growth_radius_px", ">= 0");
+    t.Require(p.surfel_stable_confidence > 0, "surfel_stable_confidence", "> 0");
+    t.Require(p.surfel_clean_after_frames >= 1, "surfel_clean_after_frames", ">= 1");
+    t.Require(p.projection_dilation_px >= 1, "projection_dilation_px", ">= 1");
+    t.Require(p.projection_min_area_px >= 0, "projection_min_area_px", ">= 0");
     return p;
 }
 

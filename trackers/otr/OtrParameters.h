@@ -1,5 +1,5 @@
 // Every parameter of the "otr" plugin's tracker, with the defaults of
-// ../shared/docs/ALGORITHM.md sections 1-3 (each defined once, here), and its strict JSON face.
+// ../shared/docs/ALGORITHM.md sections 1-4 (each defined once, here), and its strict JSON face.
 #pragma once
 
 #include <string>
@@ -7,9 +7,9 @@
 namespace rgbdbench::otr {
 
 struct OtrParameters {
-    // Which of the paper's variants runs. Only "otr_3d_vs" (no pre-image, no view-specific
-    // snapshots: CSR-DCF + colour/depth segmentation + presence test) exists so far.
-    std::string variant = "otr_3d_vs";
+    // The 3D pre-image (section 4): true is the paper's OTR-VS, false its ablation OTR-3D-VS
+    // (the filter always learns with the colour + depth segmentation; no ICP).
+    bool preimage = true;
 
     // Template (CSR-DCF).
     float padding = 3.0f;               // template side = mean(w, h) + padding * sqrt(w h)
@@ -78,6 +78,40 @@ struct OtrParameters {
     // since lost), at most redetection_max_factor times the template region.
     float redetection_growth = 1.07f;
     float redetection_max_factor = 2.0f;  // not in ALGORITHM.md: our cap on the region
+
+    // Pre-image (ALGORITHM.md section 4). Depth pre-processing of the target's crop.
+    float preimage_bilateral_sigma_space_px = 4.5f;
+    float preimage_bilateral_sigma_depth_m = 0.03f;
+    int preimage_bilateral_radius_px = 6;          // kernel 2 r + 1 (ours: Kintinuous' size)
+    float preimage_normal_max_depth_jump_m = 0.05f;  // no normal across a larger z step (ours)
+    int preimage_crop_margin_px = 16;              // crop = model's predicted box + this (ours)
+    float preimage_max_depth_from_median_m = 0.5f;  // ours: farther masked pixels are background
+    // Projective ICP, coarse-to-fine over a 3-level pyramid.
+    int icp_pyramid_levels = 3;
+    int icp_iterations_coarse = 4;
+    int icp_iterations_middle = 5;
+    int icp_iterations_fine = 10;
+    float icp_max_distance_m = 0.10f;
+    float icp_max_normal_angle_deg = 20.0f;
+    bool icp_use_photometric = false;
+    float icp_geometric_weight = 10.0f;   // geometric rows (m) vs photometric rows (gray 0..1)
+    float icp_error_threshold = 5e-4f;    // tau_ICP on Co-Fusion's sqrt(sum r^2) / N
+    int icp_min_inliers = 50;             // ours: fewer inliers fail the fit
+    float icp_min_inlier_ratio = 0.5f;    // ours: inliers / associated points below fail it
+    // Fusion of the aligned frame.
+    int fusion_search_radius_px = 1;
+    float fusion_max_depth_delta_m = 0.05f;
+    float fusion_max_normal_angle_deg = 30.0f;
+    float fusion_confidence_sigma = 0.6f;  // ElasticFusion's radial weight
+    float fusion_min_abs_normal_z = 0.2f;  // radius = sqrt(2) z / f / max(|n_z|, this)
+    int fusion_growth_radius_px = 12;      // ours: new surfels only this near the model's view
+    float surfel_stable_confidence = 3.0f;  // stable surfels: ICP, projection
+    int surfel_clean_after_frames = 20;
+    // Projection to the learning mask.
+    int projection_dilation_px = 7;
+    int projection_min_area_px = 500;
+    // Where to write the reconstructed target as PLY when the tracker ends (empty: nowhere).
+    std::string export_model_path;
 };
 
 // defaults overridden by the JSON object text. Throws rgbdbench::BadParameters naming the key

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/Patch.h"
+#include "preimage/PlyExport.h"
 
 namespace rgbdbench::otr {
 
@@ -64,6 +65,39 @@ PresenceOptions MakePresenceOptions(const OtrParameters& p) {
     return o;
 }
 
+preimage::PreimageOptions MakePreimageOptions(const OtrParameters& p) {
+    preimage::PreimageOptions o;
+    o.depth.bilateral_sigma_space_px = p.preimage_bilateral_sigma_space_px;
+    o.depth.bilateral_sigma_depth_m = p.preimage_bilateral_sigma_depth_m;
+    o.depth.bilateral_radius_px = p.preimage_bilateral_radius_px;
+    o.depth.min_depth_m = p.depth_min_mm / 1000.0f;
+    o.depth.max_depth_jump_m = p.preimage_normal_max_depth_jump_m;
+    o.depth.pyramid_levels = p.icp_pyramid_levels;
+    o.icp.iterations = {p.icp_iterations_fine, p.icp_iterations_middle, p.icp_iterations_coarse};
+    o.icp.max_distance_m = p.icp_max_distance_m;
+    o.icp.max_normal_angle_deg = p.icp_max_normal_angle_deg;
+    o.icp.use_photometric = p.icp_use_photometric;
+    o.icp.geometric_weight = p.icp_geometric_weight;
+    o.icp.error_threshold = p.icp_error_threshold;
+    o.icp.min_inliers = p.icp_min_inliers;
+    o.icp.min_inlier_ratio = p.icp_min_inlier_ratio;
+    o.icp.min_confidence = p.surfel_stable_confidence;
+    o.fusion.search_radius_px = p.fusion_search_radius_px;
+    o.fusion.max_depth_delta_m = p.fusion_max_depth_delta_m;
+    o.fusion.max_normal_angle_deg = p.fusion_max_normal_angle_deg;
+    o.fusion.confidence_sigma = p.fusion_confidence_sigma;
+    o.fusion.min_abs_normal_z = p.fusion_min_abs_normal_z;
+    o.fusion.growth_radius_px = p.fusion_growth_radius_px;
+    o.fusion.stable_confidence = p.surfel_stable_confidence;
+    o.fusion.clean_after_frames = p.surfel_clean_after_frames;
+    o.projection.min_confidence = p.surfel_stable_confidence;
+    o.projection.dilation_px = p.projection_dilation_px;
+    o.min_mask_area_px = p.projection_min_area_px;
+    o.crop_margin_px = p.preimage_crop_margin_px;
+    o.max_depth_from_median_m = p.preimage_max_depth_from_median_m;
+    return o;
+}
+
 // The frame's pixels without copying (rows step by the strides).
 cv::Mat RgbView(const RgbdbenchFrame& f) {
     return cv::Mat(f.height, f.width, CV_8UC3, const_cast<uint8_t*>(f.rgb),
@@ -78,6 +112,24 @@ cv::Mat DepthView(const RgbdbenchFrame& f) {
 void CheckFrame(const RgbdbenchFrame& f) {
     if (f.rgb == nullptr || f.width < 8 || f.height < 8)
         throw std::invalid_argument("otr: frame without colour or smaller than 8x8");
+}
+
+// The inverse of ExtractPatch for a CV_8U mask of the patch: its pixels where the patch came
+// from, in an image of the given size (zero elsewhere).
+cv::Mat PatchMaskToImage(const cv::Mat& patch_mask, cv::Point2f centre, cv::Size2f region,
+                         cv::Size image) {
+    cv::Mat out = cv::Mat::zeros(image, CV_8U);
+    const int w = std::max(1, static_cast<int>(std::lround(region.width)));
+    const int h = std::max(1, static_cast<int>(std::lround(region.height)));
+    const int x0 = static_cast<int>(std::floor(centre.x - w / 2.0f + 0.5f));
+    const int y0 = static_cast<int>(std::floor(centre.y - h / 2.0f + 0.5f));
+    const cv::Rect wanted(x0, y0, w, h);
+    const cv::Rect inside = wanted & cv::Rect(0, 0, image.width, image.height);
+    if (inside.area() == 0) return out;
+    cv::Mat full;
+    cv::resize(patch_mask, full, wanted.size(), 0, 0, cv::INTER_NEAREST);
+    full(inside - wanted.tl()).copyTo(out(inside));
+    return out;
 }
 
 }  // namespace
@@ -133,7 +185,26 @@ std::vector<cv::Mat> OtrTracker::FeatureSpectra(const Patch& patch) const {
     return Fft(channels);
 }
 
-cv::Mat OtrTracker::LearningMask(const Patch& patch, const SegmentationResult* seg) const {
+OtrTracker::~OtrTracker() {
+    if (params_.export_model_path.empty() || preimage_ == nullptr) return;
+    try {
+        preimage::WriteSurfelPly(params_.export_model_path, preimage_->Model());
+    } catch (const std::exception& e) {
+        std::cerr << "otr: " << e.what() << "\n";  // never throw from a destructor
+    }
+}
+
+cv::Mat OtrTracker::SegmentationInImage(const SegmentationResult& seg, const Patch& patch,
+                                        cv::Point2f centre, float scale, cv::Size image) const {
+    cv::Mat in_box = cv::Mat::zeros(seg.mask.size(), CV_8U);
+    const cv::Rect box = cv::Rect(patch.box) & cv::Rect(0, 0, in_box.cols, in_box.rows);
+    in_box(box).setTo(255, seg.mask(box) != 0);
+    const cv::Size2f region(g_.region_px.width * scale, g_.region_px.height * scale);
+    return PatchMaskToImage(in_box, centre, region, image);
+}
+
+cv::Mat OtrTracker::LearningMask(const Patch& patch, const SegmentationResult* seg,
+                                 const cv::Mat& projected) const {
     // The box in filter space, and the segmentation inside it.
     cv::Mat box_mask = cv::Mat::zeros(g_.template_px, CV_32F);
     const cv::Rect ibox = cv::Rect(cv::Point(static_cast<int>(std::floor(patch.box.x)),
@@ -146,9 +217,12 @@ cv::Mat OtrTracker::LearningMask(const Patch& patch, const SegmentationResult* s
     cv::resize(box_mask, box_small, g_.map_size, 0, 0, cv::INTER_AREA);
     box_small = box_small > 0.5f;
     box_small.convertTo(box_small, CV_32F, 1.0 / 255.0);
-    if (seg == nullptr || !params_.use_segmentation_mask) return box_small;
+    if (projected.empty() && (seg == nullptr || !params_.use_segmentation_mask)) return box_small;
     cv::Mat m;
-    seg->mask.convertTo(m, CV_32F);
+    if (!projected.empty())
+        cv::Mat(projected != 0).convertTo(m, CV_32F, 1.0 / 255.0);
+    else
+        seg->mask.convertTo(m, CV_32F);
     m = m.mul(box_mask);
     cv::resize(m, mask_small, g_.map_size, 0, 0, cv::INTER_AREA);
     mask_small = mask_small > 0.5f;
@@ -158,9 +232,10 @@ cv::Mat OtrTracker::LearningMask(const Patch& patch, const SegmentationResult* s
     return mask_small;
 }
 
-void OtrTracker::Learn(const Patch& patch, const SegmentationResult* seg, bool first) {
+void OtrTracker::Learn(const Patch& patch, const SegmentationResult* seg, bool first,
+                       const cv::Mat& projected) {
     const std::vector<cv::Mat> spectra = FeatureSpectra(patch);
-    const cv::Mat mask = LearningMask(patch, seg);
+    const cv::Mat mask = LearningMask(patch, seg, projected);
     std::vector<cv::Mat> h = LearnConstrainedFilter(spectra, label_fft_, mask, admm_);
     std::vector<float> w = ChannelReliability(spectra, h);
     if (first) {
@@ -213,6 +288,20 @@ void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
     scale_estimator_.Init(rgb, centre_, base_size_, scale_);
     presence_ = PresenceTest(MakePresenceOptions(params_));
     lost_frames_ = 0;
+
+    // The pre-image starts from the segmentation inside the initial box.
+    preimage_.reset();
+    preimage_state_ = PreimageState{};
+    last_masks_ = LearningMasks{};
+    last_masks_.segmentation = SegmentationInImage(seg, patch, centre_, scale_, rgb.size());
+    const RgbdbenchIntrinsics& k = frame.intrinsics;
+    if (params_.preimage && !depth.empty() && k.fx > 0 && k.fy > 0) {
+        camera_ = preimage::PinholeCamera{static_cast<float>(k.fx), static_cast<float>(k.fy),
+                                          static_cast<float>(k.cx), static_cast<float>(k.cy)};
+        preimage_ = std::make_unique<preimage::Preimage>(MakePreimageOptions(params_));
+        if (preimage_->Init(rgb, depth, camera_, last_masks_.segmentation, frame.frame_index))
+            preimage_state_.aspect_ratio = preimage_->AspectRatio();
+    }
     initialised_ = true;
 }
 
@@ -279,11 +368,33 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     PresenceDecision decision;
     if (params_.use_presence_test) decision = presence_.Decide(peak.value, seg.box_area_ratio);
     TrackResult result;
+    preimage::PreimageStep pstep;
+    preimage_state_.passed = preimage_state_.mask_used = false;
+    last_masks_ = LearningMasks{};
     if (decision.present) {
         lost_frames_ = 0;
         centre_ = centre;
         scale_ = scale;
-        Learn(here, &seg, false);
+        cv::Mat projected;  // patch coordinates
+        last_masks_.segmentation = SegmentationInImage(seg, here, centre_, scale_, rgb.size());
+        if (preimage_ != nullptr) {
+            if (!preimage_->Initialised())  // the first frame had no usable depth
+                preimage_->Init(rgb, depth, camera_, last_masks_.segmentation, frame.frame_index);
+            else
+                pstep = preimage_->Track(rgb, depth, camera_, last_masks_.segmentation, centre_,
+                                        frame.frame_index);
+            last_masks_.preimage = pstep.projection.mask;
+            preimage_state_.passed = pstep.fitted;
+            preimage_state_.mask_used = pstep.mask_usable;
+            preimage_state_.aspect_ratio = preimage_->AspectRatio();
+            if (pstep.mask_usable) {
+                const cv::Size2f region(g_.region_px.width * scale_, g_.region_px.height * scale_);
+                projected = ExtractPatch(pstep.projection.mask, centre_, region, g_.template_px,
+                                         PatchBorder::kZero);
+            }
+            last_masks_.used_preimage = !projected.empty();
+        }
+        Learn(here, &seg, false, projected);
         segmenter_.Update(here.rgb, here.depth, here.box);
         scale_estimator_.Update(rgb, centre_, scale_);
         result = TrackResult::At(CurrentBox(), decision.q);
@@ -295,6 +406,20 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
                           {"q_t", decision.q},
                           {"mask_area_ratio", seg.box_area_ratio},
                           {"scale", scale}};
+    if (params_.preimage) {
+        // NaN (stored as null) where the pre-image did not run this frame.
+        const bool ran = pstep.icp.inliers > 0;
+        const double nan = std::nan("");
+        result.diagnostics.insert(
+            result.diagnostics.end(),
+            {{"icp_error", ran ? pstep.icp.icp_error : nan},
+             {"icp_rms_m", ran ? pstep.icp.rms_m : nan},
+             {"icp_inliers", pstep.icp.inliers},
+             {"preimage_passed", preimage_state_.passed ? 1.0 : 0.0},
+             {"surfel_count", preimage_ ? static_cast<double>(preimage_->Model().surfels.size()) : 0.0},
+             {"aspect_ratio", preimage_state_.aspect_ratio},
+             {"learning_mask", last_masks_.used_preimage && decision.present ? 1.0 : 0.0}});
+    }
     return result;
 }
 

@@ -1,10 +1,14 @@
-// The "otr" plugin's tracker. So far the variant OTR-3D-VS of Kart et al. (CVPR 2019), i.e.
-// CSR-rgbd++: a CSR-DCF whose learning mask is the colour + depth segmentation, DSST scale,
-// and a presence test (response ratio + mask area) that reports the target absent while lost
-// and freezes every model meanwhile.
+// The "otr" plugin's tracker: OTR-VS of Kart et al. (CVPR 2019) with preimage = true, its
+// ablation OTR-3D-VS (i.e. CSR-rgbd++) with preimage = false. A CSR-DCF with DSST scale whose
+// learning mask is either the colour + depth segmentation or, when the 3D pre-image (a surfel
+// model of the target aligned by ICP, preimage/) fits the frame, the model's projection; and a
+// presence test (response ratio + mask area) that reports the target absent while lost and
+// freezes every model meanwhile.
 //
 // Per frame: localise at the last position -> DSST scale at the new position -> segment there
-// -> presence test -> if present, learn (filter, channel weights, histograms, scale model).
+// -> presence test -> if present: pre-image step (ICP, fusion, projection) -> learn (filter with
+// the projected mask when the fit passed, else the segmentation; channel weights, histograms,
+// scale model).
 // While lost, the filter searches (zero-padded, no window) a region around the last confident
 // position that grows every lost frame; the presence test at its best peak ends the loss.
 #pragma once
@@ -21,6 +25,7 @@
 #include "core/PresenceTest.h"
 #include "core/ScaleEstimator.h"
 #include "core/Segmentation.h"
+#include "preimage/Preimage.h"
 
 namespace rgbdbench::otr {
 
@@ -28,6 +33,27 @@ class OtrTracker final : public Tracker {
 public:
     explicit OtrTracker(const std::string& parameters_json);
     explicit OtrTracker(const OtrParameters& parameters);
+    // Writes the model to export_model_path when that is set (an error goes to stderr).
+    ~OtrTracker() override;
+
+    // What the pre-image did in the last Update (all false/0 without pre-image).
+    struct PreimageState {
+        bool passed = false;     // ICP passed: the model was fused and follows the target
+        bool mask_used = false;  // ... and its projected mask was the learning mask
+        float aspect_ratio = 0;  // rho_t: w/h of the last usable projected mask (rho_0 at Init)
+    };
+    const PreimageState& LastPreimage() const { return preimage_state_; }
+    // The last frame's candidate learning masks in image coordinates (CV_8U, 255 = target):
+    // the segmentation (inside the box) and the projected pre-image (empty when none). For
+    // measurements (bench/), not part of the plugin ABI.
+    struct LearningMasks {
+        cv::Mat segmentation;
+        cv::Mat preimage;
+        bool used_preimage = false;
+    };
+    const LearningMasks& LastMasks() const { return last_masks_; }
+    // The pre-image, or nullptr when preimage is off or the frames have no depth/intrinsics.
+    const preimage::Preimage* GetPreimage() const { return preimage_.get(); }
 
     void Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) override;
     TrackResult Update(const RgbdbenchFrame& frame) override;
@@ -50,8 +76,15 @@ private:
 
     Patch Cut(const cv::Mat& rgb, const cv::Mat& depth, cv::Point2f centre, float scale) const;
     std::vector<cv::Mat> FeatureSpectra(const Patch& patch) const;
-    cv::Mat LearningMask(const Patch& patch, const SegmentationResult* segmentation) const;
-    void Learn(const Patch& patch, const SegmentationResult* segmentation, bool first);
+    // projected: the pre-image's mask in patch coordinates (CV_8U), replacing the segmentation
+    // when not empty.
+    cv::Mat LearningMask(const Patch& patch, const SegmentationResult* segmentation,
+                         const cv::Mat& projected) const;
+    void Learn(const Patch& patch, const SegmentationResult* segmentation, bool first,
+               const cv::Mat& projected = cv::Mat());
+    // The segmentation inside the box, in image coordinates.
+    cv::Mat SegmentationInImage(const SegmentationResult& seg, const Patch& patch,
+                                cv::Point2f centre, float scale, cv::Size image) const;
     RgbdbenchBox CurrentBox() const;
     // The filter's best peak over the grown search region around centre_ (re-detection).
     Peak Redetect(const cv::Mat& rgb, const cv::Mat& depth, float factor) const;
@@ -74,6 +107,12 @@ private:
     float scale_ = 1, min_scale_ = 0, max_scale_ = 0;
     int lost_frames_ = 0;
     bool initialised_ = false;
+
+    // Pre-image state (null when off or without depth).
+    std::unique_ptr<preimage::Preimage> preimage_;
+    preimage::PinholeCamera camera_;
+    PreimageState preimage_state_;
+    LearningMasks last_masks_;
 };
 
 }  // namespace rgbdbench::otr

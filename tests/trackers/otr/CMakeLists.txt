@@ -21,3 +21,4 @@ target_compile_definitions(otr_tests PRIVATE
   RGBDBENCH_OTR_PLUGIN_PATH="$<TARGET_FILE:rgbdbench_otr>")
 add_dependencies(otr_tests rgbdbench_otr)  # loaded, not linked
 gtest_discover_tests(otr_tests TEST_PREFIX "trackers.otr." DISCOVERY_MODE PRE_TEST)
+add_subdirectory(preimage)

@@ -20,7 +20,18 @@ std::string ErrorOf(const std::string& json) {
 
 TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     const OtrParameters p = ParseOtrParameters("{}");
-    EXPECT_EQ(p.variant, "otr_3d_vs");
+    EXPECT_TRUE(p.preimage);  // OTR-VS
+    EXPECT_FLOAT_EQ(p.preimage_bilateral_sigma_space_px, 4.5f);
+    EXPECT_FLOAT_EQ(p.preimage_bilateral_sigma_depth_m, 0.03f);
+    EXPECT_EQ(p.icp_iterations_coarse, 4);
+    EXPECT_EQ(p.icp_iterations_middle, 5);
+    EXPECT_EQ(p.icp_iterations_fine, 10);
+    EXPECT_FLOAT_EQ(p.icp_max_distance_m, 0.10f);
+    EXPECT_FLOAT_EQ(p.icp_max_normal_angle_deg, 20.0f);
+    EXPECT_FLOAT_EQ(p.icp_error_threshold, 5e-4f);
+    EXPECT_EQ(p.projection_dilation_px, 7);
+    EXPECT_EQ(p.projection_min_area_px, 500);
+    EXPECT_TRUE(p.export_model_path.empty());
     EXPECT_FLOAT_EQ(p.padding, 3.0f);
     EXPECT_EQ(p.template_size_px, 200);
     EXPECT_FLOAT_EQ(p.admm_lambda, 0.05f);
@@ -35,7 +46,7 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_EQ(p.presence_history_frames, 30);
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
-    EXPECT_EQ(defaults.size(), 50u);
+    EXPECT_EQ(defaults.size(), 78u);
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 
@@ -51,7 +62,13 @@ TEST(OtrParameters, UnknownKeyWrongTypeAndBadValueNameTheKey) {
               std::string::npos);
     EXPECT_NE(ErrorOf(R"({"scale_step": "big"})").find("'scale_step'"), std::string::npos);
     EXPECT_NE(ErrorOf(R"({"scale_count": 32})").find("'scale_count'"), std::string::npos);
-    EXPECT_NE(ErrorOf(R"({"variant": "otr"})").find("'variant'"), std::string::npos);
+    EXPECT_NE(ErrorOf(R"({"variant": "otr_3d_vs"})").find("unknown parameter 'variant'"),
+              std::string::npos);  // replaced by "preimage"
+    EXPECT_NE(ErrorOf(R"({"preimage": "yes"})").find("'preimage'"), std::string::npos);
+    EXPECT_NE(ErrorOf(R"({"icp_pyramid_levels": 4})").find("'icp_pyramid_levels'"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf(R"({"icp_error_threshold": 0})").find("'icp_error_threshold'"),
+              std::string::npos);
     EXPECT_NE(ErrorOf(R"({"filter_learning_rate": 2})").find("'filter_learning_rate'"),
               std::string::npos);
     EXPECT_NE(ErrorOf("[1]").find("JSON object"), std::string::npos);

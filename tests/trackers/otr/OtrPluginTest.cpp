@@ -52,7 +52,7 @@ TEST(OtrPlugin, TracksAMovingSquareThroughTheAbi) {
         EXPECT_NEAR(r.box.x + r.box.w / 2, at(i).x + 20, 4.0) << "frame " << i;
         EXPECT_NEAR(r.box.y + r.box.h / 2, at(i).y + 20, 4.0) << "frame " << i;
     }
-    ASSERT_EQ(r.diagnostic_count, 4);
+    ASSERT_EQ(r.diagnostic_count, 11);  // 4 of the 2D tracker, 7 of the pre-image
     EXPECT_STREQ(r.diagnostic_names[1], "q_t");
     plugin->destroy(tracker);
 }

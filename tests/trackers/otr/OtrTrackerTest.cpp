@@ -43,7 +43,7 @@ TEST(OtrTracker, TracksAMovingSquare) {
         s = RenderSquare(kSize, Path(i).x, Path(i).y, kSide, true);
         const TrackResult r = tracker.Update(MakeFrame(s.rgb, s.depth, i));
         ASSERT_TRUE(r.present) << "frame " << i;
-        ASSERT_EQ(r.diagnostics.size(), 4u);
+        ASSERT_EQ(r.diagnostics.size(), 11u);  // 4 of the 2D tracker, 7 of the pre-image
         EXPECT_EQ(r.diagnostics[0].first, "peak_response");
         min_iou = std::min(min_iou, Iou(r.box, RgbdbenchBox{Path(i).x, Path(i).y, kSide, kSide}));
     }

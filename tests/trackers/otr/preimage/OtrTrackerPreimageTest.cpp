@@ -1,0 +1,105 @@
+// The pre-image inside the tracker (OTR-VS): on a rendered turning box the fit passes, the
+// projected mask becomes the learning mask and matches the true mask, rho_t follows the
+// turn, the model is written as PLY when the tracker ends; with preimage off nothing of it runs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgproc.hpp>
+
+#include "OtrTracker.h"
+#include "RenderedObject.h"
+
+namespace rgbdbench::preimage {
+namespace {
+
+using namespace testing;
+
+Eigen::Isometry3f Path(int i) {
+    return PoseAt(-0.05f + 0.002f * i, 0.01f, 0.9f, 25.0f + 2.0f * i, 20.0f);
+}
+
+RgbdbenchFrame FrameOf(const RenderedView& v, int index) {
+    RgbdbenchFrame f{};
+    f.width = v.rgb.cols;
+    f.height = v.rgb.rows;
+    f.rgb = v.rgb.data;
+    f.rgb_stride_bytes = static_cast<int64_t>(v.rgb.step);
+    f.depth = reinterpret_cast<const uint16_t*>(v.depth_mm.data);
+    f.depth_stride_bytes = static_cast<int64_t>(v.depth_mm.step);
+    const PinholeCamera c = Camera();
+    f.intrinsics = {c.fx, c.fy, c.cx, c.cy};
+    f.frame_index = index;
+    return f;
+}
+
+RgbdbenchBox BoxOf(const cv::Mat& mask) {
+    const cv::Rect r = cv::boundingRect(mask);
+    return {static_cast<double>(r.x), static_cast<double>(r.y), static_cast<double>(r.width),
+            static_cast<double>(r.height)};
+}
+
+double Diagnostic(const TrackResult& r, const std::string& name) {
+    for (const auto& [key, value] : r.diagnostics)
+        if (key == name) return value;
+    ADD_FAILURE() << "no diagnostic " << name;
+    return std::nan("");
+}
+
+TEST(OtrTrackerPreimage, LearnsFromTheProjectionOfARenderedTurningBox) {
+    const auto box = TexturedBox();
+    const auto ply = std::filesystem::temp_directory_path() / "rgbdbench_otr_preimage" / "box.ply";
+    std::filesystem::remove_all(ply.parent_path());
+    constexpr int kFrames = 30;
+    int passed = 0, used = 0;
+    double preimage_iou = 0, segmentation_iou = 0;
+    float first_aspect = 0, last_aspect = 0;
+    {
+        otr::OtrTracker tracker("{\"export_model_path\": \"" + ply.string() + "\"}");
+        RenderedView view = Render(box, Path(0));
+        tracker.Init(FrameOf(view, 0), BoxOf(view.mask));
+        ASSERT_NE(tracker.GetPreimage(), nullptr);
+        ASSERT_TRUE(tracker.GetPreimage()->Initialised());
+        first_aspect = tracker.LastPreimage().aspect_ratio;
+        for (int i = 1; i <= kFrames; ++i) {
+            view = Render(box, Path(i));
+            const TrackResult r = tracker.Update(FrameOf(view, i));
+            ASSERT_TRUE(r.present) << "frame " << i;
+            const auto& state = tracker.LastPreimage();
+            EXPECT_EQ(Diagnostic(r, "preimage_passed"), state.passed ? 1.0 : 0.0);
+            EXPECT_EQ(Diagnostic(r, "learning_mask"), state.mask_used ? 1.0 : 0.0);
+            passed += state.passed ? 1 : 0;
+            used += state.mask_used ? 1 : 0;
+            const auto& masks = tracker.LastMasks();
+            if (!masks.preimage.empty()) preimage_iou += MaskIou(masks.preimage, view.mask);
+            segmentation_iou += MaskIou(masks.segmentation, view.mask);
+        }
+        last_aspect = tracker.LastPreimage().aspect_ratio;
+    }
+    EXPECT_GE(passed, kFrames - 2);
+    EXPECT_GE(used, kFrames - 2);
+    EXPECT_GT(preimage_iou / kFrames, 0.8);
+    EXPECT_GT(preimage_iou, segmentation_iou);  // the paper's Fig. 3 claim, on easy data
+    // The box turns from showing its 20 cm face to its 10 cm face: rho_t shrinks.
+    EXPECT_LT(last_aspect, first_aspect - 0.1f);
+    std::ifstream in(ply);
+    std::string magic;
+    in >> magic;
+    EXPECT_EQ(magic, "ply");
+    std::filesystem::remove_all(ply.parent_path());
+}
+
+TEST(OtrTrackerPreimage, OffMeansNoPreimage) {
+    otr::OtrTracker tracker("{\"preimage\": false}");
+    const RenderedView view = Render(TexturedBox(), Path(0));
+    tracker.Init(FrameOf(view, 0), BoxOf(view.mask));
+    EXPECT_EQ(tracker.GetPreimage(), nullptr);
+    const TrackResult r = tracker.Update(FrameOf(Render(TexturedBox(), Path(1)), 1));
+    EXPECT_EQ(r.diagnostics.size(), 4u);
+    EXPECT_FALSE(tracker.LastPreimage().passed);
+    EXPECT_TRUE(tracker.LastMasks().preimage.empty());
+}
+
+}  // namespace
+}  // namespace rgbdbench::preimage

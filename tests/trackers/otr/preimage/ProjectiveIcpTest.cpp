@@ -1,0 +1,92 @@
+// ICP on exactly rendered views: a known 6-DoF motion is recovered; another object is rejected.
+#include "preimage/ProjectiveIcp.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "RenderedObject.h"
+#include "preimage/Preimage.h"
+
+namespace rgbdbench::preimage {
+namespace {
+
+using namespace testing;
+
+cv::Rect Around(const cv::Mat& mask, int margin) {
+    const cv::Rect r = cv::boundingRect(mask);
+    return {r.x - margin, r.y - margin, r.width + 2 * margin, r.height + 2 * margin};
+}
+
+// pose moved by 5 degrees about a skew axis through the object's centre and 2 cm sideways,
+// backwards and down (the 2D tracker's prediction removes most translation in the tracker).
+Eigen::Isometry3f Moved(const Eigen::Isometry3f& pose) {
+    Eigen::Isometry3f turn = Eigen::Isometry3f::Identity();
+    turn.linear() = Eigen::AngleAxisf(5.0f * static_cast<float>(M_PI) / 180.0f,
+                                      Eigen::Vector3f(1.0f, 2.0f, 0.5f).normalized())
+                        .toRotationMatrix();
+    Eigen::Isometry3f moved = pose * turn;
+    moved.translation() += Eigen::Vector3f(0.012f, 0.008f, 0.014f);
+    return moved;
+}
+
+class ProjectiveIcpTest : public ::testing::TestWithParam<bool> {};
+
+TEST_P(ProjectiveIcpTest, RecoversAKnownMotionOfARenderedBox) {
+    const auto box = TexturedBox();
+    const Eigen::Isometry3f a = PoseAt(0.02f, -0.01f, 0.8f, 35, 25);
+    const RenderedView first = Render(box, a);
+    PreimageOptions options;
+    options.icp.use_photometric = GetParam();
+    options.icp.geometric_weight = GetParam() ? 100.0f : options.icp.geometric_weight;
+    Preimage preimage(options);
+    ASSERT_TRUE(preimage.Init(first.rgb, first.depth_mm, Camera(), first.mask, 0));
+    // The model's object frame, seen from the mesh's.
+    const Eigen::Isometry3f mesh_from_model = a.inverse() * preimage.Model().camera_from_object;
+
+    const Eigen::Isometry3f b = Moved(a);
+    const RenderedView second = Render(box, b);
+    const FramePyramid frame = PreprocessDepth(second.depth_mm, second.rgb, second.mask, Camera(),
+                                               Around(second.mask, 16), options.depth);
+    const Eigen::Isometry3f start = preimage.Model().camera_from_object;
+    const Eigen::Isometry3f truth = b * mesh_from_model;
+    ASSERT_GT(DistanceM(start, truth), 0.015f);  // the motion is not negligible
+    const IcpResult r = AlignProjectiveIcp(frame, preimage.Model(), start, options.icp);
+    EXPECT_TRUE(r.passed);
+    EXPECT_LT(DistanceM(r.camera_from_object, truth), 0.002f);
+    EXPECT_LT(AngleDeg(r.camera_from_object, truth), 1.0f);
+    EXPECT_LT(r.icp_error, options.icp.error_threshold);
+    EXPECT_LT(r.rms_m, 0.002);
+    EXPECT_GT(r.inliers, 1000);
+}
+
+INSTANTIATE_TEST_SUITE_P(GeometricAndPhotometric, ProjectiveIcpTest, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "WithPhotometric" : "Geometric"; });
+
+TEST(ProjectiveIcp, RejectsAnotherObject) {
+    const Eigen::Isometry3f a = PoseAt(0.02f, -0.01f, 0.8f, 35, 25);
+    const RenderedView first = Render(TexturedBox(), a);
+    PreimageOptions options;
+    Preimage preimage(options);
+    ASSERT_TRUE(preimage.Init(first.rgb, first.depth_mm, Camera(), first.mask, 0));
+    // A ball where the box was.
+    const RenderedView other = Render(TexturedSphere(0.09f), a);
+    const FramePyramid frame = PreprocessDepth(other.depth_mm, other.rgb, other.mask, Camera(),
+                                               Around(other.mask, 16), options.depth);
+    const IcpResult r = AlignProjectiveIcp(frame, preimage.Model(),
+                                           preimage.Model().camera_from_object, options.icp);
+    EXPECT_FALSE(r.passed);
+    EXPECT_GT(r.icp_error, options.icp.error_threshold);
+    EXPECT_GT(r.rms_m, 0.005);
+    // Preimage::Track keeps the model as it was: no fusion of the wrong data.
+    const size_t before = preimage.Model().surfels.size();
+    const cv::Moments m = cv::moments(other.mask, true);
+    const PreimageStep step = preimage.Track(other.rgb, other.depth_mm, Camera(), other.mask,
+                                             cv::Point2f(m.m10 / m.m00, m.m01 / m.m00), 1);
+    EXPECT_FALSE(step.fitted);
+    EXPECT_FALSE(step.mask_usable);
+    EXPECT_EQ(preimage.Model().surfels.size(), before);
+}
+
+}  // namespace
+}  // namespace rgbdbench::preimage

@@ -1,0 +1,95 @@
+#include "RenderedObject.h"
+
+#include <cmath>
+#include <memory>
+
+#include "harness/synth/Primitives.h"
+#include "harness/synth/Rasterizer.h"
+#include "harness/synth/Scene.h"
+#include "harness/synth/Texture.h"
+
+namespace rgbdbench::preimage::testing {
+
+namespace {
+
+constexpr uint8_t kObjectId = 7;
+
+synth::Material Noise(const cv::Vec3b& base, int seed) {
+    synth::Rng rng(static_cast<unsigned>(seed));
+    synth::Material m;
+    m.texture = synth::MakeNoiseTexture(128, 12, base, 60, rng);
+    return m;
+}
+
+synth::PinholeCamera SynthCamera() { return synth::PinholeCamera{}; }
+
+}  // namespace
+
+synth::MeshPtr TexturedBox() {
+    return std::make_shared<const synth::Mesh>(synth::MakeBox(
+        Eigen::Vector3f(0.20f, 0.15f, 0.10f),
+        {Noise({200, 60, 60}, 1), Noise({60, 200, 60}, 2), Noise({60, 60, 200}, 3),
+         Noise({200, 200, 60}, 4), Noise({200, 60, 200}, 5), Noise({60, 200, 200}, 6)},
+        6));
+}
+
+synth::MeshPtr TexturedSphere(float radius_m) {
+    return std::make_shared<const synth::Mesh>(
+        synth::MakeSphere(radius_m, Noise({180, 120, 60}, 7), 48));
+}
+
+PinholeCamera Camera() {
+    const synth::PinholeCamera c = SynthCamera();
+    return {static_cast<float>(c.fx), static_cast<float>(c.fy), static_cast<float>(c.cx),
+            static_cast<float>(c.cy)};
+}
+
+cv::Size ImageSize() { return {SynthCamera().width_px, SynthCamera().height_px}; }
+
+RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object) {
+    synth::FrameScene scene;
+    scene.camera = SynthCamera();  // camera frame = world frame
+    static const synth::MeshPtr wall = std::make_shared<const synth::Mesh>(
+        synth::MakeRectangle(Eigen::Vector2f(6, 5), Noise({120, 120, 120}, 9), 4, 4));
+    synth::SceneObject back;
+    back.mesh = wall;
+    back.world_from_object = Eigen::Translation3d(0, 0, 2.5) * Eigen::Isometry3d::Identity();
+    back.id = 1;
+    synth::SceneObject target;
+    target.mesh = mesh;
+    target.world_from_object = camera_from_object.cast<double>();
+    target.id = kObjectId;
+    scene.objects = {back, target};
+    const synth::RenderedFrame frame = synth::RenderScene(scene);
+    RenderedView view;
+    view.rgb = frame.rgb;
+    frame.depth_m.convertTo(view.depth_mm, CV_16U, 1000.0);
+    view.mask = frame.object_id == kObjectId;
+    return view;
+}
+
+Eigen::Isometry3f PoseAt(float x, float y, float distance, float yaw_deg, float pitch_deg) {
+    const float k = static_cast<float>(M_PI) / 180.0f;
+    Eigen::Isometry3f pose = Eigen::Isometry3f::Identity();
+    pose.linear() = (Eigen::AngleAxisf(pitch_deg * k, Eigen::Vector3f::UnitX()) *
+                     Eigen::AngleAxisf(yaw_deg * k, Eigen::Vector3f::UnitY()))
+                        .toRotationMatrix();
+    pose.translation() = Eigen::Vector3f(x, y, distance);
+    return pose;
+}
+
+float AngleDeg(const Eigen::Isometry3f& a, const Eigen::Isometry3f& b) {
+    const Eigen::AngleAxisf d(a.linear().transpose() * b.linear());
+    return std::abs(d.angle()) * 180.0f / static_cast<float>(M_PI);
+}
+
+float DistanceM(const Eigen::Isometry3f& a, const Eigen::Isometry3f& b) {
+    return (a.translation() - b.translation()).norm();
+}
+
+double MaskIou(const cv::Mat& a, const cv::Mat& b) {
+    const double inter = cv::countNonZero(a & b), uni = cv::countNonZero(a | b);
+    return uni > 0 ? inter / uni : 0.0;
+}
+
+}  // namespace rgbdbench::preimage::testing

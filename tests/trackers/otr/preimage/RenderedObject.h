@@ -1,0 +1,40 @@
+// Test scenes for the pre-image, drawn exactly by the benchmark's own renderer (harness/synth):
+// one object at a known pose in front of a far wall, with noiseless depth and its true mask.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include "harness/synth/Mesh.h"
+#include "preimage/PinholeCamera.h"
+
+namespace rgbdbench::preimage::testing {
+
+struct RenderedView {
+    cv::Mat rgb;       // CV_8UC3 R,G,B
+    cv::Mat depth_mm;  // CV_16UC1, rounded to the millimetre
+    cv::Mat mask;      // CV_8U, 255 where the object is the nearest surface
+};
+
+// A 20 x 15 x 10 cm box with a different noise texture on each face.
+synth::MeshPtr TexturedBox();
+// A sphere of radius_m with a noise texture.
+synth::MeshPtr TexturedSphere(float radius_m);
+
+// The camera the views are drawn with (640 x 480, f = 575.8 px).
+PinholeCamera Camera();
+cv::Size ImageSize();
+
+// mesh at camera_from_object in front of a textured wall 2.5 m away.
+RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object);
+
+// A pose at distance_m in front of the camera, turned by yaw (about y) and pitch (about x).
+Eigen::Isometry3f PoseAt(float x_m, float y_m, float distance_m, float yaw_deg, float pitch_deg);
+
+// Rotation angle (degrees) and translation distance (metres) between two poses.
+float AngleDeg(const Eigen::Isometry3f& a, const Eigen::Isometry3f& b);
+float DistanceM(const Eigen::Isometry3f& a, const Eigen::Isometry3f& b);
+
+double MaskIou(const cv::Mat& a, const cv::Mat& b);
+
+}  // namespace rgbdbench::preimage::testing

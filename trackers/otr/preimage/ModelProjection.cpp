@@ -1,0 +1,57 @@
+#include "ModelProjection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace rgbdbench::preimage {
+
+ProjectedMask ProjectModel(const SurfelModel& model, const Eigen::Isometry3f& pose,
+                           const PinholeCamera& cam, cv::Size size, const ProjectionOptions& o) {
+    ProjectedMask out;
+    out.mask = cv::Mat::zeros(size, CV_8U);
+    const Eigen::Matrix3f R = pose.linear();
+    const Eigen::Vector3f t = pose.translation();
+    // Mark surfel centres; the dilation closes the gaps between them.
+    std::vector<cv::Point> points;
+    points.reserve(model.surfels.size());
+    for (const Surfel& s : model.surfels) {
+        if (s.confidence < o.min_confidence) continue;
+        const Eigen::Vector3f p = R * s.position + t;
+        if (p.z() <= 0 || (R * s.normal).dot(p) >= 0) continue;
+        const int u = static_cast<int>(std::lround(cam.fx * p.x() / p.z() + cam.cx));
+        const int v = static_cast<int>(std::lround(cam.fy * p.y() / p.z() + cam.cy));
+        if (u < 0 || v < 0 || u >= size.width || v >= size.height) continue;
+        out.mask.at<uint8_t>(v, u) = 255;
+        points.emplace_back(u, v);
+    }
+    if (points.empty()) return out;
+    // Morphology and components on the points' box only (plus the dilation margin).
+    const int margin = o.dilation_px;
+    const cv::Rect roi = (cv::boundingRect(points) + cv::Size(2 * margin, 2 * margin) -
+                          cv::Point(margin, margin)) &
+                         cv::Rect(0, 0, size.width, size.height);
+    cv::Mat part = out.mask(roi);
+    if (o.dilation_px > 1)
+        cv::dilate(part, part,
+                   cv::getStructuringElement(cv::MORPH_ELLIPSE,
+                                             cv::Size(o.dilation_px, o.dilation_px)));
+    cv::Mat labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(part, labels, stats, centroids, 8, CV_32S);
+    int best = 0, best_area = 0;
+    for (int i = 1; i < n; ++i)
+        if (stats.at<int>(i, cv::CC_STAT_AREA) > best_area)
+            best = i, best_area = stats.at<int>(i, cv::CC_STAT_AREA);
+    if (best == 0) return out;
+    part.setTo(0);
+    part.setTo(255, labels == best);
+    out.area_px = best_area;
+    out.box = cv::Rect(stats.at<int>(best, cv::CC_STAT_LEFT) + roi.x,
+                       stats.at<int>(best, cv::CC_STAT_TOP) + roi.y,
+                       stats.at<int>(best, cv::CC_STAT_WIDTH),
+                       stats.at<int>(best, cv::CC_STAT_HEIGHT));
+    out.aspect = static_cast<float>(out.box.width) / static_cast<float>(out.box.height);
+    return out;
+}
+
+}  // namespace rgbdbench::preimage

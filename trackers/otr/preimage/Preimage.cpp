@@ -1,0 +1,165 @@
+#include "Preimage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+namespace rgbdbench::preimage {
+
+namespace {
+
+// Median of the measured depths under mask, metres; 0 when none.
+float MedianMaskedDepth(const cv::Mat& depth_mm, const cv::Mat& mask, float min_depth_m) {
+    std::vector<uint16_t> values;
+    const cv::Rect box = cv::boundingRect(mask);
+    const auto min_mm = static_cast<uint16_t>(std::min(65535.0f, min_depth_m * 1000.0f));
+    for (int y = box.y; y < box.br().y; ++y) {
+        const uint16_t* d = depth_mm.ptr<uint16_t>(y);
+        const uint8_t* m = mask.ptr<uint8_t>(y);
+        for (int x = box.x; x < box.br().x; ++x)
+            if (m[x] != 0 && d[x] >= min_mm && d[x] > 0) values.push_back(d[x]);
+    }
+    if (values.empty()) return 0;
+    auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+    std::nth_element(values.begin(), mid, values.end());
+    return *mid * 0.001f;
+}
+
+// Box of the camera-facing surfels projected at pose (empty when none lands in the image).
+cv::Rect ProjectedBox(const SurfelModel& model, const Eigen::Isometry3f& pose,
+                      const PinholeCamera& cam, cv::Size size) {
+    float x0 = std::numeric_limits<float>::max(), y0 = x0, x1 = -x0, y1 = -x0;
+    for (const Surfel& s : model.surfels) {
+        const Eigen::Vector3f p = pose * s.position;
+        if (p.z() <= 0 || (pose.linear() * s.normal).dot(p) >= 0) continue;
+        const Eigen::Vector2f uv = cam.Project(p);
+        x0 = std::min(x0, uv.x()), x1 = std::max(x1, uv.x());
+        y0 = std::min(y0, uv.y()), y1 = std::max(y1, uv.y());
+    }
+    if (x1 < x0) return {};
+    const cv::Rect image(0, 0, size.width, size.height);
+    x0 = std::clamp(x0, -1.0f, static_cast<float>(size.width));
+    x1 = std::clamp(x1, -1.0f, static_cast<float>(size.width));
+    y0 = std::clamp(y0, -1.0f, static_cast<float>(size.height));
+    y1 = std::clamp(y1, -1.0f, static_cast<float>(size.height));
+    return cv::Rect(cv::Point(static_cast<int>(std::floor(x0)), static_cast<int>(std::floor(y0))),
+                    cv::Point(static_cast<int>(std::ceil(x1)) + 1,
+                              static_cast<int>(std::ceil(y1)) + 1)) &
+           image;
+}
+
+// The pixels of mask whose depth lies within spread_m of median_m: the target's depth layer (a
+// segmentation that leaks onto the background must not put the wall into the model).
+cv::Mat DepthLayer(const cv::Mat& depth_mm, const cv::Mat& mask, float median_m, float spread_m) {
+    cv::Mat layer = cv::Mat::zeros(mask.size(), CV_8U);
+    const cv::Rect box = cv::boundingRect(mask);
+    const float lo = (median_m - spread_m) * 1000.0f, hi = (median_m + spread_m) * 1000.0f;
+    for (int y = box.y; y < box.br().y; ++y) {
+        const uint16_t* d = depth_mm.ptr<uint16_t>(y);
+        const uint8_t* m = mask.ptr<uint8_t>(y);
+        uint8_t* o = layer.ptr<uint8_t>(y);
+        for (int x = box.x; x < box.br().x; ++x)
+            if (m[x] != 0 && d[x] > 0 && d[x] >= lo && d[x] <= hi) o[x] = 255;
+    }
+    return layer;
+}
+
+cv::Rect Grown(const cv::Rect& r, int margin) {
+    return cv::Rect(r.x - margin, r.y - margin, r.width + 2 * margin, r.height + 2 * margin);
+}
+
+}  // namespace
+
+Preimage::Preimage(PreimageOptions options) : options_(std::move(options)) {}
+
+bool Preimage::Init(const cv::Mat& rgb, const cv::Mat& depth_mm, const PinholeCamera& camera,
+                    const cv::Mat& mask, int frame_index) {
+    initialised_ = false;
+    model_ = SurfelModel{};
+    if (depth_mm.empty() || mask.empty() || cv::countNonZero(mask) == 0) return false;
+    const float z = MedianMaskedDepth(depth_mm, mask, options_.depth.min_depth_m);
+    if (!(z > 0)) return false;
+    const cv::Mat layer = DepthLayer(depth_mm, mask, z, options_.max_depth_from_median_m);
+    const cv::Rect roi = Grown(cv::boundingRect(layer), options_.crop_margin_px);
+    const FramePyramid frame = PreprocessDepth(depth_mm, rgb, layer, camera, roi, options_.depth);
+    if (frame.levels.empty()) return false;
+    // Object coordinates: the camera's axes, origin at the centroid of the first view.
+    const FrameLevel& f = frame.levels[0];
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (int y = 0; y < f.vertices.rows; ++y)
+        for (int x = 0; x < f.vertices.cols; ++x)
+            if (f.normals(y, x) != cv::Vec3f(0, 0, 0)) {
+                const cv::Vec3f& v = f.vertices(y, x);
+                sum += Eigen::Vector3d(v[0], v[1], v[2]);
+                ++n;
+            }
+    if (n < options_.icp.min_inliers) return false;
+    model_.camera_from_object = Eigen::Isometry3f::Identity();
+    model_.camera_from_object.translation() = (sum / n).cast<float>();
+    // The first mask is the given target: its surfels start stable.
+    AddAllPixels(frame, options_.fusion.stable_confidence, frame_index,
+                 options_.fusion.min_abs_normal_z, model_);
+    const ProjectedMask projection = ProjectModel(model_, model_.camera_from_object, camera,
+                                                  depth_mm.size(), options_.projection);
+    aspect_ = projection.aspect;
+    initialised_ = true;
+    return true;
+}
+
+Eigen::Isometry3f Preimage::PredictPose(const cv::Mat& depth_mm, const PinholeCamera& camera,
+                                        const cv::Mat& mask, cv::Point2f centre) const {
+    Eigen::Isometry3f pose = model_.camera_from_object;
+    const float z = mask.empty() ? 0.0f : MedianMaskedDepth(depth_mm, mask, options_.depth.min_depth_m);
+    if (!(z > 0)) return pose;
+    // The visible surfels at the previous pose: their centre, and how far behind their median
+    // depth that centre lies (the measured median depth is of the visible surface too).
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    std::vector<float> depths;
+    for (const Surfel& s : model_.surfels) {
+        const Eigen::Vector3f p = pose * s.position;
+        if (p.z() > 0 && (pose.linear() * s.normal).dot(p) < 0) {
+            sum += s.position.cast<double>();
+            depths.push_back(p.z());
+        }
+    }
+    if (depths.empty()) return pose;
+    const Eigen::Vector3f visible_centre = (sum / static_cast<double>(depths.size())).cast<float>();
+    auto mid = depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 2);
+    std::nth_element(depths.begin(), mid, depths.end());
+    const float behind = (pose * visible_centre).z() - *mid;
+    pose.translation() =
+        camera.BackProject(centre.x, centre.y, z + behind) - pose.linear() * visible_centre;
+    return pose;
+}
+
+PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
+                             const PinholeCamera& camera, const cv::Mat& mask,
+                             cv::Point2f centre, int frame_index) {
+    PreimageStep step;
+    step.surfel_count = model_.surfels.size();
+    if (!initialised_ || depth_mm.empty()) return step;
+    const Eigen::Isometry3f predicted = PredictPose(depth_mm, camera, mask, centre);
+    const cv::Rect box = ProjectedBox(model_, predicted, camera, depth_mm.size());
+    const int margin = std::max(options_.crop_margin_px, options_.fusion.growth_radius_px);
+    const float z = MedianMaskedDepth(depth_mm, mask, options_.depth.min_depth_m);
+    const cv::Mat layer = z > 0 ? DepthLayer(depth_mm, mask, z, options_.max_depth_from_median_m)
+                                : cv::Mat::zeros(depth_mm.size(), CV_8U);
+    const FramePyramid frame =
+        PreprocessDepth(depth_mm, rgb, layer, camera, Grown(box, margin), options_.depth);
+    step.icp = AlignProjectiveIcp(frame, model_, predicted, options_.icp);
+    step.fitted = step.icp.passed;
+    model_.camera_from_object = step.icp.camera_from_object;  // the prediction when it failed
+    if (step.fitted)
+        step.fusion = FuseFrame(frame, camera, depth_mm.size(), frame_index, options_.fusion, model_);
+    step.projection = ProjectModel(model_, model_.camera_from_object, camera, depth_mm.size(),
+                                   options_.projection);
+    step.mask_usable = step.fitted && step.projection.area_px > options_.min_mask_area_px;
+    if (step.mask_usable) aspect_ = step.projection.aspect;
+    step.surfel_count = model_.surfels.size();
+    return step;
+}
+
+}  // namespace rgbdbench::preimage

@@ -1,0 +1,74 @@
+// The OTR pre-image (Kart et al., CVPR 2019, section 3.2; ALGORITHM.md section 4) as one
+// per-frame step: predict the target's pose from the 2D tracker's position, align the surfel
+// model to the masked depth by ICP, fuse the frame when the fit passed, and project the model
+// back to a mask (for filter learning) and an aspect ratio (for view-specific snapshots).
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "DepthPreprocessing.h"
+#include "ModelProjection.h"
+#include "PinholeCamera.h"
+#include "ProjectiveIcp.h"
+#include "SurfelFusion.h"
+#include "SurfelModel.h"
+
+namespace rgbdbench::preimage {
+
+struct PreimageOptions {
+    DepthPreprocessingOptions depth;
+    IcpOptions icp;
+    FusionOptions fusion;
+    ProjectionOptions projection;
+    int min_mask_area_px = 500;  // a smaller projected mask is not used for learning
+    int crop_margin_px = 16;     // the frame is processed in the model's predicted box + this
+    float max_depth_from_median_m = 0.5f;  // masked pixels farther from their median depth
+                                           // are background, not target
+};
+
+// What one frame's step did.
+struct PreimageStep {
+    IcpResult icp;
+    bool fitted = false;     // ICP passed: the model was fused and its pose is this frame's
+    bool mask_usable = false;  // fitted and the projected mask has more than min_mask_area_px
+    ProjectedMask projection;  // at the model's pose after the step (image coordinates)
+    FusionStats fusion;
+    size_t surfel_count = 0;
+};
+
+class Preimage {
+public:
+    explicit Preimage(PreimageOptions options = {});
+
+    // Starts a model from the pixels of mask (CV_8U, image size, non-zero = target) with depth.
+    // depth_mm CV_16UC1 (0 = missing), rgb CV_8UC3 R,G,B. Returns false (and stays
+    // uninitialised) when the mask holds too few measured pixels for ICP.
+    bool Init(const cv::Mat& rgb, const cv::Mat& depth_mm, const PinholeCamera& camera,
+              const cv::Mat& mask, int frame_index);
+
+    // One frame: mask selects the target's pixels (the 2D segmentation), dcf_centre_px is the
+    // 2D tracker's target centre in this frame. Uninitialised: returns a step that did nothing.
+    PreimageStep Track(const cv::Mat& rgb, const cv::Mat& depth_mm, const PinholeCamera& camera,
+                       const cv::Mat& mask, cv::Point2f dcf_centre_px, int frame_index);
+
+    bool Initialised() const { return initialised_; }
+    const SurfelModel& Model() const { return model_; }
+    // rho_t: w/h of the last usable projected mask (the first frame's projection at Init).
+    float AspectRatio() const { return aspect_; }
+    const PreimageOptions& Options() const { return options_; }
+
+    // The pose the next Track starts ICP from: the previous rotation, and the translation that
+    // puts the centre of the model's visible surfels on the ray of the 2D centre, with their
+    // median depth at the median depth of the masked pixels (the previous pose where nothing
+    // is measured).
+    Eigen::Isometry3f PredictPose(const cv::Mat& depth_mm, const PinholeCamera& camera,
+                                  const cv::Mat& mask, cv::Point2f dcf_centre_px) const;
+
+private:
+    PreimageOptions options_;
+    SurfelModel model_;
+    float aspect_ = 0;
+    bool initialised_ = false;
+};
+
+}  // namespace rgbdbench::preimage

@@ -1,0 +1,137 @@
+#include "ProjectiveIcp.h"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+#include "ModelRendering.h"
+
+namespace rgbdbench::preimage {
+
+namespace {
+
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+
+// Central-difference gradient of the rendered intensity where both neighbours were drawn.
+bool IntensityGradient(const ModelView& view, int x, int y, Eigen::Vector2f& g) {
+    if (x < 1 || y < 1 || x + 1 >= view.index.cols || y + 1 >= view.index.rows) return false;
+    if (view.index(y, x - 1) < 0 || view.index(y, x + 1) < 0 || view.index(y - 1, x) < 0 ||
+        view.index(y + 1, x) < 0)
+        return false;
+    g = {0.5f * (view.intensity(y, x + 1) - view.intensity(y, x - 1)),
+         0.5f * (view.intensity(y + 1, x) - view.intensity(y - 1, x))};
+    return true;
+}
+
+// exp of a small twist (translation, rotation vector) as an isometry.
+Eigen::Isometry3f Exp(const Vector6& xi) {
+    Eigen::Isometry3f T = Eigen::Isometry3f::Identity();
+    const Eigen::Vector3f w = xi.tail<3>().cast<float>();
+    const float angle = w.norm();
+    if (angle > 0) T.linear() = Eigen::AngleAxisf(angle, w / angle).toRotationMatrix();
+    T.translation() = xi.head<3>().cast<float>();
+    return T;
+}
+
+struct Accumulated {
+    Matrix6 A = Matrix6::Zero();
+    Vector6 b = Vector6::Zero();
+    double geometric_sq = 0;
+    int inliers = 0, associated = 0;
+};
+
+}  // namespace
+
+IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model,
+                             const Eigen::Isometry3f& predicted, const IcpOptions& o) {
+    IcpResult result;
+    result.camera_from_object = predicted;
+    if (frame.levels.empty() || model.Empty()) return result;
+    const float cos_max = std::cos(o.max_normal_angle_deg * static_cast<float>(M_PI) / 180.0f);
+    const float max_d2 = o.max_distance_m * o.max_distance_m;
+    const double wg2 = static_cast<double>(o.geometric_weight) * o.geometric_weight;
+    const RenderOptions render{o.min_confidence, o.max_splat_px};
+
+    // inc maps the frame's camera to the predicted camera: p' = inc * p lands on the model as
+    // rendered at the predicted pose, so the new pose is inc^-1 * predicted.
+    Eigen::Isometry3f inc = Eigen::Isometry3f::Identity();
+    const int levels = static_cast<int>(frame.levels.size());
+    bool finite = true;
+    Accumulated last;
+    for (int level = levels - 1; level >= 0; --level) {
+        const FrameLevel& f = frame.levels[level];
+        const ModelView view = RenderModel(model, predicted, f.camera, f.vertices.size(), render);
+        const int iterations = o.iterations[std::min(level, 2)];
+        for (int it = 0; it < iterations; ++it) {
+            Accumulated acc;
+            const Eigen::Matrix3f R = inc.linear();
+            const Eigen::Vector3f t = inc.translation();
+            for (int y = 0; y < f.vertices.rows; ++y) {
+                const cv::Vec3f* vrow = f.vertices[y];
+                const cv::Vec3f* nrow = f.normals[y];
+                for (int x = 0; x < f.vertices.cols; ++x) {
+                    const cv::Vec3f& nv = nrow[x];
+                    if (nv[0] == 0 && nv[1] == 0 && nv[2] == 0) continue;
+                    const Eigen::Vector3f p = R * Eigen::Vector3f(vrow[x][0], vrow[x][1], vrow[x][2]) + t;
+                    if (p.z() <= 0) continue;
+                    const float u = f.camera.fx * p.x() / p.z() + f.camera.cx;
+                    const float v = f.camera.fy * p.y() / p.z() + f.camera.cy;
+                    const int iu = static_cast<int>(std::lround(u));
+                    const int iv = static_cast<int>(std::lround(v));
+                    if (iu < 0 || iv < 0 || iu >= view.index.cols || iv >= view.index.rows) continue;
+                    if (view.index(iv, iu) < 0) continue;
+                    ++acc.associated;
+                    const cv::Vec3f& mv = view.vertices(iv, iu);
+                    const cv::Vec3f& mn = view.normals(iv, iu);
+                    const Eigen::Vector3f q(mv[0], mv[1], mv[2]);
+                    const Eigen::Vector3f m(mn[0], mn[1], mn[2]);
+                    const Eigen::Vector3f n = R * Eigen::Vector3f(nv[0], nv[1], nv[2]);
+                    if ((p - q).squaredNorm() > max_d2 || n.dot(m) < cos_max) continue;
+                    ++acc.inliers;
+                    const double r = m.dot(p - q);
+                    Vector6 J;
+                    J.head<3>() = m.cast<double>();
+                    J.tail<3>() = p.cross(m).cast<double>();
+                    acc.A.noalias() += wg2 * J * J.transpose();
+                    acc.b.noalias() += wg2 * J * r;
+                    acc.geometric_sq += r * r;
+                    Eigen::Vector2f g;
+                    if (o.use_photometric && IntensityGradient(view, iu, iv, g)) {
+                        // d(I_model(pi(p')))/dp' = grad * dpi/dp'.
+                        const float iz = 1.0f / p.z();
+                        const Eigen::Vector3f gp(g.x() * f.camera.fx * iz, g.y() * f.camera.fy * iz,
+                                                 -(g.x() * f.camera.fx * p.x() +
+                                                   g.y() * f.camera.fy * p.y()) * iz * iz);
+                        const double rp = view.intensity(iv, iu) - f.intensity(y, x);
+                        Vector6 Jp;
+                        Jp.head<3>() = gp.cast<double>();
+                        Jp.tail<3>() = p.cross(gp).cast<double>();
+                        acc.A.noalias() += Jp * Jp.transpose();
+                        acc.b.noalias() += Jp * rp;
+                    }
+                }
+            }
+            last = acc;
+            if (acc.inliers < 6) break;
+            const Vector6 xi = acc.A.ldlt().solve(-acc.b);
+            if (!xi.allFinite()) {
+                finite = false;
+                break;
+            }
+            inc = Exp(xi) * inc;
+        }
+        if (!finite) break;
+    }
+    const int n = last.inliers;
+    result.inliers = n;
+    result.inlier_ratio = last.associated > 0 ? static_cast<float>(n) / last.associated : 0.0f;
+    result.icp_error = n > 0 ? std::sqrt(last.geometric_sq) / n : INFINITY;
+    result.rms_m = n > 0 ? std::sqrt(last.geometric_sq / n) : INFINITY;
+    result.camera_from_object = inc.inverse() * predicted;
+    result.passed = finite && n >= o.min_inliers && result.inlier_ratio >= o.min_inlier_ratio &&
+                    result.icp_error < o.error_threshold;
+    if (!result.passed) result.camera_from_object = predicted;
+    return result;
+}
+
+}  // namespace rgbdbench::preimage

@@ -1,0 +1,43 @@
+// Aligning the surfel model to a frame: projective data association against the model rendered
+// at the predicted pose, point-to-plane ICP with an optional photometric term, coarse to fine
+// over the frame's pyramid, each step a 6x6 normal-equation solve (Eigen LDLT).
+#pragma once
+
+#include <array>
+
+#include "DepthPreprocessing.h"
+#include "SurfelModel.h"
+
+namespace rgbdbench::preimage {
+
+struct IcpOptions {
+    std::array<int, 3> iterations = {10, 5, 4};  // per level, finest first (coarse-to-fine: 4, 5, 10)
+    float max_distance_m = 0.10f;        // inlier: frame point within this of its model point
+    float max_normal_angle_deg = 20.0f;  // and normals within this angle
+    bool use_photometric = false;        // add the intensity term
+    float geometric_weight = 10.0f;      // geometric rows (metres) weigh this much against the
+                                         // photometric rows (intensity in [0, 1])
+    float error_threshold = 5e-4f;       // tau_ICP on the Co-Fusion error
+    int min_inliers = 50;                // fewer: the fit fails whatever its error (ours)
+    float min_inlier_ratio = 0.5f;       // inliers / frame points that found a model pixel (ours)
+    float min_confidence = 0;            // model surfels below are not used
+    int max_splat_px = 2;                // see RenderOptions
+};
+
+struct IcpResult {
+    Eigen::Isometry3f camera_from_object = Eigen::Isometry3f::Identity();
+    // Co-Fusion's error sqrt(sum r_i^2) / N_inliers (metres) at the last iteration of the finest
+    // level; it shrinks as the target covers more pixels, hence also the RMS below.
+    double icp_error = 0;
+    double rms_m = 0;          // sqrt(sum r_i^2 / N_inliers), same residuals
+    int inliers = 0;
+    float inlier_ratio = 0;    // inliers / associated frame points
+    bool passed = false;       // icp_error < threshold, enough inliers, a finite solve
+};
+
+// Aligns model (its surfels in object coordinates) to frame starting at predicted
+// (camera_from_object). The model's own pose is not read.
+IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model,
+                             const Eigen::Isometry3f& predicted, const IcpOptions& options);
+
+}  // namespace rgbdbench::preimage
