@@ -1,10 +1,14 @@
 #include "harness/synth/SuiteWriter.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <mutex>
@@ -224,13 +228,47 @@ bool IsSuiteCurrent(const fs::path& out_dir, const std::string& suite, const Syn
     return true;
 }
 
+namespace {
+
+// An exclusive flock on a file beside the suite, held while checking and rendering: the shards
+// of a Slurm array that all find the suite missing would otherwise render it at once, and each
+// swap would delete the folder the others are already reading. flock reaches other nodes on
+// NFS (as a POSIX lock); where locks are not available the render goes on unlocked, as before.
+class RenderLock {
+public:
+    RenderLock(const fs::path& path, std::ostream& log)
+        : fd_(::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+        while (fd_ >= 0 && ::flock(fd_, LOCK_EX) != 0) {
+            if (errno == EINTR) continue;
+            log << "synth: cannot lock " << path.string() << " (" << std::strerror(errno)
+                << "); rendering without it\n";
+            break;
+        }
+    }
+    ~RenderLock() {
+        if (fd_ >= 0) ::close(fd_);  // releases the lock; the file stays (removing it would race)
+    }
+    RenderLock(const RenderLock&) = delete;
+    RenderLock& operator=(const RenderLock&) = delete;
+
+private:
+    int fd_;
+};
+
+}  // namespace
+
 bool EnsureSynthesizedSuite(const fs::path& out_dir, const std::string& suite,
                             const SynthParams& params, std::ostream& log, bool force) {
+    if (!force && IsSuiteCurrent(out_dir, suite, params)) return false;
+    const fs::path parent = out_dir.has_parent_path() ? out_dir.parent_path() : fs::path(".");
+    std::error_code ignored;
+    fs::create_directories(parent, ignored);
+    const RenderLock lock(parent / ("." + out_dir.filename().string() + ".lock"), log);
+    // Another process may have rendered it while this one waited for the lock.
     if (!force && IsSuiteCurrent(out_dir, suite, params)) return false;
     if (fs::exists(out_dir) && !fs::is_empty(out_dir) && !fs::exists(out_dir / kStampFile))
         throw harness::Error(out_dir.string() + ": exists and was not rendered by rgbdbench synth "
                              "(no " + std::string(kStampFile) + "); refusing to replace it");
-    const fs::path parent = out_dir.has_parent_path() ? out_dir.parent_path() : fs::path(".");
     const fs::path partial =
         parent / ("." + out_dir.filename().string() + ".partial-" + std::to_string(getpid()));
     log << "synth: rendering suite '" << suite << "' (seed " << params.seed << ") into "

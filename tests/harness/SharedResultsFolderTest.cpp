@@ -260,5 +260,33 @@ TEST(SharedResultsFolder, ShardsStartedTogetherAllSucceedAndMergeLikeALocalRun) 
     EXPECT_EQ(ResultStore(shared).ReadManifest().experiment, "sweep");
 }
 
+// Shards started on a config whose rendered suite is missing all find it missing at once: one
+// renders it while the others wait, then they use it (without the lock, each swapped its own
+// render in and deleted the frames its siblings were reading).
+TEST(SharedResultsFolder, ShardsFindingTheSuiteMissingRenderItOnce) {
+    TemporaryFolder dir("shared-render");
+    const fs::path config = dir.Path() / "render.json";
+    testing::WriteText(config, R"({"name": "render", "profiles": ["ptb"],
+        "datasets": [{"path": "suite", "synthesize": {"suite": "smoke", "seed": 1}}],
+        "trackers": [{"name": "TM", "plugin": "example", "type": "template_matcher"}]})");
+    constexpr int kShards = 4;
+    std::vector<pid_t> shards;
+    for (int k = 0; k < kShards; ++k)
+        shards.push_back(SpawnCli({"run", config.string(), "--out", (dir.Path() / "out").string(),
+                                   "--shard", std::to_string(k) + "/" + std::to_string(kShards),
+                                   "--no-report"},
+                                  dir.Path() / ("shard" + std::to_string(k) + ".log")));
+    int renders = 0;
+    for (int k = 0; k < kShards; ++k) {
+        const int code = Wait(shards[k]);
+        const std::string log = ReadText(dir.Path() / ("shard" + std::to_string(k) + ".log"));
+        EXPECT_EQ(code, 0) << log;
+        renders += log.find("synth: rendering") != std::string::npos ? 1 : 0;
+    }
+    EXPECT_EQ(renders, 1);
+    const auto evaluation = EvaluateRunFolder(dir.Path() / "out", {"ptb"});
+    EXPECT_EQ(evaluation.profiles[0].variants[0].jobs_done, 3);
+}
+
 }  // namespace
 }  // namespace rgbdbench::harness
