@@ -76,6 +76,8 @@ cleanup() {
   exit $status
 }
 trap cleanup EXIT
+trap 'exit 143' TERM  # so that a timeout or Ctrl-C still stops the daemons
+trap 'exit 130' INT
 
 mkdir -p "$tmp"/{etc,log,run,state,spool,munge,work}
 # munged checks that its key belongs to the munge user and is private.
