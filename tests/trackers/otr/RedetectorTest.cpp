@@ -68,6 +68,44 @@ TEST(Redetector, TheRegionGrowsByAlphaPerLostFrameUpToTheCap) {
     EXPECT_THROW(Redetector(RedetectionOptions{0.9f, 2.0f}), std::invalid_argument);
 }
 
+TEST(Redetector, TheSquareRegionIsTheGrownTemplateAroundTheLastPosition) {
+    const SearchRegion r = Redetector::SquareRegion({50, 400}, 200.0f, 40, 1.5f);
+    EXPECT_EQ(r.map, cv::Size(60, 60));
+    EXPECT_FLOAT_EQ(r.size_px.width, 300.0f);
+    EXPECT_FLOAT_EQ(r.size_px.height, 300.0f);
+    EXPECT_EQ(r.centre_px, cv::Point2f(50, 400)) << "not moved, even near the border";
+}
+
+TEST(Redetector, TheRegionInTheImageIsClippedAndRoundedToEvenMargins) {
+    const cv::Size image(640, 480);
+    const float side = 200.0f;  // px, 40 cells: 5 px per cell
+    // Near the right border: the square [450, 750] x [140, 440] is clipped to x <= 640: 190 px
+    // = 38 cells, rounded up to the template's 40, and moved inside the image.
+    SearchRegion r = Redetector::RegionInImage({600, 290}, side, 40, 1.5f, image);
+    EXPECT_EQ(r.map, cv::Size(40, 60));
+    EXPECT_NEAR(r.size_px.width, 200, 1e-3);
+    EXPECT_NEAR(r.size_px.height, 300, 1e-3);
+    EXPECT_NEAR(r.centre_px.x, 540, 1e-3) << "its right edge on the image's";
+    EXPECT_NEAR(r.centre_px.y, 290, 1e-3);
+    // Grown further, wider than the template: 2.5 * 200 = 500 px around x = 600 -> [350, 640].
+    r = Redetector::RegionInImage({600, 290}, side, 40, 2.5f, image);
+    EXPECT_EQ((r.map.width - 40) % 2, 0);
+    EXPECT_EQ((r.map.height - 40) % 2, 0);
+    EXPECT_EQ(r.map.width, 58) << "290 px = 58 cells";
+    EXPECT_NEAR(r.centre_px.x + r.size_px.width / 2, 640, 1e-3);
+    // Grown without bound: the whole image, and no more than a cell or two around it.
+    r = Redetector::RegionInImage({600, 100}, side, 40, 1e9f, image);
+    EXPECT_NEAR(r.centre_px.x, 320, 5.0f);
+    EXPECT_NEAR(r.centre_px.y, 240, 5.0f);
+    EXPECT_GE(r.size_px.width, 640);
+    EXPECT_LE(r.size_px.width, 640 + 2 * 5.0f);
+    EXPECT_GE(r.size_px.height, 480);
+    EXPECT_LE(r.size_px.height, 480 + 2 * 5.0f);
+    // An image smaller than the template: the template map, never less.
+    r = Redetector::RegionInImage({50, 40}, side, 40, 3.0f, cv::Size(100, 80));
+    EXPECT_EQ(r.map, cv::Size(40, 40));
+}
+
 TEST(Redetector, ZeroPaddingToTheMapSizeIsTheIdentityAndOddMarginsAreRefused) {
     const FilterModel f = LearnOn(Target(1), 2);
     const auto same = ZeroPadFilter(f.spectra, cv::Size(kMap, kMap));
@@ -81,7 +119,7 @@ TEST(Redetector, ZeroPaddingToTheMapSizeIsTheIdentityAndOddMarginsAreRefused) {
 TEST(Redetector, FindsTheTargetFarOutsideTheNormalSearchRange) {
     const auto target = Target(1);
     const FilterModel current = LearnOn(target, 2);
-    const Redetector r;
+    Redetector r;
     const int side = Redetector::RegionMapSide(kMap, 2.6f);
     // The normal search reaches +-kMap/2 = 16 cells; these offsets are beyond it.
     for (const cv::Point offset : {cv::Point(25, -20), cv::Point(-27, 3), cv::Point(0, 28)}) {
@@ -101,7 +139,7 @@ TEST(Redetector, PicksTheSnapshotOfTheTargetInTheRegion) {
     snapshots.Reset(1.0f);
     ASSERT_TRUE(snapshots.Offer(LearnOn(b, 12), 1.5f, true, true));
     ASSERT_TRUE(snapshots.Offer(LearnOn(c, 13), 0.5f, true, true));
-    const Redetector r;
+    Redetector r;
     const int side = Redetector::RegionMapSide(kMap, 2.0f);
     struct Case {
         const std::vector<cv::Mat>* target;
@@ -116,6 +154,33 @@ TEST(Redetector, PicksTheSnapshotOfTheTargetInTheRegion) {
         EXPECT_NEAR(choice.peak.displacement.x, k.offset.x, 1.0) << k.expected;
         EXPECT_NEAR(choice.peak.displacement.y, k.offset.y, 1.0) << k.expected;
     }
+}
+
+TEST(Redetector, KeptPaddingIsForgottenOnRequestAndOnANewRegionSize) {
+    const auto a = Target(1), b = Target(2);
+    Redetector r;
+    const int side = Redetector::RegionMapSide(kMap, 2.0f);
+    const auto region = Fft(Scene(side, b, side / 2 + 20, side / 2 - 15, 31));
+    const FilterModel filter_a = LearnOn(a, 11), filter_b = LearnOn(b, 12);
+    const FilterChoice with_a = r.Search(region, filter_a, nullptr);
+    // Same region size, another filter: without Forget() the kept padding of a answers (with
+    // b's channel weights, which are not kept).
+    const FilterChoice stale = r.Search(region, filter_b, nullptr);
+    Redetector other;
+    const FilterChoice expected =
+        other.Search(region, FilterModel{filter_a.spectra, filter_b.weights}, nullptr);
+    EXPECT_EQ(stale.peak.value, expected.peak.value);
+    r.Forget();
+    const FilterChoice fresh = r.Search(region, filter_b, nullptr);
+    EXPECT_GT(fresh.peak.value, with_a.peak.value);
+    EXPECT_NEAR(fresh.peak.displacement.x, 20, 1.0);
+    EXPECT_NEAR(fresh.peak.displacement.y, -15, 1.0);
+    // Another size pads again by itself.
+    const int larger = Redetector::RegionMapSide(kMap, 2.5f);
+    const FilterChoice resized =
+        r.Search(Fft(Scene(larger, b, larger / 2 - 25, larger / 2 + 10, 32)), filter_b, nullptr);
+    EXPECT_NEAR(resized.peak.displacement.x, -25, 1.0);
+    EXPECT_NEAR(resized.peak.displacement.y, 10, 1.0);
 }
 
 TEST(Redetector, TheDepthRatioRecoversTheScaleOfATargetThatMovedAway) {

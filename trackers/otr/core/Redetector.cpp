@@ -23,6 +23,43 @@ int Redetector::RegionMapSide(int map_side, float factor) {
     return side;
 }
 
+SearchRegion Redetector::SquareRegion(cv::Point2f centre_px, float template_side_px,
+                                     int map_side, float factor) {
+    const int side = RegionMapSide(map_side, factor);
+    // (side / map) first: the order the tracker used before this was a component, so that
+    // its region is the same to the last bit.
+    const float grow = static_cast<float>(side) / static_cast<float>(map_side);
+    const float px = template_side_px * grow;
+    return SearchRegion{centre_px, cv::Size2f(px, px), cv::Size(side, side)};
+}
+
+SearchRegion Redetector::RegionInImage(cv::Point2f centre_px, float template_side_px,
+                                       int map_side, float factor, cv::Size image) {
+    const float half = template_side_px * std::max(1.0f, factor) / 2;
+    const float x0 = std::max(0.0f, centre_px.x - half);
+    const float y0 = std::max(0.0f, centre_px.y - half);
+    const float x1 = std::min(static_cast<float>(image.width), centre_px.x + half);
+    const float y1 = std::min(static_cast<float>(image.height), centre_px.y + half);
+    const float px_per_cell = template_side_px / static_cast<float>(map_side);
+    auto cells = [&](float extent_px) {
+        int n = std::max(map_side, static_cast<int>(std::ceil(extent_px / px_per_cell - 1e-3f)));
+        return n + (n - map_side) % 2;
+    };
+    const cv::Size map(cells(x1 - x0), cells(y1 - y0));
+    const cv::Size2f size(map.width * px_per_cell, map.height * px_per_cell);
+    // Centred on the clip, then moved back inside the image where rounding up (or the
+    // template's minimum) made it stick out: border replicas are not worth searching.
+    auto place = [](float c, float extent, float limit) {
+        return extent >= limit ? limit / 2 : std::clamp(c, extent / 2, limit - extent / 2);
+    };
+    const cv::Point2f clip_centre = x1 > x0 && y1 > y0
+                                        ? cv::Point2f((x0 + x1) / 2, (y0 + y1) / 2)
+                                        : centre_px;
+    return SearchRegion{cv::Point2f(place(clip_centre.x, size.width, image.width),
+                                    place(clip_centre.y, size.height, image.height)),
+                        size, map};
+}
+
 std::vector<cv::Mat> ZeroPadFilter(const std::vector<cv::Mat>& filter_fft, cv::Size region) {
     std::vector<cv::Mat> padded(filter_fft.size());
     for (size_t d = 0; d < filter_fft.size(); ++d) {
@@ -42,18 +79,29 @@ std::vector<cv::Mat> ZeroPadFilter(const std::vector<cv::Mat>& filter_fft, cv::S
     return padded;
 }
 
+const std::vector<cv::Mat>& Redetector::Padded(std::size_t slot, const FilterModel& model,
+                                               cv::Size region) {
+    if (region != padded_size_) {
+        padded_.clear();
+        padded_size_ = region;
+    }
+    if (padded_.size() <= slot) padded_.resize(slot + 1);
+    if (padded_[slot].empty()) padded_[slot] = ZeroPadFilter(model.spectra, region);
+    return padded_[slot];
+}
+
 FilterChoice Redetector::Search(const std::vector<cv::Mat>& region_fft, const FilterModel& current,
-                                const ViewSnapshots* snapshots) const {
+                                const ViewSnapshots* snapshots) {
     if (region_fft.empty()) throw std::invalid_argument("Redetector::Search: no channels");
     const cv::Size region = region_fft[0].size();
-    auto peak_of = [&](const FilterModel& m) {
-        return FindPeak(WeightedResponse(region_fft, ZeroPadFilter(m.spectra, region), m.weights));
+    auto peak_of = [&](std::size_t slot, const FilterModel& m) {
+        return FindPeak(WeightedResponse(region_fft, Padded(slot, m, region), m.weights));
     };
     FilterChoice best;
-    best.peak = peak_of(current);
-    const size_t n = snapshots == nullptr ? 0 : snapshots->Size();
-    for (size_t i = 0; i < n; ++i) {
-        const Peak p = peak_of((*snapshots)[i].model);
+    best.peak = peak_of(0, current);
+    const std::size_t n = snapshots == nullptr ? 0 : snapshots->Size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const Peak p = peak_of(i + 1, (*snapshots)[i].model);
         if (p.value > best.peak.value) {
             best.index = static_cast<int>(i);
             best.peak = p;

@@ -10,6 +10,7 @@
 // the median target depth at initialisation over the median depth in the box now.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -24,6 +25,15 @@ struct RedetectionOptions {
     float max_factor = 2.0f;  // ours: the largest region, in template sides
 };
 
+// Where re-detection looks: a region of the image (centre and size in image pixels) and the
+// feature map it is resampled to. Every side of map is at least the template map's and
+// exceeds it by an even number of cells (see ZeroPadFilter).
+struct SearchRegion {
+    cv::Point2f centre_px;
+    cv::Size2f size_px;
+    cv::Size map;
+};
+
 class Redetector {
 public:
     explicit Redetector(RedetectionOptions options = {});
@@ -35,16 +45,37 @@ public:
     // centre cell and the region's centre cell coincide.
     static int RegionMapSide(int map_side, float factor);
 
+    // The template region (template_side_px square at the current scale, map_side cells)
+    // grown by factor around centre_px, cut whole: beyond the image it is replicated border.
+    static SearchRegion SquareRegion(cv::Point2f centre_px, float template_side_px,
+                                     int map_side, float factor);
+    // The same square clipped to the image (FuCoLoT, the authors' code): it can grow to cover
+    // the whole image while its cost stays bounded by the image's size. Rounded out to whole
+    // cells with even margins (at least the template map) and kept inside the image where it
+    // fits; only a region larger than the image reaches beyond it (by up to two cells).
+    static SearchRegion RegionInImage(cv::Point2f centre_px, float template_side_px,
+                                      int map_side, float factor, cv::Size image);
+
     // The best of current and every snapshot (snapshots may be null) on the region's feature
-    // spectra (no window; a square region of RegionMapSide cells). index -1 is current, >= 0 a
-    // snapshot; peak.displacement is in cells from the region's centre.
+    // spectra (no window; the region's map size). index -1 is current, >= 0 a snapshot;
+    // peak.displacement is in cells from the region's centre.
+    //
+    // The zero-padded spectra are kept for the next call with the same region size (padding
+    // costs two FFTs per channel and candidate; while lost the filters are frozen and the
+    // region soon stops changing). Call Forget() whenever a candidate may have changed.
     FilterChoice Search(const std::vector<cv::Mat>& region_features_fft, const FilterModel& current,
-                        const ViewSnapshots* snapshots) const;
+                        const ViewSnapshots* snapshots);
+    void Forget() { padded_.clear(); }
 
     const RedetectionOptions& Options() const { return options_; }
 
 private:
+    const std::vector<cv::Mat>& Padded(std::size_t slot, const FilterModel& model, cv::Size region);
+
     RedetectionOptions options_;
+    // Slot 0: the current filter, slot i + 1: snapshot i; each for padded_size_ only.
+    std::vector<std::vector<cv::Mat>> padded_;
+    cv::Size padded_size_;
 };
 
 // The filter spectra (feature-map size) zero-padded in space to region (every side at least the
