@@ -59,6 +59,7 @@ Action AddRunJobCommand(CLI::App& app, const PluginOptions& plugins) {
         plan_options.dataset_overrides = o->datasets;
         if (!o->out.empty()) plan_options.output = o->out;
         plan_options.force = true;  // the parent decided that this job runs: no stored results read
+        plan_options.only_position = o->position;
         const std::unique_ptr<harness::ExperimentPlan> plan =
             harness::PlanExperiment(config, registry, plan_options, std::cerr);
         const harness::PlannedJob* planned = nullptr;
@@ -66,7 +67,7 @@ Action AddRunJobCommand(CLI::App& app, const PluginOptions& plugins) {
             if (candidate.position == o->position) planned = &candidate;
         if (!planned)
             throw harness::Error("no job at position " + std::to_string(o->position) + ": the config plans " +
-                                 std::to_string(plan->jobs.size()) + " jobs");
+                                 std::to_string(plan->total_jobs) + " jobs");
         const harness::Job& job = planned->job;
         if (job.key != o->key)
             throw harness::Error("job " + std::to_string(o->position) + " (" + job.variant->name + " on " +

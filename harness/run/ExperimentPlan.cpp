@@ -87,21 +87,26 @@ std::unique_ptr<ExperimentPlan> PlanExperiment(const ExperimentConfig& config,
     plan->output = options.output ? *options.output : config.output;
     plan->variants = ExpandVariants(config, plugins);
     plan->datasets = LoadDatasets(EffectiveDatasets(config, options.dataset_overrides), log);
-    plan->manifest = MakeManifest(config, plan->variants, plan->datasets);
     const ResultStore store(plan->output);
     const Shard shard = options.shard.value_or(Shard{});
     // One fingerprint per sequence (it stats every frame file), shared by all variants; the
-    // manifest lists the sequences in this same dataset-then-sequence order.
+    // manifest lists the sequences in this same dataset-then-sequence order. A plan of one job
+    // fingerprints that job's sequence only (below).
     std::map<const Sequence*, std::string> fingerprints;
-    for (size_t d = 0, m = 0; d < plan->datasets.size(); ++d)
-        for (const Sequence& sequence : plan->datasets[d].sequences)
-            fingerprints[&sequence] = plan->manifest.sequences[m++].fingerprint;
+    if (!options.only_position) {
+        plan->manifest = MakeManifest(config, plan->variants, plan->datasets);
+        for (size_t d = 0, m = 0; d < plan->datasets.size(); ++d)
+            for (const Sequence& sequence : plan->datasets[d].sequences)
+                fingerprints[&sequence] = plan->manifest.sequences[m++].fingerprint;
+    }
     int position = 0;
     for (const Variant& variant : plan->variants) {
         for (const LoadedDataset& dataset : plan->datasets) {
             for (const Sequence& sequence : dataset.sequences) {
                 const int here = position++;
                 if (here % shard.count != shard.index) continue;
+                if (options.only_position && here != *options.only_position) continue;
+                if (!fingerprints.count(&sequence)) fingerprints[&sequence] = SequenceFingerprint(sequence);
                 PlannedJob planned;
                 planned.position = here;
                 Job& job = planned.job;

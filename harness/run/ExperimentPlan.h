@@ -34,6 +34,9 @@ struct PlanOptions {
     std::optional<std::filesystem::path> output;           // overrides the config's "output"
     std::optional<Shard> shard;
     bool force = false;  // treat every stored result as stale
+    // Plan the job at this position only (an isolated job's own process): the other sequences
+    // are not fingerprinted and the manifest stays empty.
+    std::optional<int> only_position;
 };
 
 struct LoadedDataset {

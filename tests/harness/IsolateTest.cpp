@@ -11,11 +11,14 @@
 #include <fcntl.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "TestData.h"
+#include "harness/config/ExperimentConfig.h"
 #include "harness/results/ResultStore.h"
 #include "harness/run/ChildFailure.h"
+#include "harness/run/ExperimentPlan.h"
 
 extern char** environ;
 
@@ -303,6 +306,36 @@ TEST(Isolate, FrameTimeoutNeedsIsolateAndTheChildModeIsHidden) {
     EXPECT_NE(by_hand.output.find("rgbdbench: error: run-job is the child process of `rgbdbench run --isolate`"),
               std::string::npos)
         << by_hand.output;
+}
+
+// The child plans with only_position: it must find the very job the parent planned there.
+TEST(Isolate, APlanOfOneJobIsThatJobOfTheFullPlan) {
+    testing::TemporaryFolder dir("isolate-plan");
+    WriteSequences(dir.Path() / "data", 3, 4);
+    testing::WriteText(dir.Path() / "exp.json",
+                       R"({"name": "p", "output": "out", "profiles": ["ptb"], "datasets": [{"path": "data"}],
+                           "trackers": [{"name": "TM", "plugin": "example", "type": "template_matcher"},)" +
+                           Tracker("Slow", "slow") + "]}");
+    const ExperimentConfig config = ReadExperimentConfig(dir.Path() / "exp.json");
+    const PluginRegistry registry({RGBDBENCH_PLUGIN_DIR});
+    std::ostringstream log;
+    const auto full = PlanExperiment(config, registry, {}, log);
+    ASSERT_EQ(full->jobs.size(), 6u);
+    for (int position = 0; position < 6; ++position) {
+        PlanOptions options;
+        options.only_position = position;
+        const auto one = PlanExperiment(config, registry, options, log);
+        ASSERT_EQ(one->jobs.size(), 1u);
+        EXPECT_EQ(one->total_jobs, 6);
+        const PlannedJob& expected = full->jobs[static_cast<size_t>(position)];
+        EXPECT_EQ(one->jobs[0].position, position);
+        EXPECT_EQ(one->jobs[0].job.key, expected.job.key);
+        EXPECT_EQ(one->jobs[0].job.result_path, expected.job.result_path);
+        EXPECT_EQ(one->jobs[0].job.sequence_fingerprint, expected.job.sequence_fingerprint);
+    }
+    PlanOptions beyond;
+    beyond.only_position = 6;
+    EXPECT_TRUE(PlanExperiment(config, registry, beyond, log)->jobs.empty());
 }
 
 TEST(ChildFailure, SaysHowAndWhereTheJobsProcessEnded) {
