@@ -6,6 +6,7 @@
 
 #include "harness/cli/Commands.h"
 #include "harness/cli/ReportWriter.h"
+#include "harness/common/Error.h"
 #include "harness/config/ExperimentConfig.h"
 #include "harness/run/ExperimentRunner.h"
 #include "harness/run/IsolatedJob.h"
@@ -24,7 +25,7 @@ struct RunCommandOptions {
     int opencv_threads = -1;
     std::string shard;
     bool isolate = false;
-    double frame_timeout_s = harness::IsolationOptions{}.frame_timeout_s;
+    double frame_timeout_s = 0;  // only when given; else the config's
 };
 
 // The child's command line: the same plugin folders, config, datasets, output and OpenCV
@@ -60,17 +61,23 @@ Action AddRunCommand(CLI::App& app, const PluginOptions& plugins) {
                    "measures single-core speed; default: OpenCV's own choice)")
         ->check(CLI::PositiveNumber);
     CLI::Option* isolate = app.add_flag(
-        "--isolate", o->isolate,
+        "--isolate,!--no-isolate", o->isolate,
         "Run each job in its own process: a tracker that crashes, aborts or exceeds the "
-        "per-frame time limit fails that job only (the reason is stored) and the run goes on");
-    app.add_option("--frame-timeout", o->frame_timeout_s,
-                   "With --isolate: kill a job when one frame (the first includes creating the "
-                   "tracker) takes longer than this many seconds; 0: no limit (default: 300)")
-        ->check(CLI::NonNegativeNumber)
-        ->needs(isolate);
+        "per-frame time limit fails that job only (the reason is stored) and the run goes on "
+        "(default: the config's \"isolate\", false)");
+    CLI::Option* frame_timeout =
+        app.add_option("--frame-timeout", o->frame_timeout_s,
+                       "Isolated runs: kill a job when one frame (the first includes creating the "
+                       "tracker) takes longer than this many seconds; 0: no limit (default: the "
+                       "config's \"frame_timeout_s\", 300)")
+            ->check(CLI::NonNegativeNumber);
     app.add_flag("--no-report", o->no_report, "Do not evaluate and write the report afterwards");
-    return [o, &plugins] {
+    return [o, &plugins, isolate, frame_timeout] {
         const harness::ExperimentConfig config = harness::ReadExperimentConfig(o->config);
+        const bool isolated = isolate->count() > 0 ? o->isolate : config.isolate;
+        if (frame_timeout->count() > 0 && !isolated)
+            throw harness::Error("--frame-timeout applies to isolated runs only: add --isolate (or "
+                                 "\"isolate\": true in the config)");
         // Plugins share the process's libopencv_core, so this reaches OpenCV inside them too.
         if (o->opencv_threads > 0) cv::setNumThreads(o->opencv_threads);
         const harness::PluginRegistry registry(PluginFolders(plugins));
@@ -81,10 +88,11 @@ Action AddRunCommand(CLI::App& app, const PluginOptions& plugins) {
         if (!o->out.empty()) options.output = o->out;
         if (!o->shard.empty()) options.shard = harness::ParseShard(o->shard);
         options.interactive_progress = isatty(STDERR_FILENO) != 0;
-        if (o->isolate) {
+        if (isolated) {
             options.isolation.emplace();
             options.isolation->command = ChildCommand(*o, plugins);
-            options.isolation->frame_timeout_s = o->frame_timeout_s;
+            options.isolation->frame_timeout_s =
+                frame_timeout->count() > 0 ? o->frame_timeout_s : config.frame_timeout_s;
         }
         const harness::RunSummary summary = harness::RunExperiment(config, registry, options, std::cerr);
         for (const auto& failure : summary.failures) std::cerr << "failed: " << failure << "\n";

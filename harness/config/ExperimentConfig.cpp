@@ -243,6 +243,10 @@ ExperimentConfig ParseExperimentConfig(const json& document, const fs::path& sou
     config.read_ahead_frames = reader.Optional<int>("read_ahead_frames", config.read_ahead_frames);
     if (config.read_ahead_frames < 1)
         throw Error(reader.ErrorPrefix("read_ahead_frames") + "must be >= 1");
+    config.isolate = reader.Optional<bool>("isolate", config.isolate);
+    config.frame_timeout_s = reader.Optional<double>("frame_timeout_s", config.frame_timeout_s);
+    if (!(config.frame_timeout_s >= 0))
+        throw Error(reader.ErrorPrefix("frame_timeout_s") + "must be >= 0 (0: no limit)");
     reader.Finish();
     return config;
 }

@@ -61,6 +61,8 @@ struct ExperimentConfig {
     std::filesystem::path output;  // default results/<name>
     int jobs = 1;                  // parallel jobs
     int read_ahead_frames = 8;     // frames decoded ahead of the tracker
+    bool isolate = false;          // each job in its own process (`run --isolate`)
+    double frame_timeout_s = 300;  // isolated jobs: per-frame limit, 0 none (`--frame-timeout`)
     std::filesystem::path source;  // the config file
 };
 

@@ -31,7 +31,8 @@ struct IsolationOptions {
     std::filesystem::path executable = "/proc/self/exe";  // the running binary, even if replaced on disk
     std::vector<std::string> command;
     // A frame (the first counts the tracker's creation) that takes longer is killed; 0: no limit.
-    double frame_timeout_s = 300;
+    // `run` sets it from --frame-timeout or the config's "frame_timeout_s" (default 300).
+    double frame_timeout_s = 0;
     // The child's own start-up (loading plugins and data, before "ready") may take this long or
     // the frame limit, whichever is larger; unlimited when frame_timeout_s is 0.
     double startup_timeout_s = 60;

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "TestData.h"
+#include "harness/common/Error.h"
 #include "harness/config/ExperimentConfig.h"
 #include "harness/results/ResultStore.h"
 #include "harness/run/ChildFailure.h"
@@ -288,11 +289,18 @@ TEST(Isolate, SigtermOfTheRunEndsJobsBlockedInTheTracker) {
 
 TEST(Isolate, FrameTimeoutNeedsIsolateAndTheChildModeIsHidden) {
     testing::TemporaryFolder dir("isolate-cli");
-    testing::WriteText(dir.Path() / "exp.json", R"({"name": "x", "trackers": []})");
-    const CliRun timeout = RunCli({"run", (dir.Path() / "exp.json").string(), "--frame-timeout", "5"},
-                                  dir.Path() / "timeout.log");
-    EXPECT_NE(timeout.exit_code, 0);
-    EXPECT_NE(timeout.output.find("--frame-timeout requires --isolate"), std::string::npos) << timeout.output;
+    testing::WriteText(dir.Path() / "exp.json",
+                       R"({"name": "x", "datasets": [{"path": "data"}], "trackers": [)" + Tracker("Hang", "hang_at_3") + "]}");
+    for (const std::string no_isolate : {"", "--no-isolate"}) {
+        std::vector<std::string> arguments = {"run", (dir.Path() / "exp.json").string(), "--frame-timeout", "5"};
+        if (!no_isolate.empty()) arguments.push_back(no_isolate);
+        const CliRun timeout = RunCli(arguments, dir.Path() / "timeout.log");
+        EXPECT_EQ(timeout.exit_code, 2);
+        EXPECT_NE(timeout.output.find("rgbdbench: error: --frame-timeout applies to isolated runs only: add "
+                                      "--isolate (or \"isolate\": true in the config)"),
+                  std::string::npos)
+            << timeout.output;
+    }
 
     const CliRun help = RunCli({"--help"}, dir.Path() / "help.log");
     EXPECT_EQ(help.exit_code, 0);
@@ -306,6 +314,33 @@ TEST(Isolate, FrameTimeoutNeedsIsolateAndTheChildModeIsHidden) {
     EXPECT_NE(by_hand.output.find("rgbdbench: error: run-job is the child process of `rgbdbench run --isolate`"),
               std::string::npos)
         << by_hand.output;
+}
+
+// "isolate" and "frame_timeout_s" in the config; --frame-timeout overrides the latter.
+TEST(Isolate, TheConfigCanAskForIsolation) {
+    testing::TemporaryFolder dir("isolate-config");
+    WriteSequences(dir.Path() / "data", 1, 6);
+    testing::WriteText(dir.Path() / "exp.json",
+                       R"({"name": "c", "output": "out", "profiles": ["ptb"], "datasets": [{"path": "data"}],
+                           "isolate": true, "frame_timeout_s": 30, "trackers": [)" +
+                           Tracker("Hang", "hang_at_3") + "]}");
+    const CliRun run = RunCli({"run", (dir.Path() / "exp.json").string(), "--frame-timeout", "1", "--no-report"},
+                              dir.Path() / "run.log");
+    EXPECT_EQ(run.exit_code, 1) << run.output;
+    EXPECT_NE(run.output.find("failed: Hang on data/s0: frame 4 exceeded the per-frame time limit of 1 s"),
+              std::string::npos)
+        << run.output;
+
+    testing::WriteText(dir.Path() / "bad.json",
+                       R"({"name": "c", "datasets": [{"path": "data"}], "frame_timeout_s": -1, "trackers": [)" +
+                           Tracker("Hang", "hang_at_3") + "]}");
+    try {
+        ReadExperimentConfig(dir.Path() / "bad.json");
+        ADD_FAILURE() << "a negative frame_timeout_s was accepted";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("bad.json: frame_timeout_s: must be >= 0"), std::string::npos)
+            << e.what();
+    }
 }
 
 // The child plans with only_position: it must find the very job the parent planned there.
