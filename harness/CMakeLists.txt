@@ -6,6 +6,11 @@ target_include_directories(rgbdbench_plugin_api INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/plugin/include>
   $<INSTALL_INTERFACE:include>)
 
+# Atomic file writes (temporary file + rename), shared by the report library and the rest of
+# the harness: both write into folders that readers, resumed runs and other nodes look at.
+add_library(rgbdbench_common STATIC common/AtomicFile.cpp)
+target_include_directories(rgbdbench_common PUBLIC ${PROJECT_SOURCE_DIR})
+
 add_subdirectory(report)
 
 # Everything of the harness but main(): datasets, plugin loading, configs, running, results,
@@ -14,7 +19,6 @@ add_subdirectory(report)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(rgbdbench_harness STATIC
-  common/AtomicFile.cpp
   common/Hash.cpp
   common/JsonFile.cpp
   dataset/BoxFile.cpp
@@ -57,7 +61,7 @@ add_library(rgbdbench_harness STATIC
 target_include_directories(rgbdbench_harness PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rgbdbench_harness PRIVATE RGBDBENCH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rgbdbench_harness PUBLIC
-  rgbdbench_metrics rgbdbench_report rgbdbench::plugin_api
+  rgbdbench_common rgbdbench_metrics rgbdbench_report rgbdbench::plugin_api
   opencv_core opencv_imgproc opencv_imgcodecs
   nlohmann_json::nlohmann_json Threads::Threads Eigen3::Eigen ${CMAKE_DL_LIBS})
 

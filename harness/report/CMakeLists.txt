@@ -24,4 +24,5 @@ add_library(rgbdbench_report STATIC
 target_include_directories(rgbdbench_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 target_link_libraries(rgbdbench_report
   PUBLIC rgbdbench_metrics nlohmann_json::nlohmann_json opencv_core
+  PRIVATE rgbdbench_common
   PRIVATE opencv_imgproc opencv_imgcodecs)

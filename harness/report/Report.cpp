@@ -1,13 +1,9 @@
 #include "harness/report/Report.h"
 
-#include <unistd.h>
-
-#include <atomic>
-#include <fstream>
 #include <stdexcept>
 #include <string>
-#include <system_error>
 
+#include "harness/common/AtomicFile.h"
 #include "harness/report/ConsoleReporter.h"
 #include "harness/report/CsvReporter.h"
 #include "harness/report/EvaluationJson.h"
@@ -28,29 +24,6 @@ namespace {
 
 // Longer per-sequence tables are folded away on the page (<details>).
 constexpr size_t kOpenRowsMax = 20;
-
-// Writes `bytes` to a temporary file in path's folder, then renames it onto `path`, so that a
-// reader (a browser refreshing index.html) sees the old file or the new one, never half of one.
-// (harness/common has the same for the harness, which depends on this library, not the reverse.)
-void WriteFileAtomically(const fs::path& path, std::string_view bytes) {
-    static std::atomic<unsigned> counter{0};
-    const fs::path temporary =
-        path.parent_path() / ("." + path.filename().string() + ".tmp-" +
-                              std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    std::error_code error;
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        out.close();
-        if (!out) error = std::make_error_code(std::errc::io_error);
-    }
-    if (!error) fs::rename(temporary, path, error);
-    if (error) {
-        std::error_code ignored;
-        fs::remove(temporary, ignored);
-        throw std::runtime_error("cannot write " + path.string() + ": " + error.message());
-    }
-}
 
 // Collects what a report writes, relative to its folder.
 class ReportWriter {
