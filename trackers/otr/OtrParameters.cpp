@@ -13,6 +13,7 @@ using trackers::ParameterTable;
 const ParameterTable<P>& Table() {
     static const ParameterTable<P> table("otr/otr", {
         {"preimage", &P::preimage, "3D pre-image (OTR-VS); false: OTR-3D-VS"},
+        {"view_specific", &P::view_specific, "view-specific snapshots (OTR); false: OTR-VS"},
         {"padding", &P::padding, "template side = mean(w,h) + padding*sqrt(wh)"},
         {"template_size_px", &P::template_size_px, "max template side after rescaling, px"},
         {"max_cell_px", &P::max_cell_px, "largest HOG cell, px"},
@@ -62,8 +63,15 @@ const ParameterTable<P>& Table() {
          "mask/box below: area cue"},
         {"presence_lost_needs_both_cues", &P::presence_lost_needs_both_cues,
          "lost only when both cues fire"},
-        {"redetection_growth", &P::redetection_growth, "search region growth per lost frame"},
-        {"redetection_max_factor", &P::redetection_max_factor, "largest search region factor"},
+        {"snapshot_aspect_threshold", &P::snapshot_aspect_threshold,
+         "tau_rho: aspect change that stores a snapshot"},
+        {"snapshot_evaluation_interval_frames", &P::snapshot_evaluation_interval_frames,
+         "N_R: frames between snapshot evaluations"},
+        {"snapshot_max_count", &P::snapshot_max_count, "most snapshots kept (ours; 0: no limit)"},
+        {"redetection_growth", &P::redetection_growth,
+         "alpha_s: search region growth per lost frame"},
+        {"redetection_max_factor", &P::redetection_max_factor,
+         "largest search region factor (view_specific false)"},
         {"preimage_bilateral_sigma_space_px", &P::preimage_bilateral_sigma_space_px,
          "depth bilateral spatial sigma, px"},
         {"preimage_bilateral_sigma_depth_m", &P::preimage_bilateral_sigma_depth_m,
@@ -158,6 +166,13 @@ OtrParameters ParseOtrParameters(const std::string& json) {
     t.Require(p.presence_area_ratio_threshold >= 0, "presence_area_ratio_threshold", ">= 0");
     t.Require(p.redetection_growth >= 1, "redetection_growth", ">= 1");
     t.Require(p.redetection_max_factor >= 1, "redetection_max_factor", ">= 1");
+    t.Require(p.preimage || !p.view_specific, "view_specific",
+              "false when 'preimage' is false (snapshots are stored on the pre-image's aspect "
+              "ratio: OTR-3D-VS is {\"preimage\": false, \"view_specific\": false})");
+    t.Require(p.snapshot_aspect_threshold >= 0, "snapshot_aspect_threshold", ">= 0");
+    t.Require(p.snapshot_evaluation_interval_frames >= 1, "snapshot_evaluation_interval_frames",
+              ">= 1");
+    t.Require(p.snapshot_max_count >= 0, "snapshot_max_count", ">= 0 (0: no limit)");
     t.Require(p.preimage_bilateral_sigma_space_px > 0, "preimage_bilateral_sigma_space_px", "> 0");
     t.Require(p.preimage_bilateral_sigma_depth_m > 0, "preimage_bilateral_sigma_depth_m", "> 0");
     t.Require(p.preimage_bilateral_radius_px >= 0 && p.preimage_bilateral_radius_px <= 20,

@@ -1,5 +1,6 @@
 // Every parameter of the "otr" plugin's tracker, with the defaults of
-// ../shared/docs/ALGORITHM.md sections 1-4 (each defined once, here), and its strict JSON face.
+// ../shared/docs/ALGORITHM.md sections 1-5 (each defined once, here), and its strict JSON face.
+// The defaults are the paper's full OTR (preimage and view_specific both true).
 #pragma once
 
 #include <string>
@@ -7,9 +8,17 @@
 namespace rgbdbench::otr {
 
 struct OtrParameters {
-    // The 3D pre-image (section 4): true is the paper's OTR-VS, false its ablation OTR-3D-VS
-    // (the filter always learns with the colour + depth segmentation; no ICP).
+    // The paper's variants (Table 3): OTR = preimage + view_specific; OTR-VS = preimage only;
+    // OTR-3D-VS = neither. view_specific without preimage is refused: the snapshot rule needs
+    // the pre-image's fit and its aspect ratio rho_t (the segmentation's box instead would be
+    // a noisier variant of ours that the paper never evaluated).
+    //
+    // The 3D pre-image (section 4); false: the filter always learns with the colour + depth
+    // segmentation, no ICP.
     bool preimage = true;
+    // View-specific snapshot filters (section 5); false: one filter, and the re-detection
+    // described below for view_specific false, exactly as before snapshots existed.
+    bool view_specific = true;
 
     // Template (CSR-DCF).
     float padding = 3.0f;               // template side = mean(w, h) + padding * sqrt(w h)
@@ -72,12 +81,28 @@ struct OtrParameters {
     // fires"); false: lost when either fires (the paper's "present only if it passes both").
     bool presence_lost_needs_both_cues = true;
 
-    // Re-detection while lost (FuCoLoT-style, with the current filter only: OTR-3D-VS has no
-    // snapshots): the filter, zero-padded, is correlated without a cosine window over a region
-    // centred at the last confident position and grown by redetection_growth^k (k = frames
-    // since lost), at most redetection_max_factor times the template region.
+    // View-specific snapshots (view_specific only).
+    float snapshot_aspect_threshold = 0.20f;      // tau_rho: |rho_0 - rho_t| above it stores one
+    int snapshot_evaluation_interval_frames = 5;  // N_R: every snapshot is tried every N_R frames
+    // Ours, not the paper's (0: no limit): a full set replaces the snapshot whose aspect is
+    // nearest the newcomer's. Evaluation and re-detection cost grows with the set; the paper
+    // reports ~4 per sequence on PTB, and every adopted snapshot also returns the filter it
+    // replaced to the set.
+    int snapshot_max_count = 10;
+
+    // Re-detection while lost (FuCoLoT): candidate filters, zero-padded, are correlated
+    // without a cosine window over a region centred at the last confident position and grown
+    // by redetection_growth^k (alpha_s; k = frames since lost).
+    //   view_specific: the candidates are the current filter and every snapshot; the region is
+    //     clipped to the image and has no other bound (the image bounds its cost); the scale
+    //     follows from depth, s = D_0 / D_t; the best filter is correlated once more, windowed,
+    //     at that scale; the target is found again only when both presence cues pass, and the
+    //     filter that found it becomes the current one.
+    //   otherwise: the current filter only, over the square region of at most
+    //     redetection_max_factor template regions (beyond the image: replicated border), at the
+    //     last scale, with the tracking presence rule.
     float redetection_growth = 1.07f;
-    float redetection_max_factor = 2.0f;  // not in ALGORITHM.md: our cap on the region
+    float redetection_max_factor = 2.0f;  // not in ALGORITHM.md: our cap (view_specific false)
 
     // Pre-image (ALGORITHM.md section 4). Depth pre-processing of the target's crop.
     float preimage_bilateral_sigma_space_px = 4.5f;

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -98,6 +99,23 @@ preimage::PreimageOptions MakePreimageOptions(const OtrParameters& p) {
     return o;
 }
 
+ViewSnapshotOptions MakeSnapshotOptions(const OtrParameters& p) {
+    ViewSnapshotOptions o;
+    o.aspect_threshold = p.snapshot_aspect_threshold;
+    o.evaluation_interval_frames = p.snapshot_evaluation_interval_frames;
+    o.max_count = p.snapshot_max_count;
+    return o;
+}
+
+RedetectionOptions MakeRedetectionOptions(const OtrParameters& p) {
+    RedetectionOptions o;
+    o.growth = p.redetection_growth;
+    // With view_specific the region is clipped to the image, which bounds it.
+    o.max_factor = p.view_specific ? std::numeric_limits<float>::infinity()
+                                   : p.redetection_max_factor;
+    return o;
+}
+
 // The frame's pixels without copying (rows step by the strides).
 cv::Mat RgbView(const RgbdbenchFrame& f) {
     return cv::Mat(f.height, f.width, CV_8UC3, const_cast<uint8_t*>(f.rgb),
@@ -141,7 +159,9 @@ OtrTracker::OtrTracker(const OtrParameters& p)
     : params_(p),
       scale_estimator_(MakeScaleOptions(p)),
       segmenter_(MakeSegmentationOptions(p)),
-      presence_(MakePresenceOptions(p)) {
+      presence_(MakePresenceOptions(p)),
+      snapshots_(MakeSnapshotOptions(p)),
+      redetector_(MakeRedetectionOptions(p)) {
     if (p.use_color_names) {
         if (p.color_names_path.empty()) {
             static std::atomic<bool> said{false};  // one line per process, not per sequence
@@ -239,15 +259,16 @@ void OtrTracker::Learn(const Patch& patch, const SegmentationResult* seg, bool f
     std::vector<cv::Mat> h = LearnConstrainedFilter(spectra, label_fft_, mask, admm_);
     std::vector<float> w = ChannelReliability(spectra, h);
     if (first) {
-        filter_ = std::move(h);
-        weights_ = std::move(w);
+        filter_.spectra = std::move(h);
+        filter_.weights = std::move(w);
         return;
     }
-    Blend(filter_, h, params_.filter_learning_rate);
+    Blend(filter_.spectra, h, params_.filter_learning_rate);
     const float r = params_.channel_weight_learning_rate;
+    std::vector<float>& weights = filter_.weights;
     float sum = 0;
-    for (size_t d = 0; d < weights_.size(); ++d) sum += weights_[d] = (1 - r) * weights_[d] + r * w[d];
-    for (auto& v : weights_) v /= sum > 0 ? sum : 1.0f;
+    for (size_t d = 0; d < weights.size(); ++d) sum += weights[d] = (1 - r) * weights[d] + r * w[d];
+    for (auto& v : weights) v /= sum > 0 ? sum : 1.0f;
 }
 
 void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
@@ -302,31 +323,63 @@ void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
         if (preimage_->Init(rgb, depth, camera_, last_masks_.segmentation, frame.frame_index))
             preimage_state_.aspect_ratio = preimage_->AspectRatio();
     }
+
+    // rho_0: the first projection's aspect (the box's until the pre-image starts).
+    snapshots_.Reset(preimage_state_.aspect_ratio > 0 ? preimage_state_.aspect_ratio
+                                                      : base_size_.width / base_size_.height);
+    redetector_.Forget();
+    initial_depth_mm_ = MedianDepthMm(depth, cv::Rect2f(static_cast<float>(box.x),
+                                                        static_cast<float>(box.y),
+                                                        base_size_.width, base_size_.height),
+                                      params_.depth_min_mm);
+    frame_ = 0;
     initialised_ = true;
 }
 
-Peak OtrTracker::Redetect(const cv::Mat& rgb, const cv::Mat& depth, float factor) const {
-    const int map = g_.map_size.width;
-    int big = std::max(map, static_cast<int>(std::lround(map * factor)));
-    big += (big - map) % 2;  // an even margin keeps both centres on the same cell
-    const float grow = static_cast<float>(big) / map;
-    const cv::Size2f region(g_.region_px.width * scale_ * grow, g_.region_px.height * scale_ * grow);
-    const cv::Size big_px(big * g_.cell_px, big * g_.cell_px);
-    const cv::Mat patch_rgb = ExtractPatch(rgb, centre_, region, big_px, PatchBorder::kReplicate);
+OtrTracker::Redetection OtrTracker::Redetect(const cv::Mat& rgb, const cv::Mat& depth) {
+    const float factor = redetector_.SearchFactor(lost_frames_);
+    const float side = g_.region_px.width * scale_;
+    const SearchRegion region =
+        params_.view_specific
+            ? Redetector::RegionInImage(centre_, side, g_.map_size.width, factor, rgb.size())
+            : Redetector::SquareRegion(centre_, side, g_.map_size.width, factor);
+    const cv::Size region_px(region.map.width * g_.cell_px, region.map.height * g_.cell_px);
+    const cv::Mat patch_rgb =
+        ExtractPatch(rgb, region.centre_px, region.size_px, region_px, PatchBorder::kReplicate);
     cv::Mat patch_depth;
-    if (!depth.empty()) patch_depth = ExtractPatch(depth, centre_, region, big_px, PatchBorder::kZero);
-    const std::vector<cv::Mat> spectra = Fft(features_->Extract(patch_rgb, patch_depth));
-    // The filter in space (its support is the target box, centred like the target in the
-    // patch), zero-padded around it to the large map, so that a zero shift still means "at
-    // the patch centre".
-    const int offset = (big - map) / 2;
-    std::vector<cv::Mat> padded(filter_.size());
-    for (size_t d = 0; d < filter_.size(); ++d) {
-        cv::Mat p = cv::Mat::zeros(big, big, CV_32F);
-        InverseFftReal(filter_[d]).copyTo(p(cv::Rect(offset, offset, map, map)));
-        padded[d] = Fft(p);
-    }
-    return FindPeak(WeightedResponse(spectra, padded, weights_));
+    if (!depth.empty())
+        patch_depth =
+            ExtractPatch(depth, region.centre_px, region.size_px, region_px, PatchBorder::kZero);
+    Redetection r;
+    r.choice = redetector_.Search(Fft(features_->Extract(patch_rgb, patch_depth)), filter_,
+                                  params_.view_specific ? &snapshots_ : nullptr);
+    r.centre = region.centre_px + r.choice.peak.displacement * (g_.cell_px / g_.rescale * scale_);
+    r.scale = scale_;
+    if (!params_.view_specific) return r;
+
+    // FuCoLoT's second step: the scale from depth, then the winning filter once more, windowed,
+    // at that scale, so that the presence test sees a response comparable to tracking ones.
+    const cv::Size2f box(base_size_.width * scale_, base_size_.height * scale_);
+    const auto now_mm = MedianDepthMm(
+        depth, cv::Rect2f(r.centre.x - box.width / 2, r.centre.y - box.height / 2, box.width,
+                          box.height),
+        params_.depth_min_mm);
+    if (const auto s = DepthRatioScale(initial_depth_mm_, now_mm))
+        r.scale = std::clamp(*s, min_scale_, max_scale_);
+    const FilterModel& winner = r.choice.index < 0
+                                    ? filter_
+                                    : snapshots_[static_cast<size_t>(r.choice.index)].model;
+    const Patch again = Cut(rgb, depth, r.centre, r.scale);
+    r.choice.peak =
+        FindPeak(WeightedResponse(FeatureSpectra(again), winner.spectra, winner.weights));
+    r.centre += r.choice.peak.displacement * (g_.cell_px / g_.rescale * r.scale);
+    return r;
+}
+
+void OtrTracker::OfferSnapshot(const preimage::PreimageStep& step) {
+    // "Pre-image successfully updated": the fit passed and its projection was usable, which
+    // is also when rho_t (the projection's aspect) is this frame's.
+    snapshots_.Offer(filter_, preimage_state_.aspect_ratio, true, step.mask_usable);
 }
 
 RgbdbenchBox OtrTracker::CurrentBox() const {
@@ -338,51 +391,88 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     if (!initialised_) throw std::logic_error("otr: update before init");
     CheckFrame(frame);
     const cv::Mat rgb = RgbView(frame), depth = DepthView(frame);
+    ++frame_;
 
-    const float step = g_.cell_px / g_.rescale * scale_;
+    const bool redetecting = lost_frames_ > 0;
     Peak peak;
     float scale = scale_;
     cv::Point2f centre;
-    if (lost_frames_ == 0) {
-        // Localisation at the last position and scale.
+    int redetected_snapshot = -1;
+    if (!redetecting) {
+        // Localisation at the last position and scale; every N_R frames with every snapshot
+        // too, and a winning snapshot becomes the current filter.
         const Patch search = Cut(rgb, depth, centre_, scale_);
-        peak = FindPeak(WeightedResponse(FeatureSpectra(search), filter_, weights_));
-        centre = centre_ + peak.displacement * step;
+        const std::vector<cv::Mat> spectra = FeatureSpectra(search);
+        if (params_.view_specific && snapshots_.EvaluationDue(frame_)) {
+            const FilterChoice best = snapshots_.Evaluate(spectra, filter_);
+            if (best.index >= 0)
+                snapshots_.Adopt(best.index, filter_, preimage_state_.aspect_ratio);
+            peak = best.peak;
+        } else {
+            peak = FindPeak(WeightedResponse(spectra, filter_.spectra, filter_.weights));
+        }
+        centre = centre_ + peak.displacement * (g_.cell_px / g_.rescale * scale_);
     } else {
-        const float factor = std::min(params_.redetection_max_factor,
-                                      std::pow(params_.redetection_growth,
-                                               static_cast<float>(lost_frames_)));
-        peak = Redetect(rgb, depth, factor);
-        centre = centre_ + peak.displacement * step;
+        const Redetection r = Redetect(rgb, depth);
+        peak = r.choice.peak;
+        centre = r.centre;
+        scale = r.scale;
+        redetected_snapshot = r.choice.index;
     }
     centre.x = std::clamp(centre.x, 0.0f, static_cast<float>(frame.width - 1));
     centre.y = std::clamp(centre.y, 0.0f, static_cast<float>(frame.height - 1));
 
     // Scale (not while lost: there is no target to measure), then segmentation there.
-    if (lost_frames_ == 0)
+    if (!redetecting)
         scale = std::clamp(scale_ * scale_estimator_.Estimate(rgb, centre, scale_), min_scale_,
                            max_scale_);
     const Patch here = Cut(rgb, depth, centre, scale);
     const SegmentationResult seg = segmenter_.Segment(here.rgb, here.depth, here.box);
 
     PresenceDecision decision;
-    if (params_.use_presence_test) decision = presence_.Decide(peak.value, seg.box_area_ratio);
+    if (params_.use_presence_test) {
+        if (redetecting && params_.view_specific) {
+            // A lost target is found again only when both cues pass (the paper's "passes both
+            // tests"), whatever presence_lost_needs_both_cues says for a tracked one: on the
+            // area cue alone any background patch whose colour and depth fill the box would
+            // do, and the re-detection region holds many.
+            const float mean = presence_.HistoryMean();
+            decision.q = mean > 0 ? peak.value / mean : 1.0f;
+            decision.present = decision.q >= params_.presence_ratio_threshold &&
+                               seg.box_area_ratio >= params_.presence_area_ratio_threshold;
+            if (decision.present) decision = presence_.Decide(peak.value, seg.box_area_ratio);
+        } else {
+            decision = presence_.Decide(peak.value, seg.box_area_ratio);
+        }
+    }
     TrackResult result;
     preimage::PreimageStep pstep;
     preimage_state_.passed = preimage_state_.mask_used = false;
     last_masks_ = LearningMasks{};
     if (decision.present) {
+        if (redetecting && params_.view_specific) {
+            // Keep the filter that found the target (the reference loses it, ALGORITHM.md
+            // section 6). The target may be at another depth now: its colour and depth models
+            // start again from this box (the segmenter rebuilds both together).
+            if (redetected_snapshot >= 0)
+                snapshots_.Adopt(redetected_snapshot, filter_, preimage_state_.aspect_ratio);
+            segmenter_.Init(here.rgb, here.depth, here.box);
+        }
         lost_frames_ = 0;
         centre_ = centre;
         scale_ = scale;
         cv::Mat projected;  // patch coordinates
         last_masks_.segmentation = SegmentationInImage(seg, here, centre_, scale_, rgb.size());
         if (preimage_ != nullptr) {
-            if (!preimage_->Initialised())  // the first frame had no usable depth
-                preimage_->Init(rgb, depth, camera_, last_masks_.segmentation, frame.frame_index);
-            else
+            if (!preimage_->Initialised()) {  // the first frame had no usable depth
+                if (preimage_->Init(rgb, depth, camera_, last_masks_.segmentation,
+                                    frame.frame_index) &&
+                    snapshots_.Size() == 0)
+                    snapshots_.Reset(preimage_->AspectRatio());  // rho_0 from the model now
+            } else {
                 pstep = preimage_->Track(rgb, depth, camera_, last_masks_.segmentation, centre_,
                                         frame.frame_index);
+            }
             last_masks_.preimage = pstep.projection.mask;
             preimage_state_.passed = pstep.fitted;
             preimage_state_.mask_used = pstep.mask_usable;
@@ -395,6 +485,8 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
             last_masks_.used_preimage = !projected.empty();
         }
         Learn(here, &seg, false, projected);
+        redetector_.Forget();  // the current filter changed (and maybe the snapshots)
+        if (params_.view_specific) OfferSnapshot(pstep);
         segmenter_.Update(here.rgb, here.depth, here.box);
         scale_estimator_.Update(rgb, centre_, scale_);
         result = TrackResult::At(CurrentBox(), decision.q);
@@ -420,6 +512,10 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
              {"aspect_ratio", preimage_state_.aspect_ratio},
              {"learning_mask", last_masks_.used_preimage && decision.present ? 1.0 : 0.0}});
     }
+    if (params_.view_specific)
+        result.diagnostics.insert(result.diagnostics.end(),
+                                  {{"snapshot_count", static_cast<double>(snapshots_.Size())},
+                                   {"redetecting", redetecting ? 1.0 : 0.0}});
     return result;
 }
 

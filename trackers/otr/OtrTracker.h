@@ -1,5 +1,6 @@
-// The "otr" plugin's tracker: OTR-VS of Kart et al. (CVPR 2019) with preimage = true, its
-// ablation OTR-3D-VS (i.e. CSR-rgbd++) with preimage = false. A CSR-DCF with DSST scale whose
+// The "otr" plugin's tracker: OTR of Kart et al. (CVPR 2019) with preimage and view_specific
+// (the defaults), its ablations OTR-VS (view_specific false) and OTR-3D-VS (i.e. CSR-rgbd++;
+// both false). A CSR-DCF with DSST scale whose
 // learning mask is either the colour + depth segmentation or, when the 3D pre-image (a surfel
 // model of the target aligned by ICP, preimage/) fits the frame, the model's projection; and a
 // presence test (response ratio + mask area) that reports the target absent while lost and
@@ -8,12 +9,15 @@
 // Per frame: localise at the last position -> DSST scale at the new position -> segment there
 // -> presence test -> if present: pre-image step (ICP, fusion, projection) -> learn (filter with
 // the projected mask when the fit passed, else the segmentation; channel weights, histograms,
-// scale model).
-// While lost, the filter searches (zero-padded, no window) a region around the last confident
-// position that grows every lost frame; the presence test at its best peak ends the loss.
+// scale model) -> view_specific: store a snapshot of the filter when the pre-image's aspect
+// ratio moved by more than tau_rho; every N_R frames localise with the best of all snapshots.
+// While lost, the filter (view_specific: also every snapshot) searches, zero-padded and without
+// window, a region around the last confident position that grows every lost frame; the
+// presence test at its best peak ends the loss (details: OtrParameters, re-detection).
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <opencv2/core.hpp>
 #include <rgbdbench/plugin.hpp>
 #include <string>
@@ -22,9 +26,12 @@
 #include "OtrParameters.h"
 #include "core/CorrelationFilter.h"
 #include "core/Features.h"
+#include "core/FilterModel.h"
 #include "core/PresenceTest.h"
+#include "core/Redetector.h"
 #include "core/ScaleEstimator.h"
 #include "core/Segmentation.h"
+#include "core/ViewSnapshots.h"
 #include "preimage/Preimage.h"
 
 namespace rgbdbench::otr {
@@ -54,6 +61,8 @@ public:
     const LearningMasks& LastMasks() const { return last_masks_; }
     // The pre-image, or nullptr when preimage is off or the frames have no depth/intrinsics.
     const preimage::Preimage* GetPreimage() const { return preimage_.get(); }
+    // The view-specific snapshots (always empty without view_specific).
+    const ViewSnapshots& Snapshots() const { return snapshots_; }
 
     void Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) override;
     TrackResult Update(const RgbdbenchFrame& frame) override;
@@ -86,8 +95,16 @@ private:
     cv::Mat SegmentationInImage(const SegmentationResult& seg, const Patch& patch,
                                 cv::Point2f centre, float scale, cv::Size image) const;
     RgbdbenchBox CurrentBox() const;
-    // The filter's best peak over the grown search region around centre_ (re-detection).
-    Peak Redetect(const cv::Mat& rgb, const cv::Mat& depth, float factor) const;
+    // Re-detection: the best candidate filter over the grown search region around centre_,
+    // with view_specific refined at the depth-ratio scale; a position and a scale.
+    struct Redetection {
+        FilterChoice choice;  // index -1: the current filter, >= 0: that snapshot
+        cv::Point2f centre;
+        float scale = 1;
+    };
+    Redetection Redetect(const cv::Mat& rgb, const cv::Mat& depth);
+    // View-specific snapshots after a frame the target was present in.
+    void OfferSnapshot(const preimage::PreimageStep& step);
 
     OtrParameters params_;
     std::shared_ptr<const ColorNamesTable> table_;
@@ -97,11 +114,14 @@ private:
     // Per-sequence state.
     Geometry g_;
     cv::Mat window_, label_fft_;
-    std::vector<cv::Mat> filter_;  // spectra
-    std::vector<float> weights_;
+    FilterModel filter_;  // the current filter h_t and its channel weights
     ScaleEstimator scale_estimator_;
     ColourDepthSegmenter segmenter_;
     PresenceTest presence_;
+    ViewSnapshots snapshots_;  // empty without view_specific
+    Redetector redetector_;
+    std::optional<float> initial_depth_mm_;  // D_0: median depth in the initial box
+    int frame_ = 0;                          // updates since Init
     cv::Point2f centre_;
     cv::Size2f base_size_;
     float scale_ = 1, min_scale_ = 0, max_scale_ = 0;

@@ -20,7 +20,11 @@ std::string ErrorOf(const std::string& json) {
 
 TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     const OtrParameters p = ParseOtrParameters("{}");
-    EXPECT_TRUE(p.preimage);  // OTR-VS
+    EXPECT_TRUE(p.preimage);  // OTR
+    EXPECT_TRUE(p.view_specific);
+    EXPECT_FLOAT_EQ(p.snapshot_aspect_threshold, 0.20f);
+    EXPECT_EQ(p.snapshot_evaluation_interval_frames, 5);
+    EXPECT_FLOAT_EQ(p.redetection_growth, 1.07f);
     EXPECT_FLOAT_EQ(p.preimage_bilateral_sigma_space_px, 4.5f);
     EXPECT_FLOAT_EQ(p.preimage_bilateral_sigma_depth_m, 0.03f);
     EXPECT_EQ(p.icp_iterations_coarse, 4);
@@ -46,7 +50,7 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_EQ(p.presence_history_frames, 30);
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
-    EXPECT_EQ(defaults.size(), 78u);
+    EXPECT_EQ(defaults.size(), 82u);
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 
@@ -72,6 +76,21 @@ TEST(OtrParameters, UnknownKeyWrongTypeAndBadValueNameTheKey) {
     EXPECT_NE(ErrorOf(R"({"filter_learning_rate": 2})").find("'filter_learning_rate'"),
               std::string::npos);
     EXPECT_NE(ErrorOf("[1]").find("JSON object"), std::string::npos);
+    EXPECT_NE(ErrorOf(R"({"snapshot_evaluation_interval_frames": 0})")
+                  .find("'snapshot_evaluation_interval_frames'"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf(R"({"snapshot_aspect_threshold": -0.1})").find("'snapshot_aspect_threshold'"),
+              std::string::npos);
+}
+
+TEST(OtrParameters, ViewSpecificWithoutPreimageIsRefusedNamingBothKeys) {
+    const std::string e = ErrorOf(R"({"preimage": false})");
+    EXPECT_NE(e.find("'view_specific'"), std::string::npos) << e;
+    EXPECT_NE(e.find("'preimage'"), std::string::npos) << e;
+    // The three variants of the paper's Table 3.
+    EXPECT_EQ(ErrorOf(R"({"preimage": false, "view_specific": false})"), "");
+    EXPECT_EQ(ErrorOf(R"({"preimage": true, "view_specific": false})"), "");
+    EXPECT_EQ(ErrorOf(R"({"preimage": true, "view_specific": true})"), "");
 }
 
 }  // namespace

@@ -43,8 +43,11 @@ TEST(OtrTracker, TracksAMovingSquare) {
         s = RenderSquare(kSize, Path(i).x, Path(i).y, kSide, true);
         const TrackResult r = tracker.Update(MakeFrame(s.rgb, s.depth, i));
         ASSERT_TRUE(r.present) << "frame " << i;
-        ASSERT_EQ(r.diagnostics.size(), 11u);  // 4 of the 2D tracker, 7 of the pre-image
+        // 4 of the 2D tracker, 7 of the pre-image, 2 of the snapshots.
+        ASSERT_EQ(r.diagnostics.size(), 13u);
         EXPECT_EQ(r.diagnostics[0].first, "peak_response");
+        EXPECT_EQ(r.diagnostics[11].first, "snapshot_count");
+        EXPECT_EQ(r.diagnostics[12].first, "redetecting");
         min_iou = std::min(min_iou, Iou(r.box, RgbdbenchBox{Path(i).x, Path(i).y, kSide, kSide}));
     }
     EXPECT_GT(min_iou, 0.7);
@@ -104,6 +107,59 @@ TEST(OtrTracker, ReportsAbsentWhileTheTargetIsReplacedByBackgroundAndRecovers) {
     }
     EXPECT_GE(present_again, 4);
     EXPECT_GT(Iou(last.box, RgbdbenchBox{at.x, at.y, kSide, kSide}), 0.7);
+}
+
+// The target vanishes and comes back 480 px away, beyond the largest square region (twice the
+// template's 192 px) of the re-detection without snapshots: only view_specific's region, grown
+// by alpha_s per lost frame and clipped to the image, reaches it. Returns the frames from
+// re-appearance to re-acquisition (-1: none in 40), and counts the frames reported present
+// while hidden and, after it reappeared, present somewhere else.
+int FramesToReacquireFarAway(const std::string& parameters, int* present_hidden,
+                             int* present_elsewhere) {
+    const cv::Size size(640, 240);
+    OtrTracker tracker(parameters);
+    const cv::Point2d at(40, 90), far(520, 120);
+    Scene s = RenderSquare(size, at.x, at.y, kSide, true);
+    tracker.Init(MakeFrame(s.rgb, s.depth, 0), RgbdbenchBox{at.x, at.y, kSide, kSide});
+    int frame = 1;
+    for (; frame < 15; ++frame) {
+        s = RenderSquare(size, at.x + (frame % 3), at.y, kSide, true);
+        EXPECT_TRUE(tracker.Update(MakeFrame(s.rgb, s.depth, frame)).present) << frame;
+    }
+    *present_hidden = *present_elsewhere = 0;
+    for (int k = 0; k < 12; ++k, ++frame) {
+        s = RenderSquare(size, at.x, at.y, kSide, false);
+        *present_hidden += tracker.Update(MakeFrame(s.rgb, s.depth, frame)).present ? 1 : 0;
+    }
+    for (int k = 0; k < 40; ++k, ++frame) {
+        s = RenderSquare(size, far.x, far.y, kSide, true);
+        const TrackResult r = tracker.Update(MakeFrame(s.rgb, s.depth, frame));
+        if (r.present && Iou(r.box, RgbdbenchBox{far.x, far.y, kSide, kSide}) > 0.5) return k;
+        *present_elsewhere += r.present ? 1 : 0;
+    }
+    return -1;
+}
+
+std::string WithKey(std::string json, const std::string& key_value) {
+    json.insert(1, key_value + (json.size() > 2 ? ", " : ""));
+    return json;
+}
+
+TEST(OtrTracker, ViewSpecificReDetectionReachesATargetFarFromWhereItWasLost) {
+    int hidden = 0, elsewhere = 0;
+    const int frames = FramesToReacquireFarAway(ParametersWithTable(), &hidden, &elsewhere);
+    EXPECT_GE(frames, 0) << "never re-acquired";
+    // 480 px to the far target's centre needs the region's half side to grow from 96 px to
+    // ~500 px: 1.07^k >= 5.2, k ~ 25 lost frames, 12 of them before it reappears.
+    EXPECT_LE(frames, 20);
+    // The first hidden frame is still judged by tracking's presence rule (lost when both
+    // cues fire); from then on by re-detection's (found when both pass).
+    EXPECT_LE(hidden, 1);
+    EXPECT_EQ(elsewhere, 0);
+    // The re-detection without snapshots keeps its square region, which cannot reach it.
+    EXPECT_EQ(FramesToReacquireFarAway(WithKey(ParametersWithTable(), "\"view_specific\": false"),
+                                       &hidden, &elsewhere),
+              -1);
 }
 
 TEST(OtrTracker, WorksWithoutDepth) {

@@ -91,7 +91,7 @@ TEST(OtrTrackerPreimage, LearnsFromTheProjectionOfARenderedTurningBox) {
 }
 
 TEST(OtrTrackerPreimage, OffMeansNoPreimage) {
-    otr::OtrTracker tracker("{\"preimage\": false}");
+    otr::OtrTracker tracker("{\"preimage\": false, \"view_specific\": false}");
     const RenderedView view = Render(TexturedBox(), Path(0));
     tracker.Init(FrameOf(view, 0), BoxOf(view.mask));
     EXPECT_EQ(tracker.GetPreimage(), nullptr);
