@@ -8,15 +8,28 @@
 //   BM_Localisation   feature FFTs + channel-weighted response + sub-pixel peak
 //   BM_Scale          DSST estimate (33 scales)
 //   BM_Segmentation   colour + depth segmentation with the MRF
-//   BM_TrackerUpdate  one whole OtrTracker::Update
+//   BM_TrackerUpdate  one whole OtrTracker::Update (OTR-VS, with the pre-image, on the
+//                     synthetic frame: flat target, so mostly the 2D part's cost)
+//   BM_PreimageStep   the pre-image step (Preimage::Track: prediction, pre-processing, ICP,
+//                     fusion, projection) per frame over a real sequence, PTB bag1 from
+//                     ${RGBDBENCH_SHARED_DATA_DIR}/ptb/bag1 (skipped without it): the masks and
+//                     centres come from an OTR-3D-VS run over the sequence, done once before
+//                     timing; reports the per-frame median and 95th percentile (ms of thread
+//                     CPU time) as counters, the fraction of frames whose fit passed and the
+//                     final surfel count, and the median wall-clock ms of each stage
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "OtrTracker.h"
+#include "SequenceFrames.h"
+#include "harness/dataset/FrameLoader.h"
+#include "preimage/Preimage.h"
 #include "core/ColorNames.h"
 #include "core/CorrelationFilter.h"
 #include "core/Features.h"
@@ -155,6 +168,101 @@ void BM_TrackerUpdate(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(tracker.Update(next.Abi(i++)));
 }
 BENCHMARK(BM_TrackerUpdate)->Unit(benchmark::kMillisecond);
+
+// bag1's frames with OTR-3D-VS's segmentation (image coordinates) and box centre per frame.
+struct RecordedSequence {
+    rgbdbench::harness::Sequence sequence;
+    std::vector<rgbdbench::harness::Frame> frames;
+    std::vector<cv::Mat> masks;
+    std::vector<cv::Point2f> centres;
+};
+
+const RecordedSequence* Bag1() {
+    static const std::unique_ptr<RecordedSequence> recorded = []() -> std::unique_ptr<RecordedSequence> {
+        const std::filesystem::path folder = std::string(RGBDBENCH_SHARED_DATA_DIR) + "/ptb/bag1";
+        if (!std::filesystem::exists(folder)) return nullptr;
+        auto r = std::make_unique<RecordedSequence>();
+        r->sequence = rgbdbench::bench::LoadSequences(folder).at(0);
+        rgbdbench::harness::FrameLoader loader(r->sequence);
+        const std::string params = rgbdbench::bench::OtrVariantParameters(
+            false, Table() ? "\"color_names_path\": \"" + kTable + "\"" : std::string());
+        OtrTracker tracker(params);
+        for (int i = 0; i < r->sequence.FrameCount(); ++i) {
+            rgbdbench::harness::Frame f = loader.Load(i);
+            f.rgb = f.rgb.clone();  // the loader reuses its buffers
+            f.depth = f.depth.clone();
+            const RgbdbenchFrame abi = rgbdbench::bench::AbiFrame(f, r->sequence);
+            RgbdbenchBox box;
+            if (i == 0) {
+                const auto& b = r->sequence.init_box;
+                box = RgbdbenchBox{b.x, b.y, b.w, b.h};
+                tracker.Init(abi, box);
+            } else {
+                const rgbdbench::TrackResult t = tracker.Update(abi);
+                box = t.present ? t.box : RgbdbenchBox{};
+            }
+            r->frames.push_back(f);
+            r->masks.push_back(tracker.LastMasks().segmentation);
+            r->centres.emplace_back(static_cast<float>(box.x + box.w / 2),
+                                    static_cast<float>(box.y + box.h / 2));
+        }
+        return r;
+    }();
+    return recorded.get();
+}
+
+// This thread's CPU time: per-frame figures that other processes on the machine do not inflate.
+double ThreadCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+void BM_PreimageStep(benchmark::State& state) {
+    const RecordedSequence* seq = Bag1();
+    if (seq == nullptr) {
+        state.SkipWithError("no ptb/bag1 in RGBDBENCH_SHARED_DATA_DIR");
+        return;
+    }
+    const auto& k = seq->sequence.intrinsics;
+    const rgbdbench::preimage::PinholeCamera camera{static_cast<float>(k.fx),
+                                                    static_cast<float>(k.fy),
+                                                    static_cast<float>(k.cx),
+                                                    static_cast<float>(k.cy)};
+    std::vector<double> ms;
+    std::vector<double> stages[5];
+    int passed = 0;
+    size_t surfels = 0;
+    for (auto _ : state) {
+        // The tracker's own mapping of its parameters would be the same defaults.
+        rgbdbench::preimage::Preimage preimage;
+        preimage.Init(seq->frames[0].rgb, seq->frames[0].depth, camera, seq->masks[0], 0);
+        for (size_t i = 1; i < seq->frames.size(); ++i) {
+            if (seq->masks[i].empty()) continue;  // OTR-3D-VS had lost the target
+            const double t0 = ThreadCpuMs();
+            const auto step = preimage.Track(seq->frames[i].rgb, seq->frames[i].depth, camera,
+                                             seq->masks[i], seq->centres[i], static_cast<int>(i));
+            ms.push_back(ThreadCpuMs() - t0);
+            const double stage[5] = {step.ms.prediction, step.ms.preprocessing, step.ms.icp,
+                                     step.ms.fusion, step.ms.projection};
+            for (int k = 0; k < 5; ++k) stages[k].push_back(stage[k]);
+            passed += step.fitted ? 1 : 0;
+        }
+        surfels = preimage.Model().surfels.size();
+    }
+    std::sort(ms.begin(), ms.end());
+    if (ms.empty()) return;
+    state.counters["median_ms"] = ms[ms.size() / 2];
+    state.counters["p95_ms"] = ms[std::min(ms.size() - 1, ms.size() * 95 / 100)];
+    state.counters["passed"] = static_cast<double>(passed) / static_cast<double>(ms.size());
+    state.counters["surfels"] = static_cast<double>(surfels);
+    const char* names[5] = {"predict_ms", "prep_ms", "icp_ms", "fuse_ms", "project_ms"};
+    for (int k = 0; k < 5; ++k) {
+        std::sort(stages[k].begin(), stages[k].end());
+        state.counters[names[k]] = stages[k][stages[k].size() / 2];  // median, wall clock
+    }
+}
+BENCHMARK(BM_PreimageStep)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

@@ -19,8 +19,8 @@ ProjectedMask ProjectModel(const SurfelModel& model, const Eigen::Isometry3f& po
         if (s.confidence < o.min_confidence) continue;
         const Eigen::Vector3f p = R * s.position + t;
         if (p.z() <= 0 || (R * s.normal).dot(p) >= 0) continue;
-        const int u = static_cast<int>(std::lround(cam.fx * p.x() / p.z() + cam.cx));
-        const int v = static_cast<int>(std::lround(cam.fy * p.y() / p.z() + cam.cy));
+        const int u = NearestPixel(cam.fx * p.x() / p.z() + cam.cx);
+        const int v = NearestPixel(cam.fy * p.y() / p.z() + cam.cy);
         if (u < 0 || v < 0 || u >= size.width || v >= size.height) continue;
         out.mask.at<uint8_t>(v, u) = 255;
         points.emplace_back(u, v);

@@ -23,7 +23,7 @@ ModelView RenderModel(const SurfelModel& model, const Eigen::Isometry3f& pose,
         if (n.dot(p) >= 0) continue;  // seen from behind
         const float u = cam.fx * p.x() / p.z() + cam.cx;
         const float v = cam.fy * p.y() / p.z() + cam.cy;
-        const int cu = static_cast<int>(std::lround(u)), cv_ = static_cast<int>(std::lround(v));
+        const int cu = NearestPixel(u), cv_ = NearestPixel(v);
         const int r = std::clamp(static_cast<int>(s.radius_m * cam.fx / p.z()), 0, o.max_splat_px);
         if (cu + r < 0 || cv_ + r < 0 || cu - r >= size.width || cv_ - r >= size.height) continue;
         for (int y = std::max(0, cv_ - r); y <= std::min(size.height - 1, cv_ + r); ++y) {
@@ -39,6 +39,33 @@ ModelView RenderModel(const SurfelModel& model, const Eigen::Isometry3f& pose,
         }
     }
     return view;
+}
+
+ModelView HalveView(const ModelView& view) {
+    const cv::Size size(view.index.cols / 2, view.index.rows / 2);
+    ModelView out;
+    out.index = cv::Mat_<int>(size, -1);
+    out.vertices = cv::Mat_<cv::Vec3f>(size, cv::Vec3f(0, 0, 0));
+    out.normals = cv::Mat_<cv::Vec3f>(size, cv::Vec3f(0, 0, 0));
+    out.intensity = cv::Mat_<float>(size, 0.0f);
+    for (int y = 0; y < size.height; ++y)
+        for (int x = 0; x < size.width; ++x) {
+            int bx = -1, by = -1;
+            float best = 0;
+            for (int dy = 0; dy < 2; ++dy)
+                for (int dx = 0; dx < 2; ++dx) {
+                    const int xx = 2 * x + dx, yy = 2 * y + dy;
+                    if (view.index(yy, xx) < 0) continue;
+                    const float z = view.vertices(yy, xx)[2];
+                    if (bx < 0 || z < best) bx = xx, by = yy, best = z;
+                }
+            if (bx < 0) continue;
+            out.index(y, x) = view.index(by, bx);
+            out.vertices(y, x) = view.vertices(by, bx);
+            out.normals(y, x) = view.normals(by, bx);
+            out.intensity(y, x) = view.intensity(by, bx);
+        }
+    return out;
 }
 
 }  // namespace rgbdbench::preimage

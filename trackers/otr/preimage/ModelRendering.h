@@ -28,6 +28,10 @@ struct ModelView {
 ModelView RenderModel(const SurfelModel& model, const Eigen::Isometry3f& camera_from_object,
                       const PinholeCamera& camera, cv::Size size, const RenderOptions& options);
 
+// The view one pyramid level coarser (PinholeCamera::Halved, size / 2): per 2x2 block the
+// nearest drawn pixel. Cheaper than drawing every surfel again, and without holes.
+ModelView HalveView(const ModelView& view);
+
 // Gray level in [0, 1] of an R, G, B colour in [0, 255] (OpenCV's RGB2GRAY weights).
 inline float Gray(const Eigen::Vector3f& rgb) {
     return (0.299f * rgb.x() + 0.587f * rgb.y() + 0.114f * rgb.z()) / 255.0f;

@@ -24,4 +24,12 @@ struct PinholeCamera {
     }
 };
 
+// The pixel whose centre is nearest to coordinate c: floor(c + 0.5) without a libm call (the
+// per-point loops of ICP and rendering spent 6% of their time in lround).
+inline int NearestPixel(float c) {
+    const float s = c + 0.5f;
+    const int i = static_cast<int>(s);
+    return i - (s < static_cast<float>(i) ? 1 : 0);
+}
+
 }  // namespace rgbdbench::preimage

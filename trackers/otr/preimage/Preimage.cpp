@@ -1,6 +1,7 @@
 #include "Preimage.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
@@ -66,6 +67,14 @@ cv::Mat DepthLayer(const cv::Mat& depth_mm, const cv::Mat& mask, float median_m,
     return layer;
 }
 
+// Milliseconds since t, and t moved to now.
+double Lap(std::chrono::steady_clock::time_point& t) {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - t).count();
+    t = now;
+    return ms;
+}
+
 cv::Rect Grown(const cv::Rect& r, int margin) {
     return cv::Rect(r.x - margin, r.y - margin, r.width + 2 * margin, r.height + 2 * margin);
 }
@@ -100,7 +109,7 @@ bool Preimage::Init(const cv::Mat& rgb, const cv::Mat& depth_mm, const PinholeCa
     model_.camera_from_object = Eigen::Isometry3f::Identity();
     model_.camera_from_object.translation() = (sum / n).cast<float>();
     // The first mask is the given target: its surfels start stable.
-    AddAllPixels(frame, options_.fusion.stable_confidence, frame_index,
+    AddAllPixels(frame, options_.fusion.level, options_.fusion.stable_confidence, frame_index,
                  options_.fusion.min_abs_normal_z, model_);
     const ProjectedMask projection = ProjectModel(model_, model_.camera_from_object, camera,
                                                   depth_mm.size(), options_.projection);
@@ -141,23 +150,31 @@ PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
     PreimageStep step;
     step.surfel_count = model_.surfels.size();
     if (!initialised_ || depth_mm.empty()) return step;
+    auto t = std::chrono::steady_clock::now();
     const Eigen::Isometry3f predicted = PredictPose(depth_mm, camera, mask, centre);
     const cv::Rect box = ProjectedBox(model_, predicted, camera, depth_mm.size());
     const int margin = std::max(options_.crop_margin_px, options_.fusion.growth_radius_px);
     const float z = MedianMaskedDepth(depth_mm, mask, options_.depth.min_depth_m);
     const cv::Mat layer = z > 0 ? DepthLayer(depth_mm, mask, z, options_.max_depth_from_median_m)
                                 : cv::Mat::zeros(depth_mm.size(), CV_8U);
-    const FramePyramid frame =
-        PreprocessDepth(depth_mm, rgb, layer, camera, Grown(box, margin), options_.depth);
+    // Only where there is target data (plus the filter's support) and the model could be.
+    const cv::Rect roi =
+        Grown(box, margin) & Grown(cv::boundingRect(layer), options_.depth.bilateral_radius_px + 1);
+    step.ms.prediction = Lap(t);
+    const FramePyramid frame = PreprocessDepth(depth_mm, rgb, layer, camera, roi, options_.depth);
+    step.ms.preprocessing = Lap(t);
     step.icp = AlignProjectiveIcp(frame, model_, predicted, options_.icp);
+    step.ms.icp = Lap(t);
     step.fitted = step.icp.passed;
     model_.camera_from_object = step.icp.camera_from_object;  // the prediction when it failed
     if (step.fitted)
         step.fusion = FuseFrame(frame, camera, depth_mm.size(), frame_index, options_.fusion, model_);
+    step.ms.fusion = Lap(t);
     step.projection = ProjectModel(model_, model_.camera_from_object, camera, depth_mm.size(),
                                    options_.projection);
     step.mask_usable = step.fitted && step.projection.area_px > options_.min_mask_area_px;
     if (step.mask_usable) aspect_ = step.projection.aspect;
+    step.ms.projection = Lap(t);
     step.surfel_count = model_.surfels.size();
     return step;
 }

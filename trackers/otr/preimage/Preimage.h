@@ -26,8 +26,14 @@ struct PreimageOptions {
                                            // are background, not target
 };
 
+// Wall-clock milliseconds of the step's stages (for profiling; bench/OtrBench reports them).
+struct PreimageStageMs {
+    double prediction = 0, preprocessing = 0, icp = 0, fusion = 0, projection = 0;
+};
+
 // What one frame's step did.
 struct PreimageStep {
+    PreimageStageMs ms;
     IcpResult icp;
     bool fitted = false;     // ICP passed: the model was fused and its pose is this frame's
     bool mask_usable = false;  // fitted and the projected mask has more than min_mask_area_px

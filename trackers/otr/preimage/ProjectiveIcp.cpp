@@ -1,7 +1,10 @@
 #include "ProjectiveIcp.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "ModelRendering.h"
 
@@ -36,9 +39,34 @@ Eigen::Isometry3f Exp(const Vector6& xi) {
 struct Accumulated {
     Matrix6 A = Matrix6::Zero();
     Vector6 b = Vector6::Zero();
-    double geometric_sq = 0;
-    int inliers = 0, associated = 0;
+    double geometric_sq = 0, depth_sum = 0;
+    double photometric_sum = 0;  // of I_model - I_frame over the photometric pairs
+    int inliers = 0, associated = 0, photometric_pairs = 0;
 };
+
+// The step along the directions the data constrains. A plane constrains only 3 of the 6
+// degrees of freedom; LDLT would still return a step in the other 3, driven by noise, and the
+// model slides over the face. Directions whose eigenvalue is below ratio * the largest (on the
+// system with rotations scaled by the data's depth, so that both are metres) keep the
+// prediction (the 2D tracker's position, the previous rotation) instead.
+Vector6 ConstrainedStep(const Accumulated& acc, double ratio) {
+    if (ratio <= 0) return acc.A.ldlt().solve(-acc.b);
+    const double depth = std::max(1e-3, acc.depth_sum / acc.inliers);
+    Vector6 s;
+    s << 1, 1, 1, 1 / depth, 1 / depth, 1 / depth;
+    const Matrix6 A = s.asDiagonal() * acc.A * s.asDiagonal();
+    const Vector6 b = s.asDiagonal() * acc.b;
+    const Eigen::SelfAdjointEigenSolver<Matrix6> eig(A);
+    const Vector6 lambda = eig.eigenvalues();
+    const double floor = ratio * lambda.maxCoeff();
+    Vector6 step = Vector6::Zero();
+    for (int i = 0; i < 6; ++i) {
+        if (!(lambda(i) > floor)) continue;
+        const Vector6 v = eig.eigenvectors().col(i);
+        step -= v * (v.dot(b) / lambda(i));
+    }
+    return s.asDiagonal() * step;
+}
 
 }  // namespace
 
@@ -58,26 +86,35 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
     const int levels = static_cast<int>(frame.levels.size());
     bool finite = true;
     Accumulated last;
+    // The frame's brightness offset from the model's colours (the mean photometric residual of
+    // the previous iteration): a global illumination change is not a motion.
+    double brightness_offset = 0;
+    // The model at the predicted pose, drawn once at full resolution, pooled for coarser levels.
+    std::vector<ModelView> views(static_cast<size_t>(levels));
+    views[0] = RenderModel(model, predicted, frame.levels[0].camera,
+                           frame.levels[0].vertices.size(), render);
+    for (int level = 1; level < levels; ++level) views[level] = HalveView(views[level - 1]);
     for (int level = levels - 1; level >= 0; --level) {
         const FrameLevel& f = frame.levels[level];
-        const ModelView view = RenderModel(model, predicted, f.camera, f.vertices.size(), render);
+        const ModelView& view = views[static_cast<size_t>(level)];
+        const int stride = level == 0 ? std::max(1, o.fine_stride_px) : 1;
         const int iterations = o.iterations[std::min(level, 2)];
         for (int it = 0; it < iterations; ++it) {
             Accumulated acc;
             const Eigen::Matrix3f R = inc.linear();
             const Eigen::Vector3f t = inc.translation();
-            for (int y = 0; y < f.vertices.rows; ++y) {
+            for (int y = 0; y < f.vertices.rows; y += stride) {
                 const cv::Vec3f* vrow = f.vertices[y];
                 const cv::Vec3f* nrow = f.normals[y];
-                for (int x = 0; x < f.vertices.cols; ++x) {
+                for (int x = 0; x < f.vertices.cols; x += stride) {
                     const cv::Vec3f& nv = nrow[x];
                     if (nv[0] == 0 && nv[1] == 0 && nv[2] == 0) continue;
                     const Eigen::Vector3f p = R * Eigen::Vector3f(vrow[x][0], vrow[x][1], vrow[x][2]) + t;
                     if (p.z() <= 0) continue;
                     const float u = f.camera.fx * p.x() / p.z() + f.camera.cx;
                     const float v = f.camera.fy * p.y() / p.z() + f.camera.cy;
-                    const int iu = static_cast<int>(std::lround(u));
-                    const int iv = static_cast<int>(std::lround(v));
+                    const int iu = NearestPixel(u);
+                    const int iv = NearestPixel(v);
                     if (iu < 0 || iv < 0 || iu >= view.index.cols || iv >= view.index.rows) continue;
                     if (view.index(iv, iu) < 0) continue;
                     ++acc.associated;
@@ -95,6 +132,7 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
                     acc.A.noalias() += wg2 * J * J.transpose();
                     acc.b.noalias() += wg2 * J * r;
                     acc.geometric_sq += r * r;
+                    acc.depth_sum += p.z();
                     Eigen::Vector2f g;
                     if (o.use_photometric && IntensityGradient(view, iu, iv, g)) {
                         // d(I_model(pi(p')))/dp' = grad * dpi/dp'.
@@ -102,7 +140,10 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
                         const Eigen::Vector3f gp(g.x() * f.camera.fx * iz, g.y() * f.camera.fy * iz,
                                                  -(g.x() * f.camera.fx * p.x() +
                                                    g.y() * f.camera.fy * p.y()) * iz * iz);
-                        const double rp = view.intensity(iv, iu) - f.intensity(y, x);
+                        const double rp =
+                            view.intensity(iv, iu) - f.intensity(y, x) - brightness_offset;
+                        acc.photometric_sum += rp + brightness_offset;
+                        ++acc.photometric_pairs;
                         Vector6 Jp;
                         Jp.head<3>() = gp.cast<double>();
                         Jp.tail<3>() = p.cross(gp).cast<double>();
@@ -112,13 +153,17 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
                 }
             }
             last = acc;
+            if (acc.photometric_pairs > 0) brightness_offset = acc.photometric_sum / acc.photometric_pairs;
             if (acc.inliers < 6) break;
-            const Vector6 xi = acc.A.ldlt().solve(-acc.b);
+            const Vector6 xi = ConstrainedStep(acc, o.degenerate_eigenvalue_ratio);
             if (!xi.allFinite()) {
                 finite = false;
                 break;
             }
             inc = Exp(xi) * inc;
+            // Converged: later iterations would not move the pose (nor change the error).
+            if (xi.head<3>().norm() < o.convergence_m && xi.tail<3>().norm() < o.convergence_rad)
+                break;
         }
         if (!finite) break;
     }

@@ -1,6 +1,7 @@
 // Aligning the surfel model to a frame: projective data association against the model rendered
 // at the predicted pose, point-to-plane ICP with an optional photometric term, coarse to fine
-// over the frame's pyramid, each step a 6x6 normal-equation solve (Eigen LDLT).
+// over the frame's pyramid, each step a 6x6 normal-equation solve (Eigen LDLT, or an eigen
+// decomposition that leaves unconstrained directions at the prediction).
 #pragma once
 
 #include <array>
@@ -21,7 +22,13 @@ struct IcpOptions {
     int min_inliers = 50;                // fewer: the fit fails whatever its error (ours)
     float min_inlier_ratio = 0.5f;       // inliers / frame points that found a model pixel (ours)
     float min_confidence = 0;            // model surfels below are not used
+    // Directions of the 6x6 system weaker than this times its strongest are not stepped along
+    // (they keep the prediction); 0 = plain LDLT on all six (ours, see ConstrainedStep).
+    double degenerate_eigenvalue_ratio = 0;
     int max_splat_px = 2;                // see RenderOptions
+    int fine_stride_px = 2;              // every k-th pixel (and row) at the finest level
+    float convergence_m = 1e-5f;         // a level stops when a step moves less than this
+    float convergence_rad = 1e-5f;       // ... and turns less than this
 };
 
 struct IcpResult {

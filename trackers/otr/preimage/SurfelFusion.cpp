@@ -11,8 +11,9 @@ namespace rgbdbench::preimage {
 namespace {
 
 Eigen::Vector3f ToEigen(const cv::Vec3f& v) { return {v[0], v[1], v[2]}; }
-Eigen::Vector3f ColorAt(const cv::Mat& rgb, int x, int y) {
-    const cv::Vec3b c = rgb.at<cv::Vec3b>(y, x);
+// The colour of pixel (x, y) of pyramid level `level` (its top-left full-resolution pixel).
+Eigen::Vector3f ColorAt(const cv::Mat& rgb, int x, int y, int level) {
+    const cv::Vec3b c = rgb.at<cv::Vec3b>(y << level, x << level);
     return {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
 }
 
@@ -34,16 +35,17 @@ Surfel MakeSurfel(const Eigen::Isometry3f& pose, const Eigen::Vector3f& vertex,
     return s;
 }
 
-void AddAllPixels(const FramePyramid& frame, float confidence, int frame_index,
+void AddAllPixels(const FramePyramid& frame, int level, float confidence, int frame_index,
                   float min_abs_normal_z, SurfelModel& model) {
     if (frame.levels.empty()) return;
-    const FrameLevel& f = frame.levels[0];
+    level = std::min(level, static_cast<int>(frame.levels.size()) - 1);
+    const FrameLevel& f = frame.levels[static_cast<size_t>(level)];
     for (int y = 0; y < f.vertices.rows; ++y)
         for (int x = 0; x < f.vertices.cols; ++x) {
             const Eigen::Vector3f n = ToEigen(f.normals(y, x));
             if (n.isZero()) continue;
             model.surfels.push_back(MakeSurfel(model.camera_from_object, ToEigen(f.vertices(y, x)),
-                                               n, ColorAt(frame.color, x, y), f.camera.fx,
+                                               n, ColorAt(frame.color, x, y, level), f.camera.fx,
                                                confidence, frame_index, min_abs_normal_z));
         }
 }
@@ -52,18 +54,19 @@ FusionStats FuseFrame(const FramePyramid& frame, const PinholeCamera& full, cv::
                       int frame_index, const FusionOptions& o, SurfelModel& model) {
     FusionStats stats;
     if (frame.levels.empty()) return stats;
-    const FrameLevel& f = frame.levels[0];
+    const int level = std::min(o.level, static_cast<int>(frame.levels.size()) - 1);
+    const FrameLevel& f = frame.levels[static_cast<size_t>(level)];
+    const int growth_px = o.growth_radius_px >> level;
     const Eigen::Isometry3f& pose = model.camera_from_object;
     const ModelView view = RenderModel(model, pose, f.camera, f.vertices.size(),
                                        RenderOptions{0.0f, o.max_splat_px});
     // Where new surfels may appear: near what the model already covers (the segmentation may
     // leak into the background; the model grows only from its own border).
     cv::Mat near = view.index >= 0;
-    if (o.growth_radius_px > 0)
+    if (growth_px > 0)  // a square (separable, fast) of the growth radius
         cv::dilate(near, near,
-                   cv::getStructuringElement(cv::MORPH_ELLIPSE,
-                                             cv::Size(2 * o.growth_radius_px + 1,
-                                                      2 * o.growth_radius_px + 1)));
+                   cv::getStructuringElement(cv::MORPH_RECT,
+                                             cv::Size(2 * growth_px + 1, 2 * growth_px + 1)));
     const float cos_max = std::cos(o.max_normal_angle_deg * static_cast<float>(M_PI) / 180.0f);
     const float half_diag = 0.5f * std::hypot(static_cast<float>(image_size.width),
                                               static_cast<float>(image_size.height));
@@ -89,10 +92,11 @@ FusionStats FuseFrame(const FramePyramid& frame, const PinholeCamera& full, cv::
                     best = i;
                     best_dz = dz;
                 }
-            const float gx = (x + frame.roi.x - full.cx), gy = (y + frame.roi.y - full.cy);
+            const float gx = static_cast<float>((x << level) + frame.roi.x) - full.cx;
+            const float gy = static_cast<float>((y << level) + frame.roi.y) - full.cy;
             const float g2 = (gx * gx + gy * gy) / (half_diag * half_diag);
             const float w = std::exp(-g2 * inv_2s2);
-            const Eigen::Vector3f color = ColorAt(frame.color, x, y);
+            const Eigen::Vector3f color = ColorAt(frame.color, x, y, level);
             if (best >= 0) {
                 Surfel& s = model.surfels[static_cast<size_t>(best)];
                 if (s.last_update_frame == frame_index) continue;  // one merge per frame

@@ -19,13 +19,17 @@ struct FusionOptions {
     float stable_confidence = 3.0f;       // surfels at least this confident are "stable"
     int clean_after_frames = 20;          // unstable surfels not updated for this long go
     int max_splat_px = 2;                 // see RenderOptions
+    // The pyramid level fused: 0 = full resolution (Co-Fusion's). Coarser levels give a quarter
+    // of the surfels per level, but on the rendered turning box the model then barely grows
+    // over newly seen faces (not understood yet), so 0 is the default.
+    int level = 0;
 };
 
 struct FusionStats {
     int merged = 0, added = 0, removed = 0;
 };
 
-// Fuses the frame's full-resolution level (its pixels are already the target's, see
+// Fuses the frame's level options.level (its pixels are already the target's, see
 // PreprocessDepth's mask) into model at model.camera_from_object, then cleans. full_camera is
 // the uncropped camera (for the radial weight); frame_index stamps updated surfels.
 FusionStats FuseFrame(const FramePyramid& frame, const PinholeCamera& full_camera,
@@ -37,9 +41,9 @@ Surfel MakeSurfel(const Eigen::Isometry3f& camera_from_object, const Eigen::Vect
                   const Eigen::Vector3f& normal, const Eigen::Vector3f& color, float focal_px,
                   float weight, int frame_index, float min_abs_normal_z);
 
-// Adds every pixel of the frame's full-resolution level as a surfel of the given confidence
-// (initialisation from the first frame's mask).
-void AddAllPixels(const FramePyramid& frame, float confidence, int frame_index,
+// Adds every pixel of the frame's level as a surfel of the given confidence (initialisation
+// from the first frame's mask).
+void AddAllPixels(const FramePyramid& frame, int level, float confidence, int frame_index,
                   float min_abs_normal_z, SurfelModel& model);
 
 }  // namespace rgbdbench::preimage
