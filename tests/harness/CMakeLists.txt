@@ -26,6 +26,7 @@ add_executable(harness_tests
   ResultJsonTest.cpp
   SharedResultsFolderTest.cpp
   PublishedResultsTest.cpp
+  ShippedConfigsTest.cpp
 )
 target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harness_tests PRIVATE rgbdbench_harness GTest::gtest_main)
@@ -37,7 +38,7 @@ target_compile_definitions(harness_tests PRIVATE
   RGBDBENCH_WRONG_ABI_PLUGIN="$<TARGET_FILE:fixture_WrongAbiPlugin>"
   RGBDBENCH_NO_ENTRY_PLUGIN="$<TARGET_FILE:fixture_NoEntryPlugin>"
   RGBDBENCH_MISBEHAVING_PLUGIN="$<TARGET_FILE:fixture_MisbehavingPlugin>")
-add_dependencies(harness_tests rgbdbench rgbdbench_example rgbdbench_opencv
+add_dependencies(harness_tests rgbdbench rgbdbench_example rgbdbench_opencv rgbdbench_otr
   fixture_WrongAbiPlugin fixture_NoEntryPlugin fixture_MisbehavingPlugin)
 gtest_discover_tests(harness_tests TEST_PREFIX "harness." DISCOVERY_MODE PRE_TEST)
 
