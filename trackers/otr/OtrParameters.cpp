@@ -72,6 +72,8 @@ const ParameterTable<P>& Table() {
          "alpha_s: search region growth per lost frame"},
         {"redetection_max_factor", &P::redetection_max_factor,
          "largest search region factor (view_specific false)"},
+        {"redetection_needs_both_cues", &P::redetection_needs_both_cues,
+         "re-acquire only when both presence cues pass (view_specific)"},
         {"preimage_bilateral_sigma_space_px", &P::preimage_bilateral_sigma_space_px,
          "depth bilateral spatial sigma, px"},
         {"preimage_bilateral_sigma_depth_m", &P::preimage_bilateral_sigma_depth_m,

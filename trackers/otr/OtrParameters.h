@@ -96,13 +96,18 @@ struct OtrParameters {
     //   view_specific: the candidates are the current filter and every snapshot; the region is
     //     clipped to the image and has no other bound (the image bounds its cost); the scale
     //     follows from depth, s = D_0 / D_t; the best filter is correlated once more, windowed,
-    //     at that scale; the target is found again only when both presence cues pass, and the
-    //     filter that found it becomes the current one.
+    //     at that scale; the target is found again only when both presence cues pass (with
+    //     redetection_needs_both_cues), and the filter that found it becomes the current one.
     //   otherwise: the current filter only, over the square region of at most
     //     redetection_max_factor template regions (beyond the image: replicated border), at the
     //     last scale, with the tracking presence rule.
     float redetection_growth = 1.07f;
     float redetection_max_factor = 2.0f;  // not in ALGORITHM.md: our cap (view_specific false)
+    // view_specific only. true: a lost target is found again only when both cues pass, the
+    // paper's "present only if it passes both tests" (a region of the whole image holds many
+    // background patches that fill the box on the area cue alone); false: by the tracking
+    // rule, presence_lost_needs_both_cues.
+    bool redetection_needs_both_cues = true;
 
     // Pre-image (ALGORITHM.md section 4). Depth pre-processing of the target's crop.
     float preimage_bilateral_sigma_space_px = 4.5f;

@@ -431,7 +431,7 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
 
     PresenceDecision decision;
     if (params_.use_presence_test) {
-        if (redetecting && params_.view_specific) {
+        if (redetecting && params_.view_specific && params_.redetection_needs_both_cues) {
             // A lost target is found again only when both cues pass (the paper's "passes both
             // tests"), whatever presence_lost_needs_both_cues says for a tracked one: on the
             // area cue alone any background patch whose colour and depth fill the box would

@@ -25,6 +25,7 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_FLOAT_EQ(p.snapshot_aspect_threshold, 0.20f);
     EXPECT_EQ(p.snapshot_evaluation_interval_frames, 5);
     EXPECT_FLOAT_EQ(p.redetection_growth, 1.07f);
+    EXPECT_TRUE(p.redetection_needs_both_cues);
     EXPECT_FLOAT_EQ(p.preimage_bilateral_sigma_space_px, 4.5f);
     EXPECT_FLOAT_EQ(p.preimage_bilateral_sigma_depth_m, 0.03f);
     EXPECT_EQ(p.icp_iterations_coarse, 4);
@@ -50,7 +51,7 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_EQ(p.presence_history_frames, 30);
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
-    EXPECT_EQ(defaults.size(), 82u);
+    EXPECT_EQ(defaults.size(), 83u);
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 
