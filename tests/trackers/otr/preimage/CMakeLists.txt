@@ -7,7 +7,8 @@ add_executable(preimage_tests
   ProjectiveIcpTest.cpp
   SurfelFusionTest.cpp
   PlyExportTest.cpp
-  OtrTrackerPreimageTest.cpp)
+  OtrTrackerPreimageTest.cpp
+  OtrTrackerSnapshotsTest.cpp)
 target_include_directories(preimage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(preimage_tests PRIVATE
   rgbdbench_otr_tracker rgbdbench_preimage rgbdbench_harness GTest::gtest_main)
