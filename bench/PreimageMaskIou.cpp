@@ -12,9 +12,11 @@
 // '{"icp_use_photometric": true}'. Per sequence and overall (frames pooled): mean IoU of the segmentation (inside the box, as
 // the filter sees it), mean IoU of the projection over the frames where it was the learning
 // mask, the fraction of frames where ICP passed and where the projection was the learning mask,
-// and the mean IoU of the mask actually learnt from.
+// the mean IoU of the mask actually learnt from, and the mean thread CPU time of an Update (ms,
+// every frame).
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -50,19 +52,28 @@ double Diagnostic(const TrackResult& r, const std::string& name) {
     return 0;
 }
 
+// This thread's CPU time, ms: per-frame cost that other processes on the machine do not inflate.
+double ThreadCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
 struct Sums {
-    int frames = 0, used = 0, fitted = 0;
+    int frames = 0, used = 0, fitted = 0, updates = 0;
+    double update_ms = 0;
     double segmentation = 0, preimage = 0, learnt = 0;
     void Add(const Sums& o) {
         frames += o.frames, used += o.used, fitted += o.fitted;
+        updates += o.updates, update_ms += o.update_ms;
         segmentation += o.segmentation, preimage += o.preimage, learnt += o.learnt;
     }
     void Print(const std::string& name) const {
-        std::printf("%-20s %6d %10.3f %10.3f %8.2f %8.2f %10.3f\n", name.c_str(), frames,
+        std::printf("%-20s %6d %10.3f %10.3f %8.2f %8.2f %10.3f %8.1f\n", name.c_str(), frames,
                     frames ? segmentation / frames : 0.0, used ? preimage / used : 0.0,
                     frames ? static_cast<double>(fitted) / frames : 0.0,
                     frames ? static_cast<double>(used) / frames : 0.0,
-                    frames ? learnt / frames : 0.0);
+                    frames ? learnt / frames : 0.0, updates ? update_ms / updates : 0.0);
     }
 };
 
@@ -84,8 +95,8 @@ int main(int argc, char** argv) {
                                                  : std::string()));
         if (argc >= 3 && std::string(argv[2]).size() > 0) merged.update(nlohmann::json::parse(argv[2]));
         const std::string params = merged.dump();
-        std::printf("%-20s %6s %10s %10s %8s %8s %10s\n", "sequence", "frames", "IoU seg.",
-                    "IoU pre.", "ICP pass", "pre. used", "IoU learnt");
+        std::printf("%-20s %6s %10s %10s %8s %8s %10s %8s\n", "sequence", "frames", "IoU seg.",
+                    "IoU pre.", "ICP pass", "pre. used", "IoU learnt", "CPU ms");
         Sums all;
         for (const harness::Sequence& seq : bench::LoadSequences(argv[1])) {
             otr::OtrTracker tracker(params);
@@ -96,7 +107,10 @@ int main(int argc, char** argv) {
             Sums sums;
             for (int i = 1; i < seq.FrameCount(); ++i) {
                 const harness::Frame frame = loader.Load(i);
+                const double t0 = ThreadCpuMs();
                 const TrackResult r = tracker.Update(bench::AbiFrame(frame, seq));
+                sums.update_ms += ThreadCpuMs() - t0;
+                ++sums.updates;
                 const cv::Mat truth = bench::SuiteMask(seq, i);
                 if (!r.present || truth.empty() || cv::countNonZero(truth) == 0) continue;
                 const auto& masks = tracker.LastMasks();
