@@ -71,16 +71,24 @@ TEST(OtrTracker, FollowsAScaleChange) {
     EXPECT_NEAR(r.box.w / side, 1.0, 0.08);
 }
 
+// Starts tracker on the square at `at` and tracks it jittering by a pixel or two in place
+// for frames - 1 updates; returns the next frame index.
+int TrackAJitteringSquare(OtrTracker& tracker, cv::Size size, cv::Point2d at, int frames) {
+    Scene s = RenderSquare(size, at.x, at.y, kSide, true);
+    tracker.Init(MakeFrame(s.rgb, s.depth, 0), RgbdbenchBox{at.x, at.y, kSide, kSide});
+    int frame = 1;
+    for (; frame < frames; ++frame) {
+        s = RenderSquare(size, at.x + (frame % 3), at.y, kSide, true);
+        EXPECT_TRUE(tracker.Update(MakeFrame(s.rgb, s.depth, frame)).present) << frame;
+    }
+    return frame;
+}
+
 TEST(OtrTracker, ReportsAbsentWhileTheTargetIsReplacedByBackgroundAndRecovers) {
     OtrTracker tracker(ParametersWithTable());
     const cv::Point2d at(130, 90);
-    Scene s = RenderSquare(kSize, at.x, at.y, kSide, true);
-    tracker.Init(MakeFrame(s.rgb, s.depth, 0), RgbdbenchBox{at.x, at.y, kSide, kSide});
-    int frame = 1;
-    for (; frame < 20; ++frame) {
-        s = RenderSquare(kSize, at.x + (frame % 3), at.y, kSide, true);
-        ASSERT_TRUE(tracker.Update(MakeFrame(s.rgb, s.depth, frame)).present) << frame;
-    }
+    int frame = TrackAJitteringSquare(tracker, kSize, at, 20);
+    Scene s;
     double visible_confidence = 0;
     {
         s = RenderSquare(kSize, at.x, at.y, kSide, true);
@@ -119,13 +127,8 @@ int FramesToReacquireFarAway(const std::string& parameters, int* present_hidden,
     const cv::Size size(640, 240);
     OtrTracker tracker(parameters);
     const cv::Point2d at(40, 90), far(520, 120);
-    Scene s = RenderSquare(size, at.x, at.y, kSide, true);
-    tracker.Init(MakeFrame(s.rgb, s.depth, 0), RgbdbenchBox{at.x, at.y, kSide, kSide});
-    int frame = 1;
-    for (; frame < 15; ++frame) {
-        s = RenderSquare(size, at.x + (frame % 3), at.y, kSide, true);
-        EXPECT_TRUE(tracker.Update(MakeFrame(s.rgb, s.depth, frame)).present) << frame;
-    }
+    int frame = TrackAJitteringSquare(tracker, size, at, 15);
+    Scene s;
     *present_hidden = *present_elsewhere = 0;
     for (int k = 0; k < 12; ++k, ++frame) {
         s = RenderSquare(size, at.x, at.y, kSide, false);

@@ -20,26 +20,6 @@ Eigen::Isometry3f Path(int i) {
     return PoseAt(-0.05f + 0.002f * i, 0.01f, 0.9f, 25.0f + 2.0f * i, 20.0f);
 }
 
-RgbdbenchFrame FrameOf(const RenderedView& v, int index) {
-    RgbdbenchFrame f{};
-    f.width = v.rgb.cols;
-    f.height = v.rgb.rows;
-    f.rgb = v.rgb.data;
-    f.rgb_stride_bytes = static_cast<int64_t>(v.rgb.step);
-    f.depth = reinterpret_cast<const uint16_t*>(v.depth_mm.data);
-    f.depth_stride_bytes = static_cast<int64_t>(v.depth_mm.step);
-    const PinholeCamera c = Camera();
-    f.intrinsics = {c.fx, c.fy, c.cx, c.cy};
-    f.frame_index = index;
-    return f;
-}
-
-RgbdbenchBox BoxOf(const cv::Mat& mask) {
-    const cv::Rect r = cv::boundingRect(mask);
-    return {static_cast<double>(r.x), static_cast<double>(r.y), static_cast<double>(r.width),
-            static_cast<double>(r.height)};
-}
-
 double Diagnostic(const TrackResult& r, const std::string& name) {
     for (const auto& [key, value] : r.diagnostics)
         if (key == name) return value;

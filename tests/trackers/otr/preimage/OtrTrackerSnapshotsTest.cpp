@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 
 #include "OtrTracker.h"
 #include "RenderedObject.h"
@@ -19,26 +18,6 @@ constexpr int kFrames = 45;
 // 25 deg -> 115 deg of yaw: from the 20 cm face towards the 10 cm one and round the corner.
 Eigen::Isometry3f Turn(int i) {
     return PoseAt(-0.05f + 0.002f * i, 0.01f, 0.9f, 25.0f + 2.0f * i, 20.0f);
-}
-
-RgbdbenchFrame FrameOf(const RenderedView& v, int index) {
-    RgbdbenchFrame f{};
-    f.width = v.rgb.cols;
-    f.height = v.rgb.rows;
-    f.rgb = v.rgb.data;
-    f.rgb_stride_bytes = static_cast<int64_t>(v.rgb.step);
-    f.depth = reinterpret_cast<const uint16_t*>(v.depth_mm.data);
-    f.depth_stride_bytes = static_cast<int64_t>(v.depth_mm.step);
-    const PinholeCamera c = Camera();
-    f.intrinsics = {c.fx, c.fy, c.cx, c.cy};
-    f.frame_index = index;
-    return f;
-}
-
-RgbdbenchBox BoxOf(const cv::Mat& mask) {
-    const cv::Rect r = cv::boundingRect(mask);
-    return {static_cast<double>(r.x), static_cast<double>(r.y), static_cast<double>(r.width),
-            static_cast<double>(r.height)};
 }
 
 struct TurnRun {

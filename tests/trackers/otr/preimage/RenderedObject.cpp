@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <opencv2/imgproc.hpp>
 
 #include "harness/synth/Primitives.h"
 #include "harness/synth/Rasterizer.h"
@@ -90,6 +91,26 @@ float DistanceM(const Eigen::Isometry3f& a, const Eigen::Isometry3f& b) {
 double MaskIou(const cv::Mat& a, const cv::Mat& b) {
     const double inter = cv::countNonZero(a & b), uni = cv::countNonZero(a | b);
     return uni > 0 ? inter / uni : 0.0;
+}
+
+RgbdbenchFrame FrameOf(const RenderedView& v, int index) {
+    RgbdbenchFrame f{};
+    f.width = v.rgb.cols;
+    f.height = v.rgb.rows;
+    f.rgb = v.rgb.data;
+    f.rgb_stride_bytes = static_cast<int64_t>(v.rgb.step);
+    f.depth = reinterpret_cast<const uint16_t*>(v.depth_mm.data);
+    f.depth_stride_bytes = static_cast<int64_t>(v.depth_mm.step);
+    const PinholeCamera c = Camera();
+    f.intrinsics = {c.fx, c.fy, c.cx, c.cy};
+    f.frame_index = index;
+    return f;
+}
+
+RgbdbenchBox BoxOf(const cv::Mat& mask) {
+    const cv::Rect r = cv::boundingRect(mask);
+    return {static_cast<double>(r.x), static_cast<double>(r.y), static_cast<double>(r.width),
+            static_cast<double>(r.height)};
 }
 
 }  // namespace rgbdbench::preimage::testing

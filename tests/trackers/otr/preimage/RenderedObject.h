@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
+#include <rgbdbench/plugin_abi.h>
 
 #include "harness/synth/Mesh.h"
 #include "preimage/PinholeCamera.h"
@@ -36,5 +37,10 @@ float AngleDeg(const Eigen::Isometry3f& a, const Eigen::Isometry3f& b);
 float DistanceM(const Eigen::Isometry3f& a, const Eigen::Isometry3f& b);
 
 double MaskIou(const cv::Mat& a, const cv::Mat& b);
+
+// The view as a plugin-ABI frame with Camera()'s intrinsics (pixels borrowed from v, which must
+// outlive it), and the bounding box of a CV_8U mask: what a tracker test feeds the tracker.
+RgbdbenchFrame FrameOf(const RenderedView& v, int index);
+RgbdbenchBox BoxOf(const cv::Mat& mask);
 
 }  // namespace rgbdbench::preimage::testing
