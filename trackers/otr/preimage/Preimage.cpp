@@ -86,6 +86,7 @@ Preimage::Preimage(PreimageOptions options) : options_(std::move(options)) {}
 bool Preimage::Init(const cv::Mat& rgb, const cv::Mat& depth_mm, const PinholeCamera& camera,
                     const cv::Mat& mask, int frame_index) {
     initialised_ = false;
+    failures_ = 0;
     model_ = SurfelModel{};
     if (depth_mm.empty() || mask.empty() || cv::countNonZero(mask) == 0) return false;
     const float z = MedianMaskedDepth(depth_mm, mask, options_.depth.min_depth_m);
@@ -175,6 +176,19 @@ PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
     step.mask_usable = step.fitted && step.projection.area_px > options_.min_mask_area_px;
     if (step.mask_usable) aspect_ = step.projection.aspect;
     step.ms.projection = Lap(t);
+    failures_ = step.fitted ? 0 : failures_ + 1;
+    if (options_.restart_after_failures > 0 && failures_ >= options_.restart_after_failures &&
+        cv::countNonZero(layer) > 2 * static_cast<int>(model_.surfels.size())) {
+        SurfelModel old = model_;
+        const float aspect = aspect_;
+        step.restarted = Init(rgb, depth_mm, camera, layer, frame_index);
+        if (!step.restarted) {  // keep the old model rather than none
+            model_ = std::move(old);
+            aspect_ = aspect;
+            initialised_ = true;
+        }
+        step.surfel_count = model_.surfels.size();
+    }
     step.surfel_count = model_.surfels.size();
     return step;
 }

@@ -24,6 +24,10 @@ struct PreimageOptions {
     int crop_margin_px = 16;     // the frame is processed in the model's predicted box + this
     float max_depth_from_median_m = 0.5f;  // masked pixels farther from their median depth
                                            // are background, not target
+    // A model that has failed to fit this many frames in a row while the target's masked depth
+    // has more than twice as many pixels as the model has surfels is started again from the
+    // frame (a target first seen small and far never fits, hence never grows; ours).
+    int restart_after_failures = 10;
 };
 
 // Wall-clock milliseconds of the step's stages (for profiling; bench/OtrBench reports them).
@@ -36,6 +40,7 @@ struct PreimageStep {
     PreimageStageMs ms;
     IcpResult icp;
     bool fitted = false;     // ICP passed: the model was fused and its pose is this frame's
+    bool restarted = false;  // the model was started again from this frame (not fitted)
     bool mask_usable = false;  // fitted and the projected mask has more than min_mask_area_px
     ProjectedMask projection;  // at the model's pose after the step (image coordinates)
     FusionStats fusion;
@@ -73,6 +78,7 @@ public:
 private:
     PreimageOptions options_;
     SurfelModel model_;
+    int failures_ = 0;  // consecutive frames whose fit failed
     float aspect_ = 0;
     bool initialised_ = false;
 };

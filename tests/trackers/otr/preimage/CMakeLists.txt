@@ -7,6 +7,7 @@ add_executable(preimage_tests
   ProjectiveIcpTest.cpp
   SurfelFusionTest.cpp
   PlyExportTest.cpp
+  PreimageTest.cpp
   OtrTrackerPreimageTest.cpp
   OtrTrackerSnapshotsTest.cpp)
 target_include_directories(preimage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,57 @@
+// The per-frame step's restart rule: a model that keeps failing while the target's data has
+// outgrown it (a target first seen small and far) is started again from the frame.
+#include "preimage/Preimage.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "RenderedObject.h"
+
+namespace rgbdbench::preimage {
+namespace {
+
+using namespace testing;
+
+cv::Point2f Centroid(const cv::Mat& mask) {
+    const cv::Moments m = cv::moments(mask, true);
+    return {static_cast<float>(m.m10 / m.m00), static_cast<float>(m.m01 / m.m00)};
+}
+
+// A small far box as the model; then a large near ball as the data, frame after frame.
+int FirstRestart(Preimage& preimage, int frames) {
+    const RenderedView far_box = Render(TexturedBox(), PoseAt(0, 0, 1.6f, 30, 20));
+    EXPECT_TRUE(preimage.Init(far_box.rgb, far_box.depth_mm, Camera(), far_box.mask, 0));
+    const RenderedView ball = Render(TexturedSphere(0.12f), PoseAt(0, 0, 0.6f, 0, 0));
+    EXPECT_GT(cv::countNonZero(ball.mask), 2 * static_cast<int>(preimage.Model().surfels.size()));
+    for (int i = 1; i <= frames; ++i) {
+        const PreimageStep step = preimage.Track(ball.rgb, ball.depth_mm, Camera(), ball.mask,
+                                                 Centroid(ball.mask), i);
+        EXPECT_FALSE(step.fitted) << "frame " << i;
+        if (step.restarted) return i;
+    }
+    return -1;
+}
+
+TEST(Preimage, RestartsAfterConsecutiveFailuresWhenTheDataOutgrowsTheModel) {
+    PreimageOptions options;
+    options.restart_after_failures = 4;
+    Preimage preimage(options);
+    EXPECT_EQ(FirstRestart(preimage, 6), 4);
+    // The new model is the ball's: the next frame of it fits.
+    const RenderedView ball = Render(TexturedSphere(0.12f), PoseAt(0, 0, 0.6f, 0, 0));
+    const PreimageStep next = preimage.Track(ball.rgb, ball.depth_mm, Camera(), ball.mask,
+                                             Centroid(ball.mask), 5);
+    EXPECT_TRUE(next.fitted);
+    EXPECT_TRUE(next.mask_usable);
+}
+
+TEST(Preimage, NeverRestartsWhenTheRuleIsOff) {
+    PreimageOptions options;
+    options.restart_after_failures = 0;
+    Preimage preimage(options);
+    EXPECT_EQ(FirstRestart(preimage, 6), -1);
+}
+
+}  // namespace
+}  // namespace rgbdbench::preimage
