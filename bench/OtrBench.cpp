@@ -8,8 +8,8 @@
 //   BM_Localisation   feature FFTs + channel-weighted response + sub-pixel peak
 //   BM_Scale          DSST estimate (33 scales)
 //   BM_Segmentation   colour + depth segmentation with the MRF
-//   BM_TrackerUpdate  one whole OtrTracker::Update (OTR-VS, with the pre-image, on the
-//                     synthetic frame: flat target, so mostly the 2D part's cost)
+//   BM_TrackerUpdate  one whole OtrTracker::Update with the plugin's default parameters (the
+//                     full OTR), on the synthetic frame (a flat target)
 //   BM_PreimageStep   the pre-image step (Preimage::Track: prediction, pre-processing, ICP,
 //                     fusion, projection) per frame over a real sequence, PTB bag1 from
 //                     ${RGBDBENCH_SHARED_DATA_DIR}/ptb/bag1 (skipped without it): the masks and
