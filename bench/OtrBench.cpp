@@ -20,7 +20,6 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <opencv2/core.hpp>
@@ -28,6 +27,7 @@
 
 #include "OtrTracker.h"
 #include "SequenceFrames.h"
+#include "ThreadCpuTime.h"
 #include "harness/dataset/FrameLoader.h"
 #include "preimage/Preimage.h"
 #include "core/ColorNames.h"
@@ -211,12 +211,7 @@ const RecordedSequence* Bag1() {
     return recorded.get();
 }
 
-// This thread's CPU time: per-frame figures that other processes on the machine do not inflate.
-double ThreadCpuMs() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
-}
+using rgbdbench::bench::ThreadCpuMs;
 
 void BM_PreimageStep(benchmark::State& state) {
     const RecordedSequence* seq = Bag1();

@@ -16,7 +16,6 @@
 // every frame).
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -28,6 +27,7 @@
 
 #include "OtrTracker.h"
 #include "SequenceFrames.h"
+#include "ThreadCpuTime.h"
 #include "harness/dataset/FrameLoader.h"
 
 namespace {
@@ -52,12 +52,7 @@ double Diagnostic(const TrackResult& r, const std::string& name) {
     return 0;
 }
 
-// This thread's CPU time, ms: per-frame cost that other processes on the machine do not inflate.
-double ThreadCpuMs() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
-}
+using rgbdbench::bench::ThreadCpuMs;
 
 struct Sums {
     int frames = 0, used = 0, fitted = 0, updates = 0;
