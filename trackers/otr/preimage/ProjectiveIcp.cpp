@@ -99,6 +99,8 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
         const ModelView& view = views[static_cast<size_t>(level)];
         const int stride = level == 0 ? std::max(1, o.fine_stride_px) : 1;
         const int iterations = o.iterations[std::min(level, 2)];
+        Accumulated previous;
+        Eigen::Isometry3f before_step = inc;
         for (int it = 0; it < iterations; ++it) {
             Accumulated acc;
             const Eigen::Matrix3f R = inc.linear();
@@ -152,7 +154,14 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
                     }
                 }
             }
-            last = acc;
+            if (it > 0 && acc.inliers < o.min_inliers_kept * previous.inliers) {
+                // The last step threw most inliers away (a diverging step, e.g. the photometric
+                // term on a small, finely textured target at a coarse level): undo it, and let
+                // the next level go on from the pose before it.
+                inc = before_step;
+                break;
+            }
+            last = previous = acc;
             if (acc.photometric_pairs > 0) brightness_offset = acc.photometric_sum / acc.photometric_pairs;
             if (acc.inliers < 6) break;
             const Vector6 xi = ConstrainedStep(acc, o.degenerate_eigenvalue_ratio);
@@ -160,6 +169,7 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
                 finite = false;
                 break;
             }
+            before_step = inc;
             inc = Exp(xi) * inc;
             // Converged: later iterations would not move the pose (nor change the error).
             if (xi.head<3>().norm() < o.convergence_m && xi.tail<3>().norm() < o.convergence_rad)

@@ -29,6 +29,8 @@ struct IcpOptions {
     int fine_stride_px = 2;              // every k-th pixel (and row) at the finest level
     float convergence_m = 1e-5f;         // a level stops when a step moves less than this
     float convergence_rad = 1e-5f;       // ... and turns less than this
+    float min_inliers_kept = 0.5f;       // a step keeping fewer than this share of the inliers
+                                         // is undone and ends the level (ours)
 };
 
 struct IcpResult {
