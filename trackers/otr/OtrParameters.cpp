@@ -99,6 +99,16 @@ const ParameterTable<P>& Table() {
         {"icp_min_inliers", &P::icp_min_inliers, "fewer ICP inliers fail the fit"},
         {"icp_min_inlier_ratio", &P::icp_min_inlier_ratio,
          "inliers / associated points below fail the fit"},
+        {"icp_min_inliers_kept", &P::icp_min_inliers_kept,
+         "a step keeping fewer of the inliers is undone"},
+        {"icp_fine_stride_px", &P::icp_fine_stride_px, "pixel stride at the finest ICP level"},
+        {"icp_convergence_m", &P::icp_convergence_m, "ICP level stops below this step, m"},
+        {"icp_convergence_rad", &P::icp_convergence_rad, "... and this rotation, rad"},
+        {"icp_degenerate_eigenvalue_ratio", &P::icp_degenerate_eigenvalue_ratio,
+         "weak 6x6 directions keep the prediction; 0: plain LDLT"},
+        {"surfel_max_splat_px", &P::surfel_max_splat_px, "largest rendered surfel radius, px"},
+        {"preimage_restart_after_failures", &P::preimage_restart_after_failures,
+         "failed fits in a row before an outgrown model restarts (0: never)"},
         {"fusion_search_radius_px", &P::fusion_search_radius_px, "fusion match search radius, px"},
         {"fusion_max_depth_delta_m", &P::fusion_max_depth_delta_m, "fusion match |dz|, m"},
         {"fusion_max_normal_angle_deg", &P::fusion_max_normal_angle_deg,
@@ -194,6 +204,16 @@ OtrParameters ParseOtrParameters(const std::string& json) {
     t.Require(p.icp_error_threshold > 0, "icp_error_threshold", "> 0");
     t.Require(p.icp_min_inliers >= 6, "icp_min_inliers", ">= 6 (a pose has 6 unknowns)");
     rate(p.icp_min_inlier_ratio, "icp_min_inlier_ratio");
+    rate(p.icp_min_inliers_kept, "icp_min_inliers_kept");
+    t.Require(p.icp_fine_stride_px >= 1 && p.icp_fine_stride_px <= 8, "icp_fine_stride_px",
+              "in [1, 8]");
+    t.Require(p.icp_convergence_m >= 0, "icp_convergence_m", ">= 0");
+    t.Require(p.icp_convergence_rad >= 0, "icp_convergence_rad", ">= 0");
+    t.Require(p.icp_degenerate_eigenvalue_ratio >= 0 && p.icp_degenerate_eigenvalue_ratio < 1,
+              "icp_degenerate_eigenvalue_ratio", "in [0, 1)");
+    t.Require(p.surfel_max_splat_px >= 0 && p.surfel_max_splat_px <= 8, "surfel_max_splat_px",
+              "in [0, 8]");
+    t.Require(p.preimage_restart_after_failures >= 0, "preimage_restart_after_failures", ">= 0");
     t.Require(p.fusion_search_radius_px >= 0, "fusion_search_radius_px", ">= 0");
     t.Require(p.fusion_max_depth_delta_m > 0, "fusion_max_depth_delta_m", "> 0");
     t.Require(p.fusion_max_normal_angle_deg > 0 && p.fusion_max_normal_angle_deg <= 180,

@@ -128,6 +128,15 @@ struct OtrParameters {
     float icp_error_threshold = 5e-4f;    // tau_ICP on Co-Fusion's sqrt(sum r^2) / N
     int icp_min_inliers = 50;             // ours: fewer inliers fail the fit
     float icp_min_inlier_ratio = 0.5f;    // ours: inliers / associated points below fail it
+    float icp_min_inliers_kept = 0.5f;    // ours: a step keeping fewer of the inliers is undone
+    int icp_fine_stride_px = 2;           // ours: every k-th pixel and row at the finest level
+    float icp_convergence_m = 1e-5f;      // a level stops when a step moves less than this ...
+    float icp_convergence_rad = 1e-5f;    // ... and turns less than this
+    // ours: 6x6 directions weaker than this times the strongest keep the prediction; 0 = LDLT
+    float icp_degenerate_eigenvalue_ratio = 0.0f;
+    int surfel_max_splat_px = 2;          // a rendered surfel covers up to this many pixels
+    // ours: a model failing this many fits in a row while the data has outgrown it restarts
+    int preimage_restart_after_failures = 10;
     // Fusion of the aligned frame.
     int fusion_search_radius_px = 1;
     float fusion_max_depth_delta_m = 0.05f;

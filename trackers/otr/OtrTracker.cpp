@@ -83,6 +83,14 @@ preimage::PreimageOptions MakePreimageOptions(const OtrParameters& p) {
     o.icp.min_inliers = p.icp_min_inliers;
     o.icp.min_inlier_ratio = p.icp_min_inlier_ratio;
     o.icp.min_confidence = p.surfel_stable_confidence;
+    o.icp.min_inliers_kept = p.icp_min_inliers_kept;
+    o.icp.fine_stride_px = p.icp_fine_stride_px;
+    o.icp.convergence_m = p.icp_convergence_m;
+    o.icp.convergence_rad = p.icp_convergence_rad;
+    o.icp.degenerate_eigenvalue_ratio = p.icp_degenerate_eigenvalue_ratio;
+    o.icp.max_splat_px = p.surfel_max_splat_px;
+    o.fusion.max_splat_px = p.surfel_max_splat_px;
+    o.restart_after_failures = p.preimage_restart_after_failures;
     o.fusion.search_radius_px = p.fusion_search_radius_px;
     o.fusion.max_depth_delta_m = p.fusion_max_depth_delta_m;
     o.fusion.max_normal_angle_deg = p.fusion_max_normal_angle_deg;

@@ -1,5 +1,6 @@
 // The plugin's parameters: defaults round-trip, unknown keys and bad values name the key.
 #include "OtrParameters.h"
+#include "preimage/Preimage.h"
 
 #include <gtest/gtest.h>
 
@@ -51,8 +52,26 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_EQ(p.presence_history_frames, 30);
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
-    EXPECT_EQ(defaults.size(), 83u);
+    EXPECT_EQ(defaults.size(), 90u);
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
+}
+
+// The pre-image's own option structs have defaults too (its tests use them); the plugin's must be
+// the same numbers, so that the JSON face and the library never drift apart.
+TEST(OtrParameters, PreimageDefaultsAreThePreimageLibrarys) {
+    const OtrParameters p;
+    const preimage::PreimageOptions o;
+    EXPECT_FLOAT_EQ(p.icp_min_inliers_kept, o.icp.min_inliers_kept);
+    EXPECT_EQ(p.icp_fine_stride_px, o.icp.fine_stride_px);
+    EXPECT_FLOAT_EQ(p.icp_convergence_m, o.icp.convergence_m);
+    EXPECT_FLOAT_EQ(p.icp_convergence_rad, o.icp.convergence_rad);
+    EXPECT_DOUBLE_EQ(p.icp_degenerate_eigenvalue_ratio, o.icp.degenerate_eigenvalue_ratio);
+    EXPECT_EQ(p.surfel_max_splat_px, o.icp.max_splat_px);
+    EXPECT_EQ(p.surfel_max_splat_px, o.fusion.max_splat_px);
+    EXPECT_EQ(p.preimage_restart_after_failures, o.restart_after_failures);
+    EXPECT_FLOAT_EQ(p.icp_max_distance_m, o.icp.max_distance_m);
+    EXPECT_FLOAT_EQ(p.icp_error_threshold, o.icp.error_threshold);
+    EXPECT_EQ(p.icp_min_inliers, o.icp.min_inliers);
 }
 
 TEST(OtrParameters, OverridesKeepTheOtherDefaults) {
