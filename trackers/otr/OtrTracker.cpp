@@ -140,24 +140,6 @@ void CheckFrame(const RgbdbenchFrame& f) {
         throw std::invalid_argument("otr: frame without colour or smaller than 8x8");
 }
 
-// The inverse of ExtractPatch for a CV_8U mask of the patch: its pixels where the patch came
-// from, in an image of the given size (zero elsewhere).
-cv::Mat PatchMaskToImage(const cv::Mat& patch_mask, cv::Point2f centre, cv::Size2f region,
-                         cv::Size image) {
-    cv::Mat out = cv::Mat::zeros(image, CV_8U);
-    const int w = std::max(1, static_cast<int>(std::lround(region.width)));
-    const int h = std::max(1, static_cast<int>(std::lround(region.height)));
-    const int x0 = static_cast<int>(std::floor(centre.x - w / 2.0f + 0.5f));
-    const int y0 = static_cast<int>(std::floor(centre.y - h / 2.0f + 0.5f));
-    const cv::Rect wanted(x0, y0, w, h);
-    const cv::Rect inside = wanted & cv::Rect(0, 0, image.width, image.height);
-    if (inside.area() == 0) return out;
-    cv::Mat full;
-    cv::resize(patch_mask, full, wanted.size(), 0, 0, cv::INTER_NEAREST);
-    full(inside - wanted.tl()).copyTo(out(inside));
-    return out;
-}
-
 }  // namespace
 
 OtrTracker::OtrTracker(const std::string& parameters_json)

@@ -3,6 +3,7 @@
 # skips without it.
 add_executable(otr_tests
   SyntheticImages.cpp
+  PatchTest.cpp
   FhogTest.cpp
   ColorNamesTest.cpp
   CorrelationFilterTest.cpp

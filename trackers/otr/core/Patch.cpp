@@ -7,15 +7,32 @@
 
 namespace rgbdbench::otr {
 
-cv::Mat ExtractPatch(const cv::Mat& image, cv::Point2f centre, cv::Size2f region,
-                     cv::Size out_size, PatchBorder border) {
-    if (image.empty() || out_size.width < 1 || out_size.height < 1)
-        throw std::invalid_argument("ExtractPatch: empty image or output size");
+cv::Rect PatchRect(cv::Point2f centre, cv::Size2f region) {
     const int w = std::max(1, static_cast<int>(std::lround(region.width)));
     const int h = std::max(1, static_cast<int>(std::lround(region.height)));
     const int x0 = static_cast<int>(std::floor(centre.x - w / 2.0f + 0.5f));
     const int y0 = static_cast<int>(std::floor(centre.y - h / 2.0f + 0.5f));
-    const cv::Rect wanted(x0, y0, w, h);
+    return cv::Rect(x0, y0, w, h);
+}
+
+cv::Mat PatchMaskToImage(const cv::Mat& patch_mask, cv::Point2f centre, cv::Size2f region,
+                         cv::Size image) {
+    cv::Mat out = cv::Mat::zeros(image, CV_8U);
+    const cv::Rect wanted = PatchRect(centre, region);
+    const cv::Rect inside = wanted & cv::Rect(0, 0, image.width, image.height);
+    if (inside.area() == 0) return out;
+    cv::Mat full;
+    cv::resize(patch_mask, full, wanted.size(), 0, 0, cv::INTER_NEAREST);
+    full(inside - wanted.tl()).copyTo(out(inside));
+    return out;
+}
+
+cv::Mat ExtractPatch(const cv::Mat& image, cv::Point2f centre, cv::Size2f region,
+                     cv::Size out_size, PatchBorder border) {
+    if (image.empty() || out_size.width < 1 || out_size.height < 1)
+        throw std::invalid_argument("ExtractPatch: empty image or output size");
+    const cv::Rect wanted = PatchRect(centre, region);
+    const int x0 = wanted.x, y0 = wanted.y, w = wanted.width, h = wanted.height;
     const cv::Rect inside = wanted & cv::Rect(0, 0, image.cols, image.rows);
     cv::Mat cut;
     const int interp = border == PatchBorder::kZero ? cv::INTER_NEAREST : cv::INTER_LINEAR;

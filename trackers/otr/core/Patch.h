@@ -17,4 +17,13 @@ enum class PatchBorder {
 cv::Mat ExtractPatch(const cv::Mat& image, cv::Point2f centre_px, cv::Size2f region_px,
                      cv::Size out_size, PatchBorder border = PatchBorder::kReplicate);
 
+// The image rectangle (integer pixels, possibly partly outside the image) ExtractPatch cuts for
+// centre_px and region_px.
+cv::Rect PatchRect(cv::Point2f centre_px, cv::Size2f region_px);
+
+// The inverse of ExtractPatch for a CV_8U mask of a patch: the mask resized (nearest) back onto
+// its rectangle in an image of image_size, zero elsewhere.
+cv::Mat PatchMaskToImage(const cv::Mat& patch_mask, cv::Point2f centre_px, cv::Size2f region_px,
+                         cv::Size image_size);
+
 }  // namespace rgbdbench::otr
