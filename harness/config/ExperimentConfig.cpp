@@ -228,8 +228,8 @@ ExperimentConfig ParseExperimentConfig(const json& document, const fs::path& sou
         try {
             PublishedReference reference = ParsePublishedReference(published[i]);
             reference.file = Resolve(base, reference.file.string());
-            if (!fs::is_regular_file(reference.file))
-                throw Error(reference.file.string() + " does not exist");
+            // Read now, so that a misspelt table id stops the run before its jobs, not after.
+            ReadPublishedTable(reference);
             config.published.push_back(reference.file.string() + "#" + reference.table);
         } catch (const Error& e) {
             throw Error(where + ": " + path + ": " + e.what());

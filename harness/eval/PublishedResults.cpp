@@ -1,12 +1,12 @@
 #include "harness/eval/PublishedResults.h"
 
 #include <algorithm>
-#include <cmath>
 #include <set>
 
 #include "harness/common/Error.h"
 #include "harness/common/JsonFile.h"
 #include "harness/config/JsonReader.h"
+#include "harness/report/Table.h"
 
 namespace rgbdbench::harness {
 
@@ -177,7 +177,7 @@ void AddPublishedTable(ExperimentEvaluation& experiment, const PublishedTable& t
         profile->variants.push_back(std::move(variant));
     }
     if (experiment.categories.empty()) experiment.categories = table.categories;
-    experiment.notes.push_back(std::string("Rows marked \xE2\x80\xA0 in the '") + table.profile +
+    experiment.notes.push_back(std::string("Rows marked ") + kPublishedMarker + " in the '" + table.profile +
                                "' tables: published table " + what + ", computed on " + table.data +
                                ". Their ranks are recomputed over the rows shown.");
 }

@@ -10,6 +10,7 @@
 
 #include "TestData.h"
 #include "harness/common/Error.h"
+#include "harness/config/ExperimentConfig.h"
 #include "harness/eval/EvaluateRun.h"
 #include "harness/eval/PublishedResults.h"
 #include "harness/report/TableBuilders.h"
@@ -120,6 +121,26 @@ TEST(PublishedResults, ReferencesAndBadFilesNameWhatIsWrong) {
     EXPECT_NE(ErrorOf(R"({"format": "v0", "source": "s", "tables": []})")
                   .find("format: 'v0' is not 'rgbdbench-published/1'"),
               std::string::npos);
+}
+
+// A config naming a table that is not there fails when it is read, before any job runs.
+TEST(PublishedResults, ConfigReferencesAreCheckedWhenTheConfigIsRead) {
+    auto error_of = [](const std::string& reference) {
+        try {
+            ParseExperimentConfig(nlohmann::json::parse(R"({"name": "t", "datasets": [{"path": "d"}],
+                "trackers": [{"plugin": "p", "type": "t"}], "published": [")" + reference + R"("]})"),
+                                  fs::path(RGBDBENCH_CONFIGS_DIR) / "x.json");
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    EXPECT_EQ(error_of("published/otr_cvpr2019.json#ptb_table1"), "");
+    EXPECT_NE(error_of("published/otr_cvpr2019.json#ptb_tabel1").find("published[0]: "), std::string::npos);
+    EXPECT_NE(error_of("published/otr_cvpr2019.json#ptb_tabel1").find("no table 'ptb_tabel1'"),
+              std::string::npos);
+    EXPECT_NE(error_of("published/nope.json#t").find("cannot open"), std::string::npos)
+        << error_of("published/nope.json#t");
 }
 
 // The released STC results scored here, with the paper's Table 2 beside them: the two OTR rows
