@@ -1,6 +1,6 @@
 # The "otr" plugin (build/plugins/librgbdbench_otr.so) and the libraries it is made of:
 #   rgbdbench_dcf  (core/) reusable CSR-DCF components: fHOG, colour names, features, ADMM
-#                  filter learning, DSST scale, colour+depth segmentation, presence test,
+#                  filter learning, DSST scale, colour+depth segmentation, presence test, occluder cue,
 #                  view-specific snapshots and re-detection;
 #   rgbdbench_preimage (preimage/) the 3D pre-image: surfel model of the target, depth
 #                  pre-processing, projective ICP, fusion, projection to a mask, PLY export;
@@ -14,6 +14,7 @@ add_library(rgbdbench_dcf STATIC
   core/ScaleEstimator.cpp
   core/Segmentation.cpp
   core/PresenceTest.cpp
+  core/OccluderCue.cpp
   core/ViewSnapshots.cpp
   core/Redetector.cpp)
 target_include_directories(rgbdbench_dcf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

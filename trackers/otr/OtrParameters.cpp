@@ -63,6 +63,21 @@ const ParameterTable<P>& Table() {
          "mask/box below: area cue"},
         {"presence_lost_needs_both_cues", &P::presence_lost_needs_both_cues,
          "lost only when both cues fire"},
+        {"freeze_learning_on_area_cue", &P::freeze_learning_on_area_cue,
+         "no model update while the area cue fires"},
+        {"freeze_learning_on_response_cue", &P::freeze_learning_on_response_cue,
+         "no model update while the response cue fires (ours)"},
+        {"use_occluder_cue", &P::use_occluder_cue, "depth cue: something in front (ours)"},
+        {"occluder_margin_mm", &P::occluder_margin_mm,
+         "nearer than the target by this: in front of it, mm"},
+        {"occluder_margin_growth_mm", &P::occluder_margin_growth_mm,
+         "margin growth per frame without a refresh, mm"},
+        {"occluder_reference_fraction", &P::occluder_reference_fraction,
+         "reference depth from the box's centre, this side fraction"},
+        {"occluder_ratio_threshold", &P::occluder_ratio_threshold,
+         "box fraction in front above it: covered, no learning"},
+        {"occluder_hidden_ratio", &P::occluder_hidden_ratio,
+         "box fraction in front above it: target hidden"},
         {"snapshot_aspect_threshold", &P::snapshot_aspect_threshold,
          "tau_rho: aspect change that stores a snapshot"},
         {"snapshot_evaluation_interval_frames", &P::snapshot_evaluation_interval_frames,
@@ -73,7 +88,7 @@ const ParameterTable<P>& Table() {
         {"redetection_max_factor", &P::redetection_max_factor,
          "largest search region factor (view_specific false)"},
         {"redetection_needs_both_cues", &P::redetection_needs_both_cues,
-         "re-acquire only when both presence cues pass (view_specific)"},
+         "re-acquire only when both presence cues pass"},
         {"preimage_bilateral_sigma_space_px", &P::preimage_bilateral_sigma_space_px,
          "depth bilateral spatial sigma, px"},
         {"preimage_bilateral_sigma_depth_m", &P::preimage_bilateral_sigma_depth_m,
@@ -176,6 +191,14 @@ OtrParameters ParseOtrParameters(const std::string& json) {
     t.Require(p.presence_history_frames >= 1, "presence_history_frames", ">= 1");
     t.Require(p.presence_ratio_threshold >= 0, "presence_ratio_threshold", ">= 0");
     t.Require(p.presence_area_ratio_threshold >= 0, "presence_area_ratio_threshold", ">= 0");
+    t.Require(p.occluder_margin_mm >= 0, "occluder_margin_mm", ">= 0");
+    t.Require(p.occluder_margin_growth_mm >= 0, "occluder_margin_growth_mm", ">= 0");
+    t.Require(p.occluder_hidden_ratio >= 0 && p.occluder_hidden_ratio <= 1,
+              "occluder_hidden_ratio", "in [0, 1]");
+    t.Require(p.occluder_reference_fraction > 0 && p.occluder_reference_fraction <= 1,
+              "occluder_reference_fraction", "in (0, 1]");
+    t.Require(p.occluder_ratio_threshold >= 0 && p.occluder_ratio_threshold <= 1,
+              "occluder_ratio_threshold", "in [0, 1]");
     t.Require(p.redetection_growth >= 1, "redetection_growth", ">= 1");
     t.Require(p.redetection_max_factor >= 1, "redetection_max_factor", ">= 1");
     t.Require(p.preimage || !p.view_specific, "view_specific",

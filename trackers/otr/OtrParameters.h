@@ -80,6 +80,29 @@ struct OtrParameters {
     // true: lost only when both cues fire (ALGORITHM.md: "q_t < 0.67 and the mask-area cue
     // fires"); false: lost when either fires (the paper's "present only if it passes both").
     bool presence_lost_needs_both_cues = true;
+    // While the target is judged present but a cue fires, the frame is reported and the
+    // filter, its channel weights, the scale model and the snapshots are not learnt from it.
+    // The area cue: the reference implementation's rule (its tracker_update_flag; unlike the
+    // reference, the depth histogram is still learnt, else a target approaching faster than
+    // the histogram follows never regains its mask). The response cue (ours): the colour and
+    // depth histograms pause too; off by default, see docs/configs.md for its effect.
+    bool freeze_learning_on_area_cue = true;
+    bool freeze_learning_on_response_cue = false;
+    // The occluder cue (ours, core/OccluderCue.h): the fraction of the box nearer than the
+    // target's reference depth by occluder_margin_mm, the margin grown by
+    // occluder_margin_growth_mm per frame without a refresh. The reference is the median depth
+    // of the segmented target in the box (else of the box's central
+    // occluder_reference_fraction), refreshed on frames where the target is present and no
+    // cue fires. Above occluder_ratio_threshold the box is covered: nothing is learnt from the
+    // frame (filter, scale, snapshots, colour and depth histograms). Above
+    // occluder_hidden_ratio the target is hidden: reported absent, and not found again there.
+    // 1 turns hiding off; use_occluder_cue false the whole cue.
+    bool use_occluder_cue = true;
+    float occluder_margin_mm = 200.0f;
+    float occluder_margin_growth_mm = 30.0f;
+    float occluder_reference_fraction = 0.5f;
+    float occluder_ratio_threshold = 0.3f;
+    float occluder_hidden_ratio = 0.5f;
 
     // View-specific snapshots (view_specific only).
     float snapshot_aspect_threshold = 0.20f;      // tau_rho: |rho_0 - rho_t| above it stores one
@@ -96,17 +119,16 @@ struct OtrParameters {
     //   view_specific: the candidates are the current filter and every snapshot; the region is
     //     clipped to the image and has no other bound (the image bounds its cost); the scale
     //     follows from depth, s = D_0 / D_t; the best filter is correlated once more, windowed,
-    //     at that scale; the target is found again only when both presence cues pass (with
-    //     redetection_needs_both_cues), and the filter that found it becomes the current one.
+    //     at that scale; and the filter that found the target becomes the current one.
     //   otherwise: the current filter only, over the square region of at most
     //     redetection_max_factor template regions (beyond the image: replicated border), at the
-    //     last scale, with the tracking presence rule.
+    //     last scale.
     float redetection_growth = 1.07f;
     float redetection_max_factor = 2.0f;  // not in ALGORITHM.md: our cap (view_specific false)
-    // view_specific only. true: a lost target is found again only when both cues pass, the
-    // paper's "present only if it passes both tests" (a region of the whole image holds many
-    // background patches that fill the box on the area cue alone); false: by the tracking
-    // rule, presence_lost_needs_both_cues.
+    // A lost target is found again only when the response cue passes (the reference
+    // implementation's occlusion recovery); true: and the area cue too, the paper's "present
+    // only if it passes both tests". The area cue alone never re-acquires: a search region
+    // holds many background patches whose colour and depth fill the box.
     bool redetection_needs_both_cues = true;
 
     // Pre-image (ALGORITHM.md section 4). Depth pre-processing of the target's crop.

@@ -57,12 +57,22 @@ SegmentationOptions MakeSegmentationOptions(const OtrParameters& p) {
     return o;
 }
 
+OccluderOptions MakeOccluderOptions(const OtrParameters& p) {
+    OccluderOptions o;
+    o.margin_mm = p.occluder_margin_mm;
+    o.margin_growth_mm = p.occluder_margin_growth_mm;
+    o.reference_fraction = p.occluder_reference_fraction;
+    o.min_depth_mm = p.depth_min_mm;
+    return o;
+}
+
 PresenceOptions MakePresenceOptions(const OtrParameters& p) {
     PresenceOptions o;
     o.history_frames = p.presence_history_frames;
     o.ratio_threshold = p.presence_ratio_threshold;
     o.area_ratio_threshold = p.presence_area_ratio_threshold;
     o.lost_needs_both_cues = p.presence_lost_needs_both_cues;
+    o.recovery_needs_both_cues = p.redetection_needs_both_cues;
     return o;
 }
 
@@ -150,6 +160,7 @@ OtrTracker::OtrTracker(const OtrParameters& p)
       scale_estimator_(MakeScaleOptions(p)),
       segmenter_(MakeSegmentationOptions(p)),
       presence_(MakePresenceOptions(p)),
+      occluder_(MakeOccluderOptions(p)),
       snapshots_(MakeSnapshotOptions(p)),
       redetector_(MakeRedetectionOptions(p)) {
     if (p.use_color_names) {
@@ -298,6 +309,9 @@ void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
     scale_estimator_ = ScaleEstimator(MakeScaleOptions(params_));
     scale_estimator_.Init(rgb, centre_, base_size_, scale_);
     presence_ = PresenceTest(MakePresenceOptions(params_));
+    occluder_ = OccluderCue(MakeOccluderOptions(params_));
+    occluder_.Reset(depth, cv::Rect2f(static_cast<float>(box.x), static_cast<float>(box.y),
+                                      base_size_.width, base_size_.height));
     lost_frames_ = 0;
 
     // The pre-image starts from the segmentation inside the initial box.
@@ -419,22 +433,29 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     const Patch here = Cut(rgb, depth, centre, scale);
     const SegmentationResult seg = segmenter_.Segment(here.rgb, here.depth, here.box);
 
+    // The occluder cue, at the box reported (or re-detected) this frame.
+    const cv::Size2f size(base_size_.width * scale, base_size_.height * scale);
+    const cv::Rect2f box(centre.x - size.width / 2, centre.y - size.height / 2, size.width,
+                         size.height);
+    const float occluder = params_.use_occluder_cue ? occluder_.Measure(depth, box) : 0.0f;
+    const bool covered = occluder > params_.occluder_ratio_threshold;
+    const bool hidden = occluder > params_.occluder_hidden_ratio;
     PresenceDecision decision;
-    if (params_.use_presence_test) {
-        if (redetecting && params_.view_specific && params_.redetection_needs_both_cues) {
-            // A lost target is found again only when both cues pass (the paper's "passes both
-            // tests"), whatever presence_lost_needs_both_cues says for a tracked one: on the
-            // area cue alone any background patch whose colour and depth fill the box would
-            // do, and the re-detection region holds many.
-            const float mean = presence_.HistoryMean();
-            decision.q = mean > 0 ? peak.value / mean : 1.0f;
-            decision.present = decision.q >= params_.presence_ratio_threshold &&
-                               seg.box_area_ratio >= params_.presence_area_ratio_threshold;
-            if (decision.present) decision = presence_.Decide(peak.value, seg.box_area_ratio);
-        } else {
-            decision = presence_.Decide(peak.value, seg.box_area_ratio);
-        }
-    }
+    if (params_.use_presence_test)
+        decision = redetecting ? presence_.DecideRecovery(peak.value, seg.box_area_ratio, hidden)
+                               : presence_.Decide(peak.value, seg.box_area_ratio, hidden);
+    // Present but doubtful: report the target, and learn the filter (and scale, snapshots)
+    // from this frame only when no cue fires; the segmentation's histograms are not learnt
+    // while something is in front (they would learn the occluder).
+    const bool doubtful = params_.freeze_learning_on_response_cue && decision.response_cue;
+    const bool frozen = doubtful || covered ||
+                        (params_.freeze_learning_on_area_cue && decision.area_cue);
+    // The target's depth is taken again only where it is seen, segmented and responds like
+    // itself, with nothing in front.
+    occluder_.Advance(here.depth, here.box,
+                      decision.present && !covered && !decision.response_cue &&
+                          !decision.area_cue,
+                      seg.mask);
     TrackResult result;
     preimage::PreimageStep pstep;
     preimage_state_.passed = preimage_state_.mask_used = false;
@@ -474,11 +495,13 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
             }
             last_masks_.used_preimage = !projected.empty();
         }
-        Learn(here, &seg, false, projected);
-        redetector_.Forget();  // the current filter changed (and maybe the snapshots)
-        if (params_.view_specific) OfferSnapshot(pstep);
-        segmenter_.Update(here.rgb, here.depth, here.box);
-        scale_estimator_.Update(rgb, centre_, scale_);
+        redetector_.Forget();  // the current filter may change (and the snapshots)
+        if (!frozen) {
+            Learn(here, &seg, false, projected);
+            if (params_.view_specific) OfferSnapshot(pstep);
+            scale_estimator_.Update(rgb, centre_, scale_);
+        }
+        if (!doubtful && !covered) segmenter_.Update(here.rgb, here.depth, here.box);
         result = TrackResult::At(CurrentBox(), decision.q);
     } else {
         ++lost_frames_;
@@ -487,7 +510,9 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     result.diagnostics = {{"peak_response", peak.value},
                           {"q_t", decision.q},
                           {"mask_area_ratio", seg.box_area_ratio},
-                          {"scale", scale}};
+                          {"occluder_ratio", occluder},
+                          {"scale", scale},
+                          {"learning", decision.present && !frozen ? 1.0 : 0.0}};
     if (params_.preimage) {
         // NaN (stored as null) where the pre-image did not run this frame.
         const bool ran = pstep.icp.inliers > 0;

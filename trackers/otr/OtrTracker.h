@@ -27,6 +27,7 @@
 #include "core/CorrelationFilter.h"
 #include "core/Features.h"
 #include "core/FilterModel.h"
+#include "core/OccluderCue.h"
 #include "core/PresenceTest.h"
 #include "core/Redetector.h"
 #include "core/ScaleEstimator.h"
@@ -118,6 +119,7 @@ private:
     ScaleEstimator scale_estimator_;
     ColourDepthSegmenter segmenter_;
     PresenceTest presence_;
+    OccluderCue occluder_;
     ViewSnapshots snapshots_;  // empty without view_specific
     Redetector redetector_;
     std::optional<float> initial_depth_mm_;  // D_0: median depth in the initial box

@@ -1,5 +1,6 @@
 // The plugin's parameters: defaults round-trip, unknown keys and bad values name the key.
 #include "OtrParameters.h"
+#include "core/OccluderCue.h"
 #include "preimage/Preimage.h"
 
 #include <gtest/gtest.h>
@@ -50,9 +51,15 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_FLOAT_EQ(p.presence_ratio_threshold, 0.67f);
     EXPECT_FLOAT_EQ(p.presence_area_ratio_threshold, 0.11f);
     EXPECT_EQ(p.presence_history_frames, 30);
+    EXPECT_TRUE(p.presence_lost_needs_both_cues);
+    EXPECT_TRUE(p.freeze_learning_on_area_cue);  // the reference implementation's update flag
+    // Ours, and the segmenter's own default.
+    EXPECT_FLOAT_EQ(p.occluder_margin_mm, OccluderOptions{}.margin_mm);
+    EXPECT_FLOAT_EQ(p.occluder_margin_growth_mm, OccluderOptions{}.margin_growth_mm);
+    EXPECT_FLOAT_EQ(p.occluder_reference_fraction, OccluderOptions{}.reference_fraction);
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
-    EXPECT_EQ(defaults.size(), 90u);
+    EXPECT_EQ(defaults.size(), 98u);
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 

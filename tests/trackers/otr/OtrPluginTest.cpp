@@ -52,12 +52,12 @@ TEST(OtrPlugin, TracksAMovingSquareThroughTheAbi) {
         EXPECT_NEAR(r.box.x + r.box.w / 2, at(i).x + 20, 4.0) << "frame " << i;
         EXPECT_NEAR(r.box.y + r.box.h / 2, at(i).y + 20, 4.0) << "frame " << i;
     }
-    // 4 of the 2D tracker, 7 of the pre-image, 2 of the snapshots (within the ABI's 16).
-    ASSERT_EQ(r.diagnostic_count, 13);
+    // 6 of the 2D tracker, 7 of the pre-image, 2 of the snapshots (within the ABI's 16).
+    ASSERT_EQ(r.diagnostic_count, 15);
     EXPECT_STREQ(r.diagnostic_names[1], "q_t");
-    EXPECT_STREQ(r.diagnostic_names[11], "snapshot_count");
-    EXPECT_STREQ(r.diagnostic_names[12], "redetecting");
-    EXPECT_EQ(r.diagnostic_values[12], 0.0);
+    EXPECT_STREQ(r.diagnostic_names[13], "snapshot_count");
+    EXPECT_STREQ(r.diagnostic_names[14], "redetecting");
+    EXPECT_EQ(r.diagnostic_values[14], 0.0);
     plugin->destroy(tracker);
 }
 

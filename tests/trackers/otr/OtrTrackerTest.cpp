@@ -43,11 +43,12 @@ TEST(OtrTracker, TracksAMovingSquare) {
         s = RenderSquare(kSize, Path(i).x, Path(i).y, kSide, true);
         const TrackResult r = tracker.Update(MakeFrame(s.rgb, s.depth, i));
         ASSERT_TRUE(r.present) << "frame " << i;
-        // 4 of the 2D tracker, 7 of the pre-image, 2 of the snapshots.
-        ASSERT_EQ(r.diagnostics.size(), 13u);
+        // 6 of the 2D tracker, 7 of the pre-image, 2 of the snapshots.
+        ASSERT_EQ(r.diagnostics.size(), 15u);
         EXPECT_EQ(r.diagnostics[0].first, "peak_response");
-        EXPECT_EQ(r.diagnostics[11].first, "snapshot_count");
-        EXPECT_EQ(r.diagnostics[12].first, "redetecting");
+        EXPECT_EQ(r.diagnostics[5].first, "learning");
+        EXPECT_EQ(r.diagnostics[13].first, "snapshot_count");
+        EXPECT_EQ(r.diagnostics[14].first, "redetecting");
         min_iou = std::min(min_iou, Iou(r.box, RgbdbenchBox{Path(i).x, Path(i).y, kSide, kSide}));
     }
     EXPECT_GT(min_iou, 0.7);
@@ -163,6 +164,58 @@ TEST(OtrTracker, ViewSpecificReDetectionReachesATargetFarFromWhereItWasLost) {
     EXPECT_EQ(FramesToReacquireFarAway(WithKey(ParametersWithTable(), "\"view_specific\": false"),
                                        &hidden, &elsewhere),
               -1);
+}
+
+// A twin of the target (same colours, its own print, same size) at 700 mm passes in front of
+// the target at 1200 mm from left to right and goes on. Returns the IoU with the target after
+// the twin has gone; counts the frames reported present on something else than the target
+// (IoU < 0.5) while the twin passed, the frames reported absent, and those that learned while
+// the twin covered more than a third of the box.
+struct TwinPass {
+    double final_iou = 0;
+    int present_elsewhere = 0, absent = 0, learned_while_covered = 0;
+};
+TwinPass PassATwinInFront(const std::string& parameters) {
+    OtrTracker tracker(parameters);
+    const cv::Point2d at(130, 90);
+    const RgbdbenchBox truth{at.x, at.y, kSide, kSide};
+    int frame = TrackAJitteringSquare(tracker, kSize, at, 25);
+    TwinPass out;
+    TrackResult r;
+    for (double x = 40; x <= 280; x += 8, ++frame) {
+        Scene s = RenderSquare(kSize, at.x, at.y, kSide, true);
+        PaintSquare(s, x, at.y + 4, kSide, 700, 6);
+        r = tracker.Update(MakeFrame(s.rgb, s.depth, frame));
+        double learning = -1;
+        for (const auto& [name, value] : r.diagnostics)
+            if (name == "learning") learning = value;
+        EXPECT_GE(learning, 0) << "no 'learning' diagnostic";
+        const double covered = std::max(0.0, kSide - std::abs(x - at.x)) / kSide;
+        if (covered > 1.0 / 3 && learning > 0) ++out.learned_while_covered;
+        if (!r.present) ++out.absent;
+        else if (Iou(r.box, truth) < 0.5) ++out.present_elsewhere;
+    }
+    for (int k = 0; k < 5; ++k, ++frame) {
+        const Scene s = RenderSquare(kSize, at.x, at.y, kSide, true);
+        r = tracker.Update(MakeFrame(s.rgb, s.depth, frame));
+    }
+    out.final_iou = r.present ? Iou(r.box, truth) : 0.0;
+    return out;
+}
+
+TEST(OtrTracker, ATwinPassingInFrontHidesTheTargetAndIsNotFollowed) {
+    const std::string three_d_vs = WithKey(ParametersWithTable(),
+                                           "\"preimage\": false, \"view_specific\": false");
+    const TwinPass with_depth = PassATwinInFront(three_d_vs);
+    EXPECT_EQ(with_depth.learned_while_covered, 0);
+    EXPECT_GE(with_depth.absent, 3) << "the target was hidden";
+    EXPECT_EQ(with_depth.present_elsewhere, 0);
+    EXPECT_GT(with_depth.final_iou, 0.7);
+    // Without the occluder cue the tracker takes the twin for the target and follows it.
+    const TwinPass without = PassATwinInFront(WithKey(
+        three_d_vs, "\"use_occluder_cue\": false"));
+    EXPECT_GT(without.present_elsewhere, 10);
+    EXPECT_LT(without.final_iou, 0.3);
 }
 
 TEST(OtrTracker, WorksWithoutDepth) {

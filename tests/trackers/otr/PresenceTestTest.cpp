@@ -38,6 +38,48 @@ TEST(PresenceTest, EitherCueAloneMeansLostUnlessBothAreRequired) {
     EXPECT_FALSE(lenient.Decide(0.5f, 0.05f).present);
 }
 
+TEST(PresenceTest, ReportsWhichCueFired) {
+    PresenceTest test;
+    for (int i = 0; i < 5; ++i) test.Decide(1.0f, 0.5f);
+    const PresenceDecision area = test.Decide(1.0f, 0.05f);
+    EXPECT_TRUE(area.present);
+    EXPECT_TRUE(area.area_cue);
+    EXPECT_FALSE(area.response_cue);
+    const PresenceDecision response = test.Decide(0.5f, 0.5f);
+    EXPECT_TRUE(response.present);
+    EXPECT_TRUE(response.response_cue);
+    EXPECT_FALSE(response.area_cue);
+}
+
+TEST(PresenceTest, TheAreaCueAloneNeverRecoversALostTarget) {
+    PresenceOptions response_only;
+    response_only.recovery_needs_both_cues = false;
+    PresenceTest both, reference(response_only);
+    for (int i = 0; i < 10; ++i) {
+        both.Decide(1.0f, 0.6f);
+        reference.Decide(1.0f, 0.6f);
+    }
+    // A background patch that fills the box (area passes) but does not respond like the target.
+    EXPECT_FALSE(both.DecideRecovery(0.3f, 0.9f).present);
+    EXPECT_FALSE(reference.DecideRecovery(0.3f, 0.9f).present);
+    EXPECT_EQ(both.HistorySize(), 10u);  // lost frames stay out of the history
+    // The target's response without its mask: the reference rule takes it, the paper's not.
+    EXPECT_FALSE(both.DecideRecovery(0.9f, 0.05f).present);
+    EXPECT_TRUE(reference.DecideRecovery(0.9f, 0.05f).present);
+    // Both cues pass.
+    EXPECT_TRUE(both.DecideRecovery(0.9f, 0.6f).present);
+    EXPECT_EQ(both.HistorySize(), 11u);
+}
+
+TEST(PresenceTest, AHiddenTargetIsLostWhateverTheCuesSay) {
+    PresenceTest test;
+    for (int i = 0; i < 5; ++i) test.Decide(1.0f, 0.5f);
+    EXPECT_FALSE(test.Decide(1.0f, 0.5f, true).present);
+    EXPECT_FALSE(test.DecideRecovery(1.0f, 0.5f, true).present);
+    EXPECT_EQ(test.HistorySize(), 5u);
+    EXPECT_TRUE(test.DecideRecovery(1.0f, 0.5f).present);
+}
+
 TEST(PresenceTest, EmptyHistoryMeansRatioOne) {
     PresenceTest test;
     const PresenceDecision d = test.Decide(0.01f, 0.5f);

@@ -39,16 +39,9 @@ RgbdbenchFrame MakeFrame(const cv::Mat& rgb, const cv::Mat& depth, int index) {
     return f;
 }
 
-Scene RenderSquare(cv::Size size, double x, double y, int side_px, bool visible, double target_mm,
-                   double background_mm) {
-    Scene s;
-    // Background: large-grain texture. Target: a bold colour pattern.
-    s.rgb = Texture(size, 11, 6.0);
-    s.rgb = s.rgb * 0.6;
-    s.depth = cv::Mat(size, CV_16UC1, cv::Scalar(background_mm));
-    if (!visible) return s;
-    static const cv::Mat target = [] {
-        cv::Mat t = Texture(cv::Size(128, 128), 5, 3.0);
+void PaintSquare(Scene& s, double x, double y, int side_px, double depth_mm, int texture_seed) {
+    const cv::Mat target = [texture_seed] {
+        cv::Mat t = Texture(cv::Size(128, 128), texture_seed, 3.0);
         cv::Mat checks(t.size(), CV_8UC3);
         for (int yy = 0; yy < t.rows; ++yy)
             for (int xx = 0; xx < t.cols; ++xx)
@@ -62,9 +55,19 @@ Scene RenderSquare(cv::Size size, double x, double y, int side_px, bool visible,
     // Sub-pixel placement by an affine warp of the tile.
     cv::Mat m = (cv::Mat_<double>(2, 3) << 1, 0, x, 0, 1, y);
     cv::Mat mask(tile.size(), CV_8U, cv::Scalar(255)), wmask;
-    cv::warpAffine(tile, s.rgb, m, size, cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
-    cv::warpAffine(mask, wmask, m, size, cv::INTER_NEAREST);
-    s.depth.setTo(cv::Scalar(target_mm), wmask);
+    cv::warpAffine(tile, s.rgb, m, s.rgb.size(), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
+    cv::warpAffine(mask, wmask, m, s.rgb.size(), cv::INTER_NEAREST);
+    s.depth.setTo(cv::Scalar(depth_mm), wmask);
+}
+
+Scene RenderSquare(cv::Size size, double x, double y, int side_px, bool visible, double target_mm,
+                   double background_mm) {
+    Scene s;
+    // Background: large-grain texture. Target: a bold colour pattern.
+    s.rgb = Texture(size, 11, 6.0);
+    s.rgb = s.rgb * 0.6;
+    s.depth = cv::Mat(size, CV_16UC1, cv::Scalar(background_mm));
+    if (visible) PaintSquare(s, x, y, side_px, target_mm);
     return s;
 }
 

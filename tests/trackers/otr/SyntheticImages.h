@@ -21,5 +21,10 @@ struct Scene {
 };
 Scene RenderSquare(cv::Size size, double x, double y, int side_px, bool visible,
                    double target_mm = 1200, double background_mm = 3000);
+// Paints the target's pattern (red and green checks over a texture made from texture_seed)
+// as a square of side side_px with its top-left at (x, y) and at depth_mm over the scene.
+// Another seed makes a twin of the same colours with its own print.
+void PaintSquare(Scene& scene, double x, double y, int side_px, double depth_mm,
+                 int texture_seed = 5);
 
 }  // namespace rgbdbench::otr::testing

@@ -1,9 +1,15 @@
 // Target presence test (FuCoLoT's response ratio + CSR-rgbd++'s mask-area cue, as in OTR):
 // q_t = R_t / mean(R over the last history_frames frames judged visible), and the ratio of the
 // segmentation mask's area to the box area. The response cue fires when q_t < ratio_threshold,
-// the area cue when the area ratio < area_ratio_threshold. With lost_needs_both_cues (the
-// default, ALGORITHM.md's rule) the target is lost only when both fire; without it, when either
+// the area cue when the area ratio < area_ratio_threshold.
+//
+// A tracked target (Decide): with lost_needs_both_cues (the default, ALGORITHM.md's rule and
+// the reference implementation's) it is lost only when both cues fire; without it, when either
 // fires (the paper's wording: present only if it "passes both tests").
+// A lost target (DecideRecovery): it is found again only when the response cue passes (the
+// reference implementation's occlusion recovery), and with recovery_needs_both_cues (the
+// default) the area cue too. The area cue alone never brings a target back: a search region
+// holds many background patches whose colour and depth fill the box.
 #pragma once
 
 #include <cstddef>
@@ -16,11 +22,14 @@ struct PresenceOptions {
     float ratio_threshold = 0.67f;
     float area_ratio_threshold = 0.11f;
     bool lost_needs_both_cues = true;
+    bool recovery_needs_both_cues = true;
 };
 
 struct PresenceDecision {
     bool present = true;
-    float q = 1.0f;  // R_t / mean; 1 while the history is empty
+    float q = 1.0f;             // R_t / mean; 1 while the history is empty
+    bool response_cue = false;  // q < ratio_threshold
+    bool area_cue = false;      // area ratio < area_ratio_threshold
 };
 
 class PresenceTest {
@@ -28,13 +37,21 @@ public:
     explicit PresenceTest(PresenceOptions options = {}) : options_(options) {}
 
     void Reset() { history_.clear(); }
-    // Decides on this frame's peak response and mask-area ratio; a "present" decision adds
-    // peak to the history (a lost one does not: the mean is over visible frames only).
-    PresenceDecision Decide(float peak, float area_ratio);
+    // Decides for a tracked target on this frame's peak response and mask-area ratio; a
+    // "present" decision adds peak to the history (a lost one does not: the mean is over
+    // visible frames only).
+    // hidden: another cue (the tracker's occluder cue) says that the target is out of sight;
+    // the decision is then "lost" whatever the two cues say.
+    PresenceDecision Decide(float peak, float area_ratio, bool hidden = false);
+    // The same for a lost target, with the recovery rule above.
+    PresenceDecision DecideRecovery(float peak, float area_ratio, bool hidden = false);
     float HistoryMean() const;
     std::size_t HistorySize() const { return history_.size(); }
 
 private:
+    PresenceDecision Cues(float peak, float area_ratio) const;
+    void Remember(float peak);
+
     PresenceOptions options_;
     std::deque<float> history_;
 };

@@ -1,0 +1,83 @@
+// The occluder cue on depth maps with a known layout.
+#include "core/OccluderCue.h"
+
+#include <gtest/gtest.h>
+
+namespace rgbdbench::otr {
+namespace {
+
+// 200x120 depth map: background at 3000 mm, the target's box (60, 30, 40 x 60) at target_mm.
+const cv::Rect2f kBox(60, 30, 40, 60);
+cv::Mat Scene(double target_mm) {
+    cv::Mat d(120, 200, CV_16UC1, cv::Scalar(3000));
+    d(cv::Rect(kBox)).setTo(target_mm);
+    return d;
+}
+
+TEST(OccluderCue, MeasuresTheShareOfTheBoxInFrontOfTheTarget) {
+    OccluderCue cue;
+    cv::Mat depth = Scene(1200);
+    cue.Reset(depth, kBox);
+    ASSERT_TRUE(cue.ReferenceMm().has_value());
+    EXPECT_FLOAT_EQ(*cue.ReferenceMm(), 1200.0f);
+    EXPECT_FLOAT_EQ(cue.Measure(depth, kBox), 0.0f);
+    // The left quarter and then the left half covered by something at 700 mm.
+    depth(cv::Rect(60, 30, 10, 60)).setTo(700);
+    EXPECT_FLOAT_EQ(cue.Measure(depth, kBox), 0.25f);
+    depth(cv::Rect(60, 30, 20, 60)).setTo(700);
+    EXPECT_FLOAT_EQ(cue.Measure(depth, kBox), 0.5f);
+    // Within the margin (the target's own relief), behind it, or missing: not in front.
+    for (const int mm : {1050, 3000, 0}) {
+        depth(cv::Rect(60, 30, 20, 60)).setTo(mm);
+        EXPECT_FLOAT_EQ(cue.Measure(depth, kBox), 0.0f) << mm << " mm";
+    }
+    EXPECT_FLOAT_EQ(cue.Measure(cv::Mat(), kBox), 0.0f);  // no depth: no cue
+}
+
+TEST(OccluderCue, ATargetApproachingTheCameraIsNotItsOwnOccluder) {
+    OccluderCue cue;
+    cue.Reset(Scene(3000 - 1), kBox);
+    // 60 mm nearer per frame for 30 frames (1.8 m/s at 30 fps), refreshed every frame.
+    for (int k = 1; k <= 30; ++k) {
+        const cv::Mat depth = Scene(3000 - 60.0 * k);
+        EXPECT_FLOAT_EQ(cue.Measure(depth, kBox), 0.0f) << "frame " << k;
+        cue.Advance(depth, kBox, true);
+    }
+    EXPECT_NEAR(*cue.ReferenceMm(), 1200.0f, 1.0f);
+}
+
+TEST(OccluderCue, TheMarginGrowsWhileTheReferenceIsStale) {
+    OccluderCue cue;  // margin 200 mm + 30 mm per stale frame
+    cue.Reset(Scene(1200), kBox);
+    cv::Mat depth = Scene(1200);
+    depth(cv::Rect(kBox)).setTo(800);  // 400 mm nearer: in front
+    for (int k = 0; k < 6; ++k) {
+        EXPECT_FLOAT_EQ(cue.Measure(depth, kBox), 1.0f) << k << " stale frames";
+        cue.Advance(depth, kBox, false);  // covered: no refresh
+    }
+    EXPECT_EQ(cue.StaleFrames(), 6);
+    // 200 + 7 * 30 = 410 mm > 400 mm: the target may have come this near meanwhile.
+    cue.Advance(depth, kBox, false);
+    EXPECT_FLOAT_EQ(cue.Measure(depth, kBox), 0.0f);
+    // A refresh takes the reference from the box's centre and restarts the margin.
+    cue.Advance(depth, kBox, true);
+    EXPECT_FLOAT_EQ(*cue.ReferenceMm(), 800.0f);
+    EXPECT_EQ(cue.StaleFrames(), 0);
+}
+
+TEST(OccluderCue, TheReferenceComesFromTheBoxCentre) {
+    // A cup-like target filling only the middle of its box: the box's corners see the wall.
+    cv::Mat depth(120, 200, CV_16UC1, cv::Scalar(3000));
+    depth(cv::Rect(70, 45, 20, 30)).setTo(1500);
+    OccluderCue cue;
+    cue.Reset(depth, kBox);
+    EXPECT_FLOAT_EQ(*cue.ReferenceMm(), 1500.0f);
+    OccluderCue without_depth;
+    without_depth.Reset(cv::Mat(120, 200, CV_16UC1, cv::Scalar(0)), kBox);
+    EXPECT_FALSE(without_depth.ReferenceMm().has_value());
+    EXPECT_FLOAT_EQ(without_depth.Measure(depth, kBox), 0.0f);
+    EXPECT_THROW(OccluderCue(OccluderOptions{200, 30, 0.0f, 100}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rgbdbench::otr

@@ -1,0 +1,54 @@
+// Occluder cue (ours; depth's answer to "is something in front of the target?"): the fraction
+// of the target's box whose depth is nearer than the target's reference depth by more than a
+// margin. The reference is the median depth of the target's segmented pixels (or of the box's
+// central part), refreshed on frames where the target is seen with nothing in front of it;
+// while it is not refreshed (the target hidden, lost or covered) the margin grows per frame,
+// since the target may have come nearer meanwhile. A target approaching the camera moves its
+// own reference along (a few cm per frame), so only a surface that appears in front of it
+// fires the cue.
+//
+// Depth images are CV_16UC1 in mm, 0 = missing; boxes in the same image's pixels. Missing
+// depth (below min_depth_mm) is never in front.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <optional>
+
+namespace rgbdbench::otr {
+
+struct OccluderOptions {
+    float margin_mm = 200.0f;        // nearer than the reference by more than this: in front
+    float margin_growth_mm = 30.0f;  // added to the margin per frame without a refresh
+    float reference_fraction = 0.5f;  // the reference's region: the box's centre, this side
+    float min_depth_mm = 100.0f;
+};
+
+class OccluderCue {
+public:
+    explicit OccluderCue(OccluderOptions options = {});
+
+    // Starts from the box's depth (no reference without valid depth: the cue stays 0).
+    void Reset(const cv::Mat& depth, const cv::Rect2f& box);
+    // The fraction of box's area in front of the target, in [0, 1].
+    float Measure(const cv::Mat& depth, const cv::Rect2f& box) const;
+    // Ends a frame: refresh (the target seen at box with nothing in front) takes the reference
+    // from there, from the pixels of mask (CV_8U of depth's size, nonzero = target) inside
+    // the box when it has any, else from the box's centre; otherwise the reference grows one
+    // frame older. The reference is a depth, so these may be in any pixel frame (a patch's).
+    void Advance(const cv::Mat& depth, const cv::Rect2f& box, bool refresh,
+                 const cv::Mat& mask = cv::Mat());
+
+    std::optional<float> ReferenceMm() const { return reference_mm_; }
+    int StaleFrames() const { return stale_frames_; }
+
+private:
+    std::optional<float> CentreDepthMm(const cv::Mat& depth, const cv::Rect2f& box) const;
+    std::optional<float> MaskedDepthMm(const cv::Mat& depth, const cv::Rect2f& box,
+                                       const cv::Mat& mask) const;
+
+    OccluderOptions options_;
+    std::optional<float> reference_mm_;
+    int stale_frames_ = 0;
+};
+
+}  // namespace rgbdbench::otr
