@@ -427,9 +427,11 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     centre.y = std::clamp(centre.y, 0.0f, static_cast<float>(frame.height - 1));
 
     // Scale (not while lost: there is no target to measure), then segmentation there.
+    cv::Mat scale_samples;  // at (centre, scale_): reused by the update if the scale stays
     if (!redetecting)
-        scale = std::clamp(scale_ * scale_estimator_.Estimate(rgb, centre, scale_), min_scale_,
-                           max_scale_);
+        scale = std::clamp(scale_ * scale_estimator_.Estimate(rgb, centre, scale_, &scale_samples),
+                           min_scale_, max_scale_);
+    const bool scale_kept = !redetecting && scale == scale_;
     const Patch here = Cut(rgb, depth, centre, scale);
     const SegmentationResult seg = segmenter_.Segment(here.rgb, here.depth, here.box);
 
@@ -499,7 +501,7 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
         if (!frozen) {
             Learn(here, &seg, false, projected);
             if (params_.view_specific) OfferSnapshot(pstep);
-            scale_estimator_.Update(rgb, centre_, scale_);
+            scale_estimator_.Update(rgb, centre_, scale_, scale_kept ? &scale_samples : nullptr);
         }
         if (!doubtful && !covered) segmenter_.Update(here.rgb, here.depth, here.box);
         result = TrackResult::At(CurrentBox(), decision.q);

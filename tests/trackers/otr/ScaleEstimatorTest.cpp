@@ -42,5 +42,31 @@ TEST(ScaleEstimator, EstimatesRelativeToTheCurrentScale) {
     EXPECT_NEAR(dsst.Estimate(bigger, centre, 1.1f), 1.0f, 0.021f);
 }
 
+TEST(ScaleEstimator, AnUpdateFromTheEstimatesSamplesEqualsOneThatSamplesAgain) {
+    const cv::Mat image = testing::Texture(cv::Size(320, 240), 23, 2.5);
+    const cv::Point2f centre(160, 120);
+    ScaleEstimator reusing, sampling;
+    reusing.Init(image, centre, cv::Size2f(60, 70), 1.0f);
+    sampling.Init(image, centre, cv::Size2f(60, 70), 1.0f);
+    const cv::Mat next = Rescaled(image, centre, 1.06);
+    cv::Mat samples;
+    EXPECT_FLOAT_EQ(reusing.Estimate(next, centre, 1.0f, &samples),
+                    sampling.Estimate(next, centre, 1.0f));
+    ASSERT_FALSE(samples.empty());
+    reusing.Update(next, centre, 1.0f, &samples);
+    sampling.Update(next, centre, 1.0f);
+    EXPECT_EQ(cv::norm(reusing.Numerator(), sampling.Numerator(), cv::NORM_INF), 0.0);
+    // Samples at another scale are another model.
+    ScaleEstimator wrong;
+    wrong.Init(image, centre, cv::Size2f(60, 70), 1.0f);
+    wrong.Update(next, centre, 1.0f, &samples);
+    cv::Mat other;
+    wrong.Estimate(next, centre, 1.1f, &other);
+    ScaleEstimator again;
+    again.Init(image, centre, cv::Size2f(60, 70), 1.0f);
+    again.Update(next, centre, 1.0f, &other);
+    EXPECT_GT(cv::norm(again.Numerator(), sampling.Numerator(), cv::NORM_INF), 1e-3);
+}
+
 }  // namespace
 }  // namespace rgbdbench::otr

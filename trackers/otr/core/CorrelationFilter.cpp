@@ -21,9 +21,11 @@ std::vector<cv::Mat> Fft(const std::vector<cv::Mat>& real) {
 
 cv::Mat InverseFftReal(const cv::Mat& spectrum) {
     CV_Assert(spectrum.type() == CV_32FC2);
-    cv::Mat complex, real;
-    cv::idft(spectrum, complex, cv::DFT_SCALE | cv::DFT_COMPLEX_OUTPUT);
-    cv::extractChannel(complex, real, 0);
+    // Every spectrum here is (up to rounding) conjugate-symmetric, the transform of a real
+    // map; OpenCV's complex-to-real inverse reads half of it and is about twice as fast as
+    // the full complex inverse followed by taking the real part.
+    cv::Mat real;
+    cv::idft(spectrum, real, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
     return real;
 }
 

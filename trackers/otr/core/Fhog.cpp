@@ -6,6 +6,25 @@
 
 namespace rgbdbench::otr {
 
+namespace {
+
+// atan2(y, x) in [0, 2 pi) to within 2e-5 rad (a degree-9 odd polynomial for atan on [0, 1],
+// Abramowitz & Stegun 4.4.49), several times cheaper than std::atan2; one orientation bin is
+// 2 pi / 18 = 0.35 rad wide.
+inline float FastAngle(float y, float x) {
+    const float ax = std::abs(x), ay = std::abs(y);
+    const float lo = std::min(ax, ay), hi = std::max(ax, ay);
+    const float z = hi > 0 ? lo / hi : 0.0f, z2 = z * z;
+    float a = z * (0.9998660f +
+                   z2 * (-0.3302995f + z2 * (0.1801410f + z2 * (-0.0851330f + z2 * 0.0208351f))));
+    if (ay > ax) a = 1.57079633f - a;
+    if (x < 0) a = 3.14159265f - a;
+    if (y < 0) a = 6.28318531f - a;
+    return a >= 6.28318531f ? 0.0f : a;
+}
+
+}  // namespace
+
 std::vector<cv::Mat> ComputeFhog(const cv::Mat& image, const FhogOptions& options) {
     if (image.empty() || image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3))
         throw std::invalid_argument("ComputeFhog: need a non-empty CV_8UC1 or CV_8UC3 image");
@@ -19,11 +38,12 @@ std::vector<cv::Mat> ComputeFhog(const cv::Mat& image, const FhogOptions& option
     const int half = bins / 2;
     const float kBinPerRad = static_cast<float>(bins / (2.0 * CV_PI));
 
-    // Orientation histograms, bilinear in space and linear in orientation.
-    std::vector<float> hist(static_cast<size_t>(rows) * cols * bins, 0.0f);
-    auto add = [&](int cy, int cx, int b, float v) {
-        if (cy < 0 || cx < 0 || cy >= rows || cx >= cols) return;
-        hist[(static_cast<size_t>(cy) * cols + cx) * bins + b] += v;
+    // Orientation histograms, bilinear in space and linear in orientation, over the cells with
+    // a border of one cell on every side (where the interpolation spills; dropped after).
+    const int pcols = cols + 2;
+    std::vector<float> padded(static_cast<size_t>(rows + 2) * pcols * bins, 0.0f);
+    auto cell_at = [&](int cy, int cx) {
+        return &padded[(static_cast<size_t>(cy + 1) * pcols + (cx + 1)) * bins];
     };
     const int h = rows * cell, w = cols * cell;
     for (int y = 0; y < h; ++y) {
@@ -44,9 +64,7 @@ std::vector<cv::Mat> ComputeFhog(const cv::Mat& image, const FhogOptions& option
             }
             const float mag = std::sqrt(best);
             if (mag == 0.0f) continue;
-            float angle = std::atan2(gy, gx);
-            if (angle < 0) angle += static_cast<float>(2.0 * CV_PI);
-            const float fb = angle * kBinPerRad;
+            const float fb = FastAngle(gy, gx) * kBinPerRad;
             const int b0 = static_cast<int>(fb) % bins;
             const int b1 = (b0 + 1) % bins;
             const float wb = fb - std::floor(fb);
@@ -55,16 +73,24 @@ std::vector<cv::Mat> ComputeFhog(const cv::Mat& image, const FhogOptions& option
             const float wx = fx - ix;
             const float w00 = (1 - wy) * (1 - wx), w01 = (1 - wy) * wx, w10 = wy * (1 - wx),
                         w11 = wy * wx;
-            for (int k = 0; k < 2; ++k) {
-                const int b = k == 0 ? b0 : b1;
-                const float v = mag * (k == 0 ? 1 - wb : wb);
-                add(iy, ix, b, v * w00);
-                add(iy, ix + 1, b, v * w01);
-                add(iy + 1, ix, b, v * w10);
-                add(iy + 1, ix + 1, b, v * w11);
-            }
+            float* c00 = cell_at(iy, ix);
+            float* c10 = cell_at(iy + 1, ix);
+            const float v0 = mag * (1 - wb), v1 = mag * wb;
+            c00[b0] += v0 * w00;
+            c00[b1] += v1 * w00;
+            c00[bins + b0] += v0 * w01;
+            c00[bins + b1] += v1 * w01;
+            c10[b0] += v0 * w10;
+            c10[b1] += v1 * w10;
+            c10[bins + b0] += v0 * w11;
+            c10[bins + b1] += v1 * w11;
         }
     }
+
+    std::vector<float> hist(static_cast<size_t>(rows) * cols * bins);
+    for (int y = 0; y < rows; ++y)
+        std::copy_n(cell_at(y, 0), static_cast<size_t>(cols) * bins,
+                    &hist[static_cast<size_t>(y) * cols * bins]);
 
     // Energy of each cell's contrast-insensitive histogram.
     std::vector<float> energy(static_cast<size_t>(rows) * cols, 0.0f);

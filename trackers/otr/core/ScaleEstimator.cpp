@@ -40,11 +40,14 @@ cv::Mat ScaleEstimator::Samples(const cv::Mat& image, cv::Point2f centre, float 
         if (samples.empty())
             samples.create(static_cast<int>(hogs.size()) * hogs[0].rows * hogs[0].cols,
                            static_cast<int>(factors_.size()), CV_32F);
-        int r = 0;
+        // Column i: every cell of every channel, windowed.
+        const size_t step = samples.step1();
+        float* column = samples.ptr<float>() + i;
         for (const auto& m : hogs)
-            for (int y = 0; y < m.rows; ++y)
-                for (int x = 0; x < m.cols; ++x)
-                    samples.at<float>(r++, static_cast<int>(i)) = m.at<float>(y, x) * window_[i];
+            for (int y = 0; y < m.rows; ++y) {
+                const float* row = m.ptr<float>(y);
+                for (int x = 0; x < m.cols; ++x, column += step) *column = row[x] * window_[i];
+            }
     }
     return samples;
 }
@@ -79,10 +82,13 @@ void ScaleEstimator::Init(const cv::Mat& image, cv::Point2f centre, cv::Size2f b
     Learn(Samples(image, centre, scale), num_, den_);
 }
 
-float ScaleEstimator::Estimate(const cv::Mat& image, cv::Point2f centre, float scale) const {
+float ScaleEstimator::Estimate(const cv::Mat& image, cv::Point2f centre, float scale,
+                              cv::Mat* samples) const {
     if (num_.empty()) throw std::logic_error("ScaleEstimator::Estimate before Init");
+    const cv::Mat x = Samples(image, centre, scale);
+    if (samples != nullptr) *samples = x;
     cv::Mat xf;
-    cv::dft(Samples(image, centre, scale), xf, cv::DFT_COMPLEX_OUTPUT | cv::DFT_ROWS);
+    cv::dft(x, xf, cv::DFT_COMPLEX_OUTPUT | cv::DFT_ROWS);
     // sum over dimensions of num . x, divided by den + lambda.
     cv::Mat sum = cv::Mat::zeros(1, xf.cols, CV_32FC2);
     cv::Vec2f* s = sum.ptr<cv::Vec2f>();
@@ -102,9 +108,11 @@ float ScaleEstimator::Estimate(const cv::Mat& image, cv::Point2f centre, float s
     return factors_[static_cast<size_t>(at.x)];
 }
 
-void ScaleEstimator::Update(const cv::Mat& image, cv::Point2f centre, float scale) {
+void ScaleEstimator::Update(const cv::Mat& image, cv::Point2f centre, float scale,
+                            const cv::Mat* samples) {
     cv::Mat num, den;
-    Learn(Samples(image, centre, scale), num, den);
+    Learn(samples != nullptr && !samples->empty() ? *samples : Samples(image, centre, scale),
+          num, den);
     const float r = options_.learning_rate;
     cv::addWeighted(num_, 1 - r, num, r, 0, num_);
     cv::addWeighted(den_, 1 - r, den, r, 0, den_);

@@ -26,11 +26,18 @@ public:
     void Init(const cv::Mat& image, cv::Point2f centre, cv::Size2f base_size_px, float scale);
     // The scale factor (relative to `scale`) that best explains image at centre: one of
     // step^k, k = -(n-1)/2 .. (n-1)/2.
-    float Estimate(const cv::Mat& image, cv::Point2f centre, float scale) const;
-    // Blends a model learnt at (centre, scale) into the current one.
-    void Update(const cv::Mat& image, cv::Point2f centre, float scale);
+    // samples, when given, receives the scale samples it computed: an Update at the same
+    // image, centre and scale (the estimate kept the scale) can reuse them.
+    float Estimate(const cv::Mat& image, cv::Point2f centre, float scale,
+                   cv::Mat* samples = nullptr) const;
+    // Blends a model learnt at (centre, scale) into the current one; samples from an
+    // Estimate at exactly this image, centre and scale save computing them again.
+    void Update(const cv::Mat& image, cv::Point2f centre, float scale,
+                const cv::Mat* samples = nullptr);
 
     const std::vector<float>& Factors() const { return factors_; }
+    // The model's numerator (dims x scales, CV_32FC2), for tests.
+    const cv::Mat& Numerator() const { return num_; }
 
 private:
     // Rows = feature dimensions, cols = scales, CV_32F, Hann-windowed over scales.
