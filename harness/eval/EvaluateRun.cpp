@@ -142,7 +142,8 @@ ExperimentEvaluation EvaluateRunFolder(const fs::path& run_folder,
             init_time += job->InitTimeSeconds();
             update_frames += job->FrameCount() - 1;
             tracked[v].push_back(
-                {s->name, s->ground_truth, job->boxes, job->confidence, s->categories});
+                {SequenceLabel(*s, manifest), s->ground_truth, job->boxes, job->confidence,
+                 s->categories});
         }
         variant.fps = update_time > 0 ? update_frames / update_time : 0;
         variant.init_time_s = variant.jobs_done > 0 ? init_time / variant.jobs_done : 0;

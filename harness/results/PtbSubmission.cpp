@@ -30,7 +30,7 @@ int WritePtbSubmissions(const std::filesystem::path& run_folder,
         for (const auto& sequence : manifest.sequences) {
             const auto job = store.ReadJob(store.JobPath(variant.id, sequence.dataset, sequence.name));
             if (!job || !job->ok) continue;
-            WriteFileAtomically(folder / variant.id / (sequence.name + ".txt"),
+            WriteFileAtomically(folder / variant.id / (SequenceLabel(sequence, manifest) + ".txt"),
                                 FormatPtbSubmission(job->boxes));
             ++written;
         }

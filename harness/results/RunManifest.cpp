@@ -7,6 +7,13 @@ namespace rgbdbench::harness {
 
 using nlohmann::json;
 
+std::string SequenceLabel(const ManifestSequence& sequence, const RunManifest& manifest) {
+    for (const ManifestSequence& other : manifest.sequences)
+        if (other.name == sequence.name && other.dataset != sequence.dataset)
+            return sequence.dataset + "/" + sequence.name;
+    return sequence.name;
+}
+
 json ToJson(const RunManifest& m) {
     json variants = json::array();
     for (const auto& v : m.variants)

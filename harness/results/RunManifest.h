@@ -30,6 +30,10 @@ struct RunManifest {
     std::vector<ManifestSequence> sequences;
 };
 
+// The name a sequence is scored, shown and submitted under: its own, or "dataset/name" when
+// another dataset of the run has a sequence of the same name (a suite rendered at two seeds).
+std::string SequenceLabel(const ManifestSequence& sequence, const RunManifest& manifest);
+
 nlohmann::json ToJson(const RunManifest& manifest);
 RunManifest RunManifestFromJson(const nlohmann::json& document, const std::string& where);
 

@@ -154,6 +154,31 @@ TEST_F(RunnerTest, DatasetOverrideAndPtbSubmission) {
               "NaN,NaN,NaN,NaN\n1.000000,2.000000,4.000000,6.000000\n");
 }
 
+TEST_F(RunnerTest, TwoDatasetsWithTheSameSequenceNamesAreScoredAndSubmittedApart) {
+    // The same suite twice (as when one suite is rendered at two seeds): another "alpha" that
+    // moves the other way.
+    SyntheticSequenceSpec again;
+    again.name = "alpha";
+    again.shift_x_px = -2;
+    again.start_x = 100;
+    testing::WritePtbSequence(dir_.Path() / "data2", again);
+    testing::WriteText(dir_.Path() / "exp2.json",
+                       R"({"name": "e2", "output": "out4", "profiles": ["ptb"],
+                           "datasets": [{"path": "data"}, {"path": "data2"}],
+                           "trackers": [{"name": "TM", "plugin": "example", "type": "template_matcher"}]})");
+    EXPECT_EQ(Run(ReadExperimentConfig(dir_.Path() / "exp2.json")).jobs_run, 3);
+    const ExperimentEvaluation evaluation = EvaluateRunFolder(dir_.Path() / "out4", {"ptb"});
+    const auto& per_sequence = evaluation.profiles[0].variants[0].evaluation.per_sequence;
+    std::set<std::string> names;
+    for (const auto& [name, scores] : per_sequence) names.insert(name);
+    EXPECT_EQ(names, (std::set<std::string>{"data/alpha", "data2/alpha", "beta"}));
+    // One submission file each, not one overwriting the other.
+    EXPECT_EQ(WritePtbSubmissions(dir_.Path() / "out4", dir_.Path() / "sub4"), 3);
+    EXPECT_TRUE(fs::exists(dir_.Path() / "sub4" / "TM" / "data" / "alpha.txt"));
+    EXPECT_TRUE(fs::exists(dir_.Path() / "sub4" / "TM" / "data2" / "alpha.txt"));
+    EXPECT_TRUE(fs::exists(dir_.Path() / "sub4" / "TM" / "beta.txt"));
+}
+
 TEST_F(RunnerTest, InitialBoxOutsideTheImageFailsTheJobWithAReason) {
     testing::WriteText(dir_.Path() / "data" / "alpha" / "init.txt", "500,20,30,30\n");
     const RunSummary summary = Run(Config(R"({"name": "TM", "plugin": "example", "type": "template_matcher"})"));
