@@ -216,6 +216,11 @@ TEST(OtrTracker, ATwinPassingInFrontHidesTheTargetAndIsNotFollowed) {
         three_d_vs, "\"use_occluder_cue\": false"));
     EXPECT_GT(without.present_elsewhere, 10);
     EXPECT_LT(without.final_iou, 0.3);
+    // Nor is pausing the learning enough: the twin looks like the target, only depth says
+    // that it is not.
+    const TwinPass pausing_only =
+        PassATwinInFront(WithKey(three_d_vs, "\"occluder_hidden_ratio\": 1.0"));
+    EXPECT_GT(pausing_only.present_elsewhere, 10);
 }
 
 TEST(OtrTracker, WorksWithoutDepth) {
