@@ -32,6 +32,8 @@ const ParameterTable<P>& Table() {
         {"admm_iterations", &P::admm_iterations, "ADMM iterations"},
         {"filter_learning_rate", &P::filter_learning_rate, "filter EMA rate"},
         {"channel_weight_learning_rate", &P::channel_weight_learning_rate, "weights EMA rate"},
+        {"channel_detection_reliability", &P::channel_detection_reliability,
+         "weights times the detection term 1 - max2/max1 (reference code)"},
         {"use_segmentation_mask", &P::use_segmentation_mask, "segmentation as learning mask"},
         {"mask_min_area_ratio", &P::mask_min_area_ratio, "mask/box below this: box mask"},
         {"scale_count", &P::scale_count, "DSST scales"},

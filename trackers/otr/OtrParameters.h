@@ -43,6 +43,11 @@ struct OtrParameters {
     int admm_iterations = 4;
     float filter_learning_rate = 0.03f;          // OTR's (CSR-DCF: 0.02)
     float channel_weight_learning_rate = 0.03f;  // EMA of the channel reliability weights
+    // Multiply each channel's learning reliability by its detection reliability on the frame's
+    // search (1 - second / first local maximum of its response, at least 0.5), as CSR-DCF's
+    // and the OTR reference code do. Off: ALGORITHM.md's main text (learning term only); on
+    // the rendered suite, three seeds, it changed OTR-3D-VS by at most 0.001 and costs 5%.
+    bool channel_detection_reliability = false;
     bool use_segmentation_mask = true;  // false: the box is the learning mask
     float mask_min_area_ratio = 0.05f;  // smaller masks fall back to the box (filter space)
 

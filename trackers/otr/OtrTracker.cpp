@@ -259,6 +259,11 @@ void OtrTracker::Learn(const Patch& patch, const SegmentationResult* seg, bool f
     const cv::Mat mask = LearningMask(patch, seg, projected);
     std::vector<cv::Mat> h = LearnConstrainedFilter(spectra, label_fft_, mask, admm_);
     std::vector<float> w = ChannelReliability(spectra, h);
+    if (detection_reliability_.size() == w.size()) {
+        float sum = 0;
+        for (size_t d = 0; d < w.size(); ++d) sum += w[d] *= detection_reliability_[d];
+        for (auto& v : w) v /= sum > 0 ? sum : 1.0f;
+    }
     if (first) {
         filter_.spectra = std::move(h);
         filter_.weights = std::move(w);
@@ -301,6 +306,7 @@ void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
     window_ = HannWindow(g_.map_size);
     label_fft_ = Fft(GaussianLabel(g_.map_size, params_.label_sigma_cells));
 
+    detection_reliability_.clear();
     const Patch patch = Cut(rgb, depth, centre_, scale_);
     segmenter_ = ColourDepthSegmenter(MakeSegmentationOptions(params_));
     segmenter_.Init(patch.rgb, patch.depth, patch.box);
@@ -415,8 +421,11 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
         } else {
             peak = FindPeak(WeightedResponse(spectra, filter_.spectra, filter_.weights));
         }
+        if (params_.channel_detection_reliability)
+            detection_reliability_ = DetectionReliability(spectra, filter_.spectra);
         centre = centre_ + peak.displacement * (g_.cell_px / g_.rescale * scale_);
     } else {
+        detection_reliability_.clear();  // no search at the target's scale and window
         const Redetection r = Redetect(rgb, depth);
         peak = r.choice.peak;
         centre = r.centre;

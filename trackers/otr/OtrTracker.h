@@ -116,6 +116,8 @@ private:
     Geometry g_;
     cv::Mat window_, label_fft_;
     FilterModel filter_;  // the current filter h_t and its channel weights
+    // This frame's channel detection reliability (channel_detection_reliability; empty: 1).
+    std::vector<float> detection_reliability_;
     ScaleEstimator scale_estimator_;
     ColourDepthSegmenter segmenter_;
     PresenceTest presence_;

@@ -128,5 +128,40 @@ TEST(CorrelationFilter, GaussianLabelPeaksAtTheOriginAndIsSymmetricUnderWrap) {
     EXPECT_FLOAT_EQ(g.at<float>(2, 0), g.at<float>(8, 0));
 }
 
+// Two Gaussian bumps of heights 1 and `second` on a zero background.
+cv::Mat TwoPeaks(float second) {
+    cv::Mat r = cv::Mat::zeros(40, 40, CV_32F);
+    for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 40; ++x) {
+            const float a = std::exp(-((x - 10) * (x - 10) + (y - 12) * (y - 12)) / 8.0f);
+            const float b = std::exp(-((x - 28) * (x - 28) + (y - 25) * (y - 25)) / 8.0f);
+            r.at<float>(y, x) = std::max(a, second * b);
+        }
+    return r;
+}
+
+TEST(CorrelationFilter, SecondPeakRatioMeasuresTheRunnerUp) {
+    EXPECT_NEAR(SecondPeakRatio(TwoPeaks(0.3f)), 0.3f, 1e-4f);
+    EXPECT_NEAR(SecondPeakRatio(TwoPeaks(0.8f)), 0.8f, 1e-4f);
+    EXPECT_NEAR(SecondPeakRatio(TwoPeaks(0.0f)), 0.0f, 1e-4f);  // one peak: its shoulders don't count
+    EXPECT_FLOAT_EQ(SecondPeakRatio(cv::Mat(8, 8, CV_32F, cv::Scalar(0.2f))), 0.0f);  // flat
+}
+
+TEST(CorrelationFilter, DetectionReliabilityIsOneMinusTheRatioAtLeastAHalf) {
+    // A filter that is a delta: each channel's response is its feature map itself.
+    const cv::Mat delta = [] {
+        cv::Mat d = cv::Mat::zeros(40, 40, CV_32F);
+        d.at<float>(0, 0) = 1.0f;
+        return Fft(d);
+    }();
+    const std::vector<cv::Mat> features = {Fft(TwoPeaks(0.3f)), Fft(TwoPeaks(0.8f)),
+                                           Fft(TwoPeaks(0.0f))};
+    const std::vector<float> r = DetectionReliability(features, {delta, delta, delta});
+    ASSERT_EQ(r.size(), 3u);
+    EXPECT_NEAR(r[0], 0.7f, 1e-3f);
+    EXPECT_FLOAT_EQ(r[1], 0.5f);  // 1 - 0.8 = 0.2, clamped
+    EXPECT_NEAR(r[2], 1.0f, 1e-3f);
+}
+
 }  // namespace
 }  // namespace rgbdbench::otr

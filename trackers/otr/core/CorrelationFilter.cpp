@@ -149,6 +149,44 @@ std::vector<float> ChannelReliability(const std::vector<cv::Mat>& features_fft,
     return w;
 }
 
+float SecondPeakRatio(const cv::Mat& response) {
+    CV_Assert(response.type() == CV_32F && !response.empty());
+    double lo = 0, hi = 0;
+    cv::Point top;
+    cv::minMaxLoc(response, &lo, &hi, nullptr, &top);
+    if (!(hi > lo)) return 0.0f;
+    const int h = response.rows, w = response.cols;
+    float second = 0.0f;  // normalised: (v - lo) / (hi - lo)
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            if (std::abs(y - top.y) <= 1 && std::abs(x - top.x) <= 1) continue;
+            const float v = response.at<float>(y, x);
+            bool local_max = true;
+            for (int dy = -1; dy <= 1 && local_max; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int yy = y + dy, xx = x + dx;
+                    if ((dy == 0 && dx == 0) || yy < 0 || xx < 0 || yy >= h || xx >= w) continue;
+                    if (response.at<float>(yy, xx) > v) {
+                        local_max = false;
+                        break;
+                    }
+                }
+            if (local_max) second = std::max(second, static_cast<float>((v - lo) / (hi - lo)));
+        }
+    return second;
+}
+
+std::vector<float> DetectionReliability(const std::vector<cv::Mat>& features_fft,
+                                        const std::vector<cv::Mat>& filter_fft) {
+    if (features_fft.size() != filter_fft.size())
+        throw std::invalid_argument("DetectionReliability: channel counts differ");
+    std::vector<float> r(features_fft.size(), 1.0f);
+    for (size_t d = 0; d < features_fft.size(); ++d)
+        r[d] = std::max(0.5f, 1.0f - SecondPeakRatio(ChannelResponse(features_fft[d],
+                                                                     filter_fft[d])));
+    return r;
+}
+
 Peak FindPeak(const cv::Mat& response) {
     CV_Assert(response.type() == CV_32F && !response.empty());
     cv::Point at;

@@ -51,6 +51,16 @@ cv::Mat WeightedResponse(const std::vector<cv::Mat>& features_fft,
 std::vector<float> ChannelReliability(const std::vector<cv::Mat>& features_fft,
                                       const std::vector<cv::Mat>& filter_fft);
 
+// Channel detection reliability (CSR-DCF's, used by the OTR reference code too): for each
+// channel's response to the search features, 1 - (second-highest local maximum / highest),
+// at least 0.5; 1 when the response is flat. Local maxima of the response normalised to
+// [0, 1]: pixels no lower than their 8 neighbours (no wrap-around), the highest one's
+// neighbours excluded so that its plateau counts once.
+std::vector<float> DetectionReliability(const std::vector<cv::Mat>& features_fft,
+                                        const std::vector<cv::Mat>& filter_fft);
+// Second-highest local maximum over the highest of one response (see above), in [0, 1].
+float SecondPeakRatio(const cv::Mat& response);
+
 struct Peak {
     cv::Point2f displacement;  // cells, wrapped into [-size/2, size/2), sub-pixel (parabola)
     float value = 0.0f;        // response at the integer maximum
