@@ -1,6 +1,9 @@
 #include "harness/results/PtbSubmission.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <set>
+#include <vector>
 
 #include "harness/common/AtomicFile.h"
 #include "harness/results/ResultStore.h"
@@ -23,19 +26,34 @@ std::string FormatPtbSubmission(const std::vector<metrics::MaybeBox>& boxes) {
 
 int WritePtbSubmissions(const std::filesystem::path& run_folder,
                         const std::filesystem::path& folder) {
+    namespace fs = std::filesystem;
     const ResultStore store(run_folder);
     const RunManifest manifest = store.ReadManifest();
-    int written = 0;
+    std::set<fs::path> written;
     for (const auto& variant : manifest.variants) {
         for (const auto& sequence : manifest.sequences) {
             const auto job = store.ReadJob(store.JobPath(variant.id, sequence.dataset, sequence.name));
             if (!job || !job->ok) continue;
-            WriteFileAtomically(folder / variant.id / (SequenceLabel(sequence, manifest) + ".txt"),
-                                FormatPtbSubmission(job->boxes));
-            ++written;
+            const fs::path file = folder / variant.id / (SequenceLabel(sequence, manifest) + ".txt");
+            WriteFileAtomically(file, FormatPtbSubmission(job->boxes));
+            written.insert(file.lexically_normal());
         }
     }
-    return written;
+    // A submission file from an earlier report (a variant, sequence or job that is gone or
+    // failed now) would be uploaded with the rest: remove it, and folders left empty.
+    std::vector<fs::path> stale, folders;
+    if (fs::is_directory(folder))
+        for (const auto& entry : fs::recursive_directory_iterator(folder)) {
+            if (entry.is_directory()) folders.push_back(entry.path());
+            else if (entry.path().extension() == ".txt" &&
+                     written.count(entry.path().lexically_normal()) == 0)
+                stale.push_back(entry.path());
+        }
+    for (const auto& file : stale) fs::remove(file);
+    std::sort(folders.rbegin(), folders.rend());  // deepest first
+    for (const auto& dir : folders)
+        if (fs::is_empty(dir)) fs::remove(dir);
+    return static_cast<int>(written.size());
 }
 
 }  // namespace rgbdbench::harness

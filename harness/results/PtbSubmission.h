@@ -13,7 +13,9 @@ namespace rgbdbench::harness {
 std::string FormatPtbSubmission(const std::vector<metrics::MaybeBox>& boxes);
 
 // Writes <folder>/<variant id>/<seq>.txt for every successful job of a run (failed jobs are
-// left out, never written as NaN); returns the number of files written.
+// left out, never written as NaN; <seq> is dataset/name where two datasets share a name) and
+// removes any other .txt file under folder, left from an earlier report; returns the number
+// of files written.
 int WritePtbSubmissions(const std::filesystem::path& run_folder, const std::filesystem::path& folder);
 
 }  // namespace rgbdbench::harness

@@ -179,6 +179,20 @@ TEST_F(RunnerTest, TwoDatasetsWithTheSameSequenceNamesAreScoredAndSubmittedApart
     EXPECT_TRUE(fs::exists(dir_.Path() / "sub4" / "TM" / "beta.txt"));
 }
 
+TEST_F(RunnerTest, ASubmissionLeavesNoFileFromAnEarlierReport) {
+    Run(Config(R"({"name": "TM", "plugin": "example", "type": "template_matcher"})"));
+    const fs::path sub = dir_.Path() / "sub5";
+    testing::WriteText(sub / "TM" / "gone.txt", "1,2,3,4\n");     // a sequence no longer run
+    testing::WriteText(sub / "Old" / "alpha.txt", "1,2,3,4\n");   // a variant no longer run
+    testing::WriteText(sub / "README", "not ours\n");
+    EXPECT_EQ(WritePtbSubmissions(dir_.Path() / "out", sub), 2);
+    EXPECT_TRUE(fs::exists(sub / "TM" / "alpha.txt"));
+    EXPECT_TRUE(fs::exists(sub / "TM" / "beta.txt"));
+    EXPECT_FALSE(fs::exists(sub / "TM" / "gone.txt"));
+    EXPECT_FALSE(fs::exists(sub / "Old"));
+    EXPECT_TRUE(fs::exists(sub / "README"));
+}
+
 TEST_F(RunnerTest, InitialBoxOutsideTheImageFailsTheJobWithAReason) {
     testing::WriteText(dir_.Path() / "data" / "alpha" / "init.txt", "500,20,30,30\n");
     const RunSummary summary = Run(Config(R"({"name": "TM", "plugin": "example", "type": "template_matcher"})"));
