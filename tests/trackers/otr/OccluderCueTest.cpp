@@ -65,6 +65,20 @@ TEST(OccluderCue, TheMarginGrowsWhileTheReferenceIsStale) {
     EXPECT_EQ(cue.StaleFrames(), 0);
 }
 
+TEST(OccluderCue, ZeroIsMissingDepthEvenWithoutAMinimumDepth) {
+    OccluderOptions no_minimum;
+    no_minimum.min_depth_mm = 0;  // depth_min_mm may be 0
+    OccluderCue cue(no_minimum);
+    cv::Mat depth = Scene(1200);
+    depth(cv::Rect(60, 30, 30, 60)).setTo(0);  // a hole in three quarters of the box
+    cv::Mat mask = cv::Mat::zeros(depth.size(), CV_8U);
+    mask(cv::Rect(kBox)).setTo(1);
+    cue.Reset(depth, kBox);
+    cue.Advance(depth, kBox, true, mask);
+    EXPECT_FLOAT_EQ(*cue.ReferenceMm(), 1200.0f);
+    EXPECT_FLOAT_EQ(cue.Measure(depth, kBox), 0.0f);
+}
+
 TEST(OccluderCue, TheReferenceComesFromTheBoxCentre) {
     // A cup-like target filling only the middle of its box: the box's corners see the wall.
     cv::Mat depth(120, 200, CV_16UC1, cv::Scalar(3000));

@@ -46,7 +46,7 @@ std::optional<float> OccluderCue::MaskedDepthMm(const cv::Mat& depth, const cv::
         const uint16_t* d = depth.ptr<uint16_t>(y);
         const uchar* m = mask.ptr<uchar>(y);
         for (int x = r.x; x < r.br().x; ++x)
-            if (m[x] != 0 && d[x] >= options_.min_depth_mm) valid.push_back(d[x]);
+            if (m[x] != 0 && d[x] > 0 && d[x] >= options_.min_depth_mm) valid.push_back(d[x]);
     }
     if (valid.empty()) return std::nullopt;
     const auto mid = valid.begin() + static_cast<std::ptrdiff_t>(valid.size() / 2);
@@ -70,7 +70,7 @@ float OccluderCue::Measure(const cv::Mat& depth, const cv::Rect2f& box) const {
     for (int y = r.y; y < r.br().y; ++y) {
         const uint16_t* d = depth.ptr<uint16_t>(y);
         for (int x = r.x; x < r.br().x; ++x)
-            nearer += d[x] >= options_.min_depth_mm && d[x] < limit;
+            nearer += d[x] > 0 && d[x] >= options_.min_depth_mm && d[x] < limit;
     }
     const double area = std::max(1.0, static_cast<double>(r.area()));
     return std::min(1.0f, static_cast<float>(nearer / area));

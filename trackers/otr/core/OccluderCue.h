@@ -8,7 +8,7 @@
 // fires the cue.
 //
 // Depth images are CV_16UC1 in mm, 0 = missing; boxes in the same image's pixels. Missing
-// depth (below min_depth_mm) is never in front.
+// depth (0, or below min_depth_mm) is never in front and never the reference.
 #pragma once
 
 #include <opencv2/core.hpp>
