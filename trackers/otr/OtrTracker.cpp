@@ -134,6 +134,13 @@ RedetectionOptions MakeRedetectionOptions(const OtrParameters& p) {
     return o;
 }
 
+// Divides by the sum (unless it is not positive).
+void NormaliseToSumOne(std::vector<float>& w) {
+    float sum = 0;
+    for (const float v : w) sum += v;
+    for (auto& v : w) v /= sum > 0 ? sum : 1.0f;
+}
+
 // The frame's pixels without copying (rows step by the strides).
 cv::Mat RgbView(const RgbdbenchFrame& f) {
     return cv::Mat(f.height, f.width, CV_8UC3, const_cast<uint8_t*>(f.rgb),
@@ -228,11 +235,7 @@ cv::Mat OtrTracker::LearningMask(const Patch& patch, const SegmentationResult* s
                                  const cv::Mat& projected) const {
     // The box in filter space, and the segmentation inside it.
     cv::Mat box_mask = cv::Mat::zeros(g_.template_px, CV_32F);
-    const cv::Rect ibox = cv::Rect(cv::Point(static_cast<int>(std::floor(patch.box.x)),
-                                             static_cast<int>(std::floor(patch.box.y))),
-                                   cv::Point(static_cast<int>(std::ceil(patch.box.br().x)),
-                                             static_cast<int>(std::ceil(patch.box.br().y)))) &
-                          cv::Rect(0, 0, g_.template_px.width, g_.template_px.height);
+    const cv::Rect ibox = BoxPixels(patch.box, g_.template_px);
     box_mask(ibox).setTo(1.0f);
     cv::Mat box_small, mask_small;
     cv::resize(box_mask, box_small, g_.map_size, 0, 0, cv::INTER_AREA);
@@ -260,9 +263,8 @@ void OtrTracker::Learn(const Patch& patch, const SegmentationResult* seg, bool f
     std::vector<cv::Mat> h = LearnConstrainedFilter(spectra, label_fft_, mask, admm_);
     std::vector<float> w = ChannelReliability(spectra, h);
     if (detection_reliability_.size() == w.size()) {
-        float sum = 0;
-        for (size_t d = 0; d < w.size(); ++d) sum += w[d] *= detection_reliability_[d];
-        for (auto& v : w) v /= sum > 0 ? sum : 1.0f;
+        for (size_t d = 0; d < w.size(); ++d) w[d] *= detection_reliability_[d];
+        NormaliseToSumOne(w);
     }
     if (first) {
         filter_.spectra = std::move(h);
@@ -272,9 +274,8 @@ void OtrTracker::Learn(const Patch& patch, const SegmentationResult* seg, bool f
     Blend(filter_.spectra, h, params_.filter_learning_rate);
     const float r = params_.channel_weight_learning_rate;
     std::vector<float>& weights = filter_.weights;
-    float sum = 0;
-    for (size_t d = 0; d < weights.size(); ++d) sum += weights[d] = (1 - r) * weights[d] + r * w[d];
-    for (auto& v : weights) v /= sum > 0 ? sum : 1.0f;
+    for (size_t d = 0; d < weights.size(); ++d) weights[d] = (1 - r) * weights[d] + r * w[d];
+    NormaliseToSumOne(weights);
 }
 
 void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {

@@ -3,24 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <vector>
 
+#include "Patch.h"       // BoxPixels
 #include "Redetector.h"  // MedianDepthMm
 
 namespace rgbdbench::otr {
-
-namespace {
-
-// The pixels a box touches, inside the image.
-cv::Rect BoxPixels(const cv::Rect2f& box, cv::Size size) {
-    return cv::Rect(cv::Point(static_cast<int>(std::floor(box.x)),
-                              static_cast<int>(std::floor(box.y))),
-                    cv::Point(static_cast<int>(std::ceil(box.br().x)),
-                              static_cast<int>(std::ceil(box.br().y)))) &
-           cv::Rect(0, 0, size.width, size.height);
-}
-
-}  // namespace
 
 OccluderCue::OccluderCue(OccluderOptions options) : options_(options) {
     if (!(options_.margin_mm >= 0) || !(options_.margin_growth_mm >= 0) ||
@@ -34,24 +21,6 @@ std::optional<float> OccluderCue::CentreDepthMm(const cv::Mat& depth, const cv::
     const cv::Rect2f centre(box.x + box.width * (1 - f) / 2, box.y + box.height * (1 - f) / 2,
                             box.width * f, box.height * f);
     return MedianDepthMm(depth, centre, options_.min_depth_mm);
-}
-
-std::optional<float> OccluderCue::MaskedDepthMm(const cv::Mat& depth, const cv::Rect2f& box,
-                                                const cv::Mat& mask) const {
-    if (depth.empty() || mask.empty()) return std::nullopt;
-    CV_Assert(mask.type() == CV_8UC1 && mask.size() == depth.size());
-    const cv::Rect r = BoxPixels(box, depth.size());
-    std::vector<uint16_t> valid;
-    for (int y = r.y; y < r.br().y; ++y) {
-        const uint16_t* d = depth.ptr<uint16_t>(y);
-        const uchar* m = mask.ptr<uchar>(y);
-        for (int x = r.x; x < r.br().x; ++x)
-            if (m[x] != 0 && d[x] > 0 && d[x] >= options_.min_depth_mm) valid.push_back(d[x]);
-    }
-    if (valid.empty()) return std::nullopt;
-    const auto mid = valid.begin() + static_cast<std::ptrdiff_t>(valid.size() / 2);
-    std::nth_element(valid.begin(), mid, valid.end());
-    return static_cast<float>(*mid);
 }
 
 void OccluderCue::Reset(const cv::Mat& depth, const cv::Rect2f& box) {
@@ -79,7 +48,8 @@ float OccluderCue::Measure(const cv::Mat& depth, const cv::Rect2f& box) const {
 void OccluderCue::Advance(const cv::Mat& depth, const cv::Rect2f& box, bool refresh,
                           const cv::Mat& mask) {
     if (refresh) {
-        std::optional<float> d = MaskedDepthMm(depth, box, mask);
+        std::optional<float> d;
+        if (!mask.empty()) d = MedianDepthMm(depth, box, options_.min_depth_mm, mask);
         if (!d) d = CentreDepthMm(depth, box);
         if (d) {
             reference_mm_ = d;

@@ -43,8 +43,6 @@ public:
 
 private:
     std::optional<float> CentreDepthMm(const cv::Mat& depth, const cv::Rect2f& box) const;
-    std::optional<float> MaskedDepthMm(const cv::Mat& depth, const cv::Rect2f& box,
-                                       const cv::Mat& mask) const;
 
     OccluderOptions options_;
     std::optional<float> reference_mm_;

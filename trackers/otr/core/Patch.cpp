@@ -15,6 +15,13 @@ cv::Rect PatchRect(cv::Point2f centre, cv::Size2f region) {
     return cv::Rect(x0, y0, w, h);
 }
 
+cv::Rect BoxPixels(const cv::Rect2f& box, cv::Size image) {
+    return cv::Rect(cv::Point(static_cast<int>(std::floor(box.x)), static_cast<int>(std::floor(box.y))),
+                    cv::Point(static_cast<int>(std::ceil(box.br().x)),
+                              static_cast<int>(std::ceil(box.br().y)))) &
+           cv::Rect(0, 0, image.width, image.height);
+}
+
 cv::Mat PatchMaskToImage(const cv::Mat& patch_mask, cv::Point2f centre, cv::Size2f region,
                          cv::Size image) {
     cv::Mat out = cv::Mat::zeros(image, CV_8U);

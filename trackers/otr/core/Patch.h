@@ -21,6 +21,10 @@ cv::Mat ExtractPatch(const cv::Mat& image, cv::Point2f centre_px, cv::Size2f reg
 // centre_px and region_px.
 cv::Rect PatchRect(cv::Point2f centre_px, cv::Size2f region_px);
 
+// The whole pixels a box (fractional, in some image's pixels) touches, clipped to an image of
+// image_size; empty when they do not overlap.
+cv::Rect BoxPixels(const cv::Rect2f& box, cv::Size image_size);
+
 // The inverse of ExtractPatch for a CV_8U mask of a patch: the mask resized (nearest) back onto
 // its rectangle in an image of image_size, zero elsewhere.
 cv::Mat PatchMaskToImage(const cv::Mat& patch_mask, cv::Point2f centre_px, cv::Size2f region_px,

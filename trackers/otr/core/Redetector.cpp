@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "Patch.h"
+
 namespace rgbdbench::otr {
 
 Redetector::Redetector(RedetectionOptions options) : options_(options) {
@@ -110,20 +112,20 @@ FilterChoice Redetector::Search(const std::vector<cv::Mat>& region_fft, const Fi
     return best;
 }
 
-std::optional<float> MedianDepthMm(const cv::Mat& depth, const cv::Rect2f& box, float min_mm) {
+std::optional<float> MedianDepthMm(const cv::Mat& depth, const cv::Rect2f& box, float min_mm,
+                                   const cv::Mat& mask) {
     if (depth.empty()) return std::nullopt;
     CV_Assert(depth.type() == CV_16UC1);
-    const cv::Rect r = cv::Rect(cv::Point(static_cast<int>(std::floor(box.x)),
-                                          static_cast<int>(std::floor(box.y))),
-                                cv::Point(static_cast<int>(std::ceil(box.br().x)),
-                                          static_cast<int>(std::ceil(box.br().y)))) &
-                       cv::Rect(0, 0, depth.cols, depth.rows);
+    CV_Assert(mask.empty() || (mask.type() == CV_8UC1 && mask.size() == depth.size()));
+    const cv::Rect r = BoxPixels(box, depth.size());
     std::vector<uint16_t> valid;
     valid.reserve(static_cast<size_t>(std::max(0, r.area())));
     for (int y = r.y; y < r.y + r.height; ++y) {
         const uint16_t* row = depth.ptr<uint16_t>(y);
+        const uchar* m = mask.empty() ? nullptr : mask.ptr<uchar>(y);
         for (int x = r.x; x < r.x + r.width; ++x)
-            if (row[x] > 0 && row[x] >= min_mm) valid.push_back(row[x]);
+            if ((m == nullptr || m[x] != 0) && row[x] > 0 && row[x] >= min_mm)
+                valid.push_back(row[x]);
     }
     if (valid.empty()) return std::nullopt;
     const auto mid = valid.begin() + static_cast<std::ptrdiff_t>(valid.size() / 2);

@@ -82,9 +82,11 @@ private:
 // map's, margins even), centred so that a zero displacement still means "at the centre".
 std::vector<cv::Mat> ZeroPadFilter(const std::vector<cv::Mat>& filter_fft, cv::Size region);
 
-// The median of the depths >= min_mm inside box (clipped to the image); nullopt when the box
-// holds none. depth: CV_16UC1 in mm.
-std::optional<float> MedianDepthMm(const cv::Mat& depth, const cv::Rect2f& box, float min_mm);
+// The median of the depths >= min_mm (and > 0) inside box (clipped to the image), only where
+// mask (CV_8U of depth's size, optional) is nonzero; nullopt when the box holds none.
+// depth: CV_16UC1 in mm.
+std::optional<float> MedianDepthMm(const cv::Mat& depth, const cv::Rect2f& box, float min_mm,
+                                   const cv::Mat& mask = cv::Mat());
 
 // s = d0 / dt, the scale (relative to the initial box) of a target first seen at median depth
 // d0 and now at dt, under a pinhole camera; nullopt unless both are known.

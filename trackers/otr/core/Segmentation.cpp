@@ -7,6 +7,8 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "Patch.h"
+
 namespace rgbdbench::otr {
 
 namespace {
@@ -262,11 +264,7 @@ SegmentationResult ColourDepthSegmenter::Segment(const cv::Mat& rgb, const cv::M
     result.mask = result.foreground > 0.5 * maxv;
     result.mask /= 255;
     if (maxv <= 0) result.mask.setTo(0);
-    const cv::Rect ibox = cv::Rect(cv::Point(static_cast<int>(std::floor(box.x)),
-                                             static_cast<int>(std::floor(box.y))),
-                                   cv::Point(static_cast<int>(std::ceil(box.br().x)),
-                                             static_cast<int>(std::ceil(box.br().y)))) &
-                          cv::Rect(0, 0, rgb.cols, rgb.rows);
+    const cv::Rect ibox = BoxPixels(box, rgb.size());
     const double area = std::max(1.0f, box.area());
     result.box_area_ratio =
         ibox.area() > 0 ? static_cast<float>(cv::countNonZero(result.mask(ibox)) / area) : 0.0f;
