@@ -126,6 +126,8 @@ const ParameterTable<P>& Table() {
         {"surfel_max_splat_px", &P::surfel_max_splat_px, "largest rendered surfel radius, px"},
         {"preimage_restart_after_failures", &P::preimage_restart_after_failures,
          "failed fits in a row before an outgrown model restarts (0: never)"},
+        {"preimage_restart_min_pixels_per_surfel", &P::preimage_restart_min_pixels_per_surfel,
+         "outgrown: target depth pixels per model surfel above this"},
         {"fusion_search_radius_px", &P::fusion_search_radius_px, "fusion match search radius, px"},
         {"fusion_max_depth_delta_m", &P::fusion_max_depth_delta_m, "fusion match |dz|, m"},
         {"fusion_max_normal_angle_deg", &P::fusion_max_normal_angle_deg,
@@ -239,6 +241,8 @@ OtrParameters ParseOtrParameters(const std::string& json) {
     t.Require(p.surfel_max_splat_px >= 0 && p.surfel_max_splat_px <= 8, "surfel_max_splat_px",
               "in [0, 8]");
     t.Require(p.preimage_restart_after_failures >= 0, "preimage_restart_after_failures", ">= 0");
+    t.Require(p.preimage_restart_min_pixels_per_surfel >= 0,
+              "preimage_restart_min_pixels_per_surfel", ">= 0");
     t.Require(p.fusion_search_radius_px >= 0, "fusion_search_radius_px", ">= 0");
     t.Require(p.fusion_max_depth_delta_m > 0, "fusion_max_depth_delta_m", "> 0");
     t.Require(p.fusion_max_normal_angle_deg > 0 && p.fusion_max_normal_angle_deg <= 180,

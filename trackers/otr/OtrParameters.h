@@ -164,6 +164,7 @@ struct OtrParameters {
     int surfel_max_splat_px = 2;          // a rendered surfel covers up to this many pixels
     // ours: a model failing this many fits in a row while the data has outgrown it restarts
     int preimage_restart_after_failures = 10;
+    float preimage_restart_min_pixels_per_surfel = 2.0f;  // ... and outgrown it by this ratio
     // Fusion of the aligned frame.
     int fusion_search_radius_px = 1;
     float fusion_max_depth_delta_m = 0.05f;

@@ -101,6 +101,7 @@ preimage::PreimageOptions MakePreimageOptions(const OtrParameters& p) {
     o.icp.max_splat_px = p.surfel_max_splat_px;
     o.fusion.max_splat_px = p.surfel_max_splat_px;
     o.restart_after_failures = p.preimage_restart_after_failures;
+    o.restart_min_pixels_per_surfel = p.preimage_restart_min_pixels_per_surfel;
     o.fusion.search_radius_px = p.fusion_search_radius_px;
     o.fusion.max_depth_delta_m = p.fusion_max_depth_delta_m;
     o.fusion.max_normal_angle_deg = p.fusion_max_normal_angle_deg;

@@ -59,7 +59,7 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_FLOAT_EQ(p.occluder_reference_fraction, OccluderOptions{}.reference_fraction);
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
-    EXPECT_EQ(defaults.size(), 99u);
+    EXPECT_EQ(defaults.size(), 100u);
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 
@@ -76,6 +76,7 @@ TEST(OtrParameters, PreimageDefaultsAreThePreimageLibrarys) {
     EXPECT_EQ(p.surfel_max_splat_px, o.icp.max_splat_px);
     EXPECT_EQ(p.surfel_max_splat_px, o.fusion.max_splat_px);
     EXPECT_EQ(p.preimage_restart_after_failures, o.restart_after_failures);
+    EXPECT_FLOAT_EQ(p.preimage_restart_min_pixels_per_surfel, o.restart_min_pixels_per_surfel);
     EXPECT_FLOAT_EQ(p.icp_max_distance_m, o.icp.max_distance_m);
     EXPECT_FLOAT_EQ(p.icp_error_threshold, o.icp.error_threshold);
     EXPECT_EQ(p.icp_min_inliers, o.icp.min_inliers);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -75,6 +76,14 @@ double Lap(std::chrono::steady_clock::time_point& t) {
     return ms;
 }
 
+// The mask and depth loops read depth and mask together: both must be what they claim.
+void CheckInputs(const cv::Mat& depth_mm, const cv::Mat& mask) {
+    if (depth_mm.type() != CV_16UC1)
+        throw std::invalid_argument("Preimage: depth must be CV_16UC1 (mm)");
+    if (!mask.empty() && (mask.type() != CV_8UC1 || mask.size() != depth_mm.size()))
+        throw std::invalid_argument("Preimage: mask must be CV_8UC1 of the depth image's size");
+}
+
 cv::Rect Grown(const cv::Rect& r, int margin) {
     return cv::Rect(r.x - margin, r.y - margin, r.width + 2 * margin, r.height + 2 * margin);
 }
@@ -88,7 +97,9 @@ bool Preimage::Init(const cv::Mat& rgb, const cv::Mat& depth_mm, const PinholeCa
     initialised_ = false;
     failures_ = 0;
     model_ = SurfelModel{};
-    if (depth_mm.empty() || mask.empty() || cv::countNonZero(mask) == 0) return false;
+    if (depth_mm.empty() || mask.empty()) return false;
+    CheckInputs(depth_mm, mask);
+    if (cv::countNonZero(mask) == 0) return false;
     const float z = MedianMaskedDepth(depth_mm, mask, options_.depth.min_depth_m);
     if (!(z > 0)) return false;
     const cv::Mat layer = DepthLayer(depth_mm, mask, z, options_.max_depth_from_median_m);
@@ -121,8 +132,15 @@ bool Preimage::Init(const cv::Mat& rgb, const cv::Mat& depth_mm, const PinholeCa
 
 Eigen::Isometry3f Preimage::PredictPose(const cv::Mat& depth_mm, const PinholeCamera& camera,
                                         const cv::Mat& mask, cv::Point2f centre) const {
+    if (depth_mm.empty() || mask.empty()) return PredictPoseAt(camera, 0.0f, centre);
+    CheckInputs(depth_mm, mask);
+    return PredictPoseAt(camera, MedianMaskedDepth(depth_mm, mask, options_.depth.min_depth_m),
+                         centre);
+}
+
+Eigen::Isometry3f Preimage::PredictPoseAt(const PinholeCamera& camera, float z,
+                                          cv::Point2f centre) const {
     Eigen::Isometry3f pose = model_.camera_from_object;
-    const float z = mask.empty() ? 0.0f : MedianMaskedDepth(depth_mm, mask, options_.depth.min_depth_m);
     if (!(z > 0)) return pose;
     // The visible surfels at the previous pose: their centre, and how far behind their median
     // depth that centre lies (the measured median depth is of the visible surface too).
@@ -151,11 +169,12 @@ PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
     PreimageStep step;
     step.surfel_count = model_.surfels.size();
     if (!initialised_ || depth_mm.empty()) return step;
+    CheckInputs(depth_mm, mask);
     auto t = std::chrono::steady_clock::now();
-    const Eigen::Isometry3f predicted = PredictPose(depth_mm, camera, mask, centre);
+    const float z = MedianMaskedDepth(depth_mm, mask, options_.depth.min_depth_m);
+    const Eigen::Isometry3f predicted = PredictPoseAt(camera, z, centre);
     const cv::Rect box = ProjectedBox(model_, predicted, camera, depth_mm.size());
     const int margin = std::max(options_.crop_margin_px, options_.fusion.growth_radius_px);
-    const float z = MedianMaskedDepth(depth_mm, mask, options_.depth.min_depth_m);
     const cv::Mat layer = z > 0 ? DepthLayer(depth_mm, mask, z, options_.max_depth_from_median_m)
                                 : cv::Mat::zeros(depth_mm.size(), CV_8U);
     // Only where there is target data (plus the filter's support) and the model could be.
@@ -178,8 +197,9 @@ PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
     step.ms.projection = Lap(t);
     failures_ = step.fitted ? 0 : failures_ + 1;
     if (options_.restart_after_failures > 0 && failures_ >= options_.restart_after_failures &&
-        cv::countNonZero(layer) > 2 * static_cast<int>(model_.surfels.size())) {
-        SurfelModel old = model_;
+        cv::countNonZero(layer) >
+            options_.restart_min_pixels_per_surfel * static_cast<double>(model_.surfels.size())) {
+        SurfelModel old = std::move(model_);  // Init starts a new one
         const float aspect = aspect_;
         step.restarted = Init(rgb, depth_mm, camera, layer, frame_index);
         if (!step.restarted) {  // keep the old model rather than none
@@ -187,7 +207,6 @@ PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
             aspect_ = aspect;
             initialised_ = true;
         }
-        step.surfel_count = model_.surfels.size();
     }
     step.surfel_count = model_.surfels.size();
     return step;

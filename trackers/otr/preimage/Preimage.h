@@ -25,9 +25,11 @@ struct PreimageOptions {
     float max_depth_from_median_m = 0.5f;  // masked pixels farther from their median depth
                                            // are background, not target
     // A model that has failed to fit this many frames in a row while the target's masked depth
-    // has more than twice as many pixels as the model has surfels is started again from the
-    // frame (a target first seen small and far never fits, hence never grows; ours).
+    // has more than restart_min_pixels_per_surfel times as many pixels as the model has
+    // surfels is started again from the frame (a target first seen small and far never fits,
+    // hence never grows; ours).
     int restart_after_failures = 10;
+    float restart_min_pixels_per_surfel = 2.0f;
 };
 
 // Wall-clock milliseconds of the step's stages (for profiling; bench/OtrBench reports them).
@@ -76,6 +78,10 @@ public:
                                   const cv::Mat& mask, cv::Point2f dcf_centre_px) const;
 
 private:
+    // PredictPose with the masked pixels' median depth z_m already known (0: none measured).
+    Eigen::Isometry3f PredictPoseAt(const PinholeCamera& camera, float z_m,
+                                    cv::Point2f dcf_centre_px) const;
+
     PreimageOptions options_;
     SurfelModel model_;
     int failures_ = 0;  // consecutive frames whose fit failed

@@ -53,5 +53,28 @@ TEST(Preimage, NeverRestartsWhenTheRuleIsOff) {
     EXPECT_EQ(FirstRestart(preimage, 6), -1);
 }
 
+TEST(Preimage, NoRestartWhileTheDataHasNotOutgrownTheModelByTheRatio) {
+    PreimageOptions options;
+    options.restart_after_failures = 4;
+    options.restart_min_pixels_per_surfel = 1e6f;  // the ball never has that many pixels
+    Preimage preimage(options);
+    EXPECT_EQ(FirstRestart(preimage, 6), -1);
+}
+
+TEST(Preimage, RefusesDepthAndMasksOfTheWrongKind) {
+    const RenderedView view = Render(TexturedBox(), PoseAt(0, 0, 1.2f, 30, 20));
+    Preimage preimage;
+    cv::Mat depth8;
+    view.depth_mm.convertTo(depth8, CV_8U);
+    EXPECT_THROW(preimage.Init(view.rgb, depth8, Camera(), view.mask, 0), std::invalid_argument);
+    cv::Mat small_mask;
+    cv::resize(view.mask, small_mask, cv::Size(), 0.5, 0.5, cv::INTER_NEAREST);
+    EXPECT_THROW(preimage.Init(view.rgb, view.depth_mm, Camera(), small_mask, 0),
+                 std::invalid_argument);
+    ASSERT_TRUE(preimage.Init(view.rgb, view.depth_mm, Camera(), view.mask, 0));
+    EXPECT_THROW(preimage.Track(view.rgb, view.depth_mm, Camera(), small_mask, {0, 0}, 1),
+                 std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace rgbdbench::preimage
