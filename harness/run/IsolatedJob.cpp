@@ -12,7 +12,6 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -29,10 +28,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string ErrnoText(int error) {
-    const char* text = strerrordesc_np(error);  // thread-safe, unlike strerror()
-    return text ? text : "error " + std::to_string(error);
-}
+// How long the child's stderr is still read after the child has ended.
+constexpr std::chrono::milliseconds kStderrDrain{200};
 
 // Both ends close-on-exec: a child started by another worker thread at the same moment must not
 // inherit them, or this pipe would not see end-of-file when its own child dies.
@@ -185,6 +182,7 @@ IsolatedJobOutcome RunJobIsolated(const Job& job, int position, const IsolationO
     };
 
     pollfd fds[2] = {{progress->read, POLLIN, 0}, {errors->read, POLLIN, 0}};
+    std::optional<Clock::time_point> progress_closed;
     while (fds[0].fd >= 0 || fds[1].fd >= 0) {
         int timeout_ms = -1;
         if (const double allowed = limit(); allowed > 0) {
@@ -192,6 +190,17 @@ IsolatedJobOutcome RunJobIsolated(const Job& job, int position, const IsolationO
                 allowed - std::chrono::duration<double>(Clock::now() - last_news).count();
             if (left <= 0) break;
             timeout_ms = static_cast<int>(std::ceil(left * 1000));
+        }
+        if (progress_closed) {
+            // The child has ended (its progress descriptor closes only with it); stderr may be
+            // held open by a process the tracker started, so read what is left for a moment
+            // only, rather than until that process ends.
+            const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                                  *progress_closed + kStderrDrain - Clock::now())
+                                  .count();
+            if (left <= 0) break;
+            timeout_ms = timeout_ms < 0 ? static_cast<int>(left)
+                                        : std::min(timeout_ms, static_cast<int>(left));
         }
         const int ready = poll(fds, 2, timeout_ms);
         if (ready < 0 && errno != EINTR) break;
@@ -202,6 +211,7 @@ IsolatedJobOutcome RunJobIsolated(const Job& job, int position, const IsolationO
             if (n < 0 && errno == EINTR) continue;
             if (n <= 0) {
                 fds[k].fd = -1;  // end of file: the child (and anything it started) closed it
+                if (k == 0) progress_closed = Clock::now();
                 continue;
             }
             if (k == 0) progress_lines.Feed(buffer, static_cast<size_t>(n), on_progress);
@@ -234,11 +244,15 @@ IsolatedJobOutcome RunJobIsolated(const Job& job, int position, const IsolationO
 
     const std::string reason = DescribeChildFailure(end);
     if (!reason.empty()) return fail(reason);
+    if (!stored) return fail("the job's process exited without storing its result");
     std::string problem;
     std::optional<JobResult> result = store.ReadJob(job.result_path, &problem);
-    if (!stored || !result || result->job_key != job.key)
-        return fail("the job's process exited without storing its result" +
-                    (problem.empty() ? std::string() : ": " + problem));
+    if (!result)
+        return fail("the job's process said it stored its result, but " +
+                    (problem.empty() ? job.result_path.string() + " is missing" : problem));
+    if (result->job_key != job.key)
+        return fail(job.result_path.string() + " holds job " + result->job_key + ", not " + job.key +
+                    " (the job's process and this run planned the job differently)");
     outcome.result = std::move(*result);
     outcome.stored_by_child = true;
     return outcome;

@@ -214,6 +214,30 @@ int CountStored(const ResultStore& store) {
     return done;
 }
 
+TEST(Isolate, AProcessTheTrackerStartedDoesNotKeepTheJobWaiting) {
+    testing::TemporaryFolder dir("isolate-spawn");
+    WriteSequences(dir.Path() / "data", 1, 5);
+    testing::WriteText(dir.Path() / "exp.json",
+                       R"({"name": "spawn", "output": "out", "profiles": ["ptb"],
+                           "datasets": [{"path": "data"}], "trackers": [)" +
+                           Tracker("Spawns", "spawns_sleeper") + "]}");
+    const auto start = std::chrono::steady_clock::now();
+    // No time limit: before, the run waited for the sleeper (37 s) to close its stderr.
+    const CliRun run = RunCli({"run", (dir.Path() / "exp.json").string(), "--isolate",
+                               "--frame-timeout", "0"},
+                              dir.Path() / "run.log");
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (const int pid : ProcessesMentioning("sleep 37.125")) kill(pid, SIGKILL);
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    EXPECT_LT(seconds, 20) << run.output;
+    const ResultStore store(dir.Path() / "out");
+    const auto job = store.ReadJob(store.JobPath("Spawns", "data", "s0"));
+    ASSERT_TRUE(job);
+    EXPECT_TRUE(job->ok) << job->error;
+    EXPECT_EQ(job->FrameCount(), 5);
+}
+
 TEST(Isolate, KillDashNineOfTheRunTakesItsJobsAlongAndTheRerunResumes) {
     testing::TemporaryFolder dir("isolate-kill");
     const int sequences = 5;
