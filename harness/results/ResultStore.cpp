@@ -52,15 +52,16 @@ void ResultStore::WriteManifest(const RunManifest& manifest) const {
         if (stored == text) return;
         // An unreadable manifest is replaced, as is one of this experiment from an earlier
         // version of its config (trackers added, data changed): the run now describes the config.
+        // Only its experiment name matters here, whatever else it holds (an older format too).
         const json document = json::parse(stored, nullptr, false);
-        std::optional<RunManifest> previous;
-        try {
-            if (!document.is_discarded()) previous = RunManifestFromJson(document, path.string());
-        } catch (const Error&) {
-        }
-        if (previous && previous->experiment != manifest.experiment)
-            throw Error(path.string() + ": this folder holds experiment '" + previous->experiment +
-                        "' (" + previous->config_file + "), not '" + manifest.experiment + "' (" +
+        const auto text_of = [&](const char* key) {
+            const auto it = document.is_object() ? document.find(key) : document.end();
+            return it != document.end() && it->is_string() ? it->get<std::string>() : std::string();
+        };
+        const std::string previous = text_of("experiment");
+        if (!previous.empty() && previous != manifest.experiment)
+            throw Error(path.string() + ": this folder holds experiment '" + previous + "' (" +
+                        text_of("config_file") + "), not '" + manifest.experiment + "' (" +
                         manifest.config_file +
                         "): give this run another output folder (--out), or remove that one");
     }

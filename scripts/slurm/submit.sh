@@ -82,12 +82,12 @@ config_sha256=$(sha256sum < "$config" | cut -d' ' -f1)
 array_spec="0-$((shards - 1))${limit:+%$limit}"
 
 array_id=$(sbatch --parsable --array="$array_spec" --cpus-per-task="$cpus" \
-  --output="$results/slurm/shard-%A_%a.out" "${sbatch_options[@]}" \
+  --output="$results/slurm/shard-%A_%a.out" ${sbatch_options[@]+"${sbatch_options[@]}"} \
   "$here/array.sbatch" "$rgbdbench" "$config" "$results" "$shards" "$config_sha256" \
-  -j "$jobs" --opencv-threads "$opencv_threads" "${run_options[@]}") || die "sbatch refused the array (message above)"
+  -j "$jobs" --opencv-threads "$opencv_threads" ${run_options[@]+"${run_options[@]}"}) || die "sbatch refused the array (message above)"
 array_id=${array_id%%;*}  # --parsable prints "id" or "id;cluster"
 report_id=$(sbatch --parsable --dependency="afterany:$array_id" \
-  --output="$results/slurm/report-%j.out" "${sbatch_options[@]}" \
+  --output="$results/slurm/report-%j.out" ${sbatch_options[@]+"${sbatch_options[@]}"} \
   "$here/report.sbatch" "$rgbdbench" "$config" "$results" "$config_sha256") \
   || die "sbatch refused the report job (message above); the array $array_id runs: afterwards run $rgbdbench report $results"
 report_id=${report_id%%;*}
