@@ -6,7 +6,6 @@
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <string>
 
 #include "harness/common/Error.h"
@@ -35,7 +34,7 @@ int CreateTemporaryFile(const std::filesystem::path& path, std::string* temporar
         const int fd = ::open(temporary->c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
         if (fd >= 0) return fd;
         if (errno != EEXIST || attempt + 1 == kAttempts)
-            throw Error(*temporary + ": cannot create: " + std::strerror(errno));
+            throw Error(*temporary + ": cannot create: " + ErrnoText(errno));
     }
 }
 
@@ -52,7 +51,7 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
         const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
         if (n < 0) {
             if (errno == EINTR) continue;
-            const std::string why = std::strerror(errno);
+            const std::string why = ErrnoText(errno);
             ::close(fd);
             ::unlink(temporary.c_str());
             throw Error(temporary + ": write failed: " + why);
@@ -60,12 +59,12 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
         written += static_cast<size_t>(n);
     }
     if (::fsync(fd) != 0 || ::close(fd) != 0) {
-        const std::string why = std::strerror(errno);
+        const std::string why = ErrnoText(errno);
         ::unlink(temporary.c_str());
         throw Error(temporary + ": cannot flush: " + why);
     }
     if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-        const std::string why = std::strerror(errno);
+        const std::string why = ErrnoText(errno);
         ::unlink(temporary.c_str());
         throw Error(path.string() + ": cannot rename the temporary file into place: " + why);
     }

@@ -8,7 +8,6 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <mutex>
@@ -240,7 +239,7 @@ public:
         : fd_(::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
         while (fd_ >= 0 && ::flock(fd_, LOCK_EX) != 0) {
             if (errno == EINTR) continue;
-            log << "synth: cannot lock " << path.string() << " (" << std::strerror(errno)
+            log << "synth: cannot lock " << path.string() << " (" << harness::ErrnoText(errno)
                 << "); rendering without it\n";
             break;
         }

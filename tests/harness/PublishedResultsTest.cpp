@@ -54,9 +54,10 @@ TEST(PublishedResults, PaperTable1IsTranscribedConsistently) {
         for (const PublishedRow& a : t.rows) {
             ranks.insert(a.per_category_rank.at(category));
             for (const PublishedRow& b : t.rows) {
-                if (a.per_category_rank.at(category) < b.per_category_rank.at(category))
+                if (a.per_category_rank.at(category) < b.per_category_rank.at(category)) {
                     EXPECT_GE(a.per_category.at(category), b.per_category.at(category))
                         << category << ": " << a.tracker << " vs " << b.tracker;
+                }
             }
         }
         EXPECT_EQ(ranks.size(), 13u) << category;
@@ -179,8 +180,8 @@ TEST(PublishedResults, StcTableSitsBesideTheReleasedResults) {
     bool sourced = false, left_out = false;
     for (const std::string& note : overall.notes) {
         sourced = sourced || note.find("'stc_table2' (Kart") != std::string::npos;
-        left_out = left_out || note.find("'ptb_table1'") != std::string::npos &&
-                                   note.find("left out") != std::string::npos;
+        left_out = left_out || (note.find("'ptb_table1'") != std::string::npos &&
+                                note.find("left out") != std::string::npos);
     }
     EXPECT_TRUE(sourced);
     EXPECT_TRUE(left_out);
