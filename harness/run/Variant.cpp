@@ -110,6 +110,18 @@ std::vector<Variant> ExpandVariants(const ExperimentConfig& config, const Plugin
             variant.id = SafeFileName(variant.name);
             variant.parameters = defaults;
             variant.parameters.update(variant.overrides);
+            // A misspelt placeholder is the config's mistake: say so now, with its JSON path,
+            // rather than when the first job of the variant is planned.
+            for (const auto& item : variant.overrides.items()) {
+                if (!item.value().is_string()) continue;
+                try {
+                    SubstitutePlaceholders(item.value().get<std::string>(), item.key(),
+                                           {{"variant", ""}, {"dataset", ""}, {"sequence", ""}});
+                } catch (const Error& e) {
+                    throw Error(file + ": " + tracker.json_path + ": variant '" + variant.name +
+                                "': " + e.what());
+                }
+            }
             if (!names.insert(variant.name).second || !ids.insert(variant.id).second)
                 throw Error(file + ": " + tracker.json_path + ": a second tracker variant named '" +
                             variant.name + "' (give each tracker entry a distinct \"name\")");

@@ -168,5 +168,22 @@ TEST(Variant, UnknownOrMistypedParametersNameTheJsonPath) {
               std::string::npos);
 }
 
+TEST(Variant, AMisspeltPlaceholderIsAConfigErrorWithItsJsonPath) {
+    const PluginRegistry registry({RGBDBENCH_PLUGIN_DIR});
+    try {
+        ExpandVariants(
+            ConfigWithTracker(
+                R"({"plugin": "otr", "type": "otr", "parameters": {"export_model_path": "/m/{seqence}.ply"}})"),
+            registry);
+        FAIL() << "a misspelt placeholder must be refused when the config is read";
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(".json: trackers[0]: variant 'otr/otr': parameter 'export_model_path'"),
+                  std::string::npos)
+            << what;
+        EXPECT_NE(what.find("'{seqence}'"), std::string::npos) << what;
+    }
+}
+
 }  // namespace
 }  // namespace rgbdbench::harness
