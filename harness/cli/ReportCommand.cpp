@@ -24,7 +24,8 @@ Action AddReportCommand(CLI::App& app) {
     app.add_option("--profile", o->profiles, "Metric profile(s) (default: the run's own)");
     app.add_option("--published", o->published,
                    "Published numbers to show beside ours, FILE#TABLE (e.g. "
-                   "configs/published/otr_cvpr2019.json#ptb_table1); repeatable");
+                   "configs/published/otr_cvpr2019.json#ptb_table1); repeatable (default: the "
+                   "run config's \"published\" tables)");
     return [o] {
         const auto out = o->out.empty() ? o->run / "report" : o->out;
         WriteRunReport(o->run, out, o->profiles, o->published, false, std::cerr);

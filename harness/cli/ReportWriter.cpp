@@ -23,10 +23,10 @@ bool WriteRunReport(const std::filesystem::path& run_folder, const std::filesyst
                     const std::vector<std::string>& profiles,
                     const std::vector<std::string>& published, bool print_tables,
                     std::ostream& log) {
+    const harness::RunManifest manifest = harness::ResultStore(run_folder).ReadManifest();
     const int submissions = harness::WritePtbSubmissions(run_folder, out / "ptb_submission");
     log << "PTB submission: " << submissions << " files in " << (out / "ptb_submission").string()
         << "\n";
-    const harness::RunManifest manifest = harness::ResultStore(run_folder).ReadManifest();
     bool any_ground_truth = false;
     for (const auto& sequence : manifest.sequences)
         any_ground_truth = any_ground_truth || !sequence.ground_truth.empty();
@@ -36,7 +36,7 @@ bool WriteRunReport(const std::filesystem::path& run_folder, const std::filesyst
         return false;
     }
     harness::ExperimentEvaluation evaluation = harness::EvaluateRunFolder(run_folder, profiles);
-    AddPublishedTables(evaluation, published);
+    AddPublishedTables(evaluation, published.empty() ? manifest.published : published);
     harness::WriteReport(evaluation, out);
     if (print_tables) PrintTables(evaluation, std::cout);
     log << "report: " << (out / "index.html").string() << "\n";

@@ -12,7 +12,8 @@
 namespace rgbdbench::cli {
 
 // Returns false when nothing could be scored (no ground truth); the submission is still written.
-// `published`: "FILE#TABLE" references whose rows are shown beside ours, marked as published.
+// `published`: "FILE#TABLE" references whose rows are shown beside ours, marked as published
+// (empty: the tables the run's config asked for, recorded in its manifest).
 bool WriteRunReport(const std::filesystem::path& run_folder, const std::filesystem::path& out,
                     const std::vector<std::string>& profiles,
                     const std::vector<std::string>& published, bool print_tables,

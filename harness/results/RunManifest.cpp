@@ -31,7 +31,7 @@ json ToJson(const RunManifest& m) {
     return {{"format", "rgbdbench-run"}, {"format_version", 1},
             {"experiment", m.experiment}, {"description", m.description},
             {"config_file", m.config_file}, {"profiles", m.profiles},
-            {"variants", variants}, {"sequences", sequences}};
+            {"published", m.published}, {"variants", variants}, {"sequences", sequences}};
 }
 
 RunManifest RunManifestFromJson(const json& d, const std::string& where) {
@@ -46,6 +46,7 @@ RunManifest RunManifestFromJson(const json& d, const std::string& where) {
         m.description = d.at("description").get<std::string>();
         m.config_file = d.at("config_file").get<std::string>();
         m.profiles = d.at("profiles").get<std::vector<std::string>>();
+        if (d.contains("published")) m.published = d.at("published").get<std::vector<std::string>>();
         for (const json& v : d.at("variants"))
             m.variants.push_back({v.at("name").get<std::string>(), v.at("id").get<std::string>(),
                                   v.at("plugin").get<std::string>(),

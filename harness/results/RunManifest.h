@@ -26,6 +26,9 @@ struct ManifestSequence {
 struct RunManifest {
     std::string experiment, description, config_file;
     std::vector<std::string> profiles;
+    // Published tables the config asked for, "FILE#TABLE" with FILE absolute (older manifests:
+    // none); `report` shows them like `run` does.
+    std::vector<std::string> published;
     std::vector<ManifestVariant> variants;
     std::vector<ManifestSequence> sequences;
 };

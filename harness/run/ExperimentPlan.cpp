@@ -66,6 +66,7 @@ RunManifest MakeManifest(const ExperimentConfig& config, const std::vector<Varia
     manifest.description = config.description;
     manifest.config_file = config.source.string();
     manifest.profiles = config.profiles;
+    manifest.published = config.published;
     for (const Variant& v : variants)
         manifest.variants.push_back(
             {v.name, v.id, v.plugin->Name(), v.plugin->Version(), v.tracker_type, v.parameters});

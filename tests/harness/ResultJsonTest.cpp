@@ -75,5 +75,15 @@ TEST(RunManifestJson, RoundTripAndCheckedIntegers) {
     EXPECT_THROW(RunManifestFromJson(doc, "manifest.json"), Error);
 }
 
+TEST(RunManifestJson, KeepsThePublishedTablesAndReadsOlderManifestsWithout) {
+    RunManifest manifest;
+    manifest.experiment = "e";
+    manifest.published = {"/c/published/otr_cvpr2019.json#ptb_table1"};
+    json doc = ToJson(manifest);
+    EXPECT_EQ(RunManifestFromJson(doc, "manifest.json").published, manifest.published);
+    doc.erase("published");  // written before the key existed
+    EXPECT_TRUE(RunManifestFromJson(doc, "manifest.json").published.empty());
+}
+
 }  // namespace
 }  // namespace rgbdbench::harness

@@ -193,6 +193,18 @@ TEST_F(RunnerTest, ASubmissionLeavesNoFileFromAnEarlierReport) {
     EXPECT_TRUE(fs::exists(sub / "README"));
 }
 
+TEST_F(RunnerTest, TheConfigsPublishedTablesReachTheManifestForALaterReport) {
+    const fs::path table = fs::path(RGBDBENCH_CONFIGS_DIR) / "published" / "otr_cvpr2019.json";
+    testing::WriteText(dir_.Path() / "exp6.json",
+                       R"({"name": "e6", "output": "out6", "profiles": ["ptb"],
+                           "datasets": [{"path": "data"}], "published": [")" +
+                           table.string() + R"(#ptb_table1"],
+                           "trackers": [{"name": "TM", "plugin": "example", "type": "template_matcher"}]})");
+    Run(ReadExperimentConfig(dir_.Path() / "exp6.json"));
+    EXPECT_EQ(ResultStore(dir_.Path() / "out6").ReadManifest().published,
+              std::vector<std::string>{table.string() + "#ptb_table1"});
+}
+
 TEST_F(RunnerTest, InitialBoxOutsideTheImageFailsTheJobWithAReason) {
     testing::WriteText(dir_.Path() / "data" / "alpha" / "init.txt", "500,20,30,30\n");
     const RunSummary summary = Run(Config(R"({"name": "TM", "plugin": "example", "type": "template_matcher"})"));
