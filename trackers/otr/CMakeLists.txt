@@ -3,7 +3,8 @@
 #                  filter learning, DSST scale, colour+depth segmentation, presence test, occluder cue,
 #                  view-specific snapshots and re-detection;
 #   rgbdbench_preimage (preimage/) the 3D pre-image: surfel model of the target, depth
-#                  pre-processing, projective ICP, fusion, projection to a mask, PLY export;
+#                  pre-processing, projective ICP, fusion, pruning (the model's bound),
+#                  projection to a mask, PLY export;
 #   rgbdbench_otr_tracker  the tracker and its parameters (tests link it directly).
 add_library(rgbdbench_dcf STATIC
   core/Fhog.cpp
@@ -29,6 +30,7 @@ add_library(rgbdbench_preimage STATIC
   preimage/ModelRendering.cpp
   preimage/ProjectiveIcp.cpp
   preimage/SurfelFusion.cpp
+  preimage/ModelPruning.cpp
   preimage/ModelProjection.cpp
   preimage/Preimage.cpp
   preimage/PlyExport.cpp)

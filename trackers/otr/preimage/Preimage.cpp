@@ -163,6 +163,13 @@ Eigen::Isometry3f Preimage::PredictPoseAt(const PinholeCamera& camera, float z,
     return pose;
 }
 
+void Preimage::Prune(const cv::Mat& depth_mm, const cv::Mat& target, const cv::Rect& support,
+                     const PinholeCamera& camera, PruningStats& stats) {
+    const PruningOptions& o = options_.pruning;
+    stats.contradicted = RemoveContradicted(depth_mm, target, support, camera, o, model_);
+    stats.over_budget = EnforceBudget(o.max_surfels, options_.fusion.stable_confidence, model_);
+}
+
 PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
                              const PinholeCamera& camera, const cv::Mat& mask,
                              cv::Point2f centre, int frame_index) {
@@ -187,8 +194,10 @@ PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
     step.ms.icp = Lap(t);
     step.fitted = step.icp.passed;
     model_.camera_from_object = step.icp.camera_from_object;  // the prediction when it failed
-    if (step.fitted)
+    if (step.fitted) {
         step.fusion = FuseFrame(frame, camera, depth_mm.size(), frame_index, options_.fusion, model_);
+        Prune(depth_mm, layer, cv::boundingRect(mask), camera, step.pruning);
+    }
     step.ms.fusion = Lap(t);
     step.projection = ProjectModel(model_, model_.camera_from_object, camera, depth_mm.size(),
                                    options_.projection);

@@ -8,6 +8,7 @@
 
 #include "DepthPreprocessing.h"
 #include "ModelProjection.h"
+#include "ModelPruning.h"
 #include "PinholeCamera.h"
 #include "ProjectiveIcp.h"
 #include "SurfelFusion.h"
@@ -19,6 +20,7 @@ struct PreimageOptions {
     DepthPreprocessingOptions depth;
     IcpOptions icp;
     FusionOptions fusion;
+    PruningOptions pruning;
     ProjectionOptions projection;
     int min_mask_area_px = 500;  // a smaller projected mask is not used for learning
     int crop_margin_px = 16;     // the frame is processed in the model's predicted box + this
@@ -46,6 +48,7 @@ struct PreimageStep {
     bool mask_usable = false;  // fitted and the projected mask has more than min_mask_area_px
     ProjectedMask projection;  // at the model's pose after the step (image coordinates)
     FusionStats fusion;
+    PruningStats pruning;
     size_t surfel_count = 0;
 };
 
@@ -78,6 +81,10 @@ public:
                                   const cv::Mat& mask, cv::Point2f dcf_centre_px) const;
 
 private:
+    // The model's bound after a fused frame (ModelPruning.h): target = the fused pixels, support
+    // = where the segmentation decided.
+    void Prune(const cv::Mat& depth_mm, const cv::Mat& target, const cv::Rect& support,
+               const PinholeCamera& camera, PruningStats& stats);
     // PredictPose with the masked pixels' median depth z_m already known (0: none measured).
     Eigen::Isometry3f PredictPoseAt(const PinholeCamera& camera, float z_m,
                                     cv::Point2f dcf_centre_px) const;

@@ -79,8 +79,11 @@ FusionStats FuseFrame(const FramePyramid& frame, const PinholeCamera& full, cv::
             if (n.isZero()) continue;
             const Eigen::Vector3f p = ToEigen(f.vertices(y, x));
             // The best match: the nearest in depth among compatible surfels around the pixel.
+            // A surfel at the pixel's depth whose normal disagrees (a noisy normal, more often
+            // than not) still occupies the surface there: no new surfel on top of it.
             int best = -1;
             float best_dz = o.max_depth_delta_m;
+            bool occupied = false;
             for (int dy = -o.search_radius_px; dy <= o.search_radius_px; ++dy)
                 for (int dx = -o.search_radius_px; dx <= o.search_radius_px; ++dx) {
                     const int xx = x + dx, yy = y + dy;
@@ -88,6 +91,8 @@ FusionStats FuseFrame(const FramePyramid& frame, const PinholeCamera& full, cv::
                     const int i = view.index(yy, xx);
                     if (i < 0) continue;
                     const float dz = std::abs(view.vertices(yy, xx)[2] - p.z());
+                    if (dz >= o.max_depth_delta_m) continue;
+                    occupied = true;
                     if (dz >= best_dz || ToEigen(view.normals(yy, xx)).dot(n) < cos_max) continue;
                     best = i;
                     best_dz = dz;
@@ -110,6 +115,8 @@ FusionStats FuseFrame(const FramePyramid& frame, const PinholeCamera& full, cv::
                 s.confidence = sum;
                 s.last_update_frame = frame_index;
                 ++stats.merged;
+            } else if (occupied && o.skip_occupied) {
+                ++stats.occupied;
             } else if (near.at<uint8_t>(y, x) != 0) {
                 added.push_back(MakeSurfel(pose, p, n, color, f.camera.fx, w, frame_index,
                                            o.min_abs_normal_z));

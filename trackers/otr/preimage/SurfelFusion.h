@@ -23,10 +23,14 @@ struct FusionOptions {
     // of the surfels per level, but on the rendered turning box the model then barely grows
     // over newly seen faces (not understood yet), so 0 is the default.
     int level = 0;
+    // A pixel whose depth matches a surfel around it but whose normal does not (noisy normals,
+    // mostly) adds no surfel there (ours: otherwise each such pixel starts a near-duplicate).
+    bool skip_occupied = true;
 };
 
 struct FusionStats {
     int merged = 0, added = 0, removed = 0;
+    int occupied = 0;  // pixels neither merged nor added: a disagreeing surfel is there
 };
 
 // Fuses the frame's level options.level (its pixels are already the target's, see

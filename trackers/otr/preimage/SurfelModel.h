@@ -20,6 +20,7 @@ struct Surfel {
     float radius_m = 0;
     float confidence = 0;     // sum of the fusion weights of its observations
     int last_update_frame = 0;
+    int misses = 0;           // consecutive fitted frames that contradicted it (ModelPruning.h)
 };
 
 struct SurfelModel {

@@ -6,6 +6,8 @@ add_executable(preimage_tests
   DepthPreprocessingTest.cpp
   ProjectiveIcpTest.cpp
   SurfelFusionTest.cpp
+  LongSequenceTest.cpp
+  ModelPruningTest.cpp
   PlyExportTest.cpp
   PreimageTest.cpp
   OtrTrackerPreimageTest.cpp

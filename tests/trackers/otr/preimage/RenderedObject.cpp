@@ -4,6 +4,7 @@
 #include <memory>
 #include <opencv2/imgproc.hpp>
 
+#include "harness/synth/KinectDepthModel.h"
 #include "harness/synth/Primitives.h"
 #include "harness/synth/Rasterizer.h"
 #include "harness/synth/Scene.h"
@@ -47,7 +48,10 @@ PinholeCamera Camera() {
 
 cv::Size ImageSize() { return {SynthCamera().width_px, SynthCamera().height_px}; }
 
-RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object) {
+namespace {
+
+synth::RenderedFrame RenderFrame(const synth::MeshPtr& mesh,
+                                 const Eigen::Isometry3f& camera_from_object) {
     synth::FrameScene scene;
     scene.camera = SynthCamera();  // camera frame = world frame
     static const synth::MeshPtr wall = std::make_shared<const synth::Mesh>(
@@ -61,10 +65,26 @@ RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_
     target.world_from_object = camera_from_object.cast<double>();
     target.id = kObjectId;
     scene.objects = {back, target};
-    const synth::RenderedFrame frame = synth::RenderScene(scene);
+    return synth::RenderScene(scene);
+}
+
+}  // namespace
+
+RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object) {
+    const synth::RenderedFrame frame = RenderFrame(mesh, camera_from_object);
     RenderedView view;
     view.rgb = frame.rgb;
     frame.depth_m.convertTo(view.depth_mm, CV_16U, 1000.0);
+    view.mask = frame.object_id == kObjectId;
+    return view;
+}
+
+RenderedView RenderWithSensorNoise(const synth::MeshPtr& mesh,
+                                   const Eigen::Isometry3f& camera_from_object, std::mt19937& rng) {
+    const synth::RenderedFrame frame = RenderFrame(mesh, camera_from_object);
+    RenderedView view;
+    view.rgb = frame.rgb;
+    view.depth_mm = synth::ApplyKinectDepthModel(frame.depth_m, synth::KinectDepthParams{}, rng);
     view.mask = frame.object_id == kObjectId;
     return view;
 }

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
+#include <random>
 #include <rgbdbench/plugin_abi.h>
 
 #include "harness/synth/Mesh.h"
@@ -28,6 +29,9 @@ cv::Size ImageSize();
 
 // mesh at camera_from_object in front of a textured wall 2.5 m away.
 RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object);
+// The same with the suite's Kinect v1 depth model (axial noise, edge loss, dropouts) from rng.
+RenderedView RenderWithSensorNoise(const synth::MeshPtr& mesh,
+                                   const Eigen::Isometry3f& camera_from_object, std::mt19937& rng);
 
 // A pose at distance_m in front of the camera, turned by yaw (about y) and pitch (about x).
 Eigen::Isometry3f PoseAt(float x_m, float y_m, float distance_m, float yaw_deg, float pitch_deg);

@@ -69,7 +69,8 @@ TEST(SurfelFusion, ATurningBoxGrowsTheModelAndProjectsToItsMask) {
     EXPECT_EQ(fitted, kFrames);
     EXPECT_LT(DistanceM(preimage.Model().camera_from_object, Turning(kFrames) * mesh_from_model),
               0.005f);
-    EXPECT_GT(preimage.Model().surfels.size(), initial + 2000);
+    // It grows by the revealed face (below), not by copies of the faces it has (issue 18).
+    EXPECT_GT(preimage.Model().surfels.size(), initial + 1000);
     EXPECT_GT(SurfelsFacing(preimage.Model(), mesh_from_model, revealed[0]), 1000);
     preimage.Model().CheckInvariant();
 
