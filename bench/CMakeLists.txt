@@ -27,3 +27,12 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_executable(render_surfel_ply RenderSurfelPly.cpp)
 target_link_libraries(render_surfel_ply PRIVATE opencv_imgcodecs opencv_imgproc Eigen3::Eigen)
 set_target_properties(render_surfel_ply PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# Issue 18: the full OTR's per-frame thread CPU time and surfel count per 100 frames:
+#   build/bench/otr_cost_over_length SEQUENCES_DIR [PARAMETERS_JSON] [GROUND_TRUTH_DIR] [BLOCK]
+add_executable(otr_cost_over_length OtrCostOverLength.cpp)
+target_link_libraries(otr_cost_over_length PRIVATE rgbdbench_otr_tracker rgbdbench_bench_frames
+                                                   nlohmann_json::nlohmann_json)
+target_compile_definitions(otr_cost_over_length PRIVATE
+  RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}")
+set_target_properties(otr_cost_over_length PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

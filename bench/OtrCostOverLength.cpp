@@ -1,0 +1,147 @@
+// Issue 18's measurement: does the per-frame cost of the OTR tracker grow with the length of a
+// sequence? Runs the tracker (the plugin's defaults: the full OTR; PARAMETERS_JSON's keys
+// override) over every sequence of a folder, one thread, and prints per block of frames the mean
+// thread CPU time of an Update (ms), the largest surfel count of the pre-image, and, where the
+// sequence has ground truth, the mean PASCAL overlap (PTB rules: both absent = 1). Then the
+// issue's two ratios: the largest surfel count of the last third over that of the first third,
+// and the mean Update time of the last third over the first third's.
+//
+//   build/bench/otr_cost_over_length SEQUENCES_DIR [PARAMETERS_JSON] [GROUND_TRUTH_DIR] [BLOCK]
+//
+// GROUND_TRUTH_DIR: <seq>.txt files of x1,y1,x2,y2 rows (a reference tracker's boxes, e.g.
+// DAL's on PTB); BLOCK: frames per row (default 100). Thread CPU time is what the tracker
+// itself spends; on a shared machine it is far steadier than wall-clock time, and the
+// instructions retired (perf_event_open; 0 where the kernel refuses the counter) do not depend on
+// the load at all.
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include "InstructionCounter.h"
+#include "OtrTracker.h"
+#include "SequenceFrames.h"
+#include "ThreadCpuTime.h"
+#include "harness/dataset/Dataset.h"
+#include "harness/dataset/FrameLoader.h"
+#include "metrics/Overlap.h"
+
+namespace {
+
+using namespace rgbdbench;
+
+double Diagnostic(const TrackResult& r, const std::string& name) {
+    for (const auto& [key, value] : r.diagnostics)
+        if (key == name) return value;
+    return 0;
+}
+
+struct Frame {
+    double cpu_ms = 0;
+    double minstructions = 0;  // millions of instructions of the Update
+    double surfels = 0;
+    double overlap = -1;  // -1: not scored
+};
+
+double Mean(const std::vector<Frame>& f, size_t a, size_t b, double Frame::*field) {
+    double sum = 0;
+    int n = 0;
+    for (size_t i = a; i < b; ++i)
+        if (f[i].*field >= 0) sum += f[i].*field, ++n;
+    return n > 0 ? sum / n : -1;
+}
+
+double Max(const std::vector<Frame>& f, size_t a, size_t b, double Frame::*field) {
+    double m = 0;
+    for (size_t i = a; i < b; ++i) m = std::max(m, f[i].*field);
+    return m;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2 || argc > 5) {
+        std::cerr << "usage: " << argv[0]
+                  << " SEQUENCES_DIR [PARAMETERS_JSON] [GROUND_TRUTH_DIR] [BLOCK]\n";
+        return 2;
+    }
+    cv::setNumThreads(0);
+    try {
+        const std::string table = std::string(RGBDBENCH_SHARED_DATA_DIR) + "/colornames/w2crs.txt";
+        nlohmann::json params = nlohmann::json::object();
+        if (std::filesystem::exists(table)) params["color_names_path"] = table;
+        if (argc >= 3 && std::string(argv[2]).size() > 0) params.update(nlohmann::json::parse(argv[2]));
+        harness::DatasetOptions options;
+        options.path = argv[1];
+        if (argc >= 4 && std::string(argv[3]).size() > 0) {
+            options.ground_truth_dir = argv[3];
+            options.ground_truth_format = harness::BoxFormat::kX1Y1X2Y2;
+        }
+        const int block = argc >= 5 ? std::stoi(argv[4]) : 100;
+        if (block < 1) throw std::invalid_argument("BLOCK must be at least 1");
+        std::printf("parameters: %s\n", params.dump().c_str());
+        for (const harness::Sequence& seq : harness::LoadDataset(options)) {
+            otr::OtrTracker tracker(params.dump());
+            harness::FrameLoader loader(seq);
+            const harness::Frame first = loader.Load(0);
+            const metrics::Box& b = seq.init_box;
+            tracker.Init(bench::AbiFrame(first, seq), RgbdbenchBox{b.x, b.y, b.w, b.h});
+            std::vector<Frame> frames;
+            const bench::InstructionCounter counter;
+            for (int i = 1; i < seq.FrameCount(); ++i) {
+                const harness::Frame frame = loader.Load(i);
+                const uint64_t n0 = counter.Read();
+                const double t0 = bench::ThreadCpuMs();
+                const TrackResult r = tracker.Update(bench::AbiFrame(frame, seq));
+                Frame f;
+                f.cpu_ms = bench::ThreadCpuMs() - t0;
+                f.minstructions = static_cast<double>(counter.Read() - n0) * 1e-6;
+                f.surfels = Diagnostic(r, "surfel_count");
+                if (seq.HasGroundTruth()) {
+                    const metrics::MaybeBox prediction =
+                        r.present ? metrics::MaybeBox(metrics::Box{r.box.x, r.box.y, r.box.w, r.box.h})
+                                  : std::nullopt;
+                    f.overlap = metrics::ComputePascalOverlap(seq.ground_truth[static_cast<size_t>(i)],
+                                                              prediction,
+                                                              metrics::PixelConvention::kContinuous,
+                                                              true)
+                                    .value_or(-1);
+                }
+                frames.push_back(f);
+            }
+            std::printf("\n%s (%zu updates)\n%-12s %10s %10s %10s %10s\n", seq.name.c_str(),
+                        frames.size(), "frames", "CPU ms", "M instr.", "surfels", "overlap");
+            for (size_t a = 0; a < frames.size(); a += static_cast<size_t>(block)) {
+                const size_t e = std::min(frames.size(), a + static_cast<size_t>(block));
+                std::printf("%5zu-%-6zu %10.1f %10.0f %10.0f %10.3f\n", a + 1, e,
+                            Mean(frames, a, e, &Frame::cpu_ms), Mean(frames, a, e, &Frame::minstructions),
+                            Max(frames, a, e, &Frame::surfels), Mean(frames, a, e, &Frame::overlap));
+            }
+            const size_t third = frames.size() / 3;
+            if (third == 0) continue;
+            const size_t n = frames.size();
+            const double s0 = Max(frames, 0, third, &Frame::surfels);
+            const double s2 = Max(frames, n - third, n, &Frame::surfels);
+            const double t0 = Mean(frames, 0, third, &Frame::cpu_ms);
+            const double t2 = Mean(frames, n - third, n, &Frame::cpu_ms);
+            const double i0 = Mean(frames, 0, third, &Frame::minstructions);
+            const double i2 = Mean(frames, n - third, n, &Frame::minstructions);
+            std::printf("all: CPU %.1f ms/frame, %.0f M instructions/frame, overlap %.3f\n"
+                        "last third / first third: largest surfel count %.0f / %.0f = %.2f, CPU per "
+                        "frame %.1f / %.1f = %.2f, instructions per frame %.0f / %.0f M = %.2f\n",
+                        Mean(frames, 0, n, &Frame::cpu_ms), Mean(frames, 0, n, &Frame::minstructions),
+                        Mean(frames, 0, n, &Frame::overlap), s2, s0, s0 > 0 ? s2 / s0 : 0.0, t2, t0,
+                        t0 > 0 ? t2 / t0 : 0.0, i2, i0, i0 > 0 ? i2 / i0 : 0.0);
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "otr_cost_over_length: " << e.what() << "\n";
+        return 2;
+    }
+    return 0;
+}
