@@ -1,19 +1,28 @@
 // The paper's Fig. 3 claim, measured: is the projected pre-image a better learning mask than the
 // colour + depth segmentation? Runs OTR-VS (OtrTracker, preimage on) over the rendered suite's
 // sequences and compares, in every frame where the tracker reports the target and the target
-// is visible, both candidate masks (image coordinates) with the true target mask (mask/).
+// is visible, the candidate masks (image coordinates) with the true target mask (mask/). On the
+// same frames it runs OTR-3D-VS, so that the tracking effect of the pre-image is measured on the
+// same run (issue 16: apples to apples).
 //
 //   build/bench/preimage_mask_iou SUITE_DIR [PARAMETERS_JSON] [DUMP_DIR]
 //
-// PREIMAGE_MASK_IOU_TRACE=1 prints every frame's ICP diagnostics to stderr. With DUMP_DIR, every 10th frame is written as DUMP_DIR/<seq>-<frame>.png: the colour image
-// with the true mask's outline (green), the segmentation (red) and the projection (blue).
+// PREIMAGE_MASK_IOU_TRACE=1 prints every frame's ICP diagnostics to stderr. With DUMP_DIR, every
+// 10th frame is written as DUMP_DIR/<seq>-<frame>.png: the colour image with the true mask's
+// outline (green), the segmentation (red), the projection (blue) and the box (yellow).
 //
-// PARAMETERS_JSON: an object of otr parameters over the OTR-VS defaults, e.g.
-// '{"icp_use_photometric": true}'. Per sequence and overall (frames pooled): mean IoU of the segmentation (inside the box, as
-// the filter sees it), mean IoU of the projection over the frames where it was the learning
-// mask, the fraction of frames where ICP passed and where the projection was the learning mask,
-// the mean IoU of the mask actually learnt from, and the mean thread CPU time of an Update (ms,
-// every frame).
+// PARAMETERS_JSON: an object of otr parameters over the OTR-VS defaults (both variants get it),
+// e.g. '{"icp_use_photometric": true}'. Columns, per sequence and overall (frames pooled):
+//   frames      frames scored (OTR-VS reports the target and it is visible)
+//   IoU seg.    the segmentation (inside the box, as the filter sees it), every scored frame
+//   pre. used   the share of scored frames whose learning mask was the projection
+//   IoU pre.    the projection where it was the learning mask (clipped to the box as learnt)
+//   seg. same   the segmentation over exactly those frames
+//   IoU learnt  the mask actually learnt from (the projection where used, else the segmentation)
+//   S VS, S 3D  success (PTB: overlap >= 0.5, both absent = 1; frames 1..n-1) of OTR-VS and
+//               OTR-3D-VS against the suite's boxes; AO VS, AO 3D their average overlap
+//   CPU ms      mean thread CPU time of an OTR-VS Update (every frame)
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -29,6 +38,7 @@
 #include "SequenceFrames.h"
 #include "ThreadCpuTime.h"
 #include "harness/dataset/FrameLoader.h"
+#include "metrics/Overlap.h"
 
 namespace {
 
@@ -55,22 +65,53 @@ double Diagnostic(const TrackResult& r, const std::string& name) {
 using rgbdbench::bench::ThreadCpuMs;
 
 struct Sums {
-    int frames = 0, used = 0, fitted = 0, updates = 0;
+    int frames = 0, used = 0, updates = 0, scored = 0;
     double update_ms = 0;
-    double segmentation = 0, preimage = 0, learnt = 0;
+    double segmentation = 0, preimage = 0, segmentation_used = 0, learnt = 0;
+    double success_vs = 0, success_3d = 0, overlap_vs = 0, overlap_3d = 0;
     void Add(const Sums& o) {
-        frames += o.frames, used += o.used, fitted += o.fitted;
-        updates += o.updates, update_ms += o.update_ms;
-        segmentation += o.segmentation, preimage += o.preimage, learnt += o.learnt;
+        frames += o.frames, used += o.used, updates += o.updates, scored += o.scored;
+        update_ms += o.update_ms;
+        segmentation += o.segmentation, preimage += o.preimage;
+        segmentation_used += o.segmentation_used, learnt += o.learnt;
+        success_vs += o.success_vs, success_3d += o.success_3d;
+        overlap_vs += o.overlap_vs, overlap_3d += o.overlap_3d;
+    }
+    static void Header() {
+        std::printf("%-20s %6s %8s %9s %8s %9s %10s %6s %6s %6s %6s %7s\n", "sequence", "frames",
+                    "IoU seg.", "pre. used", "IoU pre.", "seg. same", "IoU learnt", "S VS",
+                    "S 3D", "AO VS", "AO 3D", "CPU ms");
     }
     void Print(const std::string& name) const {
-        std::printf("%-20s %6d %10.3f %10.3f %8.2f %8.2f %10.3f %8.1f\n", name.c_str(), frames,
-                    frames ? segmentation / frames : 0.0, used ? preimage / used : 0.0,
-                    frames ? static_cast<double>(fitted) / frames : 0.0,
-                    frames ? static_cast<double>(used) / frames : 0.0,
-                    frames ? learnt / frames : 0.0, updates ? update_ms / updates : 0.0);
+        auto ratio = [](double a, int n) { return n > 0 ? a / n : 0.0; };
+        std::printf("%-20s %6d %8.3f %9.2f %8.3f %9.3f %10.3f %6.3f %6.3f %6.3f %6.3f %7.1f\n",
+                    name.c_str(), frames, ratio(segmentation, frames), ratio(used, frames),
+                    ratio(preimage, used), ratio(segmentation_used, used), ratio(learnt, frames),
+                    ratio(success_vs, scored), ratio(success_3d, scored), ratio(overlap_vs, scored),
+                    ratio(overlap_3d, scored), ratio(update_ms, updates));
     }
 };
+
+// PTB overlap of a tracker's report with the suite's box (both absent = 1).
+double Overlap(const harness::Sequence& seq, int i, const TrackResult& r) {
+    if (!seq.HasGroundTruth()) return 0;
+    const metrics::MaybeBox prediction =
+        r.present ? metrics::MaybeBox(metrics::Box{r.box.x, r.box.y, r.box.w, r.box.h}) : std::nullopt;
+    return metrics::ComputePascalOverlap(seq.ground_truth[static_cast<size_t>(i)], prediction,
+                                         metrics::PixelConvention::kContinuous, true)
+        .value_or(0.0);
+}
+
+// The box's pixels (image size, 255 inside).
+cv::Mat BoxMask(cv::Size size, const RgbdbenchBox& b) {
+    cv::Mat m = cv::Mat::zeros(size, CV_8U);
+    const cv::Rect r = cv::Rect(cv::Point(static_cast<int>(std::floor(b.x)), static_cast<int>(std::floor(b.y))),
+                                cv::Point(static_cast<int>(std::ceil(b.x + b.w)),
+                                          static_cast<int>(std::ceil(b.y + b.h)))) &
+                       cv::Rect(0, 0, size.width, size.height);
+    m(r).setTo(255);
+    return m;
+}
 
 }  // namespace
 
@@ -90,15 +131,18 @@ int main(int argc, char** argv) {
                                                  : std::string()));
         if (argc >= 3 && std::string(argv[2]).size() > 0) merged.update(nlohmann::json::parse(argv[2]));
         const std::string params = merged.dump();
-        std::printf("%-20s %6s %10s %10s %8s %8s %10s %8s\n", "sequence", "frames", "IoU seg.",
-                    "IoU pre.", "ICP pass", "pre. used", "IoU learnt", "CPU ms");
+        nlohmann::json merged_3d = merged;
+        merged_3d["preimage"] = false;
+        const std::string params_3d = merged_3d.dump();
+        Sums::Header();
         Sums all;
         for (const harness::Sequence& seq : bench::LoadSequences(argv[1])) {
-            otr::OtrTracker tracker(params);
+            otr::OtrTracker tracker(params), tracker_3d(params_3d);
             harness::FrameLoader loader(seq);
             const harness::Frame first = loader.Load(0);
             const metrics::Box& b = seq.init_box;
             tracker.Init(bench::AbiFrame(first, seq), RgbdbenchBox{b.x, b.y, b.w, b.h});
+            tracker_3d.Init(bench::AbiFrame(first, seq), RgbdbenchBox{b.x, b.y, b.w, b.h});
             Sums sums;
             for (int i = 1; i < seq.FrameCount(); ++i) {
                 const harness::Frame frame = loader.Load(i);
@@ -106,30 +150,38 @@ int main(int argc, char** argv) {
                 const TrackResult r = tracker.Update(bench::AbiFrame(frame, seq));
                 sums.update_ms += ThreadCpuMs() - t0;
                 ++sums.updates;
+                const TrackResult r3 = tracker_3d.Update(bench::AbiFrame(frame, seq));
+                const double o = Overlap(seq, i, r), o3 = Overlap(seq, i, r3);
+                ++sums.scored;
+                sums.overlap_vs += o, sums.overlap_3d += o3;
+                sums.success_vs += o >= 0.5 ? 1 : 0, sums.success_3d += o3 >= 0.5 ? 1 : 0;
                 const cv::Mat truth = bench::SuiteMask(seq, i);
                 if (!r.present || truth.empty() || cv::countNonZero(truth) == 0) continue;
                 const auto& masks = tracker.LastMasks();
                 const double seg = MaskIou(masks.segmentation, truth);
+                const cv::Mat box = BoxMask(truth.size(), r.box);
                 if (!dump.empty() && i % 10 == 0) {
                     cv::Mat bgr;
                     cv::cvtColor(frame.rgb, bgr, cv::COLOR_RGB2BGR);
                     Outline(bgr, truth, {0, 255, 0});
                     Outline(bgr, masks.segmentation, {0, 0, 255});
                     Outline(bgr, masks.preimage, {255, 0, 0});
+                    Outline(bgr, box, {0, 255, 255});
                     cv::imwrite(dump + "/" + seq.name + "-" + std::to_string(i) + ".png", bgr);
                 }
                 ++sums.frames;
                 sums.segmentation += seg;
-                sums.fitted += Diagnostic(r, "preimage_passed") > 0 ? 1 : 0;
                 if (std::getenv("PREIMAGE_MASK_IOU_TRACE"))
                     std::fprintf(stderr, "%s %d err %.3g rms %.4f inliers %.0f passed %.0f\n",
                                  seq.name.c_str(), i, Diagnostic(r, "icp_error"),
                                  Diagnostic(r, "icp_rms_m"), Diagnostic(r, "icp_inliers"),
                                  Diagnostic(r, "preimage_passed"));
                 if (masks.used_preimage) {
-                    const double pre = MaskIou(masks.preimage, truth);
+                    // As OtrTracker::LearningMask learns it: the projection inside the box.
+                    const double pre = MaskIou(masks.preimage & box, truth);
                     ++sums.used;
                     sums.preimage += pre;
+                    sums.segmentation_used += seg;
                     sums.learnt += pre;
                 } else {
                     sums.learnt += seg;
