@@ -53,6 +53,7 @@ add_library(rgbdbench_harness STATIC
   synth/Mesh.cpp
   synth/PlyMesh.cpp
   synth/Primitives.cpp
+  synth/Props.cpp
   synth/Rasterizer.cpp
   synth/Suite.cpp
   synth/SuiteWriter.cpp

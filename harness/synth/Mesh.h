@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <memory>
 #include <opencv2/core.hpp>
@@ -48,6 +49,10 @@ void CheckMesh(const Mesh& mesh, const std::string& what);
 
 // Replaces normals with area-weighted vertex normals of the triangles (for meshes without any).
 void ComputeVertexNormals(Mesh& mesh);
+
+// Adds part, placed at into_from_part, to into (its vertices, triangles and materials), so that
+// objects made of several primitives are one mesh with one object frame.
+void AppendMesh(Mesh& into, const Mesh& part, const Eigen::Isometry3f& into_from_part);
 
 using MeshPtr = std::shared_ptr<const Mesh>;
 

@@ -53,7 +53,7 @@ Mesh MakeCylinder(float radius_m, float height_m, const Material& side, const Ma
     const float h = height_m / 2;
     for (int i = 0; i <= segments; ++i) {
         const float a = 2 * kPi * i / segments;
-        const Eigen::Vector3f n(std::sin(a), 0, -std::cos(a));  // u = 0.5 faces -z (the camera)
+        const Eigen::Vector3f n(std::sin(a), 0, -std::cos(a));  // u = 0 faces -z (the camera)
         const float u = static_cast<float>(i) / segments;
         mesh.AddVertex(Eigen::Vector3f(radius_m * n.x(), -h, radius_m * n.z()), n, {u, 0});
         mesh.AddVertex(Eigen::Vector3f(radius_m * n.x(), h, radius_m * n.z()), n, {u, 1});

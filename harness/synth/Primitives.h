@@ -13,7 +13,8 @@ namespace rgbdbench::synth {
 Mesh MakeBox(const Eigen::Vector3f& size_m, const std::array<Material, 6>& materials,
              int subdivisions = 1);
 
-// Axis along y (height_m), side uses material 0 (u around, v down), both caps material 1.
+// Axis along y (height_m), side uses material 0 (u around from -z towards +x, so u = 0 faces
+// -z; v down), both caps material 1.
 Mesh MakeCylinder(float radius_m, float height_m, const Material& side, const Material& caps,
                   int segments = 48);
 

@@ -4,202 +4,19 @@
 #include <memory>
 
 #include "harness/common/Error.h"
-#include "harness/synth/Primitives.h"
-#include "harness/synth/Texture.h"
+#include "harness/synth/Props.h"
 
 namespace rgbdbench::synth {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr uint8_t kDistractorId = 2;
-constexpr uint8_t kOccluderId = 3;
-
-double Rad(double deg) { return deg * kPi / 180.0; }
-
-// world_from_object: translation, then yaw about y (vertical; y points down), pitch about x,
-// roll about z.
-Eigen::Isometry3d Pose(const Eigen::Vector3d& t, double yaw_deg = 0, double pitch_deg = 0,
-                       double roll_deg = 0) {
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.translate(t);
-    pose.rotate(Eigen::AngleAxisd(Rad(yaw_deg), Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(Rad(pitch_deg), Eigen::Vector3d::UnitX()) *
-                Eigen::AngleAxisd(Rad(roll_deg), Eigen::Vector3d::UnitZ()));
-    return pose;
-}
-
-// Camera at eye looking at target, image "down" as close to world +y as possible.
-PinholeCamera LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, double scale) {
-    PinholeCamera camera;
-    camera.width_px = static_cast<int>(std::lround(640 * scale));
-    camera.height_px = static_cast<int>(std::lround(480 * scale));
-    camera.fx = camera.fy = 575.8157496 * scale;
-    camera.cx = (camera.width_px - 1) / 2.0;
-    camera.cy = (camera.height_px - 1) / 2.0;
-    const Eigen::Vector3d z = (target - eye).normalized();
-    const Eigen::Vector3d x = Eigen::Vector3d::UnitY().cross(z).normalized();
-    const Eigen::Vector3d y = z.cross(x);
-    Eigen::Isometry3d world_from_camera = Eigen::Isometry3d::Identity();
-    world_from_camera.linear() << x, y, z;
-    world_from_camera.translation() = eye;
-    camera.camera_from_world = world_from_camera.inverse();
-    return camera;
-}
-
-Material Textured(cv::Mat texture) {
-    Material m;
-    m.texture = std::move(texture);
-    return m;
-}
-
-Material Plain(double r, double g, double b) {
-    Material m;
-    m.color = Eigen::Vector3f(static_cast<float>(r), static_cast<float>(g), static_cast<float>(b));
-    return m;
-}
-
-cv::Vec3b RandomHue(Rng& rng, int lo = 40, int hi = 210) {
-    std::uniform_int_distribution<int> v(lo, hi);
-    return cv::Vec3b(static_cast<uchar>(v(rng)), static_cast<uchar>(v(rng)),
-                     static_cast<uchar>(v(rng)));
-}
-
-MeshPtr Share(Mesh mesh) { return std::make_shared<const Mesh>(std::move(mesh)); }
-
-// A hardcover book, standing: width x height x thickness. Front cover faces -z (the camera).
-MeshPtr MakeBook(Rng& rng, const cv::Vec3b& cover, const Eigen::Vector3f& size_m = {0.21f, 0.28f, 0.035f}) {
-    const cv::Vec3b back_cover(static_cast<uchar>(cover[0] * 0.8), static_cast<uchar>(cover[1] * 0.8),
-                               static_cast<uchar>(cover[2] * 0.8));
-    return Share(MakeBox(size_m,
-                         {Textured(MakePageEdgeTexture(64, 256, rng)),       // +x: page edges
-                          Textured(MakeSpineTexture(48, 320, cover, rng)),   // -x: spine
-                          Textured(MakePageEdgeTexture(256, 64, rng)),       // +y: bottom edges
-                          Textured(MakePageEdgeTexture(256, 64, rng)),       // -y: top edges
-                          Textured(MakeBookCoverTexture(240, 320, back_cover, rng)),  // +z: back
-                          Textured(MakeBookCoverTexture(240, 320, cover, rng))}));    // -z: front
-}
-
-// A printed carton (cereal/tea box).
-MeshPtr MakeCarton(Rng& rng, const cv::Vec3b& colour, const Eigen::Vector3f& size_m) {
-    const Material side = Textured(MakeStripeTexture(128, 32, 0, colour, RandomHue(rng)));
-    const Material top = Textured(MakeNoiseTexture(64, 16, colour, 15, rng));
-    return Share(MakeBox(size_m, {side, side, top, top,
-                                  Textured(MakeCartonTexture(200, 280, RandomHue(rng), rng)),
-                                  Textured(MakeCartonTexture(200, 280, colour, rng))},
-                         2));
-}
-
-// A mug-like cylinder with a printed band.
-MeshPtr MakeCup(Rng& rng, const cv::Vec3b& colour, float radius_m = 0.055f, float height_m = 0.13f) {
-    cv::Mat side = MakeNoiseTexture(256, 32, colour, 8, rng);
-    const cv::Vec3b band = RandomHue(rng, 180, 250);
-    for (int y = 100; y < 150; ++y)
-        for (int x = 0; x < 256; ++x)
-            if ((x / 32) % 2 == 0 || y < 108 || y > 142) side.at<cv::Vec3b>(y, x) = band;
-    return Share(MakeCylinder(radius_m, height_m, Textured(side), Plain(0.3, 0.28, 0.25)));
-}
-
-MeshPtr MakeBall(Rng& rng, const cv::Vec3b& a, const cv::Vec3b& b, float radius_m = 0.06f) {
-    (void)rng;
-    return Share(MakeSphere(radius_m, Textured(MakeCheckerTexture(128, 8, a, b)), 32));
-}
-
-// Walls, floor, a table and some clutter: everything with id 0.
-std::vector<SceneObject> MakeRoom(Rng& rng) {
-    std::vector<SceneObject> room;
-    auto add = [&](Mesh mesh, const Eigen::Isometry3d& pose) {
-        room.push_back({Share(std::move(mesh)), pose, 0});
-    };
-    // Floor (y = 1.1, the camera is 1.1 m above it), back wall at z = 3.8, side walls.
-    add(MakeRectangle({6.0f, 5.0f}, Textured(MakeWoodTexture(512, 8, {150, 110, 70}, rng)), 12, 3),
-        Pose({0, 1.1, 2.3}, 0, 90));
-    add(MakeRectangle({6.0f, 2.8f}, Textured(MakeNoiseTexture(256, 40, {200, 196, 180}, 18, rng)), 12, 3),
-        Pose({0, -0.3, 3.8}));
-    add(MakeRectangle({5.0f, 2.8f}, Textured(MakeStripeTexture(256, 48, 0, {170, 185, 200}, {150, 165, 185})), 12, 3),
-        Pose({-2.4, -0.3, 1.3}, 90));
-    add(MakeRectangle({5.0f, 2.8f}, Textured(MakeNoiseTexture(256, 30, {185, 175, 160}, 14, rng)), 12, 3),
-        Pose({2.4, -0.3, 1.3}, -90));
-    // A framed poster on the back wall and a shelf with boxes.
-    add(MakeRectangle({0.9f, 0.6f}, Textured(MakeCartonTexture(300, 200, {60, 90, 140}, rng)), 2),
-        Pose({-0.9, -0.35, 3.79}));
-    const cv::Vec3b shelf_tone(120, 95, 70);
-    add(MakeBox({1.2f, 0.9f, 0.35f}, {Textured(MakeWoodTexture(128, 4, shelf_tone, rng)),
-                                      Textured(MakeWoodTexture(128, 4, shelf_tone, rng)),
-                                      Textured(MakeWoodTexture(128, 4, shelf_tone, rng)),
-                                      Textured(MakeWoodTexture(128, 4, shelf_tone, rng)),
-                                      Textured(MakeWoodTexture(128, 4, shelf_tone, rng)),
-                                      Textured(MakeWoodTexture(256, 3, shelf_tone, rng))},
-                  2),
-        Pose({1.3, 0.65, 3.6}));
-    for (int i = 0; i < 3; ++i) {
-        const float h = 0.15f + 0.07f * i;
-        Rng box_rng(rng());
-        Mesh clutter = *MakeCarton(box_rng, RandomHue(rng), {0.22f, h, 0.2f});
-        add(std::move(clutter), Pose({0.95 + 0.28 * i, 0.2 - h / 2, 3.55}, 10.0 * i));
-    }
-    // Table: top at y = 0.35 (0.75 m high), z from 1.3 to 2.5.
-    const cv::Vec3b table_tone(170, 130, 90);
-    add(MakeBox({1.8f, 0.75f, 1.2f}, {Textured(MakeWoodTexture(128, 3, table_tone, rng)),
-                                      Textured(MakeWoodTexture(128, 3, table_tone, rng)),
-                                      Textured(MakeWoodTexture(128, 3, table_tone, rng)),
-                                      Textured(MakeWoodTexture(256, 6, table_tone, rng)),
-                                      Textured(MakeWoodTexture(128, 3, table_tone, rng)),
-                                      Textured(MakeWoodTexture(256, 4, {130, 100, 75}, rng))},
-                  6),
-        Pose({0, 0.725, 1.9}));
-    return room;
-}
-
-// A board passing in front (a hand-held folder, a person's arm...).
-MeshPtr MakeOccluder(Rng& rng, const Eigen::Vector3f& size_m) {
-    const Material face = Textured(MakeNoiseTexture(128, 24, RandomHue(rng, 60, 160), 25, rng));
-    return Share(MakeBox(size_m, {face, face, face, face, face, face}, 2));
-}
-
-double Smooth(double s) { return 0.5 - 0.5 * std::cos(kPi * std::clamp(s, 0.0, 1.0)); }
-
-SequenceScript Finish(std::string name, std::string tests, std::vector<std::string> categories,
-                      int frames, MeshPtr target, std::function<FrameScene(int)> frame_at) {
-    SequenceScript s;
-    s.name = std::move(name);
-    s.tests = std::move(tests);
-    s.categories = std::move(categories);
-    s.frame_count = frames;
-    s.target_mesh = std::move(target);
-    s.frame_at = std::move(frame_at);
-    return s;
-}
-
-uint32_t NameSeed(uint32_t seed, const std::string& name) {
-    uint32_t h = 2166136261u;
-    for (char c : name) h = (h ^ static_cast<uint8_t>(c)) * 16777619u;
-    std::seed_seq seq{seed, h};
-    uint32_t out;
-    seq.generate(&out, &out + 1);
-    return out;
-}
-
-// Everything a script needs, shared by its frame_at closure.
-struct Context {
-    std::shared_ptr<std::vector<SceneObject>> room;
-    double scale;
-};
-
-FrameScene StaticCameraScene(const Context& c) {
-    FrameScene scene;
-    scene.camera = LookAt({0, -0.2, 0}, {0, 0.3, 2.0}, c.scale);
-    scene.objects = *c.room;
-    return scene;
-}
-
 // --- The sequences -----------------------------------------------------------------------------
 
 SequenceScript BookTurn(uint32_t seed, double scale, int frames, const std::string& name) {
     Rng rng(NameSeed(seed, name));
-    Context c{std::make_shared<std::vector<SceneObject>>(MakeRoom(rng)), scale};
+    ScriptContext c{std::make_shared<const std::vector<SceneObject>>(MakeRoom(rng)), scale};
     MeshPtr book = MakeBook(rng, RandomHue(rng, 60, 200));
-    return Finish(name, "a book turning 360 deg about its vertical axis: front, spine, back, pages, front",
+    return MakeScript(name, "a book turning 360 deg about its vertical axis: front, spine, back, pages, front",
                   {"rigid", "large", "slow", "no_occlusion", "passive"}, frames, book,
                   [=](int i) {
                       const double s = static_cast<double>(i) / (frames - 1);
@@ -213,9 +30,9 @@ SequenceScript BookTurn(uint32_t seed, double scale, int frames, const std::stri
 SequenceScript BoxOutOfPlane(uint32_t seed, int frames) {
     const std::string name = "box_out_of_plane";
     Rng rng(NameSeed(seed, name));
-    Context c{std::make_shared<std::vector<SceneObject>>(MakeRoom(rng)), 1.0};
+    ScriptContext c{std::make_shared<const std::vector<SceneObject>>(MakeRoom(rng)), 1.0};
     MeshPtr box = MakeCarton(rng, RandomHue(rng), {0.19f, 0.27f, 0.07f});
-    return Finish(name, "out-of-plane rotation (pitch and yaw up to 65 deg) while translating across the table",
+    return MakeScript(name, "out-of-plane rotation (pitch and yaw up to 65 deg) while translating across the table",
                   {"rigid", "large", "slow", "no_occlusion", "passive"}, frames, box, [=](int i) {
                       const double s = static_cast<double>(i) / (frames - 1);
                       FrameScene scene = StaticCameraScene(c);
@@ -231,10 +48,10 @@ SequenceScript BoxOutOfPlane(uint32_t seed, int frames) {
 
 SequenceScript CupOcclusion(uint32_t seed, double scale, int frames, const std::string& name) {
     Rng rng(NameSeed(seed, name));
-    Context c{std::make_shared<std::vector<SceneObject>>(MakeRoom(rng)), scale};
+    ScriptContext c{std::make_shared<const std::vector<SceneObject>>(MakeRoom(rng)), scale};
     MeshPtr cup = MakeCup(rng, RandomHue(rng, 30, 120));
     MeshPtr board = MakeOccluder(rng, {0.3f, 0.55f, 0.02f});
-    return Finish(name, "full occlusion by a board passing in front, then re-appearance",
+    return MakeScript(name, "full occlusion by a board passing in front, then re-appearance",
                   {"rigid", "small", "slow", "occlusion", "passive"}, frames, cup, [=](int i) {
                       const double s = static_cast<double>(i) / (frames - 1);
                       FrameScene scene = StaticCameraScene(c);
@@ -250,9 +67,9 @@ SequenceScript CupOcclusion(uint32_t seed, double scale, int frames, const std::
 SequenceScript BookOutOfView(uint32_t seed, int frames) {
     const std::string name = "book_out_of_view";
     Rng rng(NameSeed(seed, name));
-    Context c{std::make_shared<std::vector<SceneObject>>(MakeRoom(rng)), 1.0};
+    ScriptContext c{std::make_shared<const std::vector<SceneObject>>(MakeRoom(rng)), 1.0};
     MeshPtr book = MakeBook(rng, RandomHue(rng, 60, 200), {0.17f, 0.24f, 0.03f});
-    return Finish(name, "leaves the field of view to the right and comes back from the left, turned and tilted",
+    return MakeScript(name, "leaves the field of view to the right and comes back from the left, turned and tilted",
                   {"rigid", "large", "slow", "occlusion", "passive"}, frames, book, [=](int i) {
                       const double s = static_cast<double>(i) / (frames - 1);
                       FrameScene scene = StaticCameraScene(c);
@@ -272,9 +89,9 @@ SequenceScript BookOutOfView(uint32_t seed, int frames) {
 SequenceScript BoxDepthScale(uint32_t seed, int frames) {
     const std::string name = "box_depth_scale";
     Rng rng(NameSeed(seed, name));
-    Context c{std::make_shared<std::vector<SceneObject>>(MakeRoom(rng)), 1.0};
+    ScriptContext c{std::make_shared<const std::vector<SceneObject>>(MakeRoom(rng)), 1.0};
     MeshPtr box = MakeCarton(rng, RandomHue(rng), {0.16f, 0.22f, 0.06f});
-    return Finish(name, "scale change from depth: approaches from 3.1 m to 0.75 m and goes back (4x in size)",
+    return MakeScript(name, "scale change from depth: approaches from 3.1 m to 0.75 m and goes back (4x in size)",
                   {"rigid", "large", "slow", "no_occlusion", "passive"}, frames, box, [=](int i) {
                       const double s = static_cast<double>(i) / (frames - 1);
                       FrameScene scene = StaticCameraScene(c);
@@ -290,14 +107,14 @@ SequenceScript BoxDepthScale(uint32_t seed, int frames) {
 SequenceScript BallFast(uint32_t seed, int frames) {
     const std::string name = "ball_fast";
     Rng rng(NameSeed(seed, name));
-    Context c{std::make_shared<std::vector<SceneObject>>(MakeRoom(rng)), 1.0};
-    MeshPtr ball = MakeBall(rng, {230, 200, 40}, {30, 60, 160});
+    ScriptContext c{std::make_shared<const std::vector<SceneObject>>(MakeRoom(rng)), 1.0};
+    MeshPtr ball = MakeBall({230, 200, 40}, {30, 60, 160});
     // Knots of a fast erratic path; linear between knots every 4 frames (20-60 px per frame).
     std::uniform_real_distribution<double> ux(-0.45, 0.45), uy(-0.25, 0.2);
     auto knots = std::make_shared<std::vector<Eigen::Vector2d>>();
     for (int k = 0; k <= frames / 4 + 1; ++k) knots->push_back({ux(rng), uy(rng)});
     (*knots)[0] = {0, 0};
-    return Finish(name, "fast erratic motion: jumps of 20-60 px per frame and spin",
+    return MakeScript(name, "fast erratic motion: jumps of 20-60 px per frame and spin",
                   {"rigid", "small", "fast", "no_occlusion", "passive"}, frames, ball, [=](int i) {
                       FrameScene scene = StaticCameraScene(c);
                       const int k = i / 4;
@@ -311,12 +128,12 @@ SequenceScript BallFast(uint32_t seed, int frames) {
 SequenceScript CupDistractor(uint32_t seed, int frames) {
     const std::string name = "cup_distractor";
     Rng rng(NameSeed(seed, name));
-    Context c{std::make_shared<std::vector<SceneObject>>(MakeRoom(rng)), 1.0};
+    ScriptContext c{std::make_shared<const std::vector<SceneObject>>(MakeRoom(rng)), 1.0};
     const cv::Vec3b red(190, 35, 30);
     Rng twin_seed(rng());
     MeshPtr cup = MakeCup(rng, red);
     MeshPtr twin = MakeCup(twin_seed, red);  // same colour, its own print
-    return Finish(name, "a cup of the same colour at another depth crosses behind, then in front of the target",
+    return MakeScript(name, "a cup of the same colour at another depth crosses behind, then in front of the target",
                   {"rigid", "small", "slow", "occlusion", "passive"}, frames, cup, [=](int i) {
                       const double s = static_cast<double>(i) / (frames - 1);
                       FrameScene scene = StaticCameraScene(c);
@@ -335,9 +152,9 @@ SequenceScript CupDistractor(uint32_t seed, int frames) {
 
 SequenceScript BoxMovingCamera(uint32_t seed, double scale, int frames, const std::string& name) {
     Rng rng(NameSeed(seed, name));
-    Context c{std::make_shared<std::vector<SceneObject>>(MakeRoom(rng)), scale};
+    ScriptContext c{std::make_shared<const std::vector<SceneObject>>(MakeRoom(rng)), scale};
     MeshPtr box = MakeCarton(rng, RandomHue(rng), {0.2f, 0.3f, 0.1f});
-    return Finish(name, "static object, moving camera: orbit of +-30 deg with a dolly in and a pan",
+    return MakeScript(name, "static object, moving camera: orbit of +-30 deg with a dolly in and a pan",
                   {"rigid", "large", "slow", "no_occlusion", "active"}, frames, box, [=](int i) {
                       const double s = static_cast<double>(i) / (frames - 1);
                       FrameScene scene;
@@ -359,9 +176,9 @@ SequenceScript BoxMovingCamera(uint32_t seed, double scale, int frames, const st
 SequenceScript BookIllumination(uint32_t seed, int frames) {
     const std::string name = "book_illumination";
     Rng rng(NameSeed(seed, name));
-    Context c{std::make_shared<std::vector<SceneObject>>(MakeRoom(rng)), 1.0};
+    ScriptContext c{std::make_shared<const std::vector<SceneObject>>(MakeRoom(rng)), 1.0};
     MeshPtr book = MakeBook(rng, RandomHue(rng, 80, 220));
-    return Finish(name, "illumination change: the light dims to 20%, swings from left to right and warms up",
+    return MakeScript(name, "illumination change: the light dims to 20%, swings from left to right and warms up",
                   {"rigid", "large", "slow", "no_occlusion", "passive"}, frames, book, [=](int i) {
                       const double s = static_cast<double>(i) / (frames - 1);
                       FrameScene scene = StaticCameraScene(c);
@@ -379,9 +196,9 @@ SequenceScript BookIllumination(uint32_t seed, int frames) {
 SequenceScript CupEasy(uint32_t seed, int frames) {
     const std::string name = "cup_easy";
     Rng rng(NameSeed(seed, name));
-    Context c{std::make_shared<std::vector<SceneObject>>(MakeRoom(rng)), 1.0};
+    ScriptContext c{std::make_shared<const std::vector<SceneObject>>(MakeRoom(rng)), 1.0};
     MeshPtr cup = MakeCup(rng, RandomHue(rng, 40, 200));
-    return Finish(name, "easy: a cup sliding slowly along the table", {"rigid", "small", "slow", "no_occlusion", "passive"},
+    return MakeScript(name, "easy: a cup sliding slowly along the table", {"rigid", "small", "slow", "no_occlusion", "passive"},
                   frames, cup, [=](int i) {
                       const double s = static_cast<double>(i) / (frames - 1);
                       FrameScene scene = StaticCameraScene(c);
@@ -394,9 +211,9 @@ SequenceScript CupEasy(uint32_t seed, int frames) {
 SequenceScript BoxEasy(uint32_t seed, int frames) {
     const std::string name = "box_easy";
     Rng rng(NameSeed(seed, name));
-    Context c{std::make_shared<std::vector<SceneObject>>(MakeRoom(rng)), 1.0};
+    ScriptContext c{std::make_shared<const std::vector<SceneObject>>(MakeRoom(rng)), 1.0};
     MeshPtr box = MakeCarton(rng, RandomHue(rng), {0.18f, 0.25f, 0.07f});
-    return Finish(name, "easy: a carton held up and moved slowly sideways, turning a little",
+    return MakeScript(name, "easy: a carton held up and moved slowly sideways, turning a little",
                   {"rigid", "large", "slow", "no_occlusion", "passive"}, frames, box, [=](int i) {
                       const double s = static_cast<double>(i) / (frames - 1);
                       FrameScene scene = StaticCameraScene(c);
@@ -410,13 +227,13 @@ SequenceScript BoxEasy(uint32_t seed, int frames) {
 SequenceScript BallHandheld(uint32_t seed, int frames) {
     const std::string name = "ball_handheld";
     Rng rng(NameSeed(seed, name));
-    Context c{std::make_shared<std::vector<SceneObject>>(MakeRoom(rng)), 1.0};
-    MeshPtr ball = MakeBall(rng, {40, 160, 70}, {235, 235, 235}, 0.07f);
+    ScriptContext c{std::make_shared<const std::vector<SceneObject>>(MakeRoom(rng)), 1.0};
+    MeshPtr ball = MakeBall({40, 160, 70}, {235, 235, 235}, 0.07f);
     MeshPtr arm = MakeOccluder(rng, {0.09f, 0.6f, 0.09f});
     std::normal_distribution<double> shake(0.0, 1.0);
     auto jitter = std::make_shared<std::vector<Eigen::Vector3d>>();
     for (int k = 0; k < frames; ++k) jitter->push_back({shake(rng), shake(rng), shake(rng)});
-    return Finish(name, "shaky hand-held camera (fast apparent motion) following a rolling ball, an arm passes in front",
+    return MakeScript(name, "shaky hand-held camera (fast apparent motion) following a rolling ball, an arm passes in front",
                   {"rigid", "small", "fast", "occlusion", "active"}, frames, ball, [=](int i) {
                       const double s = static_cast<double>(i) / (frames - 1);
                       FrameScene scene;
