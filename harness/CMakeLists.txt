@@ -55,6 +55,7 @@ add_library(rgbdbench_harness STATIC
   synth/Primitives.cpp
   synth/Props.cpp
   synth/Rasterizer.cpp
+  synth/RevisitSequences.cpp
   synth/Suite.cpp
   synth/SuiteWriter.cpp
   synth/Texture.cpp

@@ -5,6 +5,7 @@
 
 #include "harness/common/Error.h"
 #include "harness/synth/Props.h"
+#include "harness/synth/RevisitSequences.h"
 
 namespace rgbdbench::synth {
 
@@ -268,7 +269,12 @@ std::vector<SequenceScript> MakeSuite(const std::string& suite, uint32_t seed) {
                 BookIllumination(seed, 110),
                 CupEasy(seed, 100),
                 BoxEasy(seed, 100),
-                BallHandheld(seed, 100)};
+                BallHandheld(seed, 100),
+                ToyTurntable(seed, 200),
+                CartonOrbit(seed, 240),
+                KettleRevisit(seed, 300),
+                MugOcclusions(seed, 360),
+                BottleTipping(seed, 180)};
     if (suite == "smoke")
         return {BookTurn(seed, 0.5, 24, "smoke_turn"), CupOcclusion(seed, 0.5, 30, "smoke_occlusion"),
                 BoxMovingCamera(seed, 0.5, 16, "smoke_camera")};

@@ -25,7 +25,8 @@ struct SequenceScript {
     std::function<FrameScene(int frame)> frame_at;
 };
 
-// "default" (12 sequences, 100-120 frames, 640x480) and "smoke" (3 short 320x240 sequences).
+// "default" (17 sequences of 100-360 frames at 640x480: 12 short ones and the 5 of
+// RevisitSequences.h) and "smoke" (3 short 320x240 sequences).
 std::vector<std::string> SuiteNames();
 
 // Deterministic for (suite, seed): textures and scene layout draw from generators seeded by the

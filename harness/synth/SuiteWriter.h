@@ -23,7 +23,7 @@
 namespace rgbdbench::synth {
 
 // Bump when the rendering changes in any way, so that cached suites are re-rendered.
-constexpr int kSynthGeneratorVersion = 1;
+constexpr int kSynthGeneratorVersion = 2;
 
 struct SynthParams {
     uint32_t seed = 1;
