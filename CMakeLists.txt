@@ -28,10 +28,12 @@ find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs tracking)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 include(cmake/RgbdbenchPlugin.cmake)
+include(cmake/RgbdbenchLayers.cmake)
 
 add_subdirectory(metrics)
 add_subdirectory(harness)
@@ -43,6 +45,7 @@ if(RGBDBENCH_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+add_subdirectory(tools)
 if(RGBDBENCH_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -182,16 +182,16 @@ const RecordedSequence* Bag1() {
         const std::filesystem::path folder = std::string(RGBDBENCH_SHARED_DATA_DIR) + "/ptb/bag1";
         if (!std::filesystem::exists(folder)) return nullptr;
         auto r = std::make_unique<RecordedSequence>();
-        r->sequence = rgbdbench::bench::LoadSequences(folder).at(0);
+        r->sequence = rgbdbench::tools::LoadSequences(folder).at(0);
         rgbdbench::harness::FrameLoader loader(r->sequence);
-        const std::string params = rgbdbench::bench::OtrVariantParameters(
+        const std::string params = rgbdbench::tools::OtrVariantParameters(
             false, Table() ? "\"color_names_path\": \"" + kTable + "\"" : std::string());
         OtrTracker tracker(params);
         for (int i = 0; i < r->sequence.FrameCount(); ++i) {
             rgbdbench::harness::Frame f = loader.Load(i);
             f.rgb = f.rgb.clone();  // the loader reuses its buffers
             f.depth = f.depth.clone();
-            const RgbdbenchFrame abi = rgbdbench::bench::AbiFrame(f, r->sequence);
+            const RgbdbenchFrame abi = rgbdbench::tools::AbiFrame(f, r->sequence);
             RgbdbenchBox box;
             if (i == 0) {
                 const auto& b = r->sequence.init_box;
@@ -211,7 +211,7 @@ const RecordedSequence* Bag1() {
     return recorded.get();
 }
 
-using rgbdbench::bench::ThreadCpuMs;
+using rgbdbench::tools::ThreadCpuMs;
 
 void BM_PreimageStep(benchmark::State& state) {
     const RecordedSequence* seq = Bag1();

@@ -1,3 +1,21 @@
+# The harness as a stack of layers, one folder and one static library (rgbdbench_<layer>) each.
+# A layer links, and may include from, only the layers it names; the build checks every include
+# of every file against this list and fails on one that reaches outside it
+# (cmake/RgbdbenchLayers.cmake). A layer names only layers declared above it, so this file is
+# the dependency graph, bottom to top:
+#
+#   common    errors, atomic files, hashes, strict JSON reading
+#   metrics   (../metrics) pure functions over boxes: overlap, curves, ranks, profiles
+#   dataset   sequences on disk: PTB and STC layouts, box files, frame decoding
+#   plugin    loading tracker plugins through the C ABI, one tracker instance
+#   synth     the renderer of the embedded benchmark
+#   results   what a job stores: boxes, timings, manifests, PTB submissions
+#   eval      results against ground truth into one ExperimentEvaluation; papers' numbers
+#   report    tables, plots and pages of an ExperimentEvaluation
+#   config    an experiment as JSON, checked against what the layers below know
+#   run       the job list, running jobs (in process or isolated), rendering suites first
+#   cli       the rgbdbench command
+
 # The public plugin API: the C ABI header and the header-only C++ helper. Installed for plugin
 # authors (find_package(rgbdbench) gives rgbdbench::plugin_api).
 add_library(rgbdbench_plugin_api INTERFACE)
@@ -6,78 +24,31 @@ target_include_directories(rgbdbench_plugin_api INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/plugin/include>
   $<INSTALL_INTERFACE:include>)
 
-# Atomic file writes (temporary file + rename), shared by the report library and the rest of
-# the harness: both write into folders that readers, resumed runs and other nodes look at.
-add_library(rgbdbench_common STATIC common/AtomicFile.cpp)
-target_include_directories(rgbdbench_common PUBLIC ${PROJECT_SOURCE_DIR})
+rgbdbench_layer(common
+  LINKS nlohmann_json::nlohmann_json)
+rgbdbench_layer(dataset LAYERS common metrics
+  LINKS opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)
+rgbdbench_layer(plugin LAYERS common dataset metrics
+  LINKS rgbdbench::plugin_api ${CMAKE_DL_LIBS})
+rgbdbench_layer(synth LAYERS common dataset
+  LINKS Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)
+rgbdbench_layer(results LAYERS common dataset metrics)
+rgbdbench_layer(eval LAYERS common dataset results metrics)
+rgbdbench_layer(report LAYERS common eval metrics
+  LINKS opencv_core opencv_imgproc opencv_imgcodecs)
+rgbdbench_layer(config LAYERS common dataset synth eval metrics)
+rgbdbench_layer(run LAYERS common dataset plugin synth results config
+  LINKS Threads::Threads)
 
-add_subdirectory(report)
-
-# Everything of the harness but main(): datasets, plugin loading, configs, running, results,
-# evaluation. The tests link this library.
-# The renderer of the embedded benchmark (synth/) needs Eigen.
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-
-add_library(rgbdbench_harness STATIC
-  common/Hash.cpp
-  common/JsonFile.cpp
-  dataset/BoxFile.cpp
-  dataset/Dataset.cpp
-  dataset/FrameLoader.cpp
-  dataset/FramePrefetcher.cpp
-  dataset/GroundTruth.cpp
-  dataset/PtbDataset.cpp
-  dataset/StcDataset.cpp
-  config/ExperimentConfig.cpp
-  config/JsonReader.cpp
-  plugin/Plugin.cpp
-  plugin/PluginRegistry.cpp
-  plugin/TrackerInstance.cpp
-  results/BoxJson.cpp
-  results/JobKey.cpp
-  results/JobResult.cpp
-  results/PtbSubmission.cpp
-  results/ResultStore.cpp
-  results/RunManifest.cpp
-  run/ChildFailure.cpp
-  run/ExperimentPlan.cpp
-  run/ExperimentRunner.cpp
-  run/IsolatedJob.cpp
-  run/JobRunner.cpp
-  run/ProgressBar.cpp
-  run/Variant.cpp
-  eval/EvaluateRun.cpp
-  eval/PublishedResults.cpp
-  synth/ContactSheet.cpp
-  synth/KinectDepthModel.cpp
-  synth/Mesh.cpp
-  synth/PlyMesh.cpp
-  synth/Primitives.cpp
-  synth/Rasterizer.cpp
-  synth/Suite.cpp
-  synth/SuiteWriter.cpp
-  synth/Texture.cpp
-)
-target_include_directories(rgbdbench_harness PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(rgbdbench_harness PRIVATE RGBDBENCH_VERSION="${PROJECT_VERSION}")
-target_link_libraries(rgbdbench_harness PUBLIC
-  rgbdbench_common rgbdbench_metrics rgbdbench_report rgbdbench::plugin_api
-  opencv_core opencv_imgproc opencv_imgcodecs
-  nlohmann_json::nlohmann_json Threads::Threads Eigen3::Eigen ${CMAKE_DL_LIBS})
+# Every layer but the CLI, for the tests and tools that drive the whole harness.
+add_library(rgbdbench_harness INTERFACE)
+target_link_libraries(rgbdbench_harness INTERFACE
+  rgbdbench_common rgbdbench_dataset rgbdbench_plugin rgbdbench_synth rgbdbench_results
+  rgbdbench_eval rgbdbench_report rgbdbench_config rgbdbench_run)
 
 # The CLI: build/rgbdbench.
-add_executable(rgbdbench
-  cli/main.cpp
-  cli/EvalCommand.cpp
-  cli/PlanCommand.cpp
-  cli/PluginsCommand.cpp
-  cli/ReportCommand.cpp
-  cli/ReportWriter.cpp
-  cli/RunCommand.cpp
-  cli/RunJobCommand.cpp
-  cli/ShowCommand.cpp
-  cli/Summary.cpp
-  cli/SynthCommand.cpp
-)
+rgbdbench_layer(cli EXECUTABLE TARGET rgbdbench
+  LAYERS common metrics dataset plugin synth results eval report config run
+  LINKS CLI11::CLI11)
 target_compile_definitions(rgbdbench PRIVATE RGBDBENCH_VERSION="${PROJECT_VERSION}")
-target_link_libraries(rgbdbench PRIVATE rgbdbench_harness CLI11::CLI11)
+target_compile_definitions(rgbdbench_run PRIVATE RGBDBENCH_VERSION="${PROJECT_VERSION}")

@@ -1,11 +1,4 @@
-# Pure functions over boxes and per-frame results. No OpenCV, no I/O of images.
-add_library(rgbdbench_metrics STATIC
-  AverageRank.cpp
-  Box.cpp
-  Evaluation.cpp
-  LongTermScores.cpp
-  MetricProfile.cpp
-  Overlap.cpp
-  ThresholdCurve.cpp
-)
-target_include_directories(rgbdbench_metrics PUBLIC ${PROJECT_SOURCE_DIR})
+# Pure functions over boxes and per-frame results. No OpenCV, no I/O of images; the layer at the
+# bottom of the harness (harness/CMakeLists.txt): it includes nothing of the repository but
+# itself.
+rgbdbench_layer(metrics DIR metrics)

@@ -5,9 +5,9 @@
 
 #include "harness/common/Error.h"
 #include "harness/common/JsonFile.h"
-#include "harness/config/JsonReader.h"
+#include "harness/common/JsonReader.h"
 #include "harness/eval/PublishedResults.h"
-#include "harness/synth/SuiteWriter.h"
+#include "harness/synth/Suite.h"
 #include "metrics/MetricProfile.h"
 
 namespace rgbdbench::harness {
@@ -261,17 +261,6 @@ void CheckDatasetFolders(const DatasetConfig& dataset) {
                     " does not exist" + (dataset.hint.empty() ? "" : " (" + dataset.hint + ")"));
     if (!o.categories_file.empty() && !fs::is_regular_file(o.categories_file))
         throw Error(dataset.where + ".categories: " + o.categories_file.string() + " does not exist");
-}
-
-bool PrepareSynthesizedDataset(const DatasetConfig& dataset, std::ostream& log) {
-    if (!dataset.synthesize) return false;
-    synth::SynthParams params;
-    params.seed = dataset.synthesize->seed;
-    try {
-        return synth::EnsureSynthesizedSuite(dataset.options.path, dataset.synthesize->suite, params, log);
-    } catch (const std::exception& e) {
-        throw Error(dataset.where + ".synthesize: " + e.what());
-    }
 }
 
 ExperimentConfig ReadExperimentConfig(const fs::path& file) {

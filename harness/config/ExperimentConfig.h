@@ -76,8 +76,4 @@ ExperimentConfig ParseExperimentConfig(const nlohmann::json& document,
 // `run --dataset` can replace datasets that are absent on this machine.
 void CheckDatasetFolders(const DatasetConfig& dataset);
 
-// Renders a "synthesize" dataset into its path unless the rendering there is current; does
-// nothing for other datasets. Returns true when it rendered.
-bool PrepareSynthesizedDataset(const DatasetConfig& dataset, std::ostream& log);
-
 }  // namespace rgbdbench::harness

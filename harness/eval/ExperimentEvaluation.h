@@ -10,6 +10,10 @@
 
 namespace rgbdbench::harness {
 
+// Marker appended to the label of a variant whose numbers were copied from a paper (in every
+// table, and in the notes that explain it).
+inline constexpr const char* kPublishedMarker = "\xE2\x80\xA0";  // U+2020 dagger
+
 // One tracker variant (a plugin's tracker type with one parameter set) over the experiment's
 // sequences.
 struct VariantEvaluation {

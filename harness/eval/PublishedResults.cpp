@@ -5,8 +5,8 @@
 
 #include "harness/common/Error.h"
 #include "harness/common/JsonFile.h"
-#include "harness/config/JsonReader.h"
-#include "harness/report/Table.h"
+#include "harness/common/JsonReader.h"
+#include "harness/eval/ExperimentEvaluation.h"
 
 namespace rgbdbench::harness {
 

@@ -2,6 +2,8 @@
 
 #include <map>
 
+#include "harness/eval/ExperimentEvaluation.h"
+
 namespace rgbdbench::harness {
 
 namespace {

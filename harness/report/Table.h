@@ -8,8 +8,6 @@
 
 namespace rgbdbench::harness {
 
-// Marker appended to the label of a row whose numbers were copied from a paper.
-inline constexpr const char* kPublishedMarker = "\xE2\x80\xA0";  // U+2020 dagger
 // Marker appended to the label of a row scored on fewer sequences than the others because some
 // of its jobs failed; such rows are never ranked nor marked best.
 inline constexpr const char* kIncompleteMarker = "\xE2\x80\xA1";  // U+2021 double dagger
@@ -39,7 +37,8 @@ struct Column {
 
 struct Row {
     std::vector<Cell> cells;  // one per column; cells[0] is the row's label
-    bool published = false;   // numbers copied from a paper (label carries kPublishedMarker)
+    bool published = false;   // numbers copied from a paper (label carries kPublishedMarker,
+                              // harness/eval/ExperimentEvaluation.h)
     bool incomplete = false;  // some jobs failed (label carries kIncompleteMarker)
 };
 

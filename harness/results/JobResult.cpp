@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "harness/common/Error.h"
-#include "harness/config/JsonReader.h"
+#include "harness/common/JsonReader.h"
 #include "harness/results/BoxJson.h"
 
 namespace rgbdbench::harness {

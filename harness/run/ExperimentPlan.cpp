@@ -8,6 +8,7 @@
 #include "harness/dataset/Dataset.h"
 #include "harness/results/JobKey.h"
 #include "harness/results/ResultStore.h"
+#include "harness/run/SynthesizedDataset.h"
 
 namespace rgbdbench::harness {
 

@@ -4,7 +4,7 @@
 #include <set>
 
 #include "harness/common/Error.h"
-#include "harness/config/JsonReader.h"
+#include "harness/common/JsonReader.h"
 
 namespace rgbdbench::harness {
 

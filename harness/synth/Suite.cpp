@@ -81,18 +81,18 @@ MeshPtr MakeBook(Rng& rng, const cv::Vec3b& cover, const Eigen::Vector3f& size_m
 }
 
 // A printed carton (cereal/tea box).
-MeshPtr MakeCarton(Rng& rng, const cv::Vec3b& colour, const Eigen::Vector3f& size_m) {
-    const Material side = Textured(MakeStripeTexture(128, 32, 0, colour, RandomHue(rng)));
-    const Material top = Textured(MakeNoiseTexture(64, 16, colour, 15, rng));
+MeshPtr MakeCarton(Rng& rng, const cv::Vec3b& color, const Eigen::Vector3f& size_m) {
+    const Material side = Textured(MakeStripeTexture(128, 32, 0, color, RandomHue(rng)));
+    const Material top = Textured(MakeNoiseTexture(64, 16, color, 15, rng));
     return Share(MakeBox(size_m, {side, side, top, top,
                                   Textured(MakeCartonTexture(200, 280, RandomHue(rng), rng)),
-                                  Textured(MakeCartonTexture(200, 280, colour, rng))},
+                                  Textured(MakeCartonTexture(200, 280, color, rng))},
                          2));
 }
 
 // A mug-like cylinder with a printed band.
-MeshPtr MakeCup(Rng& rng, const cv::Vec3b& colour, float radius_m = 0.055f, float height_m = 0.13f) {
-    cv::Mat side = MakeNoiseTexture(256, 32, colour, 8, rng);
+MeshPtr MakeCup(Rng& rng, const cv::Vec3b& color, float radius_m = 0.055f, float height_m = 0.13f) {
+    cv::Mat side = MakeNoiseTexture(256, 32, color, 8, rng);
     const cv::Vec3b band = RandomHue(rng, 180, 250);
     for (int y = 100; y < 150; ++y)
         for (int x = 0; x < 256; ++x)

@@ -89,7 +89,7 @@ TEST(PngCanvas, DecodesAtScaledSize) {
     EXPECT_EQ(decoded.at<cv::Vec3b>(90, 10), cv::Vec3b(255, 255, 255));
 }
 
-TEST(PngCanvas, RenderedPlotShowsTheFirstCurveColour) {
+TEST(PngCanvas, RenderedPlotShowsTheFirstCurveColor) {
     PngCanvas canvas;
     RenderPlot(ManyCurves(3), canvas);
     const cv::Mat decoded = cv::imdecode(canvas.EncodePng(), cv::IMREAD_COLOR);

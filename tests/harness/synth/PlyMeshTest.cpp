@@ -24,7 +24,7 @@ void ExpectSquare(const Mesh& mesh) {
     EXPECT_NEAR(std::abs(mesh.normals[0].z()), 1.0f, 1e-6);  // computed from the face
 }
 
-TEST(PlyMesh, ReadsAsciiWithColoursAndQuads) {
+TEST(PlyMesh, ReadsAsciiWithColorsAndQuads) {
     testing::TemporaryFolder tmp("ply");
     std::string text = "ply\nformat ascii 1.0\ncomment tiny\nelement vertex 4\nproperty float x\n"
                        "property float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"

@@ -11,6 +11,7 @@
 #include "harness/common/Error.h"
 #include "harness/config/ExperimentConfig.h"
 #include "harness/dataset/Dataset.h"
+#include "harness/run/SynthesizedDataset.h"
 #include "harness/synth/ContactSheet.h"
 
 namespace rgbdbench::synth {

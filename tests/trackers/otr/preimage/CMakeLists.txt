@@ -1,5 +1,5 @@
 # trackers/otr/preimage: the 3D pre-image on views drawn exactly by the benchmark's renderer
-# (harness/synth, linked from rgbdbench_harness): ICP, fusion, projection, pre-processing, PLY,
+# (harness/synth, the library rgbdbench_synth): ICP, fusion, projection, pre-processing, PLY,
 # and the pre-image inside the tracker (OTR-VS).
 add_executable(preimage_tests
   RenderedObject.cpp
@@ -12,5 +12,5 @@ add_executable(preimage_tests
   OtrTrackerSnapshotsTest.cpp)
 target_include_directories(preimage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(preimage_tests PRIVATE
-  rgbdbench_otr_tracker rgbdbench_preimage rgbdbench_harness GTest::gtest_main)
+  rgbdbench_otr_tracker rgbdbench_preimage rgbdbench_synth GTest::gtest_main)
 gtest_discover_tests(preimage_tests TEST_PREFIX "trackers.preimage." DISCOVERY_MODE PRE_TEST)

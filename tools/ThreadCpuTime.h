@@ -4,7 +4,7 @@
 
 #include <ctime>
 
-namespace rgbdbench::bench {
+namespace rgbdbench::tools {
 
 inline double ThreadCpuMs() {
     timespec t{};
@@ -12,4 +12,4 @@ inline double ThreadCpuMs() {
     return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
-}  // namespace rgbdbench::bench
+}  // namespace rgbdbench::tools

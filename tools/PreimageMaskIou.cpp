@@ -3,7 +3,7 @@
 // sequences and compares, in every frame where the tracker reports the target and the target
 // is visible, both candidate masks (image coordinates) with the true target mask (mask/).
 //
-//   build/bench/preimage_mask_iou SUITE_DIR [PARAMETERS_JSON] [DUMP_DIR]
+//   build/tools/preimage_mask_iou SUITE_DIR [PARAMETERS_JSON] [DUMP_DIR]
 //
 // PREIMAGE_MASK_IOU_TRACE=1 prints every frame's ICP diagnostics to stderr. With DUMP_DIR, every 10th frame is written as DUMP_DIR/<seq>-<frame>.png: the colour image
 // with the true mask's outline (green), the segmentation (red) and the projection (blue).
@@ -39,11 +39,11 @@ double MaskIou(const cv::Mat& a, const cv::Mat& b) {
     return uni > 0 ? inter / uni : 0.0;
 }
 
-void Outline(cv::Mat& bgr, const cv::Mat& mask, const cv::Scalar& colour) {
+void Outline(cv::Mat& bgr, const cv::Mat& mask, const cv::Scalar& color) {
     if (mask.empty()) return;
     std::vector<std::vector<cv::Point>> contours;
     cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-    cv::drawContours(bgr, contours, -1, colour, 2);
+    cv::drawContours(bgr, contours, -1, color, 2);
 }
 
 double Diagnostic(const TrackResult& r, const std::string& name) {
@@ -52,7 +52,7 @@ double Diagnostic(const TrackResult& r, const std::string& name) {
     return 0;
 }
 
-using rgbdbench::bench::ThreadCpuMs;
+using rgbdbench::tools::ThreadCpuMs;
 
 struct Sums {
     int frames = 0, used = 0, fitted = 0, updates = 0;
@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
         if (!dump.empty()) std::filesystem::create_directories(dump);
         // OTR-VS with colour names; PARAMETERS_JSON's keys override.
         const std::string table = std::string(RGBDBENCH_SHARED_DATA_DIR) + "/colornames/w2crs.txt";
-        nlohmann::json merged = nlohmann::json::parse(bench::OtrVariantParameters(
+        nlohmann::json merged = nlohmann::json::parse(tools::OtrVariantParameters(
             true, std::filesystem::exists(table) ? "\"color_names_path\": \"" + table + "\""
                                                  : std::string()));
         if (argc >= 3 && std::string(argv[2]).size() > 0) merged.update(nlohmann::json::parse(argv[2]));
@@ -93,20 +93,20 @@ int main(int argc, char** argv) {
         std::printf("%-20s %6s %10s %10s %8s %8s %10s %8s\n", "sequence", "frames", "IoU seg.",
                     "IoU pre.", "ICP pass", "pre. used", "IoU learnt", "CPU ms");
         Sums all;
-        for (const harness::Sequence& seq : bench::LoadSequences(argv[1])) {
+        for (const harness::Sequence& seq : tools::LoadSequences(argv[1])) {
             otr::OtrTracker tracker(params);
             harness::FrameLoader loader(seq);
             const harness::Frame first = loader.Load(0);
             const metrics::Box& b = seq.init_box;
-            tracker.Init(bench::AbiFrame(first, seq), RgbdbenchBox{b.x, b.y, b.w, b.h});
+            tracker.Init(tools::AbiFrame(first, seq), RgbdbenchBox{b.x, b.y, b.w, b.h});
             Sums sums;
             for (int i = 1; i < seq.FrameCount(); ++i) {
                 const harness::Frame frame = loader.Load(i);
                 const double t0 = ThreadCpuMs();
-                const TrackResult r = tracker.Update(bench::AbiFrame(frame, seq));
+                const TrackResult r = tracker.Update(tools::AbiFrame(frame, seq));
                 sums.update_ms += ThreadCpuMs() - t0;
                 ++sums.updates;
-                const cv::Mat truth = bench::SuiteMask(seq, i);
+                const cv::Mat truth = tools::SuiteMask(seq, i);
                 if (!r.present || truth.empty() || cv::countNonZero(truth) == 0) continue;
                 const auto& masks = tracker.LastMasks();
                 const double seg = MaskIou(masks.segmentation, truth);

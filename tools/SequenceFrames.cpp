@@ -4,7 +4,7 @@
 
 #include "harness/dataset/Dataset.h"
 
-namespace rgbdbench::bench {
+namespace rgbdbench::tools {
 
 std::vector<harness::Sequence> LoadSequences(const std::filesystem::path& folder) {
     harness::DatasetOptions options;
@@ -43,4 +43,4 @@ std::string OtrVariantParameters(bool preimage, const std::string& extra_members
     return json + "}";
 }
 
-}  // namespace rgbdbench::bench
+}  // namespace rgbdbench::tools

@@ -1,6 +1,6 @@
 // Reading a benchmark sequence (any layout the harness knows) into plugin-ABI frames for the
-// in-process measurements of bench/: the harness loads, the tracker sees exactly what a plugin
-// would see.
+// in-process measurements of bench/ and tools/: the harness loads, the tracker sees exactly
+// what a plugin would see.
 #pragma once
 
 #include <filesystem>
@@ -11,7 +11,7 @@
 #include "harness/dataset/Frame.h"
 #include "harness/dataset/Sequence.h"
 
-namespace rgbdbench::bench {
+namespace rgbdbench::tools {
 
 // Every sequence of the dataset folder (or the one sequence folder).
 std::vector<harness::Sequence> LoadSequences(const std::filesystem::path& folder);
@@ -28,4 +28,4 @@ cv::Mat SuiteMask(const harness::Sequence& sequence, int index);
 // (e.g. "\"color_names_path\": \"...\"", may be empty).
 std::string OtrVariantParameters(bool preimage, const std::string& extra_members);
 
-}  // namespace rgbdbench::bench
+}  // namespace rgbdbench::tools

@@ -1,4 +1,4 @@
-#include "harness/config/JsonReader.h"
+#include "harness/common/JsonReader.h"
 
 #include <cmath>
 

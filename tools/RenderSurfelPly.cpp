@@ -2,7 +2,7 @@
 // the surfels splatted as shaded discs, z-buffered, from three viewpoints turned about the
 // model's vertical axis, side by side in one PNG.
 //
-//   build/bench/render_surfel_ply MODEL.ply OUT.png [YAW_STEP_DEG]
+//   build/tools/render_surfel_ply MODEL.ply OUT.png [YAW_STEP_DEG]
 #include <algorithm>
 #include <cmath>
 #include <Eigen/Geometry>

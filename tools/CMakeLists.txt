@@ -1,0 +1,25 @@
+# Programs that measure or draw something once, for docs/ and for looking at results (not
+# benchmarks: bench/ times things; not tests: they assert nothing). Built into build/tools/.
+
+# Reading benchmark sequences into plugin-ABI frames for in-process measurements (also used by
+# bench/).
+add_library(rgbdbench_sequence_frames STATIC SequenceFrames.cpp)
+target_include_directories(rgbdbench_sequence_frames PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rgbdbench_sequence_frames PUBLIC rgbdbench_dataset rgbdbench::plugin_api)
+
+# The paper's Fig. 3 claim measured on the rendered suite (the pre-image's projection against
+# the segmentation as a learning mask, both against the exact masks):
+#   build/tools/preimage_mask_iou ../cache/synth-default
+add_executable(preimage_mask_iou PreimageMaskIou.cpp)
+target_link_libraries(preimage_mask_iou PRIVATE rgbdbench_otr_tracker rgbdbench_sequence_frames
+                                                nlohmann_json::nlohmann_json)
+target_compile_definitions(preimage_mask_iou PRIVATE
+  RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}")
+
+# A picture of an exported pre-image (export_model_path's PLY), e.g. for docs/images/:
+#   build/tools/render_surfel_ply results/.../box_turn.ply docs/images/preimage_box_turn.png
+add_executable(render_surfel_ply RenderSurfelPly.cpp)
+target_link_libraries(render_surfel_ply PRIVATE opencv_imgcodecs opencv_imgproc Eigen3::Eigen)
+
+set_target_properties(preimage_mask_iou render_surfel_ply PROPERTIES
+                      RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
