@@ -20,9 +20,14 @@ option(RGBDBENCH_BUILD_BENCH "Build the Google Benchmark timings in bench/ (not 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 set(RGBDBENCH_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/plugins)
 
-# Real data shared between projects (never copied into the repository); tests skip without it.
-set(RGBDBENCH_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
-    "Folder with the shared real data (ptb/, stc/, colornames/)")
+# The small public data the main job and the golden tests need ships in data/ (data/README.md).
+set(RGBDBENCH_DATA_DIR ${PROJECT_SOURCE_DIR}/data)
+# Large real data kept outside the repository (PTB bag1 and its reference boxes); the tests and
+# benchmarks that read it skip with a message when the folder is absent. Default: shared/data in
+# the folder that holds the repository.
+get_filename_component(rgbdbench_parent_dir ${PROJECT_SOURCE_DIR} DIRECTORY)
+set(RGBDBENCH_SHARED_DATA_DIR "${rgbdbench_parent_dir}/shared/data" CACHE PATH
+    "Folder with large real data for tests and benchmarks (ptb/bag1, ptb/results)")
 
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

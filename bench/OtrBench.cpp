@@ -41,16 +41,6 @@ namespace {
 
 using namespace rgbdbench::otr;
 
-const std::string kTable = std::string(RGBDBENCH_SHARED_DATA_DIR) + "/colornames/w2crs.txt";
-
-std::shared_ptr<const ColorNamesTable> Table() {
-    static const std::shared_ptr<const ColorNamesTable> table =
-        std::filesystem::exists(kTable)
-            ? std::make_shared<const ColorNamesTable>(ColorNamesTable::Load(kTable))
-            : nullptr;
-    return table;
-}
-
 cv::Mat Noise(cv::Size size, int type, int seed, double blur) {
     cv::RNG rng(seed);
     cv::Mat m(size, type);
@@ -94,7 +84,7 @@ BENCHMARK(BM_Fhog)->Unit(benchmark::kMicrosecond);
 
 void BM_Features(benchmark::State& state) {
     const cv::Mat patch = Noise(kTemplate, CV_8UC3, 3, 2.0);
-    const FeatureExtractor features(FeatureOptions{}, Table());
+    const FeatureExtractor features(FeatureOptions{}, ColorNamesTable::Embedded());
     state.SetLabel(std::to_string(features.ChannelCount(false)) + " channels");
     for (auto _ : state) benchmark::DoNotOptimize(features.Extract(patch, cv::Mat()));
 }
@@ -102,7 +92,7 @@ BENCHMARK(BM_Features)->Unit(benchmark::kMicrosecond);
 
 std::vector<cv::Mat> Spectra(int seed) {
     const cv::Mat patch = Noise(kTemplate, CV_8UC3, seed, 2.0);
-    const FeatureExtractor features(FeatureOptions{}, Table());
+    const FeatureExtractor features(FeatureOptions{}, ColorNamesTable::Embedded());
     const cv::Mat window = HannWindow(cv::Size(50, 50));
     std::vector<cv::Mat> channels = features.Extract(patch, cv::Mat());
     for (auto& c : channels) c = c.mul(window);
@@ -132,7 +122,7 @@ void BM_Localisation(benchmark::State& state) {
                                           Mask());
     const auto w = ChannelReliability(spectra, h);
     const cv::Mat patch = Noise(kTemplate, CV_8UC3, 6, 2.0);
-    const FeatureExtractor features(FeatureOptions{}, Table());
+    const FeatureExtractor features(FeatureOptions{}, ColorNamesTable::Embedded());
     std::vector<cv::Mat> channels = features.Extract(patch, cv::Mat());
     for (auto _ : state) benchmark::DoNotOptimize(FindPeak(WeightedResponse(Fft(channels), h, w)));
 }
@@ -160,9 +150,7 @@ BENCHMARK(BM_Segmentation)->Unit(benchmark::kMicrosecond);
 
 void BM_TrackerUpdate(benchmark::State& state) {
     const Frame first, next(3);
-    const std::string params =
-        Table() ? "{\"color_names_path\": \"" + kTable + "\"}" : std::string("{}");
-    OtrTracker tracker(params);
+    OtrTracker tracker("{}");
     tracker.Init(first.Abi(0), RgbdbenchBox{167, 247, 180, 192});
     int i = 1;
     for (auto _ : state) benchmark::DoNotOptimize(tracker.Update(next.Abi(i++)));
@@ -184,8 +172,7 @@ const RecordedSequence* Bag1() {
         auto r = std::make_unique<RecordedSequence>();
         r->sequence = rgbdbench::tools::LoadSequences(folder).at(0);
         rgbdbench::harness::FrameLoader loader(r->sequence);
-        const std::string params = rgbdbench::tools::OtrVariantParameters(
-            false, Table() ? "\"color_names_path\": \"" + kTable + "\"" : std::string());
+        const std::string params = rgbdbench::tools::OtrVariantParameters(false, std::string());
         OtrTracker tracker(params);
         for (int i = 0; i < r->sequence.FrameCount(); ++i) {
             rgbdbench::harness::Frame f = loader.Load(i);

@@ -1,4 +1,5 @@
-# Tests mirror the source tree. Data-dependent tests read ../shared/data and skip without it.
+# Tests mirror the source tree. Golden tests read the repository's data/; the few that need large
+# real data (PTB bag1) read RGBDBENCH_SHARED_DATA_DIR and skip with a message without it.
 include(GoogleTest)
 add_subdirectory(metrics)
 add_subdirectory(report)

@@ -13,8 +13,6 @@ target_link_libraries(rgbdbench_sequence_frames PUBLIC rgbdbench_dataset rgbdben
 add_executable(preimage_mask_iou PreimageMaskIou.cpp)
 target_link_libraries(preimage_mask_iou PRIVATE rgbdbench_otr_tracker rgbdbench_sequence_frames
                                                 nlohmann_json::nlohmann_json)
-target_compile_definitions(preimage_mask_iou PRIVATE
-  RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}")
 
 # A picture of an exported pre-image (export_model_path's PLY), e.g. for docs/images/:
 #   build/tools/render_surfel_ply results/.../box_turn.ply docs/images/preimage_box_turn.png

@@ -83,11 +83,8 @@ int main(int argc, char** argv) {
     try {
         const std::string dump = argc == 4 ? argv[3] : "";
         if (!dump.empty()) std::filesystem::create_directories(dump);
-        // OTR-VS with colour names; PARAMETERS_JSON's keys override.
-        const std::string table = std::string(RGBDBENCH_SHARED_DATA_DIR) + "/colornames/w2crs.txt";
-        nlohmann::json merged = nlohmann::json::parse(tools::OtrVariantParameters(
-            true, std::filesystem::exists(table) ? "\"color_names_path\": \"" + table + "\""
-                                                 : std::string()));
+        // OTR-VS (colour names from the built-in table); PARAMETERS_JSON's keys override.
+        nlohmann::json merged = nlohmann::json::parse(tools::OtrVariantParameters(true, std::string()));
         if (argc >= 3 && std::string(argv[2]).size() > 0) merged.update(nlohmann::json::parse(argv[2]));
         const std::string params = merged.dump();
         std::printf("%-20s %6s %10s %10s %8s %8s %10s %8s\n", "sequence", "frames", "IoU seg.",

@@ -31,6 +31,7 @@ add_executable(harness_tests
 target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harness_tests PRIVATE rgbdbench_harness GTest::gtest_main)
 target_compile_definitions(harness_tests PRIVATE
+  RGBDBENCH_DATA_DIR="${RGBDBENCH_DATA_DIR}"
   RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}"
   RGBDBENCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs"
   RGBDBENCH_CLI="$<TARGET_FILE:rgbdbench>"
@@ -56,6 +57,7 @@ add_executable(synth_tests
 target_include_directories(synth_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/synth)
 target_link_libraries(synth_tests PRIVATE rgbdbench_harness GTest::gtest_main)
 target_compile_definitions(synth_tests PRIVATE
+  RGBDBENCH_DATA_DIR="${RGBDBENCH_DATA_DIR}"
   RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}"
   RGBDBENCH_CLI="$<TARGET_FILE:rgbdbench>")
 add_dependencies(synth_tests rgbdbench)

@@ -35,9 +35,7 @@ Output Cli(const std::string& arguments, bool merge_stderr = true) {
 
 // The OTR paper's STC table (AUC) and the folder names of the released results.
 TEST(Cli, EvalReproducesThePapersStcAucColumn) {
-    const fs::path data = testing::SharedDataDir();
-    if (data.empty() || !fs::is_directory(data / "stc" / "results"))
-        GTEST_SKIP() << "../shared/data/stc not present; this golden test needs the released STC results";
+    const fs::path data = testing::RepositoryDataDir();
     const Output out = Cli("eval --profile stc --gt " + (data / "stc" / "gt").string() + " --results " +
                                (data / "stc" / "results").string() + " --json",
                            false);
@@ -49,7 +47,7 @@ TEST(Cli, EvalReproducesThePapersStcAucColumn) {
         {"DSKCF2", 0.39}, {"PT", 0.35},      {"DSKCF1", 0.34}, {"OAPF", 0.26}};
     for (const auto& [tracker, auc] : paper) {
         const double ours = json.at("trackers").at(tracker).at("auc").get<double>();
-        // PROTOCOLS.md: the released OAPF results give 0.249, 0.011 below the printed 0.26; every
+        // docs/metrics.md: the released OAPF results give 0.249, 0.011 below the printed 0.26; every
         // other tracker is within 0.01 of the paper.
         EXPECT_NEAR(ours, auc, tracker == "OAPF" ? 0.0115 : 0.01) << tracker;
     }
@@ -57,9 +55,7 @@ TEST(Cli, EvalReproducesThePapersStcAucColumn) {
 }
 
 TEST(Cli, PrintsTheTableForHumans) {
-    const fs::path data = testing::SharedDataDir();
-    if (data.empty() || !fs::is_directory(data / "stc" / "results"))
-        GTEST_SKIP() << "../shared/data/stc not present";
+    const fs::path data = testing::RepositoryDataDir();
     const Output out = Cli("eval --profile stc --gt " + (data / "stc" / "gt").string() + " --results " +
                            (data / "stc" / "results").string());
     ASSERT_EQ(out.exit_code, 0) << out.text;
@@ -67,7 +63,7 @@ TEST(Cli, PrintsTheTableForHumans) {
     EXPECT_NE(out.text.find("0.494"), std::string::npos) << out.text;
 }
 
-// shared/data/README.md: DAL and DIMP agree on bag1 at mean IoU 0.92 (both x1,y1,x2,y2 files).
+// DAL and DIMP agree on bag1 at mean IoU 0.92 (both x1,y1,x2,y2 files; the shared data's README).
 TEST(Cli, EvalWithAReferenceTrackerAsGroundTruth) {
     const fs::path data = testing::SharedDataDir();
     if (data.empty() || !fs::is_directory(data / "ptb" / "results" / "DAL"))

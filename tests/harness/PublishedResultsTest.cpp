@@ -41,7 +41,7 @@ TEST(PublishedResults, PaperTable1IsTranscribedConsistently) {
     for (const PublishedRow& row : t.rows) {
         ASSERT_EQ(row.per_category.size(), 11u) << row.tracker;
         ASSERT_EQ(row.per_category_rank.size(), 11u) << row.tracker;
-        // PROTOCOLS.md: Avg. Rank is the mean of the 11 category ranks (OTR: 26/11 = 2.36).
+        // docs/metrics.md: Avg. Rank is the mean of the 11 category ranks (OTR: 26/11 = 2.36).
         double sum = 0;
         for (const auto& [category, rank] : row.per_category_rank) sum += rank;
         ASSERT_TRUE(row.average_rank.has_value()) << row.tracker;
@@ -148,9 +148,7 @@ TEST(PublishedResults, ConfigReferencesAreCheckedWhenTheConfigIsRead) {
 // agree (the reproduction of the paper's AUC column, seen in one table), and the published rows
 // are marked, ranked among ours, and bring the paper's attribute columns.
 TEST(PublishedResults, StcTableSitsBesideTheReleasedResults) {
-    const fs::path data = testing::SharedDataDir();
-    if (data.empty() || !fs::is_directory(data / "stc" / "results"))
-        GTEST_SKIP() << "../shared/data/stc not present; this test needs the released STC results";
+    const fs::path data = testing::RepositoryDataDir();
     ResultFolderOptions options;
     options.ground_truth = data / "stc" / "gt";
     options.results = data / "stc" / "results";

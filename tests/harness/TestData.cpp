@@ -131,6 +131,8 @@ fs::path WriteStcSequence(const fs::path& parent, const SyntheticSequenceSpec& s
     return folder;
 }
 
+fs::path RepositoryDataDir() { return RGBDBENCH_DATA_DIR; }
+
 fs::path SharedDataDir() {
     if (const char* env = std::getenv("RGBDBENCH_SHARED_DATA")) return env;
     const fs::path path = RGBDBENCH_SHARED_DATA_DIR;

@@ -41,7 +41,12 @@ std::filesystem::path WriteStcSequence(const std::filesystem::path& parent,
 // Ground-truth box of frame i (x, y, w, h).
 void SquareBox(const SyntheticSequenceSpec& spec, int frame, double box[4]);
 
-// ../shared/data, or "" when absent (tests then GTEST_SKIP with a message).
+// The repository's data/ (the colour-names table, STC ground truth and released results).
+std::filesystem::path RepositoryDataDir();
+
+// Large real data kept outside the repository (RGBDBENCH_SHARED_DATA, else the build's
+// RGBDBENCH_SHARED_DATA_DIR: PTB bag1 and reference boxes), or "" when absent (tests then
+// GTEST_SKIP with a message).
 std::filesystem::path SharedDataDir();
 
 void WriteText(const std::filesystem::path& path, const std::string& text);

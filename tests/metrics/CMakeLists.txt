@@ -9,5 +9,5 @@ add_executable(test_metrics
 )
 target_link_libraries(test_metrics PRIVATE rgbdbench_metrics GTest::gmock GTest::gtest_main)
 target_compile_definitions(test_metrics PRIVATE
-  RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}")
+  RGBDBENCH_DATA_DIR="${RGBDBENCH_DATA_DIR}")
 gtest_discover_tests(test_metrics)

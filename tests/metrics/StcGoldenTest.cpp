@@ -1,5 +1,5 @@
-// Golden test: the OTR paper's STC table from the released per-frame results
-// (PROTOCOLS.md, shared/data/stc). Skips when the shared data is absent.
+// Golden test: the OTR paper's STC table from the released per-frame results that ship in
+// data/stc (definitions: docs/metrics.md, "STC").
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -15,7 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kStcDir = fs::path(RGBDBENCH_SHARED_DATA_DIR) / "stc";
+const fs::path kStcDir = fs::path(RGBDBENCH_DATA_DIR) / "stc";
 
 // A deliberately tiny reader for these files only (the real parser is harness/dataset/BoxFile):
 // x,y,w,h separated by commas or tabs, CRLF tolerated, "NaN" rows become NaN boxes (absent).
@@ -63,14 +63,13 @@ void PrintTo(const StcRow& row, std::ostream* os) { *os << row.tracker; }
 class StcTable : public ::testing::TestWithParam<StcRow> {};
 
 TEST_P(StcTable, ReproducesThePaperAuc) {
-    if (!fs::exists(kStcDir / "gt")) GTEST_SKIP() << "STC data not found at " << kStcDir;
     const StcRow& row = GetParam();
     const Scores s = EvaluateTracker(GetMetricProfile("stc"), LoadStcResults(row.tracker)).overall;
     EXPECT_EQ(s.sequence_count, 36);
     EXPECT_NEAR(s.auc, row.auc, row.tolerance) << row.tracker;
 }
 
-// The paper's table (PROTOCOLS.md), to its printed 2 decimals. OAPF: the paper prints 0.26 but
+// The paper's table (docs/metrics.md), to its printed 2 decimals. OAPF: the paper prints 0.26 but
 // its released results give 0.249 under the same definition as every other row.
 INSTANTIATE_TEST_SUITE_P(
     OtrPaper, StcTable,
@@ -81,10 +80,9 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return info.param.tracker; });
 
 TEST(StcTable, PerSequenceAveragingGivesPublishedOtrNumber) {
-    if (!fs::exists(kStcDir / "gt")) GTEST_SKIP() << "STC data not found at " << kStcDir;
     const auto otr = LoadStcResults("OTR");
     EXPECT_NEAR(EvaluateTracker(GetMetricProfile("stc_per_sequence"), otr).overall.auc, 0.506,
-                0.0005);  // PROTOCOLS.md
+                0.0005);  // docs/metrics.md
 }
 
 }  // namespace

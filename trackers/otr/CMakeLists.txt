@@ -1,13 +1,31 @@
 # The "otr" plugin (build/plugins/librgbdbench_otr.so) and the libraries it is made of:
-#   rgbdbench_dcf  (core/) reusable CSR-DCF components: fHOG, colour names, features, ADMM
+#   rgbdbench_dcf  (core/) reusable CSR-DCF components: fHOG, colour names (with the table
+#                  of data/colornames/ compiled in), features, ADMM
 #                  filter learning, DSST scale, colour+depth segmentation, presence test, occluder cue,
 #                  view-specific snapshots and re-detection;
 #   rgbdbench_preimage (preimage/) the 3D pre-image: surfel model of the target, depth
 #                  pre-processing, projective ICP, fusion, projection to a mask, PLY export;
 #   rgbdbench_otr_tracker  the tracker and its parameters (tests link it directly).
+# The colour-names table is compiled in: a build step reads data/colornames/w2crs.txt with the
+# same reader as color_names_path (core/ColorNames.cpp) and writes it out as a C++ array.
+add_executable(embed_color_names EmbedColorNames.cpp core/ColorNames.cpp)
+target_include_directories(embed_color_names PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(embed_color_names PRIVATE opencv_core)
+set_target_properties(embed_color_names PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set(color_names_table ${RGBDBENCH_DATA_DIR}/colornames/w2crs.txt)
+set(color_names_source ${CMAKE_CURRENT_BINARY_DIR}/generated/EmbeddedColorNamesData.cpp)
+add_custom_command(OUTPUT ${color_names_source}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+  COMMAND embed_color_names ${color_names_table} ${color_names_source}
+  DEPENDS embed_color_names ${color_names_table}
+  COMMENT "Embedding the colour-names table data/colornames/w2crs.txt"
+  VERBATIM)
+
 add_library(rgbdbench_dcf STATIC
   core/Fhog.cpp
   core/ColorNames.cpp
+  core/EmbeddedColorNames.cpp
+  ${color_names_source}
   core/Features.cpp
   core/Patch.cpp
   core/CorrelationFilter.cpp

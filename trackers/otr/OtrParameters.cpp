@@ -21,7 +21,7 @@ const ParameterTable<P>& Table() {
         {"label_sigma_cells", &P::label_sigma_cells, "desired output sigma, cells"},
         {"use_hog", &P::use_hog, "18 fHOG channels"},
         {"use_color_names", &P::use_color_names, "10 colour-names channels"},
-        {"color_names_path", &P::color_names_path, "w2crs.txt; empty: none"},
+        {"color_names_path", &P::color_names_path, "w2crs.txt table; empty: the built-in one"},
         {"use_gray", &P::use_gray, "gray channel"},
         {"use_depth_channel", &P::use_depth_channel, "depth feature channel (extension)"},
         {"depth_channel_range_mm", &P::depth_channel_range_mm, "depth channel scale, mm"},

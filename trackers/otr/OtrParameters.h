@@ -29,8 +29,8 @@ struct OtrParameters {
 
     // Features.
     bool use_hog = true;                // 18 contrast-sensitive fHOG channels
-    bool use_color_names = true;        // 10 channels, needs color_names_path
-    std::string color_names_path;       // w2crs.txt; empty: HOG + gray only (said once)
+    bool use_color_names = true;        // 10 channels
+    std::string color_names_path;       // a w2crs.txt table; empty: the built-in one
     bool use_gray = true;
     bool use_depth_channel = false;     // extension: (depth - centre depth) / range, +-0.5
     float depth_channel_range_mm = 1000.0f;

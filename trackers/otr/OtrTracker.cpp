@@ -1,7 +1,6 @@
 #include "OtrTracker.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -173,9 +172,7 @@ OtrTracker::OtrTracker(const OtrParameters& p)
       redetector_(MakeRedetectionOptions(p)) {
     if (p.use_color_names) {
         if (p.color_names_path.empty()) {
-            static std::atomic<bool> said{false};  // one line per process, not per sequence
-            if (!said.exchange(true))
-                std::cerr << "otr: no color_names_path given; tracking with HOG + gray only\n";
+            table_ = ColorNamesTable::Embedded();
         } else {
             try {
                 table_ = std::make_shared<const ColorNamesTable>(

@@ -1,6 +1,5 @@
 # trackers/otr: properties of the CSR-DCF components (core/) and of the tracker on synthetic
-# sequences. The colour-names test reads ${RGBDBENCH_SHARED_DATA_DIR}/colornames/w2crs.txt and
-# skips without it.
+# sequences. The colour-names tests read the repository's table (data/colornames/w2crs.txt).
 add_executable(otr_tests
   SyntheticImages.cpp
   PatchTest.cpp
@@ -19,7 +18,7 @@ add_executable(otr_tests
 target_link_libraries(otr_tests PRIVATE
   rgbdbench_otr_tracker GTest::gtest_main nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(otr_tests PRIVATE
-  RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}"
+  RGBDBENCH_DATA_DIR="${RGBDBENCH_DATA_DIR}"
   RGBDBENCH_OTR_PLUGIN_PATH="$<TARGET_FILE:rgbdbench_otr>")
 add_dependencies(otr_tests rgbdbench_otr)  # loaded, not linked
 gtest_discover_tests(otr_tests TEST_PREFIX "trackers.otr." DISCOVERY_MODE PRE_TEST)

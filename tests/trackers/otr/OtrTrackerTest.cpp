@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 
 #include "SyntheticImages.h"
 
@@ -22,10 +21,9 @@ double Iou(const RgbdbenchBox& a, const RgbdbenchBox& b) {
     return inter / (a.w * a.h + b.w * b.h - inter);
 }
 
+// The repository's table read from its file (the defaults use the same table, built in).
 std::string ParametersWithTable() {
-    const std::string table = std::string(RGBDBENCH_SHARED_DATA_DIR) + "/colornames/w2crs.txt";
-    if (!std::filesystem::exists(table)) return "{}";
-    return "{\"color_names_path\": \"" + table + "\"}";
+    return "{\"color_names_path\": \"" + std::string(RGBDBENCH_DATA_DIR) + "/colornames/w2crs.txt\"}";
 }
 
 const cv::Size kSize(320, 240);
@@ -238,6 +236,12 @@ TEST(OtrTracker, WorksWithoutDepth) {
 
 TEST(OtrTracker, BadColorNamesPathIsABadParameter) {
     EXPECT_THROW(OtrTracker(R"({"color_names_path": "/nonexistent/w2crs.txt"})"), BadParameters);
+}
+
+TEST(OtrTracker, DefaultsTrackWithTheBuiltInColorNamesTable) {
+    EXPECT_TRUE(OtrTracker("{}").HasColorNames());
+    EXPECT_TRUE(OtrTracker(ParametersWithTable()).HasColorNames());
+    EXPECT_FALSE(OtrTracker(R"({"use_color_names": false})").HasColorNames());
 }
 
 }  // namespace

@@ -1,8 +1,10 @@
 // Colour names (van de Weijer et al., TIP 2009): a 32768 x 10 lookup table from quantised RGB
-// to the probabilities of 10 colour names, read from a text file (w2crs.txt: one row of 10
-// numbers per colour, row (R>>3) + 32*(G>>3) + 1024*(B>>3)). The table is never compiled in.
+// to the probabilities of 10 colour names, as text (w2crs.txt: one row of 10 numbers per colour,
+// row (R>>3) + 32*(G>>3) + 1024*(B>>3)). data/colornames/w2crs.txt is compiled into the library
+// at build time (Embedded); Load reads another table from a file.
 #pragma once
 
+#include <memory>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -16,6 +18,8 @@ public:
 
     // Reads the table. Throws std::runtime_error naming the file and line on any problem.
     static ColorNamesTable Load(const std::string& path);
+    // data/colornames/w2crs.txt as the build read it (with Load), one instance per process.
+    static std::shared_ptr<const ColorNamesTable> Embedded();
 
     // rgb: CV_8UC3 in R,G,B order. Returns kNames CV_32F maps, each the cell average of the
     // per-pixel name probabilities, floor(rows/cell) x floor(cols/cell).
