@@ -33,10 +33,10 @@ void AddHandle(Mesh& mesh, float x0, float height_m, float reach_m, float bar_m,
     AppendMesh(mesh, SolidBox({bar_m, height_m + bar_m, bar_m}, m), Place(x0 + reach_m, 0, 0));
 }
 
-// Side texture of a cylinder: noise around colour, with a print over the front (-z) half.
-cv::Mat FrontPrintedSide(Rng& rng, const cv::Vec3b& colour, const cv::Mat& print, double front_share,
+// Side texture of a cylinder: noise around color, with a print over the front (-z) half.
+cv::Mat FrontPrintedSide(Rng& rng, const cv::Vec3b& color, const cv::Mat& print, double front_share,
                          double top, double bottom) {
-    cv::Mat side = MakeNoiseTexture(256, 32, colour, 10, rng);
+    cv::Mat side = MakeNoiseTexture(256, 32, color, 10, rng);
     const int width = static_cast<int>(std::lround(256 * front_share));
     const cv::Rect rect(128 - width / 2, static_cast<int>(256 * top), width,
                         static_cast<int>(256 * (bottom - top)));
@@ -120,17 +120,17 @@ MeshPtr MakeBook(Rng& rng, const cv::Vec3b& cover, const Eigen::Vector3f& size_m
                           Textured(MakeBookCoverTexture(240, 320, cover, rng))}));    // -z: front
 }
 
-MeshPtr MakeCarton(Rng& rng, const cv::Vec3b& colour, const Eigen::Vector3f& size_m) {
-    const Material side = Textured(MakeStripeTexture(128, 32, 0, colour, RandomHue(rng)));
-    const Material top = Textured(MakeNoiseTexture(64, 16, colour, 15, rng));
+MeshPtr MakeCarton(Rng& rng, const cv::Vec3b& color, const Eigen::Vector3f& size_m) {
+    const Material side = Textured(MakeStripeTexture(128, 32, 0, color, RandomHue(rng)));
+    const Material top = Textured(MakeNoiseTexture(64, 16, color, 15, rng));
     return Share(MakeBox(size_m, {side, side, top, top,
                                   Textured(MakeCartonTexture(200, 280, RandomHue(rng), rng)),
-                                  Textured(MakeCartonTexture(200, 280, colour, rng))},
+                                  Textured(MakeCartonTexture(200, 280, color, rng))},
                          2));
 }
 
-MeshPtr MakeCup(Rng& rng, const cv::Vec3b& colour, float radius_m, float height_m) {
-    cv::Mat side = MakeNoiseTexture(256, 32, colour, 8, rng);
+MeshPtr MakeCup(Rng& rng, const cv::Vec3b& color, float radius_m, float height_m) {
+    cv::Mat side = MakeNoiseTexture(256, 32, color, 8, rng);
     const cv::Vec3b band = RandomHue(rng, 180, 250);
     for (int y = 100; y < 150; ++y)
         for (int x = 0; x < 256; ++x)
@@ -142,30 +142,30 @@ MeshPtr MakeBall(const cv::Vec3b& a, const cv::Vec3b& b, float radius_m) {
     return Share(MakeSphere(radius_m, Textured(MakeCheckerTexture(128, 8, a, b)), 32));
 }
 
-MeshPtr MakeMug(Rng& rng, const cv::Vec3b& colour, float radius_m, float height_m) {
+MeshPtr MakeMug(Rng& rng, const cv::Vec3b& color, float radius_m, float height_m) {
     const cv::Mat print = MakeBookCoverTexture(160, 200, RandomHue(rng, 120, 240), rng);
     Mesh mug = MakeCylinder(radius_m, height_m,
-                            Textured(FrontPrintedSide(rng, colour, print, 0.4, 0.12, 0.88)),
+                            Textured(FrontPrintedSide(rng, color, print, 0.4, 0.12, 0.88)),
                             Plain(0.25, 0.22, 0.2));
-    const Material glaze = Textured(MakeNoiseTexture(32, 8, colour, 8, rng));
+    const Material glaze = Textured(MakeNoiseTexture(32, 8, color, 8, rng));
     AddHandle(mug, radius_m - 0.004f, 0.55f * height_m, 0.035f, 0.012f, glaze);
     return Share(std::move(mug));
 }
 
-MeshPtr MakeBottle(Rng& rng, const cv::Vec3b& colour, float radius_m, float body_m) {
+MeshPtr MakeBottle(Rng& rng, const cv::Vec3b& color, float radius_m, float body_m) {
     const float shoulder = 0.03f, neck = 0.05f, cap = 0.022f;
     const float half = (body_m + shoulder + neck + cap) / 2;
     const cv::Mat label = MakeCartonTexture(220, 160, RandomHue(rng, 150, 250), rng);
-    const Material glass = Textured(MakeNoiseTexture(64, 16, colour, 12, rng));
-    const Material body = Textured(FrontPrintedSide(rng, colour, label, 0.7, 0.25, 0.8));
+    const Material glass = Textured(MakeNoiseTexture(64, 16, color, 12, rng));
+    const Material body = Textured(FrontPrintedSide(rng, color, label, 0.7, 0.25, 0.8));
     Mesh bottle;
     AppendMesh(bottle, MakeCylinder(radius_m, body_m, body, glass), Place(0, half - body_m / 2, 0));
     AppendMesh(bottle, MakeCylinder(0.72f * radius_m, shoulder, glass, glass),
                Place(0, half - body_m - shoulder / 2, 0));
     AppendMesh(bottle, MakeCylinder(0.36f * radius_m, neck, glass, glass),
                Place(0, half - body_m - shoulder - neck / 2, 0));
-    const Material cap_colour = Textured(MakeNoiseTexture(32, 8, RandomHue(rng, 20, 240), 10, rng));
-    AppendMesh(bottle, MakeCylinder(0.42f * radius_m, cap, cap_colour, cap_colour), Place(0, -half + cap / 2, 0));
+    const Material cap_color = Textured(MakeNoiseTexture(32, 8, RandomHue(rng, 20, 240), 10, rng));
+    AppendMesh(bottle, MakeCylinder(0.42f * radius_m, cap, cap_color, cap_color), Place(0, -half + cap / 2, 0));
     return Share(std::move(bottle));
 }
 
@@ -196,14 +196,14 @@ MeshPtr MakeToy(Rng& rng) {
     return Share(std::move(toy));
 }
 
-MeshPtr MakeKettle(Rng& rng, const cv::Vec3b& colour) {
+MeshPtr MakeKettle(Rng& rng, const cv::Vec3b& color) {
     const float radius = 0.075f, height = 0.15f;
     const cv::Mat print = MakeBookCoverTexture(180, 200, RandomHue(rng, 140, 250), rng);
-    const Material metal = Textured(MakeNoiseTexture(64, 16, colour, 10, rng));
+    const Material metal = Textured(MakeNoiseTexture(64, 16, color, 10, rng));
     const Material dark = Plain(0.12, 0.11, 0.1);
     Mesh kettle;
     AppendMesh(kettle,
-               MakeCylinder(radius, height, Textured(FrontPrintedSide(rng, colour, print, 0.42, 0.1, 0.9)), metal),
+               MakeCylinder(radius, height, Textured(FrontPrintedSide(rng, color, print, 0.42, 0.1, 0.9)), metal),
                Place(0, 0.02f, 0));
     AppendMesh(kettle, MakeCylinder(0.05f, 0.02f, metal, metal), Place(0, 0.02f - height / 2 - 0.01f, 0));
     AppendMesh(kettle, MakeCylinder(0.012f, 0.02f, dark, dark), Place(0, 0.02f - height / 2 - 0.03f, 0));

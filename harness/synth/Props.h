@@ -46,22 +46,22 @@ MeshPtr Share(Mesh mesh);
 MeshPtr MakeBook(Rng& rng, const cv::Vec3b& cover,
                  const Eigen::Vector3f& size_m = {0.21f, 0.28f, 0.035f});
 // A printed carton (cereal/tea box); front (-z) and back (+z) carry different prints.
-MeshPtr MakeCarton(Rng& rng, const cv::Vec3b& colour, const Eigen::Vector3f& size_m);
+MeshPtr MakeCarton(Rng& rng, const cv::Vec3b& color, const Eigen::Vector3f& size_m);
 // A cylinder with a printed band, no handle.
-MeshPtr MakeCup(Rng& rng, const cv::Vec3b& colour, float radius_m = 0.055f, float height_m = 0.13f);
+MeshPtr MakeCup(Rng& rng, const cv::Vec3b& color, float radius_m = 0.055f, float height_m = 0.13f);
 // A checkered sphere.
 MeshPtr MakeBall(const cv::Vec3b& a, const cv::Vec3b& b, float radius_m = 0.06f);
 // A mug: a cylinder with a picture on its front (-z) half and a handle on its +x side, so that
 // turning it changes both its look and its silhouette.
-MeshPtr MakeMug(Rng& rng, const cv::Vec3b& colour, float radius_m = 0.045f, float height_m = 0.1f);
+MeshPtr MakeMug(Rng& rng, const cv::Vec3b& color, float radius_m = 0.045f, float height_m = 0.1f);
 // A bottle standing on its base: body, shoulder, neck and cap (height about 3.5x its width), a
 // label around the front of the body.
-MeshPtr MakeBottle(Rng& rng, const cv::Vec3b& colour, float radius_m = 0.04f, float body_m = 0.2f);
+MeshPtr MakeBottle(Rng& rng, const cv::Vec3b& color, float radius_m = 0.04f, float body_m = 0.2f);
 // A toy robot, asymmetric from every side: body, head, one raised arm (+x), two legs and a
 // backpack (+z). Front (-z) and back prints differ. About 0.3 m tall, origin at its centre.
 MeshPtr MakeToy(Rng& rng);
 // A kettle: a cylinder body with a printed front (-z), a spout on +x, a handle on -x and a lid.
-MeshPtr MakeKettle(Rng& rng, const cv::Vec3b& colour);
+MeshPtr MakeKettle(Rng& rng, const cv::Vec3b& color);
 // A board passing in front (a hand-held folder, a person's arm or body...).
 MeshPtr MakeOccluder(Rng& rng, const Eigen::Vector3f& size_m);
 
