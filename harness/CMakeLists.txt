@@ -30,6 +30,7 @@ add_library(rgbdbench_harness STATIC
   dataset/StcDataset.cpp
   config/ExperimentConfig.cpp
   config/JsonReader.cpp
+  plugin/ParameterSchema.cpp
   plugin/Plugin.cpp
   plugin/PluginRegistry.cpp
   plugin/TrackerInstance.cpp

@@ -12,17 +12,30 @@ Action AddPluginsCommand(CLI::App& app, const PluginOptions& plugins) {
     return [&plugins, json_output] {
         const harness::PluginRegistry registry(PluginFolders(plugins));
         if (*json_output) {
-            nlohmann::json list = nlohmann::json::array();
+            nlohmann::ordered_json list = nlohmann::ordered_json::array();
             for (const auto& plugin : registry.Plugins()) {
-                nlohmann::json types = nlohmann::json::array();
-                for (const auto& type : plugin->TrackerTypes())
-                    types.push_back({{"type", type.name}, {"description", type.description},
-                                     {"defaults", nlohmann::json::parse(type.default_parameters)}});
-                list.push_back({{"plugin", plugin->Name()}, {"version", plugin->Version()},
-                                {"file", plugin->Path().string()}, {"tracker_types", types}});
+                nlohmann::ordered_json types = nlohmann::ordered_json::array();
+                for (const auto& type : plugin->TrackerTypes()) {
+                    nlohmann::ordered_json entry;
+                    entry["type"] = type.name;
+                    entry["description"] = type.description;
+                    entry["defaults"] = nlohmann::ordered_json::parse(type.default_parameters);
+                    // null when the plugin publishes no schema
+                    entry["parameters"] = type.has_schema ? harness::ParameterSchemaJson(type.schema)
+                                                          : nlohmann::ordered_json();
+                    types.push_back(std::move(entry));
+                }
+                nlohmann::ordered_json entry;
+                entry["plugin"] = plugin->Name();
+                entry["version"] = plugin->Version();
+                entry["file"] = plugin->Path().string();
+                entry["tracker_types"] = std::move(types);
+                list.push_back(std::move(entry));
             }
-            std::cout << nlohmann::json{{"plugins", list}, {"load_errors", registry.LoadErrors()}}.dump(2)
-                      << "\n";
+            nlohmann::ordered_json out;
+            out["plugins"] = std::move(list);
+            out["load_errors"] = registry.LoadErrors();
+            std::cout << out.dump(2) << "\n";
             return registry.LoadErrors().empty() ? 0 : 1;
         }
         if (registry.Plugins().empty()) {
@@ -35,8 +48,15 @@ Action AddPluginsCommand(CLI::App& app, const PluginOptions& plugins) {
                       << ")\n";
             for (const auto& type : plugin->TrackerTypes()) {
                 std::cout << "  " << type.name << ": " << type.description << "\n";
-                std::cout << "    defaults: " << nlohmann::json::parse(type.default_parameters).dump()
-                          << "\n";
+                if (!type.has_schema) {
+                    std::cout << "    defaults: "
+                              << nlohmann::ordered_json::parse(type.default_parameters).dump() << "\n";
+                    continue;
+                }
+                if (type.schema.empty()) std::cout << "    (no parameters)\n";
+                for (const auto& spec : type.schema)
+                    std::cout << "    " << spec.key << " = " << spec.default_value.dump() << "  ("
+                              << harness::DescribeRange(spec) << ")  " << spec.description << "\n";
             }
         }
         for (const auto& error : registry.LoadErrors()) std::cerr << "not loaded: " << error << "\n";

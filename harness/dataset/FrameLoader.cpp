@@ -49,6 +49,8 @@ Frame FrameLoader::Load(int index) {
     const FramePaths& paths = sequence_.frames[static_cast<size_t>(index)];
     Frame frame;
     frame.index = index;
+    frame.paths = paths;
+    frame.depth_encoding = sequence_.depth_encoding;
     if (paths.rgb != last_rgb_path_) {
         cv::Mat bgr = ReadImage(paths.rgb, cv::IMREAD_COLOR);
         cv::Mat rgb;  // fresh buffer: earlier frames may still share the previous one

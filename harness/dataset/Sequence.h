@@ -20,6 +20,8 @@ struct Intrinsics {
     double fx = 0, fy = 0, cx = 0, cy = 0;
 };
 
+// The files frame i is decoded from: rgb an 8-bit colour PNG or JPEG, depth a 16-bit PNG
+// encoded as Sequence::depth_encoding says.
 struct FramePaths {
     std::filesystem::path rgb;
     std::filesystem::path depth;  // empty for colour-only data

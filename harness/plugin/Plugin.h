@@ -8,18 +8,27 @@
 
 #include <rgbdbench/plugin_abi.h>
 
+#include "harness/plugin/ParameterSchema.h"
+
 namespace rgbdbench::harness {
 
 struct TrackerTypeInfo {
     std::string name;
     std::string description;
     std::string default_parameters;  // JSON object text, as the plugin declares it
+    // The parameter schema the plugin publishes, checked against default_parameters; empty when
+    // it publishes none (has_schema false).
+    bool has_schema = false;
+    std::vector<ParameterSpec> schema;
+    // The entry of key, or nullptr (no schema, or no such key).
+    const ParameterSpec* FindParameter(const std::string& key) const;
 };
 
 class Plugin {
 public:
-    // Loads the library and checks its entry symbol and ABI version. Throws Error naming the file
-    // (and both ABI versions on a mismatch).
+    // Loads the library and checks its entry symbol, ABI version, table and parameter schemas.
+    // Throws Error naming the file (and both ABI versions on a mismatch: a plugin built for
+    // ABI version 1 is refused, never run through a compatibility layer).
     static std::shared_ptr<const Plugin> Load(const std::filesystem::path& path);
     ~Plugin();
     Plugin(const Plugin&) = delete;

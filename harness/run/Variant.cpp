@@ -29,7 +29,7 @@ bool SameKind(const json& a, const json& b) {
 }
 
 void CheckParameter(const std::string& where, const json& defaults, const std::string& key,
-                    const json& value, const std::string& tracker) {
+                    const json& value, const std::string& tracker, const TrackerTypeInfo& type) {
     if (!defaults.contains(key)) {
         std::string known;
         for (const auto& item : defaults.items()) known += (known.empty() ? "" : ", ") + item.key();
@@ -39,6 +39,9 @@ void CheckParameter(const std::string& where, const json& defaults, const std::s
     if (!SameKind(defaults.at(key), value))
         throw Error(where + ": expected " + JsonTypeName(defaults.at(key)) + " like the default " +
                     defaults.at(key).dump() + ", found " + JsonTypeName(value));
+    if (const ParameterSpec* spec = type.FindParameter(key))
+        if (const std::string problem = ParameterProblem(*spec, value); !problem.empty())
+            throw Error(where + ": " + problem + " (" + tracker + ": " + spec->description + ")");
 }
 
 std::string ValueText(const json& value) {
@@ -99,12 +102,12 @@ std::vector<Variant> ExpandVariants(const ExperimentConfig& config, const Plugin
         const std::string label = plugin->Name() + "/" + type->name;
         for (const auto& item : tracker.parameters.items())
             CheckParameter(file + ": " + tracker.json_path + ".parameters." + item.key(), defaults,
-                           item.key(), item.value(), label);
+                           item.key(), item.value(), label, *type);
         for (const auto& [key, values] : tracker.sweep)
             for (size_t i = 0; i < values.size(); ++i)
                 CheckParameter(file + ": " + tracker.json_path + ".sweep." + key + "[" +
                                    std::to_string(i) + "]",
-                               defaults, key, values[i], label);
+                               defaults, key, values[i], label, *type);
 
         auto add = [&](Variant variant) {
             variant.id = SafeFileName(variant.name);
@@ -141,7 +144,7 @@ std::vector<Variant> ExpandVariants(const ExperimentConfig& config, const Plugin
             std::string suffix;
             for (const auto& item : point.parameters.items()) {
                 CheckParameter(file + ": " + point.json_path + ".parameters." + item.key(),
-                               defaults, item.key(), item.value(), label);
+                               defaults, item.key(), item.value(), label, *type);
                 variant.overrides[item.key()] = item.value();
                 suffix += (suffix.empty() ? "" : ",") + item.key() + "=" + ValueText(item.value());
             }

@@ -3,7 +3,7 @@
 
 # Plugins that misbehave on purpose, loaded by the tests (not installed, not in build/plugins).
 set(fixture_dir ${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins)
-foreach(fixture WrongAbiPlugin NoEntryPlugin MisbehavingPlugin)
+foreach(fixture WrongAbiPlugin AbiV1Plugin BadSchemaPlugin NoEntryPlugin MisbehavingPlugin)
   file(GLOB fixture_source ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/${fixture}.c*)
   add_library(fixture_${fixture} MODULE ${fixture_source})
   target_link_libraries(fixture_${fixture} PRIVATE rgbdbench::plugin_api)
@@ -19,6 +19,7 @@ add_executable(harness_tests
   FrameLoaderTest.cpp
   ConfigTest.cpp
   PluginLoaderTest.cpp
+  FrameSourceTest.cpp
   RunnerTest.cpp
   CliTest.cpp
   ResumeTest.cpp
@@ -36,10 +37,13 @@ target_compile_definitions(harness_tests PRIVATE
   RGBDBENCH_CLI="$<TARGET_FILE:rgbdbench>"
   RGBDBENCH_PLUGIN_DIR="${RGBDBENCH_PLUGIN_OUTPUT_DIR}"
   RGBDBENCH_WRONG_ABI_PLUGIN="$<TARGET_FILE:fixture_WrongAbiPlugin>"
+  RGBDBENCH_ABI_V1_PLUGIN="$<TARGET_FILE:fixture_AbiV1Plugin>"
+  RGBDBENCH_BAD_SCHEMA_PLUGIN="$<TARGET_FILE:fixture_BadSchemaPlugin>"
   RGBDBENCH_NO_ENTRY_PLUGIN="$<TARGET_FILE:fixture_NoEntryPlugin>"
   RGBDBENCH_MISBEHAVING_PLUGIN="$<TARGET_FILE:fixture_MisbehavingPlugin>")
 add_dependencies(harness_tests rgbdbench rgbdbench_example rgbdbench_opencv rgbdbench_otr
-  fixture_WrongAbiPlugin fixture_NoEntryPlugin fixture_MisbehavingPlugin)
+  fixture_WrongAbiPlugin fixture_AbiV1Plugin fixture_BadSchemaPlugin fixture_NoEntryPlugin
+  fixture_MisbehavingPlugin)
 gtest_discover_tests(harness_tests TEST_PREFIX "harness." DISCOVERY_MODE PRE_TEST)
 
 # Tests of the renderer of the embedded benchmark (harness/synth/): its own executable, so that

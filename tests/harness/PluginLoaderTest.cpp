@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include "TestData.h"
 #include "harness/common/Error.h"
 #include "harness/config/ExperimentConfig.h"
@@ -58,16 +60,132 @@ TEST(PluginRegistry, FindsTheBuiltPluginsAndExplainsMisses) {
     }
 }
 
-TEST(TrackerInstance, CreateFailureCarriesThePluginMessage) {
+// A plugin built for ABI version 1 (its own copy of the old table) is refused, not run through
+// a compatibility layer, and the message names both versions and says what to do.
+TEST(Plugin, RefusesAVersion1PluginNamingBothVersions) {
+    const std::string error = LoadError(RGBDBENCH_ABI_V1_PLUGIN);
+    EXPECT_NE(error.find("plugin built against rgbdbench plugin ABI version 1, this harness speaks "
+                         "version 2; rebuild the plugin against the current rgbdbench headers"),
+              std::string::npos)
+        << error;
+    EXPECT_NE(error.find("AbiV1Plugin"), std::string::npos) << error;
+}
+
+TEST(Plugin, RefusesASchemaThatContradictsTheDefaults) {
+    const std::string error = LoadError(RGBDBENCH_BAD_SCHEMA_PLUGIN);
+    EXPECT_NE(error.find("BadSchemaPlugin"), std::string::npos) << error;
+    EXPECT_NE(error.find("tracker type 'idle': parameter schema[0] ('radius_px'): default 5 differs "
+                         "from the default parameters' 3"),
+              std::string::npos)
+        << error;
+}
+
+// The built plugins load without complaint, and the example's and OpenCV's publish schemas
+// that the loader accepted (same keys as their defaults, defaults within their limits).
+TEST(PluginRegistry, TheBuiltPluginsPublishValidSchemas) {
+    const PluginRegistry registry({RGBDBENCH_PLUGIN_DIR});
+    EXPECT_TRUE(registry.LoadErrors().empty());
+    for (const auto& [plugin, type, count] :
+         {std::tuple{"example", "template_matcher", 2}, std::tuple{"opencv", "csrt", 25},
+          std::tuple{"opencv", "kcf", 13}, std::tuple{"opencv", "mosse", 0}}) {
+        const TrackerTypeInfo& info = registry.Find(plugin)->FindTrackerType(type);
+        EXPECT_TRUE(info.has_schema) << type;
+        EXPECT_EQ(info.schema.size(), static_cast<size_t>(count)) << type;
+    }
+    const TrackerTypeInfo& csrt = registry.Find("opencv")->FindTrackerType("csrt");
+    EXPECT_EQ(ParameterProblem(*csrt.FindParameter("window_function"), "hamming"),
+              R"(must be one of "hann", "cheb", "kaiser", got "hamming")");
+    EXPECT_EQ(ParameterProblem(*csrt.FindParameter("padding"), 0), "must be > 0, got 0");
+    EXPECT_EQ(DescribeRange(*csrt.FindParameter("num_hog_channels_used")), "integer in [1, 32]");
+}
+
+TEST(TrackerInstance, BadParametersAreReportedAsSuch) {
     const PluginRegistry registry({RGBDBENCH_PLUGIN_DIR});
     try {
         TrackerInstance instance(registry.Find("example"), "template_matcher", "{\"radius\": 3}");
         FAIL();
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("example/template_matcher: create failed: unknown parameter 'radius'"),
+        EXPECT_NE(std::string(e.what()).find("example/template_matcher: rejected its parameters: "
+                                             "unknown parameter 'radius'"),
                   std::string::npos)
             << e.what();
     }
+    try {
+        TrackerInstance instance(registry.Find("opencv"), "siamese", "{}");
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("opencv/siamese: create failed: unknown tracker type"),
+                  std::string::npos)
+            << e.what();
+    }
+    const auto misbehaving = Plugin::Load(RGBDBENCH_MISBEHAVING_PLUGIN);
+    try {
+        TrackerInstance instance(misbehaving, "strict", "{\"level\":2}");
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("misbehaving/strict: rejected its parameters: "
+                                             "parameter 'level' for misbehaving/strict: 2 is refused"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(ParameterSchema, IsReadCheckedAndEnforced) {
+    const auto misbehaving = Plugin::Load(RGBDBENCH_MISBEHAVING_PLUGIN);
+    const TrackerTypeInfo& strict = misbehaving->FindTrackerType("strict");
+    ASSERT_TRUE(strict.has_schema);
+    ASSERT_EQ(strict.schema.size(), 1u);
+    const ParameterSpec& level = strict.schema[0];
+    EXPECT_EQ(level.key, "level");
+    EXPECT_EQ(level.type, "integer");
+    EXPECT_EQ(level.default_value, 1);
+    EXPECT_EQ(level.min, 0.0);
+    EXPECT_EQ(level.max, 3.0);
+    EXPECT_EQ(ParameterProblem(level, 3), "");
+    EXPECT_EQ(ParameterProblem(level, 4), "must be <= 3, got 4");
+    EXPECT_EQ(ParameterProblem(level, -1), "must be >= 0, got -1");
+    EXPECT_EQ(ParameterProblem(level, 1.5), "must be an integer, got 1.5");
+    EXPECT_EQ(DescribeRange(level), "integer in [0, 3]");
+    EXPECT_FALSE(misbehaving->FindTrackerType("slow").has_schema);
+
+    const nlohmann::json defaults = {{"mode", "a"}, {"rate", 0.5}};
+    const auto parse = [&](const std::string& text) {
+        try {
+            ParseParameterSchema(text, defaults);
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    const std::string good =
+        R"([{"key": "mode", "type": "string", "default": "a", "choices": ["a", "b"], "description": "mode"},
+            {"key": "rate", "type": "number", "default": 0.5, "exclusive_min": 0, "max": 1, "description": "rate, 1/frame"}])";
+    EXPECT_EQ(parse(good), "");
+    const auto schema = ParseParameterSchema(good, defaults);
+    EXPECT_EQ(ParameterProblem(schema[0], "c"), R"(must be one of "a", "b", got "c")");
+    EXPECT_EQ(ParameterProblem(schema[1], 0), "must be > 0, got 0");
+    EXPECT_EQ(ParameterProblem(schema[1], 1), "");
+    EXPECT_EQ(DescribeRange(schema[1]), "number <= 1 > 0");
+    EXPECT_EQ(parse("{}"), "parameter schema must be a JSON array, got object");
+    EXPECT_EQ(parse(R"([{"key": "mode", "type": "string", "default": "a", "description": "m"}])"),
+              "parameter schema has no entry for the default parameter 'rate'");
+    EXPECT_NE(parse(R"([{"key": "mode", "type": "text", "default": "a", "description": "m"}])")
+                  .find("type 'text' is not one of"),
+              std::string::npos);
+    EXPECT_NE(parse(R"([{"key": "mode", "type": "string", "default": "a", "min": 0, "description": "m"}])")
+                  .find("'min' is only for integer and number parameters"),
+              std::string::npos);
+    EXPECT_NE(parse(R"([{"key": "rate", "type": "number", "default": 0.5, "max": 0.25, "description": "r"},
+                        {"key": "mode", "type": "string", "default": "a", "description": "m"}])")
+                  .find("('rate'): the default must be <= 0.25"),
+              std::string::npos);
+    EXPECT_NE(parse(R"([{"key": "mode", "type": "string", "default": "a", "description": "m"},
+                        {"key": "mode", "type": "string", "default": "a", "description": "m"}])")
+                  .find("listed twice"),
+              std::string::npos);
+    EXPECT_NE(parse(R"([{"key": "mode", "type": "string", "default": "a", "description": "m", "unit": "px"}])")
+                  .find("unknown field 'unit'"),
+              std::string::npos);
 }
 
 ExperimentConfig ConfigWithTracker(const std::string& tracker_json) {
@@ -132,6 +250,26 @@ TEST(Variant, JobParametersFillInThePlaceholdersOfStringParameters) {
     }
     variant.parameters = {{"x", "open {brace"}};
     EXPECT_THROW(JobParameters(variant, "d", "s"), Error);
+}
+
+TEST(Variant, AValueOutsideTheSchemaIsAConfigErrorWithItsJsonPath) {
+    const PluginRegistry registry({RGBDBENCH_PLUGIN_DIR, std::filesystem::path(RGBDBENCH_MISBEHAVING_PLUGIN).parent_path()});
+    try {
+        ExpandVariants(ConfigWithTracker(R"({"plugin": "misbehaving", "type": "strict",
+                                             "sweep": {"level": [0, 7]}})"),
+                       registry);
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("/cfg/x.json: trackers[0].sweep.level[1]: must be <= 3, "
+                                             "got 7 (misbehaving/strict: how strict, no unit)"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_EQ(ExpandVariants(ConfigWithTracker(R"({"plugin": "misbehaving", "type": "strict",
+                                                   "parameters": {"level": 3}})"),
+                             registry)
+                  .size(),
+              1u);
 }
 
 TEST(Variant, UnknownOrMistypedParametersNameTheJsonPath) {

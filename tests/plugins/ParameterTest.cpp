@@ -30,6 +30,7 @@ TEST_P(BadParameters, AreRejectedByCreateNamingTheKey) {
     const PluginLibrary plugin(c.plugin_path);
     const TrackerInstance instance(plugin.Table(), c.type, c.parameters);
     ASSERT_FALSE(instance.Created());
+    EXPECT_EQ(instance.CreateStatus(), RGBDBENCH_BAD_PARAMETERS) << instance.CreateError();
     for (const std::string& part : c.message_contains)
         EXPECT_NE(instance.CreateError().find(part), std::string::npos)
             << "'" << part << "' missing from: " << instance.CreateError();

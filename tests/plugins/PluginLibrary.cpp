@@ -36,7 +36,8 @@ TrackerInstance::TrackerInstance(const RgbdbenchPlugin& plugin, const std::strin
                                  const std::string& parameters_json)
     : plugin_(plugin) {
     char error[1024] = "(create left the error buffer untouched)";
-    instance_ = plugin_.create(type.c_str(), parameters_json.c_str(), error, sizeof(error));
+    create_status_ =
+        plugin_.create(type.c_str(), parameters_json.c_str(), &instance_, error, sizeof(error));
     if (instance_ == nullptr) create_error_ = error;
 }
 

@@ -40,6 +40,7 @@ public:
 
     bool Created() const { return instance_ != nullptr; }
     const std::string& CreateError() const { return create_error_; }
+    RgbdbenchStatus CreateStatus() const { return create_status_; }
 
     RgbdbenchStatus Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box);
     RgbdbenchStatus Update(const RgbdbenchFrame& frame, RgbdbenchResult& result);
@@ -49,6 +50,7 @@ private:
     const RgbdbenchPlugin& plugin_;
     RgbdbenchInstance* instance_ = nullptr;
     std::string create_error_;
+    RgbdbenchStatus create_status_ = RGBDBENCH_ERROR;
 };
 
 }  // namespace rgbdbench::tests

@@ -28,6 +28,8 @@ nlohmann::json Defaults(const PluginLibrary& plugin, const std::string& type) {
 TEST(PluginTable, OpenCvPluginOffersCsrtKcfMosse) {
     const PluginLibrary plugin(kOpenCvPluginPath);
     EXPECT_EQ(plugin.Table().abi_version, RGBDBENCH_ABI_VERSION);
+    EXPECT_EQ(plugin.Table().struct_size, sizeof(RgbdbenchPlugin));
+    EXPECT_EQ(plugin.Table().tracker_type_size, sizeof(RgbdbenchTrackerType));
     EXPECT_STREQ(plugin.Table().plugin_name, "opencv");
     EXPECT_STRNE(plugin.Table().plugin_version, "");
     EXPECT_EQ(TypeNames(plugin.Table()), (std::set<std::string>{"csrt", "kcf", "mosse"}));
@@ -63,6 +65,7 @@ TEST(PluginTable, UnknownTrackerTypeIsRefusedByName) {
     const PluginLibrary plugin(kOpenCvPluginPath);
     const TrackerInstance instance(plugin.Table(), "tld", "{}");
     EXPECT_FALSE(instance.Created());
+    EXPECT_EQ(instance.CreateStatus(), RGBDBENCH_ERROR);  // not the parameters' fault
     EXPECT_NE(instance.CreateError().find("'tld'"), std::string::npos) << instance.CreateError();
 }
 

@@ -1,8 +1,9 @@
 // The JSON face of an OpenCV Params struct: which of its fields a config may set, under which
-// key, and what each one means. Each tracker type lists every exposed field once, in one table;
-// from that table come both the default-parameter JSON (written from a default-constructed
-// OpenCV Params, so every default is OpenCV's own and cannot drift from the library) and the
-// strict parser (an unknown key, a wrong type or an unknown choice is a BadParameters error
+// key, what each one means and which values it takes. Each tracker type lists every exposed
+// field once, in one table; from that table come the default-parameter JSON (written from a
+// default-constructed OpenCV Params, so every default is OpenCV's own and cannot drift from the
+// library), the parameter schema the plugin publishes (plugin_abi.h) and the strict parser (an
+// unknown key, a wrong type, a value out of range or an unknown choice is a BadParameters error
 // naming the key and the tracker type).
 #pragma once
 
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <rgbdbench/plugin.hpp>
 #include <stdexcept>
 #include <string>
@@ -46,6 +48,17 @@ struct NamedChoice {
     std::vector<std::pair<std::string, int>> choices;  // JSON string -> value of the field
 };
 
+// The values a number or string field takes; unset bounds are open.
+struct Limits {
+    std::optional<double> min, max;                      // inclusive
+    std::optional<double> exclusive_min, exclusive_max;  // strict
+    std::vector<std::string> choices;                    // string fields: the allowed values
+};
+inline Limits AtLeast(double v) { Limits l; l.min = v; return l; }
+inline Limits Above(double v) { Limits l; l.exclusive_min = v; return l; }
+inline Limits Between(double lo, double hi) { Limits l; l.min = lo; l.max = hi; return l; }
+inline Limits OneOf(std::vector<std::string> choices) { Limits l; l.choices = std::move(choices); return l; }
+
 // One field of Params exposed to JSON.
 template <class Params>
 struct ParameterField {
@@ -54,6 +67,7 @@ struct ParameterField {
     std::string key;      // the JSON key; OpenCV's own field name wherever possible
     Member member;        // where the value goes
     std::string meaning;  // one line, with the unit
+    Limits limits{};      // checked by Parse, published in the schema
 };
 
 // Invariant: keys are unique (checked by the constructor).
@@ -91,8 +105,37 @@ public:
             if (field == nullptr) throw UnknownParameter(key, owner_, KnownKeys());
             std::visit([&](const auto& member) { Read(value, member, key, defaults); },
                        field->member);
+            CheckLimits(*field, value);
         }
         return defaults;
+    }
+
+    // The parameter schema (plugin_abi.h, RgbdbenchTrackerType::parameter_schema) of the exposed
+    // fields, with the defaults of p, in table order.
+    std::string SchemaJson(const Params& p) const {
+        const nlohmann::ordered_json defaults = nlohmann::ordered_json::parse(ToJson(p));
+        nlohmann::ordered_json schema = nlohmann::ordered_json::array();
+        for (const auto& field : fields_) {
+            nlohmann::ordered_json entry;
+            entry["key"] = field.key;
+            entry["type"] = std::visit([](const auto& member) { return TypeName(member); },
+                                       field.member);
+            entry["default"] = defaults.at(field.key);
+            const Limits& l = field.limits;
+            if (l.min) entry["min"] = Bound(*l.min);
+            if (l.max) entry["max"] = Bound(*l.max);
+            if (l.exclusive_min) entry["exclusive_min"] = Bound(*l.exclusive_min);
+            if (l.exclusive_max) entry["exclusive_max"] = Bound(*l.exclusive_max);
+            if (!l.choices.empty()) entry["choices"] = l.choices;
+            if (const auto* c = std::get_if<NamedChoice<Params>>(&field.member)) {
+                nlohmann::ordered_json names = nlohmann::ordered_json::array();
+                for (const auto& choice : c->choices) names.push_back(choice.first);
+                entry["choices"] = names;
+            }
+            entry["description"] = field.meaning;
+            schema.push_back(std::move(entry));
+        }
+        return schema.dump();
     }
 
     // "a, b, c".
@@ -114,6 +157,43 @@ private:
         for (const auto& field : fields_)
             if (field.key == key) return &field;
         return nullptr;
+    }
+
+    static const char* TypeName(bool Params::*) { return "boolean"; }
+    static const char* TypeName(int Params::*) { return "integer"; }
+    static const char* TypeName(float Params::*) { return "number"; }
+    static const char* TypeName(std::string Params::*) { return "string"; }
+    static const char* TypeName(const NamedChoice<Params>&) { return "string"; }
+
+    // A bound as JSON: integral values as integers.
+    static nlohmann::ordered_json Bound(double v) {
+        if (std::floor(v) == v && std::fabs(v) < 1e15) return static_cast<long long>(v);
+        return v;
+    }
+
+    // The value (already read into Params, so of the right type) within the field's limits.
+    void CheckLimits(const ParameterField<Params>& field, const nlohmann::json& value) const {
+        const Limits& l = field.limits;
+        const auto text = [](double v) { return Bound(v).dump(); };
+        if (value.is_number()) {
+            const double v = value.get<double>();
+            if (l.min && !(v >= *l.min))
+                throw BadParameters(Wrong(field.key, (">= " + text(*l.min)).c_str(), value));
+            if (l.max && !(v <= *l.max))
+                throw BadParameters(Wrong(field.key, ("<= " + text(*l.max)).c_str(), value));
+            if (l.exclusive_min && !(v > *l.exclusive_min))
+                throw BadParameters(Wrong(field.key, ("> " + text(*l.exclusive_min)).c_str(), value));
+            if (l.exclusive_max && !(v < *l.exclusive_max))
+                throw BadParameters(Wrong(field.key, ("< " + text(*l.exclusive_max)).c_str(), value));
+        }
+        if (!l.choices.empty() && value.is_string()) {
+            std::string names;
+            for (const auto& choice : l.choices) {
+                if (value.get<std::string>() == choice) return;
+                names += (names.empty() ? "\"" : ", \"") + choice + "\"";
+            }
+            throw BadParameters(Wrong(field.key, ("one of " + names).c_str(), value));
+        }
     }
 
     std::string Wrong(const std::string& key, const char* expected,

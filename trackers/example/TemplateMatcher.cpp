@@ -70,11 +70,13 @@ TemplateMatcherParameters ParseTemplateMatcherParameters(const std::string& json
         if (key == "search_radius_px") {
             if (!node.isInt()) throw wrong("an integer");
             p.search_radius_px = static_cast<int>(node);
-            if (p.search_radius_px < 1) throw wrong(">= 1");
+            if (p.search_radius_px < kMinSearchRadiusPx)
+                throw wrong((">= " + std::to_string(kMinSearchRadiusPx)).c_str());
         } else if (key == "match_threshold") {
             if (!node.isInt() && !node.isReal()) throw wrong("a number");
             p.match_threshold = static_cast<double>(node);
-            if (!(p.match_threshold >= -1.0 && p.match_threshold <= 1.0)) throw wrong("in [-1, 1]");
+            if (!(p.match_threshold >= kMinMatchThreshold && p.match_threshold <= kMaxMatchThreshold))
+                throw wrong(("in [" + Number(kMinMatchThreshold) + ", " + Number(kMaxMatchThreshold) + "]").c_str());
         } else {
             throw rgbdbench::BadParameters("unknown parameter '" + key + "' for " + kName +
                                            "; known: search_radius_px, match_threshold");
@@ -90,6 +92,19 @@ std::string ToJson(const TemplateMatcherParameters& p) {
 
 const char* TemplateMatcherDefaultParametersJson() {
     static const std::string json = ToJson(TemplateMatcherParameters());
+    return json.c_str();
+}
+
+const char* TemplateMatcherParameterSchemaJson() {
+    const TemplateMatcherParameters defaults;
+    static const std::string json =
+        "[{\"key\": \"search_radius_px\", \"type\": \"integer\", \"default\": " +
+        std::to_string(defaults.search_radius_px) + ", \"min\": " + std::to_string(kMinSearchRadiusPx) +
+        ", \"description\": \"how far the target may move between frames, in x and in y, px\"}, "
+        "{\"key\": \"match_threshold\", \"type\": \"number\", \"default\": " +
+        Number(defaults.match_threshold) + ", \"min\": " + Number(kMinMatchThreshold) +
+        ", \"max\": " + Number(kMaxMatchThreshold) +
+        ", \"description\": \"best NCC below which the target is reported absent, no unit\"}]";
     return json.c_str();
 }
 

@@ -25,6 +25,10 @@ struct TemplateMatcherParameters {
     double match_threshold = 0.2;
 };
 
+// The accepted ranges (inclusive), used by the parser and published in the schema.
+constexpr int kMinSearchRadiusPx = 1;
+constexpr double kMinMatchThreshold = -1.0, kMaxMatchThreshold = 1.0;
+
 // Reads a JSON object such as {"search_radius_px": 30}; missing keys keep their default.
 // Throws rgbdbench::BadParameters naming the key on an unknown key, a wrong type or a bad value.
 TemplateMatcherParameters ParseTemplateMatcherParameters(const std::string& json);
@@ -34,6 +38,10 @@ std::string ToJson(const TemplateMatcherParameters& parameters);
 
 // The default-parameter JSON for the plugin table (valid for the life of the library).
 const char* TemplateMatcherDefaultParametersJson();
+
+// The parameter schema for the plugin table (see RgbdbenchTrackerType in plugin_abi.h): each
+// parameter's key, type, default, range and a one-line description with the unit.
+const char* TemplateMatcherParameterSchemaJson();
 
 class TemplateMatcher final : public rgbdbench::Tracker {
 public:

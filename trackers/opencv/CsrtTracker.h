@@ -14,6 +14,8 @@ const ParameterTable<cv::TrackerCSRT::Params>& CsrtParameterTable();
 
 // The default-parameter JSON of opencv/csrt (valid for the life of the library).
 const char* CsrtDefaultParametersJson();
+// Its parameter schema (plugin_abi.h), from the same table.
+const char* CsrtParameterSchemaJson();
 
 class CsrtTracker final : public ModernOpenCvTracker {
 public:

@@ -23,17 +23,11 @@ int Channels(int mask) {
     return ((mask & cv::TrackerKCF::GRAY) ? 1 : 0) + ((mask & cv::TrackerKCF::CN) ? 10 : 0);
 }
 
-// Checks what OpenCV would otherwise turn into an assertion, a crash or a silent no-op.
+// Checks what the table's per-field limits cannot (rules across fields), and what OpenCV
+// would otherwise turn into an assertion, a crash or a silent no-op.
 Params Validated(const ParameterTable<Params>& table, const Params& p) {
     table.Require(p.desc_pca != 0 || p.desc_npca != 0, "desc_npca",
                   "other than \"none\" when desc_pca is \"none\" (no features left)");
-    table.Require(p.sigma > 0, "sigma", "> 0");
-    table.Require(p.lambda >= 0, "lambda", ">= 0");
-    table.Require(p.interp_factor >= 0 && p.interp_factor <= 1, "interp_factor", "in [0, 1]");
-    table.Require(p.output_sigma_factor > 0, "output_sigma_factor", "> 0");
-    table.Require(p.pca_learning_rate >= 0 && p.pca_learning_rate <= 1, "pca_learning_rate",
-                  "in [0, 1]");
-    table.Require(p.max_patch_size >= 1, "max_patch_size", ">= 1");
     if (p.desc_pca != 0)
         table.Require(
             p.compressed_size >= 1 && p.compressed_size <= Channels(p.desc_pca), "compressed_size",
@@ -51,31 +45,40 @@ const ParameterTable<Params>& KcfParameterTable() {
         "opencv/kcf",
         {
             {"detect_thresh", &Params::detect_thresh,
-             "below this peak of the response the target is reported absent"},
-            {"sigma", &Params::sigma, "Gaussian kernel bandwidth"},
-            {"lambda", &Params::lambda, "regularisation"},
-            {"interp_factor", &Params::interp_factor, "model learning rate per frame"},
+             "below this peak of the response the target is reported absent, no unit"},
+            {"sigma", &Params::sigma, "Gaussian kernel bandwidth, no unit", Above(0)},
+            {"lambda", &Params::lambda, "regularisation, no unit", AtLeast(0)},
+            {"interp_factor", &Params::interp_factor, "model learning rate, per frame",
+             Between(0, 1)},
             {"output_sigma_factor", &Params::output_sigma_factor,
-             "width of the desired response, relative to sqrt(target area)"},
+             "width of the desired response, relative to sqrt(target area)", Above(0)},
             {"pca_learning_rate", &Params::pca_learning_rate,
-             "learning rate of the feature compression per frame"},
-            {"resize", &Params::resize, "halve the image when the target exceeds max_patch_size"},
-            {"split_coeff", &Params::split_coeff, "keep the filter as numerator and denominator"},
-            {"wrap_kernel", &Params::wrap_kernel, "wrap the kernel values around"},
+             "learning rate of the feature compression, per frame", Between(0, 1)},
+            {"resize", &Params::resize,
+             "halve the image when the target exceeds max_patch_size, on/off"},
+            {"split_coeff", &Params::split_coeff,
+             "keep the filter as numerator and denominator, on/off"},
+            {"wrap_kernel", &Params::wrap_kernel, "wrap the kernel values around, on/off"},
             {"max_patch_size", &Params::max_patch_size,
-             "target area above which resize halves the image, px^2"},
+             "target area above which resize halves the image, px^2", AtLeast(1)},
             {"compressed_size", &Params::compressed_size,
-             "channels after PCA compression of desc_pca"},
+             "channels after PCA compression of desc_pca (at most its channels: gray 1, cn 10)",
+             AtLeast(1)},
             {"desc_pca", NamedChoice<Params>{&Params::desc_pca, DescriptorChoices()},
-             "features that are PCA-compressed: \"none\", \"gray\", \"cn\" or \"gray+cn\""},
+             "features that are PCA-compressed"},
             {"desc_npca", NamedChoice<Params>{&Params::desc_npca, DescriptorChoices()},
-             "features used uncompressed: \"none\", \"gray\", \"cn\" or \"gray+cn\""},
+             "features used uncompressed"},
         });
     return table;
 }
 
 const char* KcfDefaultParametersJson() {
     static const std::string json = KcfParameterTable().ToJson(Params());
+    return json.c_str();
+}
+
+const char* KcfParameterSchemaJson() {
+    static const std::string json = KcfParameterTable().SchemaJson(Params());
     return json.c_str();
 }
 

@@ -15,6 +15,8 @@ const ParameterTable<cv::TrackerKCF::Params>& KcfParameterTable();
 
 // The default-parameter JSON of opencv/kcf (valid for the life of the library).
 const char* KcfDefaultParametersJson();
+// Its parameter schema (plugin_abi.h), from the same table.
+const char* KcfParameterSchemaJson();
 
 class KcfTracker final : public ModernOpenCvTracker {
 public:

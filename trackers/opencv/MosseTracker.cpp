@@ -7,6 +7,7 @@
 namespace rgbdbench::trackers {
 
 const char* MosseDefaultParametersJson() { return "{}"; }
+const char* MosseParameterSchemaJson() { return "[]"; }
 
 MosseTracker::MosseTracker(const std::string& parameters_json) : OpenCvTracker(InputImage::kGray) {
     const nlohmann::json parameters = ParseJsonObject(parameters_json, "opencv/mosse");

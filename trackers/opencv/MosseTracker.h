@@ -13,6 +13,8 @@ namespace rgbdbench::trackers {
 
 // The default-parameter JSON of opencv/mosse: "{}" (it has no parameters).
 const char* MosseDefaultParametersJson();
+// Its parameter schema (plugin_abi.h): no parameters.
+const char* MosseParameterSchemaJson();
 
 class MosseTracker final : public OpenCvTracker {
 public:

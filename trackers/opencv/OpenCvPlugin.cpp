@@ -11,10 +11,13 @@ using rgbdbench::trackers::KcfTracker;
 using rgbdbench::trackers::MosseTracker;
 
 RGBDBENCH_PLUGIN_BEGIN("opencv", "1.0.0")
-RGBDBENCH_TRACKER_TYPE("csrt", "OpenCV CSR-DCF (cv::TrackerCSRT), colour only",
-                       rgbdbench::trackers::CsrtDefaultParametersJson(), CsrtTracker)
-RGBDBENCH_TRACKER_TYPE("kcf", "OpenCV KCF with colour names (cv::TrackerKCF), colour only",
-                       rgbdbench::trackers::KcfDefaultParametersJson(), KcfTracker)
-RGBDBENCH_TRACKER_TYPE("mosse", "OpenCV MOSSE (cv::legacy::TrackerMOSSE), grey levels only",
-                       rgbdbench::trackers::MosseDefaultParametersJson(), MosseTracker)
+RGBDBENCH_TRACKER_TYPE_WITH_SCHEMA("csrt", "OpenCV CSR-DCF (cv::TrackerCSRT), colour only",
+                                   rgbdbench::trackers::CsrtDefaultParametersJson(),
+                                   rgbdbench::trackers::CsrtParameterSchemaJson(), CsrtTracker)
+RGBDBENCH_TRACKER_TYPE_WITH_SCHEMA("kcf", "OpenCV KCF with colour names (cv::TrackerKCF), colour only",
+                                   rgbdbench::trackers::KcfDefaultParametersJson(),
+                                   rgbdbench::trackers::KcfParameterSchemaJson(), KcfTracker)
+RGBDBENCH_TRACKER_TYPE_WITH_SCHEMA("mosse", "OpenCV MOSSE (cv::legacy::TrackerMOSSE), grey levels only",
+                                   rgbdbench::trackers::MosseDefaultParametersJson(),
+                                   rgbdbench::trackers::MosseParameterSchemaJson(), MosseTracker)
 RGBDBENCH_PLUGIN_END()

@@ -26,7 +26,10 @@ TEST(OtrPlugin, OffersTheOtrTypeAndRejectsAnUnknownKeyByName) {
     ASSERT_EQ(plugin->tracker_type_count, 1);
     EXPECT_STREQ(plugin->tracker_types[0].name, "otr");
     char error[512] = "";
-    EXPECT_EQ(plugin->create("otr", "{\"admm_iters\": 4}", error, sizeof(error)), nullptr);
+    RgbdbenchInstance* none = nullptr;
+    EXPECT_EQ(plugin->create("otr", "{\"admm_iters\": 4}", &none, error, sizeof(error)),
+              RGBDBENCH_BAD_PARAMETERS);
+    EXPECT_EQ(none, nullptr);
     EXPECT_NE(std::string(error).find("'admm_iters'"), std::string::npos) << error;
 }
 
@@ -34,9 +37,11 @@ TEST(OtrPlugin, TracksAMovingSquareThroughTheAbi) {
     const RgbdbenchPlugin* plugin = LoadPlugin();
     ASSERT_NE(plugin, nullptr);
     char error[512] = "";
-    RgbdbenchInstance* tracker =
-        plugin->create("otr", plugin->tracker_types[0].default_parameters, error, sizeof(error));
-    ASSERT_NE(tracker, nullptr) << error;
+    RgbdbenchInstance* tracker = nullptr;
+    ASSERT_EQ(plugin->create("otr", plugin->tracker_types[0].default_parameters, &tracker, error,
+                             sizeof(error)),
+              RGBDBENCH_OK)
+        << error;
     const cv::Size size(320, 240);
     auto at = [](int i) { return cv::Point2d(50 + 3.0 * i, 60 + 1.5 * i); };
     testing::Scene s = testing::RenderSquare(size, at(0).x, at(0).y, 40, true);
@@ -52,7 +57,7 @@ TEST(OtrPlugin, TracksAMovingSquareThroughTheAbi) {
         EXPECT_NEAR(r.box.x + r.box.w / 2, at(i).x + 20, 4.0) << "frame " << i;
         EXPECT_NEAR(r.box.y + r.box.h / 2, at(i).y + 20, 4.0) << "frame " << i;
     }
-    // 6 of the 2D tracker, 7 of the pre-image, 2 of the snapshots (within the ABI's 16).
+    // 6 of the 2D tracker, 7 of the pre-image, 2 of the snapshots.
     ASSERT_EQ(r.diagnostic_count, 15);
     EXPECT_STREQ(r.diagnostic_names[1], "q_t");
     EXPECT_STREQ(r.diagnostic_names[13], "snapshot_count");

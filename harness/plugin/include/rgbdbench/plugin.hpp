@@ -8,10 +8,12 @@
 //   };
 //   RGBDBENCH_PLUGIN_BEGIN("my_plugin", "1.0")
 //     RGBDBENCH_TRACKER_TYPE("mine", "What it does", "{\"radius_px\": 10}", MyTracker)
+//     RGBDBENCH_TRACKER_TYPE_WITH_SCHEMA("yours", "What it does", defaults, schema, YourTracker)
 //   RGBDBENCH_PLUGIN_END()
 //
 // Exceptions thrown by the constructor, Init or Update never cross the C boundary: they are
-// caught here and become a status code plus the message returned by last_error().
+// caught here and become a status code plus the message returned by last_error() (create:
+// rgbdbench::BadParameters gives RGBDBENCH_BAD_PARAMETERS, anything else RGBDBENCH_ERROR).
 // Only the C ABI (plugin_abi.h) is seen by the harness, so this helper may change freely.
 #ifndef RGBDBENCH_PLUGIN_HPP
 #define RGBDBENCH_PLUGIN_HPP
@@ -88,11 +90,14 @@ std::unique_ptr<Tracker> Make(const std::string& parameters) {
 }  // namespace detail
 }  // namespace rgbdbench
 
-// The opaque instance: a tracker plus its last error and the diagnostic names it reported.
+// The opaque instance: a tracker plus its last error and the diagnostics it reported last (the
+// arrays the result points into).
 struct RgbdbenchInstance {
     std::unique_ptr<rgbdbench::Tracker> tracker;
     std::string last_error;
     std::vector<std::string> diagnostic_names;
+    std::vector<const char*> diagnostic_name_pointers;
+    std::vector<double> diagnostic_values;
 };
 
 namespace rgbdbench {
@@ -105,27 +110,34 @@ inline void CopyError(const std::string& message, char* error, size_t capacity) 
     error[n] = '\0';
 }
 
-inline RgbdbenchInstance* Create(const TypeEntry* entries, int count, const char* type,
-                                 const char* parameters, char* error, size_t capacity) {
+inline RgbdbenchStatus Create(const TypeEntry* entries, int count, const char* type,
+                              const char* parameters, RgbdbenchInstance** instance, char* error,
+                              size_t capacity) {
+    if (instance == nullptr) return RGBDBENCH_ERROR;
+    *instance = nullptr;
     try {
         const std::string wanted = type ? type : "";
         for (int i = 0; i < count; ++i) {
             if (wanted == entries[i].type.name) {
-                std::unique_ptr<RgbdbenchInstance> instance(new RgbdbenchInstance());
-                instance->tracker = entries[i].factory(parameters ? parameters : "{}");
-                return instance.release();
+                std::unique_ptr<RgbdbenchInstance> made(new RgbdbenchInstance());
+                made->tracker = entries[i].factory(parameters ? parameters : "{}");
+                *instance = made.release();
+                return RGBDBENCH_OK;
             }
         }
         std::string offered;
         for (int i = 0; i < count; ++i) offered += std::string(i ? ", " : "") + entries[i].type.name;
         CopyError("unknown tracker type '" + wanted + "'; this plugin offers: " + offered, error,
                   capacity);
+    } catch (const BadParameters& e) {
+        CopyError(e.what(), error, capacity);
+        return RGBDBENCH_BAD_PARAMETERS;
     } catch (const std::exception& e) {
         CopyError(e.what(), error, capacity);
     } catch (...) {
         CopyError("unknown exception while creating the tracker", error, capacity);
     }
-    return nullptr;
+    return RGBDBENCH_ERROR;
 }
 
 inline RgbdbenchStatus Init(RgbdbenchInstance* instance, const RgbdbenchFrame* frame,
@@ -149,18 +161,21 @@ inline RgbdbenchStatus Update(RgbdbenchInstance* instance, const RgbdbenchFrame*
     try {
         instance->last_error.clear();
         TrackResult r = instance->tracker->Update(*frame);
-        if (r.diagnostics.size() > RGBDBENCH_MAX_DIAGNOSTICS)
-            throw std::runtime_error("more than RGBDBENCH_MAX_DIAGNOSTICS diagnostics");
+        const size_t n = r.diagnostics.size();
+        instance->diagnostic_names.resize(n);
+        instance->diagnostic_name_pointers.resize(n);
+        instance->diagnostic_values.resize(n);
+        for (size_t i = 0; i < n; ++i) {
+            instance->diagnostic_names[i] = std::move(r.diagnostics[i].first);
+            instance->diagnostic_name_pointers[i] = instance->diagnostic_names[i].c_str();
+            instance->diagnostic_values[i] = r.diagnostics[i].second;
+        }
         result->present = r.present ? 1 : 0;
         result->box = r.box;
         result->confidence = r.confidence;
-        result->diagnostic_count = static_cast<int32_t>(r.diagnostics.size());
-        instance->diagnostic_names.resize(r.diagnostics.size());
-        for (size_t i = 0; i < r.diagnostics.size(); ++i) {
-            instance->diagnostic_names[i] = std::move(r.diagnostics[i].first);
-            result->diagnostic_names[i] = instance->diagnostic_names[i].c_str();
-            result->diagnostic_values[i] = r.diagnostics[i].second;
-        }
+        result->diagnostic_count = static_cast<int32_t>(n);
+        result->diagnostic_names = n ? instance->diagnostic_name_pointers.data() : nullptr;
+        result->diagnostic_values = n ? instance->diagnostic_values.data() : nullptr;
         return RGBDBENCH_OK;
     } catch (const std::exception& e) {
         instance->last_error = e.what();
@@ -188,7 +203,13 @@ inline const char* LastError(const RgbdbenchInstance* instance) {
 
 // One tracker type: name, one-line description, default parameters (JSON), the class.
 #define RGBDBENCH_TRACKER_TYPE(name, description, default_json, TrackerClass) \
-    {{name, description, default_json}, &::rgbdbench::detail::Make<TrackerClass>},
+    {{name, description, default_json, nullptr}, &::rgbdbench::detail::Make<TrackerClass>},
+
+// The same with a parameter schema (a JSON array, see RgbdbenchTrackerType in plugin_abi.h).
+#define RGBDBENCH_TRACKER_TYPE_WITH_SCHEMA(name, description, default_json, schema_json,        \
+                                           TrackerClass)                                        \
+    {{name, description, default_json, schema_json},                                            \
+     &::rgbdbench::detail::Make<TrackerClass>},
 
 // Closes the list and defines the exported entry function.
 #define RGBDBENCH_PLUGIN_END()                                                                 \
@@ -202,16 +223,20 @@ inline const char* LastError(const RgbdbenchInstance* instance) {
             for (int i = 0; i < kRgbdbenchTypeCount; ++i) types[i] = kRgbdbenchTypeEntries[i].type; \
         }                                                                                      \
     };                                                                                         \
-    RgbdbenchInstance* RgbdbenchCreate(const char* t, const char* p, char* e, size_t c) {      \
-        return ::rgbdbench::detail::Create(kRgbdbenchTypeEntries, kRgbdbenchTypeCount, t, p, e, c); \
+    RgbdbenchStatus RgbdbenchCreate(const char* t, const char* p, RgbdbenchInstance** i,       \
+                                    char* e, size_t c) {                                       \
+        return ::rgbdbench::detail::Create(kRgbdbenchTypeEntries, kRgbdbenchTypeCount, t, p, i, e, \
+                                           c);                                                 \
     }                                                                                          \
     }                                                                                          \
     extern "C" RGBDBENCH_EXPORT const RgbdbenchPlugin* rgbdbench_plugin_entry(void) {          \
         static const RgbdbenchTypeTable table;                                                 \
         static const RgbdbenchPlugin plugin = {RGBDBENCH_ABI_VERSION,                          \
+                                               sizeof(RgbdbenchPlugin),                        \
                                                kRgbdbenchPluginName,                           \
                                                kRgbdbenchPluginVersion,                        \
                                                kRgbdbenchTypeCount,                            \
+                                               sizeof(RgbdbenchTrackerType),                   \
                                                table.types,                                    \
                                                &RgbdbenchCreate,                               \
                                                &::rgbdbench::detail::Init,                     \
