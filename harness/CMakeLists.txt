@@ -8,6 +8,8 @@
 #   metrics   (../metrics) pure functions over boxes: overlap, curves, ranks, profiles
 #   dataset   sequences on disk: PTB and STC layouts, box files, frame decoding
 #   plugin    loading tracker plugins through the C ABI, one tracker instance
+#   trax      the TraX protocol: messages, regions, images (the trax plugin and trax-server);
+#             position-independent, as the plugin links it into a shared library
 #   synth     the renderer of the embedded benchmark
 #   results   what a job stores: boxes, timings, manifests, PTB submissions
 #   eval      results against ground truth into one ExperimentEvaluation; papers' numbers
@@ -30,6 +32,10 @@ rgbdbench_layer(dataset LAYERS common metrics
   LINKS opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)
 rgbdbench_layer(plugin LAYERS common dataset metrics
   LINKS rgbdbench::plugin_api ${CMAKE_DL_LIBS})
+rgbdbench_layer(trax TARGET rgbdbench_trax_protocol
+  LINKS opencv_core opencv_imgproc opencv_imgcodecs)
+set_target_properties(rgbdbench_trax_protocol PROPERTIES
+  POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 rgbdbench_layer(synth LAYERS common dataset
   LINKS Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)
 rgbdbench_layer(results LAYERS common dataset metrics)
@@ -48,7 +54,7 @@ target_link_libraries(rgbdbench_harness INTERFACE
 
 # The CLI: build/rgbdbench.
 rgbdbench_layer(cli EXECUTABLE TARGET rgbdbench
-  LAYERS common metrics dataset plugin synth results eval report config run
+  LAYERS common metrics dataset plugin trax synth results eval report config run
   LINKS CLI11::CLI11)
 target_compile_definitions(rgbdbench PRIVATE RGBDBENCH_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(rgbdbench_run PRIVATE RGBDBENCH_VERSION="${PROJECT_VERSION}")

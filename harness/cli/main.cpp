@@ -51,6 +51,8 @@ int main(int argc, char** argv) {
         [&](CLI::App& c) { return cli::AddSynthCommand(c); });
     add("show", "Write a contact sheet PNG of a sequence: RGB beside depth, ground truth and tracker boxes",
         [&](CLI::App& c) { return cli::AddShowCommand(c); });
+    add("trax-server", "Serve a tracker plugin over TraX on stdin/stdout (for the VOT toolkit or any TraX client)",
+        [&](CLI::App& c) { return cli::AddTraxServerCommand(c, plugin_options); });
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,0 +1,99 @@
+// The tracker program of a TraX session, as a child process: started with its standard input
+// and output as the protocol's two streams and its standard error kept, and ended for sure.
+//
+// It runs in a process group of its own (so that ending it ends what it started) and dies
+// with the thread that started it (PR_SET_PDEATHSIG), so neither Ctrl-C, a crash of rgbdbench,
+// nor `run --isolate` killing its job's process leaves it behind. Every wait is bounded by a
+// deadline, and while this side writes (a frame can be megabytes) it keeps reading the
+// tracker's output, so a tracker that blocks on a full stderr pipe cannot deadlock the two.
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <deque>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "harness/trax/TraxMessage.h"
+
+namespace rgbdbench::trax {
+
+// The tracker failed the session: it crashed or exited, did not answer in time, or could not
+// be started. what() says which, in one line; Tail() is the end of what it wrote.
+class TrackerFailure : public std::runtime_error {
+public:
+    TrackerFailure(const std::string& what, std::string tail)
+        : std::runtime_error(what), tail_(std::move(tail)) {}
+    const std::string& Tail() const { return tail_; }
+
+private:
+    std::string tail_;
+};
+
+struct TrackerCommand {
+    std::vector<std::string> argv;  // argv[0] is looked up on PATH (of the merged environment)
+    std::vector<std::pair<std::string, std::string>> environment;  // added to ours, or replacing
+    std::filesystem::path working_directory;  // empty: ours
+};
+
+using Deadline = std::optional<std::chrono::steady_clock::time_point>;  // nullopt: no limit
+
+// A deadline seconds from now; nullopt for seconds <= 0 (no limit).
+Deadline DeadlineIn(double seconds);
+
+class TrackerProcess {
+public:
+    // Starts the program. Throws TrackerFailure when it cannot be found or started.
+    explicit TrackerProcess(const TrackerCommand& command);
+    // Stop(1 s) if still running.
+    ~TrackerProcess();
+    TrackerProcess(const TrackerProcess&) = delete;
+    TrackerProcess& operator=(const TrackerProcess&) = delete;
+
+    // Writes text to the tracker's standard input, reading its output meanwhile. Throws
+    // TrackerFailure when the tracker ends (or closes its input) first or the deadline passes.
+    void Write(const std::string& text, const Deadline& deadline, const std::string& waiting_for);
+
+    // The next protocol message the tracker writes on its standard output; lines without the
+    // prefix are its own output and go to the tail. Throws TrackerFailure when it ends or
+    // the deadline passes (what() names waiting_for, e.g. "its state for frame 12"), and
+    // TraxProtocolError for a malformed message line.
+    TraxMessage ReadMessage(const Deadline& deadline, const std::string& waiting_for);
+
+    // Sends nothing more: closes its input, gives it grace_s seconds to exit, then kills its
+    // process group. Idempotent.
+    void Stop(double grace_s);
+
+    // The last lines of its standard error and of its non-protocol standard output, in order,
+    // each stderr line as is and each stdout line prefixed "stdout: "; "" when it wrote none.
+    std::string Tail() const;
+
+    pid_t Pid() const { return pid_; }
+
+private:
+    // Waits (up to deadline) for output; feeds what comes. false on the deadline.
+    bool Pump(const Deadline& deadline, short want_input_events);
+    void ReadAvailable(int fd, bool is_stdout);
+    void AddTailLine(std::string line);
+    // "exited with status 1" / "was killed by signal 11 (Segmentation fault)" once it has ended
+    // (waiting up to grace_s for it to), else "closed its output".
+    std::string DescribeEnd(double grace_s);
+    [[noreturn]] void Fail(const std::string& what);
+
+    pid_t pid_ = -1;
+    int stdin_fd_ = -1, stdout_fd_ = -1, stderr_fd_ = -1;
+    bool reaped_ = false;
+    int wait_status_ = 0;
+    LineBuffer stdout_lines_, stderr_lines_;
+    std::deque<std::string> pending_messages_;  // protocol lines read ahead
+    std::deque<std::string> tail_;
+    size_t tail_bytes_ = 0;
+    std::string program_;
+};
+
+}  // namespace rgbdbench::trax
