@@ -13,6 +13,7 @@ packages=(
   libtbb-dev                            # parallel loops (trackers)
   libgtest-dev libgmock-dev             # tests
   libbenchmark-dev                      # bench/
+  python3 python3-opencv                # TraX trackers in Python: the example and its test
 )
 
 missing=()
