@@ -18,6 +18,7 @@ target_compile_definitions(trax_tests PRIVATE
   RGBDBENCH_CLI="$<TARGET_FILE:rgbdbench>"
   RGBDBENCH_PLUGIN_DIR="${RGBDBENCH_PLUGIN_OUTPUT_DIR}"
   RGBDBENCH_TRAX_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  RGBDBENCH_DATA_DIR="${RGBDBENCH_DATA_DIR}"
   RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}")
 add_dependencies(trax_tests rgbdbench rgbdbench_trax rgbdbench_example rgbdbench_opencv)
 gtest_discover_tests(trax_tests TEST_PREFIX "trax." DISCOVERY_MODE PRE_TEST)
