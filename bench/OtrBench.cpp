@@ -152,7 +152,7 @@ void BM_Segmentation(benchmark::State& state) {
     cv::Mat depth(kTemplate, CV_16UC1, cv::Scalar(3000));
     const cv::Rect2f box(75, 74, 49, 52);
     depth(cv::Rect(box)).setTo(1500);
-    ColourDepthSegmenter s;
+    ColorDepthSegmenter s;
     s.Init(rgb, depth, box);
     for (auto _ : state) benchmark::DoNotOptimize(s.Segment(rgb, depth, box));
 }

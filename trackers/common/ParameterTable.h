@@ -1,18 +1,26 @@
-// The JSON face of an OpenCV Params struct: which of its fields a config may set, under which
-// key, and what each one means. Each tracker type lists every exposed field once, in one table;
-// from that table come both the default-parameter JSON (written from a default-constructed
-// OpenCV Params, so every default is OpenCV's own and cannot drift from the library) and the
-// strict parser (an unknown key, a wrong type or an unknown choice is a BadParameters error
-// naming the key and the tracker type).
+// The JSON face of a parameter struct: which of its fields a config may set, under which key,
+// what each one means and which values it accepts. Each tracker type lists every exposed field
+// once, in one table; from that table come both the default-parameter JSON (written from a
+// default-constructed struct, so that every default is the struct's own and cannot drift: for
+// OpenCV's Params, OpenCV's) and the strict parser (an unknown key, a wrong type, an unknown
+// choice or a value out of the field's range is a BadParameters error naming the key and the
+// tracker type).
+//
+// A field is a data member (&Params::x) or a member of a nested options struct
+// (MemberPath<Params>(&Params::scale, &ScaleOptions::step)), so that a tracker can nest its
+// components' option structs and still give each field one flat JSON key.
 #pragma once
 
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <rgbdbench/plugin.hpp>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -39,6 +47,81 @@ inline BadParameters UnknownParameter(const std::string& key, const std::string&
     return BadParameters("unknown parameter '" + key + "' for " + owner + "; known: " + known);
 }
 
+// The values a numeric field accepts: an interval, each end closed, open or absent.
+struct Range {
+    std::optional<double> min, max;
+    bool min_open = false, max_open = false;
+
+    static Range Any() { return {}; }
+    static Range AtLeast(double lo) { return {lo, std::nullopt, false, false}; }
+    static Range Above(double lo) { return {lo, std::nullopt, true, false}; }
+    static Range Closed(double lo, double hi) { return {lo, hi, false, false}; }   // [lo, hi]
+    static Range LeftOpen(double lo, double hi) { return {lo, hi, true, false}; }  // (lo, hi]
+    static Range RightOpen(double lo, double hi) { return {lo, hi, false, true}; } // [lo, hi)
+    static Range UnitInterval() { return Closed(0, 1); }
+
+    bool Bounded() const { return min.has_value() || max.has_value(); }
+    bool Contains(double v) const {
+        if (min && (min_open ? !(v > *min) : !(v >= *min))) return false;
+        if (max && (max_open ? !(v < *max) : !(v <= *max))) return false;
+        return true;
+    }
+    // "in [0, 1]", ">= 0", "> 0", "<= 5", "any number".
+    std::string Text() const {
+        if (min && max)
+            return "in " + std::string(min_open ? "(" : "[") + Number(*min) + ", " +
+                   Number(*max) + (max_open ? ")" : "]");
+        if (min) return std::string(min_open ? "> " : ">= ") + Number(*min);
+        if (max) return std::string(max_open ? "< " : "<= ") + Number(*max);
+        return "any number";
+    }
+
+private:
+    static std::string Number(double v) {  // the shortest text that reads back as v
+        char text[64];
+        const auto written = std::to_chars(text, text + sizeof(text), v);
+        return std::string(text, written.ptr);
+    }
+};
+
+// Where a field of Params lives: one accessor that reaches it in a Params object.
+template <class Params, class T>
+class FieldRef {
+public:
+    // A data member of Params.
+    FieldRef(T Params::*member)  // NOLINT(google-explicit-constructor): tables list &Params::x
+        : get_([member](Params& p) -> T& { return p.*member; }) {}
+    explicit FieldRef(std::function<T&(Params&)> get) : get_(std::move(get)) {}
+
+    T& operator()(Params& p) const { return get_(p); }
+    // Reading only: the accessor never writes.
+    const T& operator()(const Params& p) const { return get_(const_cast<Params&>(p)); }
+
+private:
+    std::function<T&(Params&)> get_;
+};
+
+namespace detail {
+template <class Object>
+Object& Follow(Object& o) {
+    return o;
+}
+template <class Object, class Member, class... Rest>
+decltype(auto) Follow(Object& o, Member m, Rest... rest) {
+    return Follow(o.*m, rest...);
+}
+}  // namespace detail
+
+// A field nested in members of Params: MemberPath<P>(&P::scale, &ScaleOptions::step) is
+// p.scale.step.
+template <class Params, class... Members>
+auto MemberPath(Members... members) {
+    using T = std::remove_reference_t<decltype(detail::Follow(std::declval<Params&>(),
+                                                              members...))>;
+    return FieldRef<Params, T>(std::function<T&(Params&)>(
+        [=](Params& p) -> T& { return detail::Follow(p, members...); }));
+}
+
 // An int field of Params that JSON sets by name, e.g. KCF's descriptor bit masks ("gray", "cn").
 template <class Params>
 struct NamedChoice {
@@ -49,14 +132,17 @@ struct NamedChoice {
 // One field of Params exposed to JSON.
 template <class Params>
 struct ParameterField {
-    using Member = std::variant<bool Params::*, int Params::*, float Params::*,
-                                std::string Params::*, NamedChoice<Params>>;
+    using Member = std::variant<FieldRef<Params, bool>, FieldRef<Params, int>,
+                                FieldRef<Params, float>, FieldRef<Params, double>,
+                                FieldRef<Params, std::string>, NamedChoice<Params>>;
     std::string key;      // the JSON key; OpenCV's own field name wherever possible
     Member member;        // where the value goes
     std::string meaning;  // one line, with the unit
+    Range range = {};     // numeric fields: the values accepted (checked by Parse)
 };
 
-// Invariant: keys are unique (checked by the constructor).
+// Invariant: keys are unique (checked by the constructor); ToJson refuses (std::logic_error) a
+// value outside its field's range, so a default that breaks its own range fails at load.
 template <class Params>
 class ParameterTable {
 public:
@@ -77,7 +163,7 @@ public:
     std::string ToJson(const Params& p) const {
         nlohmann::ordered_json out = nlohmann::ordered_json::object();
         for (const auto& field : fields_) {
-            std::visit([&](const auto& member) { out[field.key] = Write(p, member, field.key); },
+            std::visit([&](const auto& member) { out[field.key] = Write(p, member, field); },
                        field.member);
         }
         return out.dump();
@@ -89,7 +175,7 @@ public:
         for (const auto& [key, value] : json.items()) {
             const ParameterField<Params>* field = Find(key);
             if (field == nullptr) throw UnknownParameter(key, owner_, KnownKeys());
-            std::visit([&](const auto& member) { Read(value, member, key, defaults); },
+            std::visit([&](const auto& member) { Read(value, member, *field, defaults); },
                        field->member);
         }
         return defaults;
@@ -116,14 +202,14 @@ private:
         return nullptr;
     }
 
-    std::string Wrong(const std::string& key, const char* expected,
+    std::string Wrong(const std::string& key, const std::string& expected,
                       const nlohmann::json& got) const {
         return "parameter '" + key + "' for " + owner_ + " must be " + expected + ", got " +
                got.dump();
     }
 
     // The shortest decimal that reads back as the same float, so 0.02f is written 0.02 rather
-    // than 0.019999999552965164 and parsing the default JSON gives back exactly OpenCV's value.
+    // than 0.019999999552965164 and parsing the default JSON gives back exactly the default.
     static double ShortestDecimal(float value) {
         char text[64];
         const auto written = std::to_chars(text, text + sizeof(text), value);
@@ -132,55 +218,76 @@ private:
         return decimal;
     }
 
-    static nlohmann::ordered_json Write(const Params& p, bool Params::*m, const std::string&) {
-        return p.*m;
-    }
-    static nlohmann::ordered_json Write(const Params& p, int Params::*m, const std::string&) {
-        return p.*m;
-    }
-    static nlohmann::ordered_json Write(const Params& p, float Params::*m, const std::string&) {
-        return ShortestDecimal(p.*m);
-    }
-    static nlohmann::ordered_json Write(const Params& p, std::string Params::*m,
-                                        const std::string&) {
-        return p.*m;
+    template <class T>
+    nlohmann::ordered_json Write(const Params& p, const FieldRef<Params, T>& ref,
+                                 const ParameterField<Params>& field) const {
+        const T& value = ref(p);
+        if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+            if (!field.range.Contains(static_cast<double>(value)))
+                throw std::logic_error(owner_ + ": value of '" + field.key + "' is not " +
+                                       field.range.Text());
+        }
+        if constexpr (std::is_same_v<T, float>)
+            return ShortestDecimal(value);
+        else
+            return value;
     }
     nlohmann::ordered_json Write(const Params& p, const NamedChoice<Params>& c,
-                                 const std::string& key) const {
+                                 const ParameterField<Params>& field) const {
         for (const auto& [name, value] : c.choices)
             if (value == p.*(c.member)) return name;
         // OpenCV changed a default to a value we have no name for: fail loudly at load.
-        throw std::logic_error(owner_ + ": default of '" + key + "' (" +
+        throw std::logic_error(owner_ + ": default of '" + field.key + "' (" +
                                std::to_string(p.*(c.member)) + ") has no name");
     }
 
-    void Read(const nlohmann::json& v, bool Params::*m, const std::string& key, Params& p) const {
-        if (!v.is_boolean()) throw BadParameters(Wrong(key, "true or false", v));
-        p.*m = v.get<bool>();
+    void CheckRange(double value, const nlohmann::json& v,
+                    const ParameterField<Params>& field) const {
+        if (!field.range.Contains(value)) throw BadParameters(Wrong(field.key, field.range.Text(), v));
     }
-    void Read(const nlohmann::json& v, int Params::*m, const std::string& key, Params& p) const {
+
+    void Read(const nlohmann::json& v, const FieldRef<Params, bool>& ref,
+              const ParameterField<Params>& field, Params& p) const {
+        if (!v.is_boolean()) throw BadParameters(Wrong(field.key, "true or false", v));
+        ref(p) = v.get<bool>();
+    }
+    void Read(const nlohmann::json& v, const FieldRef<Params, int>& ref,
+              const ParameterField<Params>& field, Params& p) const {
         const bool fits =
             (v.is_number_unsigned() &&
              v.get<uint64_t>() <= static_cast<uint64_t>(std::numeric_limits<int>::max())) ||
             (v.is_number_integer() && !v.is_number_unsigned() &&
              v.get<int64_t>() >= std::numeric_limits<int>::min() &&
              v.get<int64_t>() <= std::numeric_limits<int>::max());
-        if (!fits) throw BadParameters(Wrong(key, "an integer", v));
-        p.*m = static_cast<int>(v.get<int64_t>());
+        if (!fits) throw BadParameters(Wrong(field.key, "an integer", v));
+        const int value = static_cast<int>(v.get<int64_t>());
+        CheckRange(value, v, field);
+        ref(p) = value;
     }
-    void Read(const nlohmann::json& v, float Params::*m, const std::string& key, Params& p) const {
-        if (!v.is_number()) throw BadParameters(Wrong(key, "a number", v));
+    void Read(const nlohmann::json& v, const FieldRef<Params, float>& ref,
+              const ParameterField<Params>& field, Params& p) const {
+        if (!v.is_number()) throw BadParameters(Wrong(field.key, "a number", v));
         const float value = static_cast<float>(v.get<double>());
-        if (!std::isfinite(value)) throw BadParameters(Wrong(key, "a finite 32-bit float", v));
-        p.*m = value;
+        if (!std::isfinite(value))
+            throw BadParameters(Wrong(field.key, "a finite 32-bit float", v));
+        CheckRange(value, v, field);
+        ref(p) = value;
     }
-    void Read(const nlohmann::json& v, std::string Params::*m, const std::string& key,
-              Params& p) const {
-        if (!v.is_string()) throw BadParameters(Wrong(key, "a string", v));
-        p.*m = v.get<std::string>();
+    void Read(const nlohmann::json& v, const FieldRef<Params, double>& ref,
+              const ParameterField<Params>& field, Params& p) const {
+        if (!v.is_number()) throw BadParameters(Wrong(field.key, "a number", v));
+        const double value = v.get<double>();
+        if (!std::isfinite(value)) throw BadParameters(Wrong(field.key, "a finite number", v));
+        CheckRange(value, v, field);
+        ref(p) = value;
     }
-    void Read(const nlohmann::json& v, const NamedChoice<Params>& c, const std::string& key,
-              Params& p) const {
+    void Read(const nlohmann::json& v, const FieldRef<Params, std::string>& ref,
+              const ParameterField<Params>& field, Params& p) const {
+        if (!v.is_string()) throw BadParameters(Wrong(field.key, "a string", v));
+        ref(p) = v.get<std::string>();
+    }
+    void Read(const nlohmann::json& v, const NamedChoice<Params>& c,
+              const ParameterField<Params>& field, Params& p) const {
         std::string names;
         for (const auto& [name, value] : c.choices) {
             if (v.is_string() && v.get<std::string>() == name) {
@@ -189,7 +296,7 @@ private:
             }
             names += (names.empty() ? "\"" : ", \"") + name + "\"";
         }
-        throw BadParameters(Wrong(key, ("one of " + names).c_str(), v));
+        throw BadParameters(Wrong(field.key, "one of " + names, v));
     }
 
     std::string owner_;

@@ -15,123 +15,10 @@ namespace rgbdbench::otr {
 
 namespace {
 
-FeatureOptions MakeFeatureOptions(const OtrParameters& p) {
-    FeatureOptions o;
-    o.use_hog = p.use_hog;
-    o.use_color_names = p.use_color_names;
-    o.use_gray = p.use_gray;
-    o.use_depth = p.use_depth_channel;
-    o.depth_range_mm = p.depth_channel_range_mm;
-    return o;
-}
-
-ScaleOptions MakeScaleOptions(const OtrParameters& p) {
-    ScaleOptions o;
-    o.scales = p.scale_count;
-    o.step = p.scale_step;
-    o.sigma_factor = p.scale_sigma_factor;
-    o.model_max_area_px = p.scale_model_max_area_px;
-    o.learning_rate = p.scale_learning_rate;
-    o.lambda = p.scale_lambda;
-    o.cell_px = p.scale_cell_px;
-    return o;
-}
-
-SegmentationOptions MakeSegmentationOptions(const OtrParameters& p) {
-    SegmentationOptions o;
-    o.color_bins = p.color_bins;
-    o.color_learning_rate = p.color_learning_rate;
-    o.use_depth = p.use_depth_prior;
-    o.depth_bins = p.depth_bins;
-    o.depth_bin_mm = p.depth_bin_mm;
-    o.depth_min_mm = p.depth_min_mm;
-    o.depth_fg_window_sigma_bins = p.depth_fg_window_sigma_bins;
-    o.depth_fg_learning_rate = p.depth_fg_learning_rate;
-    o.depth_bg_learning_rate = p.depth_bg_learning_rate;
-    o.histogram_regulariser = p.histogram_regulariser;
-    o.location_prior_min = p.location_prior_min;
-    o.location_prior_max = p.location_prior_max;
-    o.area_px = p.segmentation_area_px;
-    o.mrf_max_iterations = p.mrf_max_iterations;
-    o.mrf_convergence = p.mrf_convergence;
-    return o;
-}
-
-OccluderOptions MakeOccluderOptions(const OtrParameters& p) {
-    OccluderOptions o;
-    o.margin_mm = p.occluder_margin_mm;
-    o.margin_growth_mm = p.occluder_margin_growth_mm;
-    o.reference_fraction = p.occluder_reference_fraction;
-    o.min_depth_mm = p.depth_min_mm;
-    return o;
-}
-
-PresenceOptions MakePresenceOptions(const OtrParameters& p) {
-    PresenceOptions o;
-    o.history_frames = p.presence_history_frames;
-    o.ratio_threshold = p.presence_ratio_threshold;
-    o.area_ratio_threshold = p.presence_area_ratio_threshold;
-    o.lost_needs_both_cues = p.presence_lost_needs_both_cues;
-    o.recovery_needs_both_cues = p.redetection_needs_both_cues;
-    return o;
-}
-
-preimage::PreimageOptions MakePreimageOptions(const OtrParameters& p) {
-    preimage::PreimageOptions o;
-    o.depth.bilateral_sigma_space_px = p.preimage_bilateral_sigma_space_px;
-    o.depth.bilateral_sigma_depth_m = p.preimage_bilateral_sigma_depth_m;
-    o.depth.bilateral_radius_px = p.preimage_bilateral_radius_px;
-    o.depth.min_depth_m = p.depth_min_mm / 1000.0f;
-    o.depth.max_depth_jump_m = p.preimage_normal_max_depth_jump_m;
-    o.depth.pyramid_levels = p.icp_pyramid_levels;
-    o.icp.iterations = {p.icp_iterations_fine, p.icp_iterations_middle, p.icp_iterations_coarse};
-    o.icp.max_distance_m = p.icp_max_distance_m;
-    o.icp.max_normal_angle_deg = p.icp_max_normal_angle_deg;
-    o.icp.use_photometric = p.icp_use_photometric;
-    o.icp.geometric_weight = p.icp_geometric_weight;
-    o.icp.error_threshold = p.icp_error_threshold;
-    o.icp.min_inliers = p.icp_min_inliers;
-    o.icp.min_inlier_ratio = p.icp_min_inlier_ratio;
-    o.icp.min_confidence = p.surfel_stable_confidence;
-    o.icp.min_inliers_kept = p.icp_min_inliers_kept;
-    o.icp.fine_stride_px = p.icp_fine_stride_px;
-    o.icp.convergence_m = p.icp_convergence_m;
-    o.icp.convergence_rad = p.icp_convergence_rad;
-    o.icp.degenerate_eigenvalue_ratio = p.icp_degenerate_eigenvalue_ratio;
-    o.icp.max_splat_px = p.surfel_max_splat_px;
-    o.fusion.max_splat_px = p.surfel_max_splat_px;
-    o.restart_after_failures = p.preimage_restart_after_failures;
-    o.restart_min_pixels_per_surfel = p.preimage_restart_min_pixels_per_surfel;
-    o.fusion.search_radius_px = p.fusion_search_radius_px;
-    o.fusion.max_depth_delta_m = p.fusion_max_depth_delta_m;
-    o.fusion.max_normal_angle_deg = p.fusion_max_normal_angle_deg;
-    o.fusion.confidence_sigma = p.fusion_confidence_sigma;
-    o.fusion.min_abs_normal_z = p.fusion_min_abs_normal_z;
-    o.fusion.growth_radius_px = p.fusion_growth_radius_px;
-    o.fusion.stable_confidence = p.surfel_stable_confidence;
-    o.fusion.clean_after_frames = p.surfel_clean_after_frames;
-    o.projection.min_confidence = p.surfel_stable_confidence;
-    o.projection.dilation_px = p.projection_dilation_px;
-    o.min_mask_area_px = p.projection_min_area_px;
-    o.crop_margin_px = p.preimage_crop_margin_px;
-    o.max_depth_from_median_m = p.preimage_max_depth_from_median_m;
-    return o;
-}
-
-ViewSnapshotOptions MakeSnapshotOptions(const OtrParameters& p) {
-    ViewSnapshotOptions o;
-    o.aspect_threshold = p.snapshot_aspect_threshold;
-    o.evaluation_interval_frames = p.snapshot_evaluation_interval_frames;
-    o.max_count = p.snapshot_max_count;
-    return o;
-}
-
-RedetectionOptions MakeRedetectionOptions(const OtrParameters& p) {
-    RedetectionOptions o;
-    o.growth = p.redetection_growth;
+RedetectionOptions RedetectionOptionsFor(const OtrParameters& p) {
+    RedetectionOptions o = p.redetection;
     // With view_specific the region is clipped to the image, which bounds it.
-    o.max_factor = p.view_specific ? std::numeric_limits<float>::infinity()
-                                   : p.redetection_max_factor;
+    if (p.view_specific) o.max_factor = std::numeric_limits<float>::infinity();
     return o;
 }
 
@@ -164,34 +51,29 @@ OtrTracker::OtrTracker(const std::string& parameters_json)
     : OtrTracker(ParseOtrParameters(parameters_json)) {}
 
 OtrTracker::OtrTracker(const OtrParameters& p)
-    : params_(p),
-      scale_estimator_(MakeScaleOptions(p)),
-      segmenter_(MakeSegmentationOptions(p)),
-      presence_(MakePresenceOptions(p)),
-      occluder_(MakeOccluderOptions(p)),
-      snapshots_(MakeSnapshotOptions(p)),
-      redetector_(MakeRedetectionOptions(p)) {
-    if (p.use_color_names) {
-        if (p.color_names_path.empty()) {
+    : params_(WithSharedValues(p)),
+      scale_estimator_(params_.scale),
+      segmenter_(params_.segmentation),
+      presence_(params_.presence),
+      occluder_(params_.occluder),
+      snapshots_(params_.snapshots),
+      redetector_(RedetectionOptionsFor(params_)) {
+    if (params_.features.use_color_names) {
+        if (params_.color_names_path.empty()) {
             static std::atomic<bool> said{false};  // one line per process, not per sequence
             if (!said.exchange(true))
                 std::cerr << "otr: no color_names_path given; tracking with HOG + gray only\n";
         } else {
             try {
                 table_ = std::make_shared<const ColorNamesTable>(
-                    ColorNamesTable::Load(p.color_names_path));
+                    ColorNamesTable::Load(params_.color_names_path));
             } catch (const std::exception& e) {
                 throw BadParameters(std::string("parameter 'color_names_path' for otr/otr: ") +
                                     e.what());
             }
         }
     }
-    features_ = std::make_unique<FeatureExtractor>(MakeFeatureOptions(p), table_);
-    admm_.lambda = p.admm_lambda;
-    admm_.mu0 = p.admm_mu0;
-    admm_.beta = p.admm_beta;
-    admm_.mu_max = p.admm_mu_max;
-    admm_.iterations = p.admm_iterations;
+    features_ = std::make_unique<FeatureExtractor>(params_.features, table_);
 }
 
 OtrTracker::Patch OtrTracker::Cut(const cv::Mat& rgb, const cv::Mat& depth, cv::Point2f centre,
@@ -261,7 +143,7 @@ void OtrTracker::Learn(const Patch& patch, const SegmentationResult* seg, bool f
                        const cv::Mat& projected) {
     const std::vector<cv::Mat> spectra = FeatureSpectra(patch);
     const cv::Mat mask = LearningMask(patch, seg, projected);
-    std::vector<cv::Mat> h = LearnConstrainedFilter(spectra, label_fft_, mask, admm_);
+    std::vector<cv::Mat> h = LearnConstrainedFilter(spectra, label_fft_, mask, params_.admm);
     std::vector<float> w = ChannelReliability(spectra, h);
     if (detection_reliability_.size() == w.size()) {
         for (size_t d = 0; d < w.size(); ++d) w[d] *= detection_reliability_[d];
@@ -310,14 +192,14 @@ void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
 
     detection_reliability_.clear();
     const Patch patch = Cut(rgb, depth, centre_, scale_);
-    segmenter_ = ColourDepthSegmenter(MakeSegmentationOptions(params_));
+    segmenter_ = ColorDepthSegmenter(params_.segmentation);
     segmenter_.Init(patch.rgb, patch.depth, patch.box);
     const SegmentationResult seg = segmenter_.Segment(patch.rgb, patch.depth, patch.box);
     Learn(patch, &seg, true);
-    scale_estimator_ = ScaleEstimator(MakeScaleOptions(params_));
+    scale_estimator_ = ScaleEstimator(params_.scale);
     scale_estimator_.Init(rgb, centre_, base_size_, scale_);
-    presence_ = PresenceTest(MakePresenceOptions(params_));
-    occluder_ = OccluderCue(MakeOccluderOptions(params_));
+    presence_ = PresenceTest(params_.presence);
+    occluder_ = OccluderCue(params_.occluder);
     occluder_.Reset(depth, cv::Rect2f(static_cast<float>(box.x), static_cast<float>(box.y),
                                       base_size_.width, base_size_.height));
     lost_frames_ = 0;
@@ -331,7 +213,7 @@ void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
     if (params_.preimage && !depth.empty() && k.fx > 0 && k.fy > 0) {
         camera_ = preimage::PinholeCamera{static_cast<float>(k.fx), static_cast<float>(k.fy),
                                           static_cast<float>(k.cx), static_cast<float>(k.cy)};
-        preimage_ = std::make_unique<preimage::Preimage>(MakePreimageOptions(params_));
+        preimage_ = std::make_unique<preimage::Preimage>(params_.preimage_options);
         if (preimage_->Init(rgb, depth, camera_, last_masks_.segmentation, frame.frame_index))
             preimage_state_.aspect_ratio = preimage_->AspectRatio();
     }
@@ -343,12 +225,33 @@ void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
     initial_depth_mm_ = MedianDepthMm(depth, cv::Rect2f(static_cast<float>(box.x),
                                                         static_cast<float>(box.y),
                                                         base_size_.width, base_size_.height),
-                                      params_.depth_min_mm);
+                                      params_.segmentation.depth_min_mm);
     frame_ = 0;
     initialised_ = true;
 }
 
-OtrTracker::Redetection OtrTracker::Redetect(const cv::Mat& rgb, const cv::Mat& depth) {
+OtrTracker::Localisation OtrTracker::Localise(const cv::Mat& rgb, const cv::Mat& depth) {
+    // At the last position and scale; every N_R frames with every snapshot too, and a winning
+    // snapshot becomes the current filter.
+    Localisation at;
+    const Patch search = Cut(rgb, depth, centre_, scale_);
+    const std::vector<cv::Mat> spectra = FeatureSpectra(search);
+    if (params_.view_specific && snapshots_.EvaluationDue(frame_)) {
+        const FilterChoice best = snapshots_.Evaluate(spectra, filter_);
+        if (best.index >= 0) snapshots_.Adopt(best.index, filter_, preimage_state_.aspect_ratio);
+        at.peak = best.peak;
+    } else {
+        at.peak = FindPeak(WeightedResponse(spectra, filter_.spectra, filter_.weights));
+    }
+    if (params_.channel_detection_reliability)
+        detection_reliability_ = DetectionReliability(spectra, filter_.spectra);
+    at.centre = centre_ + at.peak.displacement * (g_.cell_px / g_.rescale * scale_);
+    at.scale = scale_;
+    return at;
+}
+
+OtrTracker::Localisation OtrTracker::Redetect(const cv::Mat& rgb, const cv::Mat& depth) {
+    detection_reliability_.clear();  // no search at the target's scale and window
     const float factor = redetector_.SearchFactor(lost_frames_);
     const float side = g_.region_px.width * scale_;
     const SearchRegion region =
@@ -362,30 +265,92 @@ OtrTracker::Redetection OtrTracker::Redetect(const cv::Mat& rgb, const cv::Mat& 
     if (!depth.empty())
         patch_depth =
             ExtractPatch(depth, region.centre_px, region.size_px, region_px, PatchBorder::kZero);
-    Redetection r;
-    r.choice = redetector_.Search(Fft(features_->Extract(patch_rgb, patch_depth)), filter_,
-                                  params_.view_specific ? &snapshots_ : nullptr);
-    r.centre = region.centre_px + r.choice.peak.displacement * (g_.cell_px / g_.rescale * scale_);
-    r.scale = scale_;
-    if (!params_.view_specific) return r;
+    Localisation at;
+    at.redetected = true;
+    const FilterChoice choice = redetector_.Search(
+        Fft(features_->Extract(patch_rgb, patch_depth)), filter_,
+        params_.view_specific ? &snapshots_ : nullptr);
+    at.snapshot = choice.index;
+    at.peak = choice.peak;
+    at.centre = region.centre_px + at.peak.displacement * (g_.cell_px / g_.rescale * scale_);
+    at.scale = scale_;
+    if (!params_.view_specific) return at;
 
     // FuCoLoT's second step: the scale from depth, then the winning filter once more, windowed,
     // at that scale, so that the presence test sees a response comparable to tracking ones.
     const cv::Size2f box(base_size_.width * scale_, base_size_.height * scale_);
     const auto now_mm = MedianDepthMm(
-        depth, cv::Rect2f(r.centre.x - box.width / 2, r.centre.y - box.height / 2, box.width,
+        depth, cv::Rect2f(at.centre.x - box.width / 2, at.centre.y - box.height / 2, box.width,
                           box.height),
-        params_.depth_min_mm);
+        params_.segmentation.depth_min_mm);
     if (const auto s = DepthRatioScale(initial_depth_mm_, now_mm))
-        r.scale = std::clamp(*s, min_scale_, max_scale_);
-    const FilterModel& winner = r.choice.index < 0
-                                    ? filter_
-                                    : snapshots_[static_cast<size_t>(r.choice.index)].model;
-    const Patch again = Cut(rgb, depth, r.centre, r.scale);
-    r.choice.peak =
-        FindPeak(WeightedResponse(FeatureSpectra(again), winner.spectra, winner.weights));
-    r.centre += r.choice.peak.displacement * (g_.cell_px / g_.rescale * r.scale);
-    return r;
+        at.scale = std::clamp(*s, min_scale_, max_scale_);
+    const FilterModel& winner =
+        at.snapshot < 0 ? filter_ : snapshots_[static_cast<size_t>(at.snapshot)].model;
+    const Patch again = Cut(rgb, depth, at.centre, at.scale);
+    at.peak = FindPeak(WeightedResponse(FeatureSpectra(again), winner.spectra, winner.weights));
+    at.centre += at.peak.displacement * (g_.cell_px / g_.rescale * at.scale);
+    return at;
+}
+
+void OtrTracker::EstimateScale(const cv::Mat& rgb, Localisation& at) const {
+    at.scale = std::clamp(
+        scale_ * scale_estimator_.Estimate(rgb, at.centre, scale_, &at.scale_samples), min_scale_,
+        max_scale_);
+    at.scale_kept = at.scale == scale_;
+}
+
+FrameEvidence OtrTracker::Measure(const Localisation& at, const SegmentationResult& seg,
+                                  const cv::Mat& depth) const {
+    FrameEvidence e;
+    e.was_lost = at.redetected;
+    if (params_.rules.use_presence_test) e.cues = presence_.Measure(at.peak.value, seg.box_area_ratio);
+    // The occluder cue, at the box reported (or re-detected) this frame.
+    if (params_.rules.use_occluder_cue) {
+        const cv::Size2f size(base_size_.width * at.scale, base_size_.height * at.scale);
+        e.occluder_ratio = occluder_.Measure(
+            depth, cv::Rect2f(at.centre.x - size.width / 2, at.centre.y - size.height / 2,
+                              size.width, size.height));
+    }
+    return e;
+}
+
+void OtrTracker::Accept(const Localisation& at) {
+    if (at.redetected && params_.view_specific) {
+        // Keep the filter that found the target (the reference loses it, ALGORITHM.md
+        // section 6). The target may be at another depth now: its color and depth models
+        // start again from this box (ResetHistograms, by the caller).
+        if (at.snapshot >= 0)
+            snapshots_.Adopt(at.snapshot, filter_, preimage_state_.aspect_ratio);
+    }
+    lost_frames_ = 0;
+    centre_ = at.centre;
+    scale_ = at.scale;
+}
+
+cv::Mat OtrTracker::FitPreimage(const RgbdbenchFrame& frame, const cv::Mat& rgb,
+                                const cv::Mat& depth, preimage::PreimageStep& step) {
+    if (preimage_ == nullptr) return cv::Mat();
+    if (!preimage_->Initialised()) {  // the first frame had no usable depth
+        if (preimage_->Init(rgb, depth, camera_, last_masks_.segmentation, frame.frame_index) &&
+            snapshots_.Size() == 0)
+            snapshots_.Reset(preimage_->AspectRatio());  // rho_0 from the model now
+    } else {
+        step = preimage_->Track(rgb, depth, camera_, last_masks_.segmentation, centre_,
+                                frame.frame_index);
+    }
+    last_masks_.preimage = step.projection.mask;
+    preimage_state_.passed = step.fitted;
+    preimage_state_.mask_used = step.mask_usable;
+    preimage_state_.aspect_ratio = preimage_->AspectRatio();
+    cv::Mat projected;  // patch coordinates
+    if (step.mask_usable) {
+        const cv::Size2f region(g_.region_px.width * scale_, g_.region_px.height * scale_);
+        projected = ExtractPatch(step.projection.mask, centre_, region, g_.template_px,
+                                 PatchBorder::kZero);
+    }
+    last_masks_.used_preimage = !projected.empty();
+    return projected;
 }
 
 void OtrTracker::OfferSnapshot(const preimage::PreimageStep& step) {
@@ -405,127 +370,55 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     const cv::Mat rgb = RgbView(frame), depth = DepthView(frame);
     ++frame_;
 
-    const bool redetecting = lost_frames_ > 0;
-    Peak peak;
-    float scale = scale_;
-    cv::Point2f centre;
-    int redetected_snapshot = -1;
-    if (!redetecting) {
-        // Localisation at the last position and scale; every N_R frames with every snapshot
-        // too, and a winning snapshot becomes the current filter.
-        const Patch search = Cut(rgb, depth, centre_, scale_);
-        const std::vector<cv::Mat> spectra = FeatureSpectra(search);
-        if (params_.view_specific && snapshots_.EvaluationDue(frame_)) {
-            const FilterChoice best = snapshots_.Evaluate(spectra, filter_);
-            if (best.index >= 0)
-                snapshots_.Adopt(best.index, filter_, preimage_state_.aspect_ratio);
-            peak = best.peak;
-        } else {
-            peak = FindPeak(WeightedResponse(spectra, filter_.spectra, filter_.weights));
-        }
-        if (params_.channel_detection_reliability)
-            detection_reliability_ = DetectionReliability(spectra, filter_.spectra);
-        centre = centre_ + peak.displacement * (g_.cell_px / g_.rescale * scale_);
-    } else {
-        detection_reliability_.clear();  // no search at the target's scale and window
-        const Redetection r = Redetect(rgb, depth);
-        peak = r.choice.peak;
-        centre = r.centre;
-        scale = r.scale;
-        redetected_snapshot = r.choice.index;
-    }
-    centre.x = std::clamp(centre.x, 0.0f, static_cast<float>(frame.width - 1));
-    centre.y = std::clamp(centre.y, 0.0f, static_cast<float>(frame.height - 1));
-
-    // Scale (not while lost: there is no target to measure), then segmentation there.
-    cv::Mat scale_samples;  // at (centre, scale_): reused by the update if the scale stays
-    if (!redetecting)
-        scale = std::clamp(scale_ * scale_estimator_.Estimate(rgb, centre, scale_, &scale_samples),
-                           min_scale_, max_scale_);
-    const bool scale_kept = !redetecting && scale == scale_;
-    const Patch here = Cut(rgb, depth, centre, scale);
+    // Where the target is: tracked from the last position, or searched for while lost; then
+    // its scale (not while lost: there is no target to measure) and segmentation there.
+    Localisation at = lost_frames_ > 0 ? Redetect(rgb, depth) : Localise(rgb, depth);
+    at.centre.x = std::clamp(at.centre.x, 0.0f, static_cast<float>(frame.width - 1));
+    at.centre.y = std::clamp(at.centre.y, 0.0f, static_cast<float>(frame.height - 1));
+    if (!at.redetected) EstimateScale(rgb, at);
+    const Patch here = Cut(rgb, depth, at.centre, at.scale);
     const SegmentationResult seg = segmenter_.Segment(here.rgb, here.depth, here.box);
 
-    // The occluder cue, at the box reported (or re-detected) this frame.
-    const cv::Size2f size(base_size_.width * scale, base_size_.height * scale);
-    const cv::Rect2f box(centre.x - size.width / 2, centre.y - size.height / 2, size.width,
-                         size.height);
-    const float occluder = params_.use_occluder_cue ? occluder_.Measure(depth, box) : 0.0f;
-    const bool covered = occluder > params_.occluder_ratio_threshold;
-    const bool hidden = occluder > params_.occluder_hidden_ratio;
-    PresenceDecision decision;
-    if (params_.use_presence_test)
-        decision = redetecting ? presence_.DecideRecovery(peak.value, seg.box_area_ratio, hidden)
-                               : presence_.Decide(peak.value, seg.box_area_ratio, hidden);
-    // Present but doubtful: report the target, and learn the filter (and scale, snapshots)
-    // from this frame only when no cue fires; the segmentation's histograms are not learnt
-    // while something is in front (they would learn the occluder).
-    const bool doubtful = params_.freeze_learning_on_response_cue && decision.response_cue;
-    const bool frozen = doubtful || covered ||
-                        (params_.freeze_learning_on_area_cue && decision.area_cue);
-    // The target's depth is taken again only where it is seen, segmented and responds like
-    // itself, with nothing in front.
-    occluder_.Advance(here.depth, here.box,
-                      decision.present && !covered && !decision.response_cue &&
-                          !decision.area_cue,
-                      seg.mask);
-    TrackResult result;
+    // Whether it is there, and what may learn from this frame.
+    const FrameEvidence evidence = Measure(at, seg, depth);
+    const FrameVerdict verdict = JudgeFrame(evidence, params_.presence, params_.rules);
+    if (verdict.present && params_.rules.use_presence_test) presence_.Remember(at.peak.value);
+    occluder_.Advance(here.depth, here.box, verdict.refresh_occluder, seg.mask);
+
     preimage::PreimageStep pstep;
     preimage_state_.passed = preimage_state_.mask_used = false;
     last_masks_ = LearningMasks{};
-    if (decision.present) {
-        if (redetecting && params_.view_specific) {
-            // Keep the filter that found the target (the reference loses it, ALGORITHM.md
-            // section 6). The target may be at another depth now: its colour and depth models
-            // start again from this box (the segmenter rebuilds both together).
-            if (redetected_snapshot >= 0)
-                snapshots_.Adopt(redetected_snapshot, filter_, preimage_state_.aspect_ratio);
-            segmenter_.Init(here.rgb, here.depth, here.box);
-        }
-        lost_frames_ = 0;
-        centre_ = centre;
-        scale_ = scale;
-        cv::Mat projected;  // patch coordinates
+    if (verdict.present) {
+        const bool restart_histograms = at.redetected && params_.view_specific;
+        Accept(at);
+        if (restart_histograms) segmenter_.Init(here.rgb, here.depth, here.box);
         last_masks_.segmentation = SegmentationInImage(seg, here, centre_, scale_, rgb.size());
-        if (preimage_ != nullptr) {
-            if (!preimage_->Initialised()) {  // the first frame had no usable depth
-                if (preimage_->Init(rgb, depth, camera_, last_masks_.segmentation,
-                                    frame.frame_index) &&
-                    snapshots_.Size() == 0)
-                    snapshots_.Reset(preimage_->AspectRatio());  // rho_0 from the model now
-            } else {
-                pstep = preimage_->Track(rgb, depth, camera_, last_masks_.segmentation, centre_,
-                                        frame.frame_index);
-            }
-            last_masks_.preimage = pstep.projection.mask;
-            preimage_state_.passed = pstep.fitted;
-            preimage_state_.mask_used = pstep.mask_usable;
-            preimage_state_.aspect_ratio = preimage_->AspectRatio();
-            if (pstep.mask_usable) {
-                const cv::Size2f region(g_.region_px.width * scale_, g_.region_px.height * scale_);
-                projected = ExtractPatch(pstep.projection.mask, centre_, region, g_.template_px,
-                                         PatchBorder::kZero);
-            }
-            last_masks_.used_preimage = !projected.empty();
-        }
+        const cv::Mat projected = FitPreimage(frame, rgb, depth, pstep);
         redetector_.Forget();  // the current filter may change (and the snapshots)
-        if (!frozen) {
+        if (verdict.learn_filter) {
             Learn(here, &seg, false, projected);
-            if (params_.view_specific) OfferSnapshot(pstep);
-            scale_estimator_.Update(rgb, centre_, scale_, scale_kept ? &scale_samples : nullptr);
+            if (params_.view_specific && verdict.keep_view) OfferSnapshot(pstep);
+            scale_estimator_.Update(rgb, centre_, scale_,
+                                    at.scale_kept ? &at.scale_samples : nullptr);
         }
-        if (!doubtful && !covered) segmenter_.Update(here.rgb, here.depth, here.box);
-        result = TrackResult::At(CurrentBox(), decision.q);
+        if (verdict.learn_histograms) segmenter_.Update(here.rgb, here.depth, here.box);
     } else {
         ++lost_frames_;
-        result = TrackResult::Absent(decision.q);
     }
-    result.diagnostics = {{"peak_response", peak.value},
-                          {"q_t", decision.q},
+    return Report(verdict, evidence, at, seg, pstep);
+}
+
+TrackResult OtrTracker::Report(const FrameVerdict& verdict, const FrameEvidence& evidence,
+                               const Localisation& at, const SegmentationResult& seg,
+                               const preimage::PreimageStep& pstep) const {
+    TrackResult result = verdict.present ? TrackResult::At(CurrentBox(), evidence.cues.q)
+                                         : TrackResult::Absent(evidence.cues.q);
+    result.diagnostics = {{"peak_response", at.peak.value},
+                          {"q_t", evidence.cues.q},
                           {"mask_area_ratio", seg.box_area_ratio},
-                          {"occluder_ratio", occluder},
-                          {"scale", scale},
-                          {"learning", decision.present && !frozen ? 1.0 : 0.0}};
+                          {"occluder_ratio", evidence.occluder_ratio},
+                          {"scale", at.scale},
+                          {"learning", verdict.learn_filter ? 1.0 : 0.0}};
     if (params_.preimage) {
         // NaN (stored as null) where the pre-image did not run this frame.
         const bool ran = pstep.icp.inliers > 0;
@@ -538,12 +431,12 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
              {"preimage_passed", preimage_state_.passed ? 1.0 : 0.0},
              {"surfel_count", preimage_ ? static_cast<double>(preimage_->Model().surfels.size()) : 0.0},
              {"aspect_ratio", preimage_state_.aspect_ratio},
-             {"learning_mask", last_masks_.used_preimage && decision.present ? 1.0 : 0.0}});
+             {"learning_mask", last_masks_.used_preimage && verdict.present ? 1.0 : 0.0}});
     }
     if (params_.view_specific)
         result.diagnostics.insert(result.diagnostics.end(),
                                   {{"snapshot_count", static_cast<double>(snapshots_.Size())},
-                                   {"redetecting", redetecting ? 1.0 : 0.0}});
+                                   {"redetecting", at.redetected ? 1.0 : 0.0}});
     return result;
 }
 

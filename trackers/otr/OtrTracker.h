@@ -1,19 +1,22 @@
 // The "otr" plugin's tracker: OTR of Kart et al. (CVPR 2019) with preimage and view_specific
 // (the defaults), its ablations OTR-VS (view_specific false) and OTR-3D-VS (i.e. CSR-rgbd++;
 // both false). A CSR-DCF with DSST scale whose
-// learning mask is either the colour + depth segmentation or, when the 3D pre-image (a surfel
+// learning mask is either the color + depth segmentation or, when the 3D pre-image (a surfel
 // model of the target aligned by ICP, preimage/) fits the frame, the model's projection; and a
 // presence test (response ratio + mask area) that reports the target absent while lost and
 // freezes every model meanwhile.
 //
-// Per frame: localise at the last position -> DSST scale at the new position -> segment there
-// -> presence test -> if present: pre-image step (ICP, fusion, projection) -> learn (filter with
-// the projected mask when the fit passed, else the segmentation; channel weights, histograms,
-// scale model) -> view_specific: store a snapshot of the filter when the pre-image's aspect
-// ratio moved by more than tau_rho; every N_R frames localise with the best of all snapshots.
+// Per frame (Update, one private method per stage): localise at the last position (Localise;
+// while lost, Redetect) -> DSST scale at the new position -> segment there -> measure the
+// presence and occluder cues (Measure) -> the frame's verdict (FrameVerdict.h: present? which
+// models learn?) -> if present: Accept the position, the pre-image step (FitPreimage: ICP,
+// fusion, projection) -> learn (filter with the projected mask when the fit passed, else the
+// segmentation; channel weights, scale model, histograms, as the verdict allows) ->
+// view_specific: store a snapshot of the filter when the pre-image's aspect ratio moved by
+// more than tau_rho; every N_R frames localise with the best of all snapshots -> Report.
 // While lost, the filter (view_specific: also every snapshot) searches, zero-padded and without
 // window, a region around the last confident position that grows every lost frame; the
-// presence test at its best peak ends the loss (details: OtrParameters, re-detection).
+// presence test at its best peak ends the loss (details: RedetectionOptions, PresenceTest).
 #pragma once
 
 #include <memory>
@@ -23,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "FrameVerdict.h"
 #include "OtrParameters.h"
 #include "core/CorrelationFilter.h"
 #include "core/Features.h"
@@ -96,21 +100,45 @@ private:
     cv::Mat SegmentationInImage(const SegmentationResult& seg, const Patch& patch,
                                 cv::Point2f centre, float scale, cv::Size image) const;
     RgbdbenchBox CurrentBox() const;
-    // Re-detection: the best candidate filter over the grown search region around centre_,
-    // with view_specific refined at the depth-ratio scale; a position and a scale.
-    struct Redetection {
-        FilterChoice choice;  // index -1: the current filter, >= 0: that snapshot
-        cv::Point2f centre;
+
+    // The stages of Update, in order.
+    // Where the target seems to be this frame, before the presence test.
+    struct Localisation {
+        Peak peak;             // of the filter that located it
+        cv::Point2f centre;    // image pixels
         float scale = 1;
+        bool redetected = false;  // searched for as lost (Redetect), not tracked (Localise)
+        int snapshot = -1;        // Redetect: the snapshot that found it (-1: the current filter)
+        cv::Mat scale_samples;    // EstimateScale's samples at (centre, the last scale) ...
+        bool scale_kept = false;  // ... reusable by the scale update when the scale stayed
     };
-    Redetection Redetect(const cv::Mat& rgb, const cv::Mat& depth);
+    // Tracking: the current filter (every N_R frames the best snapshot, which then becomes the
+    // current filter) at the last position and scale.
+    Localisation Localise(const cv::Mat& rgb, const cv::Mat& depth);
+    // Re-detection: the best candidate filter over the grown search region around centre_,
+    // with view_specific refined at the depth-ratio scale.
+    Localisation Redetect(const cv::Mat& rgb, const cv::Mat& depth);
+    // DSST at the localised centre.
+    void EstimateScale(const cv::Mat& rgb, Localisation& at) const;
+    // The presence cues and the occluder cue at the localised box.
+    FrameEvidence Measure(const Localisation& at, const SegmentationResult& seg,
+                          const cv::Mat& depth) const;
+    // The target is present: tracking goes on from where it was localised (after a
+    // view-specific re-detection, with the filter that found it).
+    void Accept(const Localisation& at);
+    // The pre-image step at the accepted position; returns its projected mask in patch
+    // coordinates when it may be the learning mask (else empty).
+    cv::Mat FitPreimage(const RgbdbenchFrame& frame, const cv::Mat& rgb, const cv::Mat& depth,
+                        preimage::PreimageStep& step);
     // View-specific snapshots after a frame the target was present in.
     void OfferSnapshot(const preimage::PreimageStep& step);
+    TrackResult Report(const FrameVerdict& verdict, const FrameEvidence& evidence,
+                       const Localisation& at, const SegmentationResult& seg,
+                       const preimage::PreimageStep& pstep) const;
 
     OtrParameters params_;
     std::shared_ptr<const ColorNamesTable> table_;
     std::unique_ptr<FeatureExtractor> features_;
-    AdmmOptions admm_;
 
     // Per-sequence state.
     Geometry g_;
@@ -119,7 +147,7 @@ private:
     // This frame's channel detection reliability (channel_detection_reliability; empty: 1).
     std::vector<float> detection_reliability_;
     ScaleEstimator scale_estimator_;
-    ColourDepthSegmenter segmenter_;
+    ColorDepthSegmenter segmenter_;
     PresenceTest presence_;
     OccluderCue occluder_;
     ViewSnapshots snapshots_;  // empty without view_specific

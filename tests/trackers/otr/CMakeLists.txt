@@ -10,6 +10,7 @@ add_executable(otr_tests
   ScaleEstimatorTest.cpp
   SegmentationTest.cpp
   PresenceTestTest.cpp
+  FrameVerdictTest.cpp
   OccluderCueTest.cpp
   ViewSnapshotsTest.cpp
   RedetectorTest.cpp

@@ -1,12 +1,11 @@
 // The plugin's parameters: defaults round-trip, unknown keys and bad values name the key.
 #include "OtrParameters.h"
-#include "core/OccluderCue.h"
-#include "preimage/Preimage.h"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 #include <rgbdbench/plugin.hpp>
+#include <utility>
 
 namespace rgbdbench::otr {
 namespace {
@@ -24,69 +23,100 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     const OtrParameters p = ParseOtrParameters("{}");
     EXPECT_TRUE(p.preimage);  // OTR
     EXPECT_TRUE(p.view_specific);
-    EXPECT_FLOAT_EQ(p.snapshot_aspect_threshold, 0.20f);
-    EXPECT_EQ(p.snapshot_evaluation_interval_frames, 5);
-    EXPECT_FLOAT_EQ(p.redetection_growth, 1.07f);
-    EXPECT_TRUE(p.redetection_needs_both_cues);
-    EXPECT_FLOAT_EQ(p.preimage_bilateral_sigma_space_px, 4.5f);
-    EXPECT_FLOAT_EQ(p.preimage_bilateral_sigma_depth_m, 0.03f);
-    EXPECT_EQ(p.icp_iterations_coarse, 4);
-    EXPECT_EQ(p.icp_iterations_middle, 5);
-    EXPECT_EQ(p.icp_iterations_fine, 10);
-    EXPECT_FLOAT_EQ(p.icp_max_distance_m, 0.10f);
-    EXPECT_FLOAT_EQ(p.icp_max_normal_angle_deg, 20.0f);
-    EXPECT_FLOAT_EQ(p.icp_error_threshold, 5e-4f);
-    EXPECT_EQ(p.projection_dilation_px, 7);
-    EXPECT_EQ(p.projection_min_area_px, 500);
+    EXPECT_FLOAT_EQ(p.snapshots.aspect_threshold, 0.20f);
+    EXPECT_EQ(p.snapshots.evaluation_interval_frames, 5);
+    EXPECT_FLOAT_EQ(p.redetection.growth, 1.07f);
+    EXPECT_TRUE(p.presence.recovery_needs_both_cues);
+    EXPECT_FLOAT_EQ(p.preimage_options.depth.bilateral_sigma_space_px, 4.5f);
+    EXPECT_FLOAT_EQ(p.preimage_options.depth.bilateral_sigma_depth_m, 0.03f);
+    EXPECT_EQ(p.preimage_options.icp.iterations[2], 4);
+    EXPECT_EQ(p.preimage_options.icp.iterations[1], 5);
+    EXPECT_EQ(p.preimage_options.icp.iterations[0], 10);
+    EXPECT_FLOAT_EQ(p.preimage_options.icp.max_distance_m, 0.10f);
+    EXPECT_FLOAT_EQ(p.preimage_options.icp.max_normal_angle_deg, 20.0f);
+    EXPECT_FLOAT_EQ(p.preimage_options.icp.error_threshold, 5e-4f);
+    EXPECT_EQ(p.preimage_options.projection.dilation_px, 7);
+    EXPECT_EQ(p.preimage_options.min_mask_area_px, 500);
     EXPECT_TRUE(p.export_model_path.empty());
     EXPECT_FLOAT_EQ(p.padding, 3.0f);
     EXPECT_EQ(p.template_size_px, 200);
-    EXPECT_FLOAT_EQ(p.admm_lambda, 0.05f);
-    EXPECT_EQ(p.admm_iterations, 4);
+    EXPECT_FLOAT_EQ(p.admm.lambda, 0.05f);
+    EXPECT_EQ(p.admm.iterations, 4);
     EXPECT_FLOAT_EQ(p.filter_learning_rate, 0.03f);
-    EXPECT_EQ(p.scale_count, 33);
-    EXPECT_FLOAT_EQ(p.scale_step, 1.02f);
-    EXPECT_EQ(p.color_bins, 8);
-    EXPECT_EQ(p.depth_bins, 101);
-    EXPECT_FLOAT_EQ(p.presence_ratio_threshold, 0.67f);
-    EXPECT_FLOAT_EQ(p.presence_area_ratio_threshold, 0.11f);
-    EXPECT_EQ(p.presence_history_frames, 30);
-    EXPECT_TRUE(p.presence_lost_needs_both_cues);
-    EXPECT_TRUE(p.freeze_learning_on_area_cue);  // the reference implementation's update flag
-    // Ours, and the segmenter's own default.
-    EXPECT_FLOAT_EQ(p.occluder_margin_mm, OccluderOptions{}.margin_mm);
-    EXPECT_FLOAT_EQ(p.occluder_margin_growth_mm, OccluderOptions{}.margin_growth_mm);
-    EXPECT_FLOAT_EQ(p.occluder_reference_fraction, OccluderOptions{}.reference_fraction);
+    EXPECT_EQ(p.scale.scales, 33);
+    EXPECT_FLOAT_EQ(p.scale.step, 1.02f);
+    EXPECT_EQ(p.segmentation.color_bins, 8);
+    EXPECT_EQ(p.segmentation.depth_bins, 101);
+    EXPECT_FLOAT_EQ(p.presence.ratio_threshold, 0.67f);
+    EXPECT_FLOAT_EQ(p.presence.area_ratio_threshold, 0.11f);
+    EXPECT_EQ(p.presence.history_frames, 30);
+    EXPECT_TRUE(p.presence.lost_needs_both_cues);
+    EXPECT_TRUE(p.rules.freeze_learning_on_area_cue);  // the reference implementation's update flag
+    EXPECT_EQ(p.snapshots.max_count, 10);  // ours
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
     EXPECT_EQ(defaults.size(), 100u);
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 
-// The pre-image's own option structs have defaults too (its tests use them); the plugin's must be
-// the same numbers, so that the JSON face and the library never drift apart.
-TEST(OtrParameters, PreimageDefaultsAreThePreimageLibrarys) {
-    const OtrParameters p;
-    const preimage::PreimageOptions o;
-    EXPECT_FLOAT_EQ(p.icp_min_inliers_kept, o.icp.min_inliers_kept);
-    EXPECT_EQ(p.icp_fine_stride_px, o.icp.fine_stride_px);
-    EXPECT_FLOAT_EQ(p.icp_convergence_m, o.icp.convergence_m);
-    EXPECT_FLOAT_EQ(p.icp_convergence_rad, o.icp.convergence_rad);
-    EXPECT_DOUBLE_EQ(p.icp_degenerate_eigenvalue_ratio, o.icp.degenerate_eigenvalue_ratio);
-    EXPECT_EQ(p.surfel_max_splat_px, o.icp.max_splat_px);
-    EXPECT_EQ(p.surfel_max_splat_px, o.fusion.max_splat_px);
-    EXPECT_EQ(p.preimage_restart_after_failures, o.restart_after_failures);
-    EXPECT_FLOAT_EQ(p.preimage_restart_min_pixels_per_surfel, o.restart_min_pixels_per_surfel);
-    EXPECT_FLOAT_EQ(p.icp_max_distance_m, o.icp.max_distance_m);
-    EXPECT_FLOAT_EQ(p.icp_error_threshold, o.icp.error_threshold);
-    EXPECT_EQ(p.icp_min_inliers, o.icp.min_inliers);
+// One key, several readers: the tracker gives every component the same value.
+TEST(OtrParameters, ASharedKeyReachesEveryComponentThatReadsIt) {
+    const OtrParameters p = WithSharedValues(ParseOtrParameters(
+        R"({"depth_min_mm": 250, "surfel_stable_confidence": 4, "surfel_max_splat_px": 3})"));
+    EXPECT_FLOAT_EQ(p.segmentation.depth_min_mm, 250.0f);
+    EXPECT_FLOAT_EQ(p.occluder.min_depth_mm, 250.0f);
+    EXPECT_FLOAT_EQ(p.preimage_options.depth.min_depth_m, 0.25f);
+    EXPECT_FLOAT_EQ(p.preimage_options.fusion.stable_confidence, 4.0f);
+    EXPECT_FLOAT_EQ(p.preimage_options.icp.min_confidence, 4.0f);
+    EXPECT_FLOAT_EQ(p.preimage_options.projection.min_confidence, 4.0f);
+    EXPECT_EQ(p.preimage_options.icp.max_splat_px, 3);
+    EXPECT_EQ(p.preimage_options.fusion.max_splat_px, 3);
+}
+
+// A nested key lands in its component's struct and nowhere else.
+TEST(OtrParameters, NestedKeysSetTheirComponentsFields) {
+    const OtrParameters p = ParseOtrParameters(
+        R"({"icp_iterations_coarse": 7, "icp_iterations_fine": 12, "occluder_margin_mm": 150,
+            "icp_degenerate_eigenvalue_ratio": 0.25, "redetection_needs_both_cues": false})");
+    EXPECT_EQ(p.preimage_options.icp.iterations[2], 7);
+    EXPECT_EQ(p.preimage_options.icp.iterations[1], 5);
+    EXPECT_EQ(p.preimage_options.icp.iterations[0], 12);
+    EXPECT_FLOAT_EQ(p.occluder.margin_mm, 150.0f);
+    EXPECT_DOUBLE_EQ(p.preimage_options.icp.degenerate_eigenvalue_ratio, 0.25);
+    EXPECT_FALSE(p.presence.recovery_needs_both_cues);
+    EXPECT_TRUE(p.presence.lost_needs_both_cues);
+    const auto json = nlohmann::json::parse(ToJson(p));
+    EXPECT_EQ(json["icp_iterations_coarse"], 7);
+    EXPECT_EQ(json["icp_iterations_middle"], 5);
+    EXPECT_EQ(json["occluder_margin_mm"], 150.0);
+}
+
+// The table's ranges are the parser's: the message names the key, the range and the value.
+TEST(OtrParameters, OutOfRangeValuesNameTheRangeAndTheValue) {
+    const std::pair<const char*, const char*> cases[] = {
+        {R"({"filter_learning_rate": 2})", "'filter_learning_rate' for otr/otr must be in [0, 1], got 2"},
+        {R"({"icp_max_normal_angle_deg": 0})",
+         "'icp_max_normal_angle_deg' for otr/otr must be in (0, 90], got 0"},
+        {R"({"scale_step": 1})", "'scale_step' for otr/otr must be > 1, got 1"},
+        {R"({"icp_min_inliers": 5})", "'icp_min_inliers' for otr/otr must be >= 6, got 5"},
+        {R"({"icp_degenerate_eigenvalue_ratio": 1})",
+         "'icp_degenerate_eigenvalue_ratio' for otr/otr must be in [0, 1), got 1"},
+        {R"({"icp_iterations_fine": 0})", "'icp_iterations_fine' for otr/otr must be >= 1, got 0"},
+    };
+    for (const auto& [json, message] : cases)
+        EXPECT_EQ(ErrorOf(json), std::string("parameter ") + message) << json;
+    // At the ends of a closed range.
+    EXPECT_EQ(ErrorOf(R"({"filter_learning_rate": 0, "color_bins": 64})"), "");
+    // What one range cannot say is still checked.
+    EXPECT_NE(ErrorOf(R"({"admm_mu0": 30})").find("'admm_mu_max' for otr/otr must be >= admm_mu0"),
+              std::string::npos);
 }
 
 TEST(OtrParameters, OverridesKeepTheOtherDefaults) {
     const OtrParameters p = ParseOtrParameters(R"({"scale_count": 17, "use_gray": false})");
-    EXPECT_EQ(p.scale_count, 17);
-    EXPECT_FALSE(p.use_gray);
-    EXPECT_TRUE(p.use_hog);
+    EXPECT_EQ(p.scale.scales, 17);
+    EXPECT_FALSE(p.features.use_gray);
+    EXPECT_TRUE(p.features.use_hog);
 }
 
 TEST(OtrParameters, UnknownKeyWrongTypeAndBadValueNameTheKey) {

@@ -46,7 +46,7 @@ double Fraction(const cv::Mat& mask, const cv::Mat& where) {
 
 TEST(Segmentation, MrfSeparatesATwoRegionImage) {
     const TwoRegions t = MakeTwoRegions(false, 1);
-    ColourDepthSegmenter s;
+    ColorDepthSegmenter s;
     s.Init(t.rgb, t.depth, t.box);
     const TwoRegions next = MakeTwoRegions(false, 2);  // new noise, same layout
     const SegmentationResult r = s.Segment(next.rgb, next.depth, next.box);
@@ -58,7 +58,7 @@ TEST(Segmentation, MrfSeparatesATwoRegionImage) {
 }
 
 TEST(Segmentation, LocationPriorIsClippedAndPeaksInTheBox) {
-    ColourDepthSegmenter s;
+    ColorDepthSegmenter s;
     const cv::Mat p = s.LocationPrior(cv::Size(60, 60), cv::Rect2f(20, 20, 20, 20));
     double lo = 0, hi = 0;
     cv::minMaxLoc(p, &lo, &hi);
@@ -70,7 +70,7 @@ TEST(Segmentation, LocationPriorIsClippedAndPeaksInTheBox) {
 
 TEST(Segmentation, DepthPriorExcludesMissingDepth) {
     TwoRegions t = MakeTwoRegions(true, 3);
-    ColourDepthSegmenter s;
+    ColorDepthSegmenter s;
     s.Init(t.rgb, t.depth, t.box);
     // A hole of missing depth in the middle of the target.
     cv::Mat depth = t.depth.clone();
@@ -95,7 +95,7 @@ TEST(Segmentation, DepthSeparatesRegionsOfTheSameColour) {
         for (int x = 0; x < 100; ++x)
             for (int c = 0; c < 3; ++c)
                 t.rgb.at<cv::Vec3b>(y, x)[c] = cv::saturate_cast<uchar>(120 + rng.gaussian(12.0));
-    ColourDepthSegmenter s;
+    ColorDepthSegmenter s;
     s.Init(t.rgb, t.depth, t.box);
     const SegmentationResult r = s.Segment(t.rgb, t.depth, t.box);
     EXPECT_GT(Fraction(r.mask != 0, t.truth != 0), 0.85);

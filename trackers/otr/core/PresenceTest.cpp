@@ -10,7 +10,7 @@ float PresenceTest::HistoryMean() const {
            static_cast<float>(history_.size());
 }
 
-PresenceDecision PresenceTest::Cues(float peak, float area_ratio) const {
+PresenceDecision PresenceTest::Measure(float peak, float area_ratio) const {
     PresenceDecision d;
     const float mean = HistoryMean();
     d.q = mean > 0 ? peak / mean : 1.0f;
@@ -24,18 +24,24 @@ void PresenceTest::Remember(float peak) {
     while (static_cast<int>(history_.size()) > options_.history_frames) history_.pop_front();
 }
 
+bool TargetPresent(const PresenceDecision& cues, bool was_lost, bool hidden,
+                   const PresenceOptions& options) {
+    if (hidden) return false;
+    if (was_lost) return !cues.response_cue && !(options.recovery_needs_both_cues && cues.area_cue);
+    return options.lost_needs_both_cues ? !(cues.response_cue && cues.area_cue)
+                                        : !(cues.response_cue || cues.area_cue);
+}
+
 PresenceDecision PresenceTest::Decide(float peak, float area_ratio, bool hidden) {
-    PresenceDecision d = Cues(peak, area_ratio);
-    const bool visible = options_.lost_needs_both_cues ? !(d.response_cue && d.area_cue)
-                                                       : !(d.response_cue || d.area_cue);
-    d.present = visible && !hidden;
+    PresenceDecision d = Measure(peak, area_ratio);
+    d.present = TargetPresent(d, false, hidden, options_);
     if (d.present) Remember(peak);
     return d;
 }
 
 PresenceDecision PresenceTest::DecideRecovery(float peak, float area_ratio, bool hidden) {
-    PresenceDecision d = Cues(peak, area_ratio);
-    d.present = !hidden && !d.response_cue && !(options_.recovery_needs_both_cues && d.area_cue);
+    PresenceDecision d = Measure(peak, area_ratio);
+    d.present = TargetPresent(d, true, hidden, options_);
     if (d.present) Remember(peak);
     return d;
 }

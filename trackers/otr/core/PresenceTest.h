@@ -32,6 +32,11 @@ struct PresenceDecision {
     bool area_cue = false;      // area ratio < area_ratio_threshold
 };
 
+// The rule above on measured cues: whether the target is present, for a tracked target
+// (was_lost false) or a lost one.
+bool TargetPresent(const PresenceDecision& cues, bool was_lost, bool hidden,
+                   const PresenceOptions& options);
+
 class PresenceTest {
 public:
     explicit PresenceTest(PresenceOptions options = {}) : options_(options) {}
@@ -45,12 +50,14 @@ public:
     PresenceDecision Decide(float peak, float area_ratio, bool hidden = false);
     // The same for a lost target, with the recovery rule above.
     PresenceDecision DecideRecovery(float peak, float area_ratio, bool hidden = false);
+    // The two cues alone (q and which fired; present is not decided), without remembering.
+    PresenceDecision Measure(float peak, float area_ratio) const;
+    // Adds peak to the history (a frame the target was judged present in).
+    void Remember(float peak);
     float HistoryMean() const;
     std::size_t HistorySize() const { return history_.size(); }
 
 private:
-    PresenceDecision Cues(float peak, float area_ratio) const;
-    void Remember(float peak);
 
     PresenceOptions options_;
     std::deque<float> history_;

@@ -53,13 +53,13 @@ void NormalisePair(cv::Mat& a, cv::Mat& b) {
 
 }  // namespace
 
-ColourDepthSegmenter::ColourDepthSegmenter(SegmentationOptions options) : options_(options) {
+ColorDepthSegmenter::ColorDepthSegmenter(SegmentationOptions options) : options_(options) {
     if (options_.color_bins < 1 || options_.color_bins > 64 || options_.depth_bins < 1 ||
         options_.depth_bin_mm <= 0 || options_.area_px < 16)
-        throw std::invalid_argument("ColourDepthSegmenter: bad bin counts or area");
+        throw std::invalid_argument("ColorDepthSegmenter: bad bin counts or area");
 }
 
-cv::Mat ColourDepthSegmenter::ColorBins(const cv::Mat& rgb) const {
+cv::Mat ColorDepthSegmenter::ColorBins(const cv::Mat& rgb) const {
     cv::Mat hsv;
     cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);  // H 0..179, S and V 0..255
     const int n = options_.color_bins;
@@ -76,7 +76,7 @@ cv::Mat ColourDepthSegmenter::ColorBins(const cv::Mat& rgb) const {
     return bins;
 }
 
-ColourDepthSegmenter::Histograms ColourDepthSegmenter::Extract(const cv::Mat& rgb,
+ColorDepthSegmenter::Histograms ColorDepthSegmenter::Extract(const cv::Mat& rgb,
                                                                const cv::Mat& depth,
                                                                const cv::Rect2f& box,
                                                                int depth_peak_bin) const {
@@ -124,7 +124,7 @@ ColourDepthSegmenter::Histograms ColourDepthSegmenter::Extract(const cv::Mat& rg
     return h;
 }
 
-void ColourDepthSegmenter::Init(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box) {
+void ColorDepthSegmenter::Init(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box) {
     Histograms h = Extract(rgb, depth, box, -1);
     color_fg_ = std::move(h.color_fg);
     color_bg_ = std::move(h.color_bg);
@@ -133,8 +133,8 @@ void ColourDepthSegmenter::Init(const cv::Mat& rgb, const cv::Mat& depth, const 
     has_depth_model_ = !depth.empty();
 }
 
-void ColourDepthSegmenter::Update(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box) {
-    if (color_fg_.empty()) throw std::logic_error("ColourDepthSegmenter::Update before Init");
+void ColorDepthSegmenter::Update(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box) {
+    if (color_fg_.empty()) throw std::logic_error("ColorDepthSegmenter::Update before Init");
     const int peak = has_depth_model_
                          ? static_cast<int>(std::max_element(depth_fg_.begin(), depth_fg_.end()) -
                                             depth_fg_.begin())
@@ -154,7 +154,7 @@ void ColourDepthSegmenter::Update(const cv::Mat& rgb, const cv::Mat& depth, cons
     }
 }
 
-cv::Mat ColourDepthSegmenter::DepthPrior(const cv::Mat& depth) const {
+cv::Mat ColorDepthSegmenter::DepthPrior(const cv::Mat& depth) const {
     if (depth.empty() || !options_.use_depth || !has_depth_model_)
         return cv::Mat(depth.empty() ? cv::Size(1, 1) : depth.size(), CV_32F, cv::Scalar(0.5));
     cv::Mat p(depth.size(), CV_32F);
@@ -174,7 +174,7 @@ cv::Mat ColourDepthSegmenter::DepthPrior(const cv::Mat& depth) const {
     return p;
 }
 
-cv::Mat ColourDepthSegmenter::LocationPrior(cv::Size size, const cv::Rect2f& box) const {
+cv::Mat ColorDepthSegmenter::LocationPrior(cv::Size size, const cv::Rect2f& box) const {
     cv::Mat p(size, CV_32F);
     for (int y = 0; y < size.height; ++y)
         for (int x = 0; x < size.width; ++x)
@@ -184,9 +184,9 @@ cv::Mat ColourDepthSegmenter::LocationPrior(cv::Size size, const cv::Rect2f& box
     return p;
 }
 
-SegmentationResult ColourDepthSegmenter::Segment(const cv::Mat& rgb, const cv::Mat& depth,
+SegmentationResult ColorDepthSegmenter::Segment(const cv::Mat& rgb, const cv::Mat& depth,
                                                  const cv::Rect2f& box) const {
-    if (color_fg_.empty()) throw std::logic_error("ColourDepthSegmenter::Segment before Init");
+    if (color_fg_.empty()) throw std::logic_error("ColorDepthSegmenter::Segment before Init");
     // Work on a copy of about area_px pixels.
     const double factor =
         std::min(1.0, std::sqrt(options_.area_px / (static_cast<double>(rgb.cols) * rgb.rows)));

@@ -36,9 +36,9 @@ struct SegmentationResult {
     float box_area_ratio = 0;  // mask pixels inside the box / box area
 };
 
-class ColourDepthSegmenter {
+class ColorDepthSegmenter {
 public:
-    explicit ColourDepthSegmenter(SegmentationOptions options = {});
+    explicit ColorDepthSegmenter(SegmentationOptions options = {});
 
     // Builds the histograms from scratch.
     void Init(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box);

@@ -22,8 +22,10 @@ struct ViewSnapshotOptions {
     int evaluation_interval_frames = 5;  // N_R: frames between evaluations of all snapshots
     // Ours, not the paper's: at most this many snapshots (0: unbounded). A full set replaces
     // the snapshot whose aspect is nearest the newcomer's: the view it most nearly repeats.
-    // It bounds the cost of evaluation and re-detection, both linear in the set size.
-    int max_count = 0;
+    // It bounds the cost of evaluation and re-detection, both linear in the set size; the
+    // paper reports ~4 per sequence on PTB, and every adopted snapshot also returns the filter
+    // it replaced to the set.
+    int max_count = 10;
 };
 
 struct ViewSnapshot {

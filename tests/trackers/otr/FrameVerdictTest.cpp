@@ -1,0 +1,127 @@
+// The frame's verdict on given cues: every rule of FrameVerdict.h, one case each.
+#include "FrameVerdict.h"
+
+#include <gtest/gtest.h>
+
+namespace rgbdbench::otr {
+namespace {
+
+FrameEvidence Cues(bool response_cue, bool area_cue, float occluder = 0, bool was_lost = false) {
+    FrameEvidence e;
+    e.was_lost = was_lost;
+    e.cues.response_cue = response_cue;
+    e.cues.area_cue = area_cue;
+    e.occluder_ratio = occluder;
+    return e;
+}
+
+FrameVerdict Judge(const FrameEvidence& e, const FrameRules& rules = {},
+                   const PresenceOptions& presence = {}) {
+    return JudgeFrame(e, presence, rules);
+}
+
+TEST(FrameVerdict, ACleanFrameLearnsEverythingAndMayKeepTheView) {
+    const FrameVerdict v = Judge(Cues(false, false));
+    EXPECT_TRUE(v.present);
+    EXPECT_TRUE(v.learn_filter);
+    EXPECT_TRUE(v.learn_histograms);
+    EXPECT_TRUE(v.keep_view);
+    EXPECT_TRUE(v.refresh_occluder);
+    EXPECT_FALSE(v.hidden);
+    EXPECT_FALSE(v.covered);
+}
+
+TEST(FrameVerdict, ATrackedTargetIsLostWhenBothCuesFireAndThenNothingLearns) {
+    const FrameVerdict v = Judge(Cues(true, true));
+    EXPECT_FALSE(v.present);
+    EXPECT_FALSE(v.learn_filter);
+    EXPECT_FALSE(v.learn_histograms);
+    EXPECT_FALSE(v.keep_view);
+    EXPECT_FALSE(v.refresh_occluder);
+    // Either cue alone loses it under the paper's wording.
+    PresenceOptions either;
+    either.lost_needs_both_cues = false;
+    EXPECT_FALSE(Judge(Cues(true, false), {}, either).present);
+    EXPECT_FALSE(Judge(Cues(false, true), {}, either).present);
+    EXPECT_TRUE(Judge(Cues(false, false), {}, either).present);
+}
+
+TEST(FrameVerdict, TheAreaCueFreezesTheFilterButNotTheHistograms) {
+    const FrameVerdict v = Judge(Cues(false, true));
+    EXPECT_TRUE(v.present);
+    EXPECT_FALSE(v.learn_filter);
+    EXPECT_FALSE(v.keep_view);
+    EXPECT_TRUE(v.learn_histograms);
+    EXPECT_FALSE(v.refresh_occluder);
+    FrameRules no_freeze;
+    no_freeze.freeze_learning_on_area_cue = false;
+    EXPECT_TRUE(Judge(Cues(false, true), no_freeze).learn_filter);
+}
+
+TEST(FrameVerdict, TheResponseCueFreezesEverythingOnlyWhenAskedTo) {
+    const FrameVerdict lenient = Judge(Cues(true, false));
+    EXPECT_TRUE(lenient.present);
+    EXPECT_TRUE(lenient.learn_filter);
+    EXPECT_TRUE(lenient.learn_histograms);
+    EXPECT_FALSE(lenient.refresh_occluder) << "a doubtful response never refreshes the depth";
+    FrameRules strict;
+    strict.freeze_learning_on_response_cue = true;
+    const FrameVerdict v = Judge(Cues(true, false), strict);
+    EXPECT_TRUE(v.present);
+    EXPECT_FALSE(v.learn_filter);
+    EXPECT_FALSE(v.learn_histograms);
+    EXPECT_FALSE(v.keep_view);
+}
+
+TEST(FrameVerdict, ACoveredBoxLearnsNothingAndAHiddenTargetIsAbsent) {
+    const FrameVerdict covered = Judge(Cues(false, false, 0.4f));
+    EXPECT_TRUE(covered.covered);
+    EXPECT_FALSE(covered.hidden);
+    EXPECT_TRUE(covered.present);
+    EXPECT_FALSE(covered.learn_filter);
+    EXPECT_FALSE(covered.learn_histograms);
+    EXPECT_FALSE(covered.keep_view);
+    EXPECT_FALSE(covered.refresh_occluder);
+    const FrameVerdict hidden = Judge(Cues(false, false, 0.6f));
+    EXPECT_TRUE(hidden.hidden);
+    EXPECT_FALSE(hidden.present) << "hidden whatever the presence cues say";
+    EXPECT_FALSE(Judge(Cues(false, false, 0.6f, true)).present) << "and not found again there";
+    // Exactly at a threshold is not above it.
+    EXPECT_FALSE(Judge(Cues(false, false, 0.3f)).covered);
+    FrameRules never_hide;
+    never_hide.occluder_hidden_ratio = 1;
+    EXPECT_TRUE(Judge(Cues(false, false, 1.0f), never_hide).present);
+    FrameRules no_cue;
+    no_cue.use_occluder_cue = false;
+    const FrameVerdict ignored = Judge(Cues(false, false, 0.9f), no_cue);
+    EXPECT_TRUE(ignored.present);
+    EXPECT_TRUE(ignored.learn_filter);
+    EXPECT_FALSE(ignored.covered);
+}
+
+TEST(FrameVerdict, ALostTargetNeedsItsResponseBackAndTheAreaCueAloneNeverRecoversIt) {
+    EXPECT_FALSE(Judge(Cues(true, false, 0, true)).present) << "background filling the box";
+    EXPECT_FALSE(Judge(Cues(false, true, 0, true)).present) << "both cues must pass";
+    EXPECT_TRUE(Judge(Cues(false, false, 0, true)).present);
+    PresenceOptions reference;  // the reference code's recovery: the response cue alone
+    reference.recovery_needs_both_cues = false;
+    EXPECT_TRUE(Judge(Cues(false, true, 0, true), {}, reference).present);
+    EXPECT_FALSE(Judge(Cues(true, false, 0, true), {}, reference).present);
+    // A tracked target with one cue firing is still present: the two rules differ.
+    EXPECT_TRUE(Judge(Cues(true, false)).present);
+}
+
+TEST(FrameVerdict, WithoutThePresenceTestTheTargetIsAlwaysPresent) {
+    FrameRules off;
+    off.use_presence_test = false;
+    const FrameVerdict v = Judge(Cues(true, true, 0.6f, true), off);
+    EXPECT_TRUE(v.present);
+    EXPECT_TRUE(v.covered);
+    EXPECT_FALSE(v.learn_filter) << "the occluder cue still pauses learning";
+    const FrameVerdict clean = Judge(Cues(true, true), off);
+    EXPECT_TRUE(clean.learn_filter) << "the presence cues are not measured";
+    EXPECT_TRUE(clean.refresh_occluder);
+}
+
+}  // namespace
+}  // namespace rgbdbench::otr

@@ -1,0 +1,31 @@
+#include "FrameVerdict.h"
+
+namespace rgbdbench::otr {
+
+FrameVerdict JudgeFrame(const FrameEvidence& evidence, const PresenceOptions& presence,
+                        const FrameRules& rules) {
+    FrameVerdict v;
+    const float occluder = rules.use_occluder_cue ? evidence.occluder_ratio : 0.0f;
+    v.hidden = occluder > rules.occluder_hidden_ratio;
+    v.covered = occluder > rules.occluder_ratio_threshold;
+
+    PresenceDecision cues = evidence.cues;
+    if (!rules.use_presence_test) {
+        cues.response_cue = cues.area_cue = false;
+        v.present = true;
+    } else {
+        v.present = TargetPresent(cues, evidence.was_lost, v.hidden, presence);
+    }
+    if (!v.present) return v;
+
+    const bool doubtful = rules.freeze_learning_on_response_cue && cues.response_cue;
+    const bool frozen =
+        doubtful || v.covered || (rules.freeze_learning_on_area_cue && cues.area_cue);
+    v.learn_filter = !frozen;
+    v.learn_histograms = !doubtful && !v.covered;
+    v.keep_view = v.learn_filter;
+    v.refresh_occluder = !v.covered && !cues.response_cue && !cues.area_cue;
+    return v;
+}
+
+}  // namespace rgbdbench::otr

@@ -1,0 +1,66 @@
+// The frame's verdict: from what the tracker measured on this frame (the presence test's two
+// cues, the occluder cue, whether the target was lost before), whether the target is present
+// and which of its models may learn from the frame. A pure function, so that every rule of
+// "present? learn? keep a view?" is in one place and tested on its own (FrameVerdictTest).
+//
+// The rules, in the order they apply:
+//   hidden   = the occluder cue says more than occluder_hidden_ratio of the box is in front of
+//              the target: it is out of sight whatever the other cues say;
+//   present  = PresenceTest's rule on the two cues (core/PresenceTest.h: a tracked target is
+//              lost when both fire, or either, per lost_needs_both_cues; a lost one is found
+//              again when the response cue passes, and the area cue too per
+//              recovery_needs_both_cues) and not hidden; always true without the presence test;
+//   covered  = more than occluder_ratio_threshold of the box is in front of the target;
+//   doubtful = the response cue fired and freeze_learning_on_response_cue;
+//   learn the filter (its channel weights and the scale model): present, not doubtful, not
+//              covered, and not (the area cue fired and freeze_learning_on_area_cue);
+//   learn the histograms (colour and depth): present, not doubtful, not covered;
+//   keep a view (a view-specific snapshot may be stored; ViewSnapshots decides on the aspect
+//              and the tracker on the pre-image's fit): when the filter learns;
+//   refresh the occluder cue's reference depth: present, and no cue fired (neither presence
+//              cue, not covered).
+#pragma once
+
+#include "core/PresenceTest.h"
+
+namespace rgbdbench::otr {
+
+// The verdict's own switches and thresholds (the presence cues' are PresenceOptions').
+struct FrameRules {
+    bool use_presence_test = true;  // false: always present, the presence cues never fire
+    // While the target is present but a cue fires, the filter, its channel weights, the scale
+    // model and the snapshots do not learn from the frame. The area cue: the reference
+    // implementation's rule (its tracker_update_flag; unlike the reference, the histograms
+    // still learn, else a target approaching faster than the depth histogram follows never
+    // regains its mask). The response cue (ours): the histograms pause too.
+    bool freeze_learning_on_area_cue = true;
+    bool freeze_learning_on_response_cue = false;
+    // The occluder cue (ours, core/OccluderCue.h): above occluder_ratio_threshold of the box
+    // in front of the target nothing learns from the frame (histograms included); above
+    // occluder_hidden_ratio the target is hidden (1 turns hiding off).
+    bool use_occluder_cue = true;
+    float occluder_ratio_threshold = 0.3f;
+    float occluder_hidden_ratio = 0.5f;
+};
+
+// What was measured on the frame.
+struct FrameEvidence {
+    bool was_lost = false;      // the target was lost before this frame (re-detection ran)
+    PresenceDecision cues;      // q and the two presence cues (its `present` is not read)
+    float occluder_ratio = 0;   // share of the box in front of the target, in [0, 1]
+};
+
+struct FrameVerdict {
+    bool present = false;
+    bool hidden = false;
+    bool covered = false;
+    bool learn_filter = false;      // filter, channel weights, scale model
+    bool learn_histograms = false;  // the segmentation's colour and depth histograms
+    bool keep_view = false;         // a view-specific snapshot may be stored
+    bool refresh_occluder = false;  // the occluder cue's reference depth may be taken again
+};
+
+FrameVerdict JudgeFrame(const FrameEvidence& evidence, const PresenceOptions& presence,
+                        const FrameRules& rules);
+
+}  // namespace rgbdbench::otr
