@@ -60,7 +60,7 @@ ParameterTable<P> BuildTable() {
         {"label_sigma_cells", &P::label_sigma_cells, "desired output sigma, cells", positive},
         {"use_hog", feature(&FeatureOptions::use_hog), "18 fHOG channels"},
         {"use_color_names", feature(&FeatureOptions::use_color_names), "10 color-names channels"},
-        {"color_names_path", &P::color_names_path, "w2crs.txt; empty: none"},
+        {"color_names_path", &P::color_names_path, "w2crs.txt table; empty: the built-in one"},
         {"use_gray", feature(&FeatureOptions::use_gray), "gray channel"},
         {"use_depth_channel", feature(&FeatureOptions::use_depth),
          "depth feature channel (extension)"},

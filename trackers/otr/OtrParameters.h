@@ -51,7 +51,7 @@ struct OtrParameters {
 
     // Features (cell_px is the template's cell, set at Init).
     FeatureOptions features;
-    std::string color_names_path;       // w2crs.txt; empty: HOG + gray only (said once)
+    std::string color_names_path;       // a w2crs.txt table; empty: the built-in one
 
     // Constrained filter learning (ADMM) and update.
     AdmmOptions admm;

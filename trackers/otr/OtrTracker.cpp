@@ -1,7 +1,6 @@
 #include "OtrTracker.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -60,9 +59,7 @@ OtrTracker::OtrTracker(const OtrParameters& p)
       redetector_(RedetectionOptionsFor(params_)) {
     if (params_.features.use_color_names) {
         if (params_.color_names_path.empty()) {
-            static std::atomic<bool> said{false};  // one line per process, not per sequence
-            if (!said.exchange(true))
-                std::cerr << "otr: no color_names_path given; tracking with HOG + gray only\n";
+            table_ = ColorNamesTable::Embedded();
         } else {
             try {
                 table_ = std::make_shared<const ColorNamesTable>(
