@@ -1,5 +1,5 @@
 // PTB-style average rank: a tracker's rank in each category, averaged over the categories
-// (PROTOCOLS.md: OTR's ranks 2,6,2,4,1,2,1,3,2,1,2 give 26/11 = 2.36).
+// (docs/metrics.md: OTR's ranks 2,6,2,4,1,2,1,3,2,1,2 give 26/11 = 2.36).
 #pragma once
 
 #include <map>

@@ -15,7 +15,7 @@ struct Box {
 // reports the target absent).
 using MaybeBox = std::optional<Box>;
 
-// How pixel boxes are turned into areas (PROTOCOLS.md, "Boxes and overlap").
+// How pixel boxes are turned into areas (docs/metrics.md, "Boxes and overlap").
 enum class PixelConvention {
     kContinuous,  // x2 = x + w (PTB, GOT-10k, VOT)
     kInclusive,   // x2 = x + w - 1, intersection + 1 (OTB MATLAB, pytracking)

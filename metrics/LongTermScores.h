@@ -1,5 +1,5 @@
 // Long-term tracking precision, recall and F-score over confidence thresholds (VOT-LT,
-// PROTOCOLS.md "Long-term"), following the VOT toolkit's definition.
+// docs/metrics.md "Long-term"), following the VOT toolkit's definition.
 #pragma once
 
 #include <vector>

@@ -35,7 +35,7 @@ MetricProfile PtbProfile() {
     return p;
 }
 
-// Reproduces the OTR paper's STC table from the released results (PROTOCOLS.md; checked by
+// Reproduces the OTR paper's STC table from the released results (docs/metrics.md; checked by
 // tests/metrics/StcGoldenTest.cpp): IoU > t, frames pooled, frame 1 scored. The pixel convention
 // does not change x,y,w,h results (Box.h); continuous is the STC toolkit's.
 MetricProfile StcProfile() {

@@ -1,4 +1,4 @@
-// Named metric profiles: each benchmark's exact scoring protocol (PROTOCOLS.md).
+// Named metric profiles: each benchmark's exact scoring protocol (docs/metrics.md).
 // Every number the harness reports says which profile produced it.
 #pragma once
 

@@ -11,7 +11,7 @@ namespace rgbdbench::metrics {
 // boxes (empty union) have IoU 0.
 double ComputeIoU(const Box& a, const Box& b, PixelConvention convention);
 
-// PASCAL overlap of one frame (PROTOCOLS.md, paper eq. 2): IoU when both boxes are present
+// PASCAL overlap of one frame (docs/metrics.md, paper eq. 2): IoU when both boxes are present
 // (IsPresent), 0 when exactly one is, and when neither is: 1 if both_absent_counts_as_one,
 // otherwise std::nullopt (the frame is not scored).
 std::optional<double> ComputePascalOverlap(const MaybeBox& ground_truth, const MaybeBox& prediction,

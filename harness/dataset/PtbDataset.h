@@ -1,4 +1,4 @@
-// Princeton Tracking Benchmark layout (PROTOCOLS.md): rgb/, depth/ or corrected_depth/,
+// Princeton Tracking Benchmark layout (docs/benchmark.md): rgb/, depth/ or corrected_depth/,
 // frames.json pairing frame i with entry i (entries repeat), init.txt, optional <seq>.txt.
 #pragma once
 

@@ -1,5 +1,5 @@
-// STC layout (PROTOCOLS.md): <seq>/RGB/%08d.png, <seq>/Depth/%08d.png (16-bit mm), ground truth
-// x,y,w,h per frame whose first row is the initialisation box.
+// STC layout (docs/benchmark.md): <seq>/RGB/%08d.png, <seq>/Depth/%08d.png (16-bit mm),
+// ground truth x,y,w,h per frame whose first row is the initialisation box.
 #pragma once
 
 #include <filesystem>

@@ -1,5 +1,5 @@
-// Every parameter of the "otr" plugin's tracker, with the defaults of
-// ../shared/docs/ALGORITHM.md sections 1-5 (each defined once, here), and its strict JSON face.
+// Every parameter of the "otr" plugin's tracker, with its default (each defined once, here;
+// docs/otr.md lists them and says which are the paper's), and its strict JSON face.
 // The defaults are the paper's full OTR (preimage and view_specific both true).
 #pragma once
 
@@ -45,7 +45,7 @@ struct OtrParameters {
     float channel_weight_learning_rate = 0.03f;  // EMA of the channel reliability weights
     // Multiply each channel's learning reliability by its detection reliability on the frame's
     // search (1 - second / first local maximum of its response, at least 0.5), as CSR-DCF's
-    // and the OTR reference code do. Off: ALGORITHM.md's main text (learning term only); on
+    // and the OTR reference code do. Off: the paper's description (learning term only); on
     // the rendered suite, three seeds, it changed OTR-3D-VS by at most 0.001 and costs 5%.
     bool channel_detection_reliability = false;
     bool use_segmentation_mask = true;  // false: the box is the learning mask
@@ -82,8 +82,8 @@ struct OtrParameters {
     int presence_history_frames = 30;
     float presence_ratio_threshold = 0.67f;
     float presence_area_ratio_threshold = 0.11f;
-    // true: lost only when both cues fire (ALGORITHM.md: "q_t < 0.67 and the mask-area cue
-    // fires"); false: lost when either fires (the paper's "present only if it passes both").
+    // true: lost only when both cues fire (q_t < 0.67 and the mask-area cue: the reference
+    // code's rule); false: lost when either fires (the paper's "present only if it passes both").
     bool presence_lost_needs_both_cues = true;
     // While the target is judged present but a cue fires, the frame is reported and the
     // filter, its channel weights, the scale model and the snapshots are not learnt from it.
@@ -129,14 +129,14 @@ struct OtrParameters {
     //     redetection_max_factor template regions (beyond the image: replicated border), at the
     //     last scale.
     float redetection_growth = 1.07f;
-    float redetection_max_factor = 2.0f;  // not in ALGORITHM.md: our cap (view_specific false)
+    float redetection_max_factor = 2.0f;  // not the paper's: our cap (view_specific false)
     // A lost target is found again only when the response cue passes (the reference
     // implementation's occlusion recovery); true: and the area cue too, the paper's "present
     // only if it passes both tests". The area cue alone never re-acquires: a search region
     // holds many background patches whose colour and depth fill the box.
     bool redetection_needs_both_cues = true;
 
-    // Pre-image (ALGORITHM.md section 4). Depth pre-processing of the target's crop.
+    // Pre-image (docs/otr.md). Depth pre-processing of the target's crop.
     float preimage_bilateral_sigma_space_px = 4.5f;
     float preimage_bilateral_sigma_depth_m = 0.03f;
     int preimage_bilateral_radius_px = 6;          // kernel 2 r + 1 (ours: Kintinuous' size)

@@ -472,8 +472,8 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     last_masks_ = LearningMasks{};
     if (decision.present) {
         if (redetecting && params_.view_specific) {
-            // Keep the filter that found the target (the reference loses it, ALGORITHM.md
-            // section 6). The target may be at another depth now: its colour and depth models
+            // Keep the filter that found the target (the reference loses it, docs/otr.md,
+            // "The paper's, and ours"). The target may be at another depth now: its colour and depth models
             // start again from this box (the segmenter rebuilds both together).
             if (redetected_snapshot >= 0)
                 snapshots_.Adopt(redetected_snapshot, filter_, preimage_state_.aspect_ratio);

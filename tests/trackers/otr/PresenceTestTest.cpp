@@ -26,7 +26,7 @@ TEST(PresenceTest, EitherCueAloneMeansLostUnlessBothAreRequired) {
     PresenceOptions either;
     either.lost_needs_both_cues = false;
     PresenceTest paper(either);  // present only if both tests pass
-    PresenceTest lenient;        // ALGORITHM.md: lost only when both cues fire
+    PresenceTest lenient;        // docs/otr.md: lost only when both cues fire
     for (int i = 0; i < 5; ++i) {
         paper.Decide(1.0f, 0.5f);
         lenient.Decide(1.0f, 0.5f);

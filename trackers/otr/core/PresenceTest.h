@@ -3,7 +3,7 @@
 // segmentation mask's area to the box area. The response cue fires when q_t < ratio_threshold,
 // the area cue when the area ratio < area_ratio_threshold.
 //
-// A tracked target (Decide): with lost_needs_both_cues (the default, ALGORITHM.md's rule and
+// A tracked target (Decide): with lost_needs_both_cues (the default, docs/otr.md's rule and
 // the reference implementation's) it is lost only when both cues fire; without it, when either
 // fires (the paper's wording: present only if it "passes both tests").
 // A lost target (DecideRecovery): it is found again only when the response cue passes (the

@@ -1,5 +1,5 @@
 // Re-detection of a lost target (FuCoLoT, Lukezic et al., ACCV 2018, as used by OTR; see
-// ALGORITHM.md section 5). While lost, the search region around the last confident position
+// docs/otr.md). While lost, the search region around the last confident position
 // grows by alpha_s per lost frame: region side = template side * min(max_factor, alpha_s^k).
 // Each candidate filter (the current one and every view-specific snapshot) is zero-padded in
 // space to the region's feature-map size and correlated with the region's features through

@@ -1,4 +1,4 @@
-// OTR's view-specific DCFs (Kart et al., CVPR 2019, section 3.3; ALGORITHM.md section 5): a set
+// OTR's view-specific DCFs (Kart et al., CVPR 2019, section 3.3; docs/otr.md): a set
 // of frozen copies ("snapshots") of the current filter, each stored when the target's aspect
 // ratio rho = w/h (of the box fitted on the projected pre-image) has moved more than tau_rho
 // away from the aspect of the last snapshot. Every N_R frames all snapshots and the current

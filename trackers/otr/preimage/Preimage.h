@@ -1,4 +1,4 @@
-// The OTR pre-image (Kart et al., CVPR 2019, section 3.2; ALGORITHM.md section 4) as one
+// The OTR pre-image (Kart et al., CVPR 2019, section 3.2; docs/otr.md) as one
 // per-frame step: predict the target's pose from the 2D tracker's position, align the surfel
 // model to the masked depth by ICP, fuse the frame when the fit passed, and project the model
 // back to a mask (for filter learning) and an aspect ratio (for view-specific snapshots).

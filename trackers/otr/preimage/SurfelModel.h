@@ -33,7 +33,7 @@ struct SurfelModel {
 };
 
 // Normal of a surfel in the camera frame: normals rotate with R only (a translation would
-// corrupt them; ALGORITHM.md section 6).
+// corrupt them; docs/otr.md, "The paper's, and ours").
 inline Eigen::Vector3f RotateNormal(const Eigen::Isometry3f& pose, const Eigen::Vector3f& n) {
     return pose.linear() * n;
 }
