@@ -40,6 +40,12 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 include(cmake/RgbdbenchPlugin.cmake)
 include(cmake/RgbdbenchLayers.cmake)
 
+# The version, from project(VERSION) above and nowhere else: <rgbdbench/version.h>
+# (rgbdbench::kVersion), generated into the build tree for the targets that report it.
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/rgbdbench/version.h @ONLY)
+add_library(rgbdbench_version INTERFACE)
+target_include_directories(rgbdbench_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
+
 add_subdirectory(metrics)
 add_subdirectory(harness)
 add_subdirectory(trackers)

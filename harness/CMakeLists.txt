@@ -38,7 +38,7 @@ rgbdbench_layer(report LAYERS common eval metrics
   LINKS opencv_core opencv_imgproc opencv_imgcodecs)
 rgbdbench_layer(config LAYERS common dataset synth eval metrics)
 rgbdbench_layer(run LAYERS common dataset plugin synth results config
-  LINKS Threads::Threads)
+  LINKS Threads::Threads rgbdbench_version)
 
 # Every layer but the CLI, for the tests and tools that drive the whole harness.
 add_library(rgbdbench_harness INTERFACE)
@@ -49,6 +49,4 @@ target_link_libraries(rgbdbench_harness INTERFACE
 # The CLI: build/rgbdbench.
 rgbdbench_layer(cli EXECUTABLE TARGET rgbdbench
   LAYERS common metrics dataset plugin synth results eval report config run
-  LINKS CLI11::CLI11)
-target_compile_definitions(rgbdbench PRIVATE RGBDBENCH_VERSION="${PROJECT_VERSION}")
-target_compile_definitions(rgbdbench_run PRIVATE RGBDBENCH_VERSION="${PROJECT_VERSION}")
+  LINKS CLI11::CLI11 rgbdbench_version)

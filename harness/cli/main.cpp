@@ -1,6 +1,7 @@
 // rgbdbench: run RGB-D tracker plugins on PTB/STC-layout data, evaluate and report.
 #include <iostream>
 #include <map>
+#include <rgbdbench/version.h>
 
 #include "harness/cli/Commands.h"
 #include "harness/common/Error.h"
@@ -20,7 +21,7 @@ int main(int argc, char** argv) {
     using namespace rgbdbench;
     CLI::App app{"rgbdbench: a benchmark harness for RGB-D single-object trackers"};
     app.require_subcommand(1);
-    app.set_version_flag("--version", RGBDBENCH_VERSION);
+    app.set_version_flag("--version", kVersion);
     cli::PluginOptions plugin_options;
     app.add_option("--plugin-dir", plugin_options.folders,
                    "Folder with tracker plugins (lib*.so); searched before build/plugins and "

@@ -3,14 +3,11 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <rgbdbench/version.h>
 
 #include "harness/common/Error.h"
 #include "harness/dataset/FramePrefetcher.h"
 #include "harness/plugin/TrackerInstance.h"
-
-#ifndef RGBDBENCH_VERSION
-#define RGBDBENCH_VERSION "unknown"
-#endif
 
 namespace rgbdbench::harness {
 
@@ -57,7 +54,7 @@ JobResult JobResultFor(const Job& job) {
     result.dataset = job.dataset;
     result.sequence = job.sequence->name;
     result.sequence_fingerprint = job.sequence_fingerprint;
-    result.harness_version = RGBDBENCH_VERSION;
+    result.harness_version = kVersion;
     result.created_utc = UtcNow();
     return result;
 }

@@ -12,7 +12,8 @@ bool PrepareSynthesizedDataset(const DatasetConfig& dataset, std::ostream& log) 
     synth::SynthParams params;
     params.seed = dataset.synthesize->seed;
     try {
-        return synth::EnsureSynthesizedSuite(dataset.options.path, dataset.synthesize->suite, params, log);
+        return synth::EnsureSynthesizedSuite(dataset.options.path, dataset.synthesize->suite,
+                                             params, log);
     } catch (const std::exception& e) {
         throw Error(dataset.where + ".synthesize: " + e.what());
     }

@@ -78,6 +78,13 @@ TEST(Cli, EvalWithAReferenceTrackerAsGroundTruth) {
     EXPECT_DOUBLE_EQ(json.at("trackers").at("DAL").at("average_overlap").get<double>(), 1.0);
 }
 
+// One version, from project(VERSION): what --version prints (never "unknown").
+TEST(Cli, VersionIsTheProjectVersion) {
+    const Output out = Cli("--version", false);
+    EXPECT_EQ(out.exit_code, 0);
+    EXPECT_EQ(out.text, std::string(RGBDBENCH_PROJECT_VERSION) + "\n");
+}
+
 TEST(Cli, BadConfigIsOneClearLine) {
     testing::TemporaryFolder dir("cli");
     testing::WriteText(dir.Path() / "c.json",
