@@ -1,21 +1,13 @@
 #include "harness/plugin/PluginMarkdown.h"
 
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "harness/common/Error.h"
+#include "harness/plugin/ParameterSchema.h"
 
 namespace rgbdbench::harness {
 namespace {
-
-using nlohmann::json;
-
-std::string JsonKind(const json& value) {
-    if (value.is_boolean()) return "bool";
-    if (value.is_number_integer()) return "integer";
-    if (value.is_number()) return "number";
-    if (value.is_string()) return "string";
-    return value.type_name();
-}
 
 // A table cell: '|' would end the cell, a newline the row.
 std::string Cell(const std::string& text) {
@@ -28,62 +20,42 @@ std::string Cell(const std::string& text) {
     return out;
 }
 
-std::string Code(const json& value) { return "`" + Cell(value.dump()) + "`"; }
-
-std::string Range(const json& entry) {
-    if (entry.contains("choices")) {
-        std::string text;
-        for (const json& choice : entry.at("choices"))
-            text += (text.empty() ? "" : ", ") + Code(choice);
-        return text;
-    }
-    const bool has_min = entry.contains("min"), has_max = entry.contains("max");
-    if (has_min && has_max) return Code(entry.at("min")) + " .. " + Code(entry.at("max"));
-    if (has_min) return ">= " + Code(entry.at("min"));
-    if (has_max) return "<= " + Code(entry.at("max"));
-    return "";
-}
-
-void WriteType(std::ostringstream& out, const std::string& plugin, const json& type) {
-    out << "### `" << plugin << "/" << type.at("type").get<std::string>() << "`\n\n"
-        << type.value("description", std::string()) << "\n\n";
-    if (type.contains("schema") && type.at("schema").is_array()) {
-        out << "| parameter | default | type | range | description |\n"
-            << "| --- | --- | --- | --- | --- |\n";
-        for (const json& entry : type.at("schema")) {
-            const json fallback =
-                type.at("defaults").value(entry.at("key").get<std::string>(), json());
-            const json& value = entry.contains("default") ? entry.at("default") : fallback;
-            out << "| `" << entry.at("key").get<std::string>() << "` | " << Code(value) << " | "
-                << Cell(entry.value("type", JsonKind(value))) << " | " << Range(entry) << " | "
-                << Cell(entry.value("description", std::string())) << " |\n";
-        }
-    } else {
-        out << "| parameter | default | type |\n| --- | --- | --- |\n";
-        for (const auto& [key, value] : type.at("defaults").items())
-            out << "| `" << key << "` | " << Code(value) << " | " << JsonKind(value) << " |\n";
-    }
-    out << "\n";
-}
+std::string Code(const nlohmann::json& value) { return "`" + Cell(value.dump()) + "`"; }
 
 }  // namespace
 
-std::string PluginsMarkdown(const json& plugins, const std::string& plugin) {
+std::string TrackerTypeMarkdown(const std::string& plugin, const TrackerTypeInfo& type) {
     std::ostringstream out;
+    out << "### `" << plugin << "/" << type.name << "`\n\n" << type.description << "\n\n";
+    if (type.has_schema) {
+        out << "| parameter | default | type and range | description |\n"
+            << "| --- | --- | --- | --- |\n";
+        for (const ParameterSpec& spec : type.schema)
+            out << "| `" << spec.key << "` | " << Code(spec.default_value) << " | "
+                << Cell(DescribeRange(spec)) << " | " << Cell(spec.description) << " |\n";
+    } else {
+        out << "| parameter | default | type |\n| --- | --- | --- |\n";
+        const nlohmann::json defaults = nlohmann::json::parse(type.default_parameters);
+        for (const auto& [key, value] : defaults.items())
+            out << "| `" << key << "` | " << Code(value) << " | " << SchemaTypeOf(value) << " |\n";
+    }
+    return out.str();
+}
+
+std::string PluginsMarkdown(const std::vector<std::shared_ptr<const Plugin>>& plugins,
+                            const std::string& plugin) {
+    std::string text, names;
     bool found = false;
-    std::string names;
-    for (const json& entry : plugins) {
-        const std::string name = entry.at("plugin").get<std::string>();
-        names += (names.empty() ? "" : ", ") + name;
-        if (!plugin.empty() && name != plugin) continue;
+    for (const auto& p : plugins) {
+        names += (names.empty() ? "" : ", ") + p->Name();
+        if (!plugin.empty() && p->Name() != plugin) continue;
         found = true;
-        for (const json& type : entry.at("tracker_types")) WriteType(out, name, type);
+        for (const TrackerTypeInfo& type : p->TrackerTypes())
+            text += (text.empty() ? "" : "\n") + TrackerTypeMarkdown(p->Name(), type);
     }
     if (!plugin.empty() && !found)
-        throw Error("no plugin named '" + plugin +
-                    "' (found: " + (names.empty() ? std::string("none") : names) + ")");
-    std::string text = out.str();
-    if (!text.empty()) text.pop_back();  // one newline at the end, not two
+        throw Error("no plugin named '" + plugin + "' (found: " + (names.empty() ? "none" : names) +
+                    ")");
     return text;
 }
 

@@ -1,19 +1,25 @@
 // `rgbdbench plugins --markdown`: the parameter tables of docs/ (e.g. docs/otr.md), rendered
-// from the same JSON document `rgbdbench plugins --json` prints, so the documentation is
-// generated from what the plugins declare and a test can tell when it is out of date.
+// from what the plugins declare (their defaults and published parameter schemas), so the
+// documentation is generated from the code and a test can tell when it is out of date.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <memory>
 #include <string>
+#include <vector>
+
+#include "harness/plugin/Plugin.h"
 
 namespace rgbdbench::harness {
 
-// `plugins` is the "plugins" array of `plugins --json`. One section per tracker type of the
-// plugin named `plugin` (every plugin when empty): a heading, the type's description and a
-// table of its parameters. A type that publishes a parameter schema ("schema": an array of
-// {"key", "type", "default", "min", "max", "choices", "description"}) gets the schema's order
-// and columns; otherwise its defaults, in key order, with the JSON type of each default.
-// Throws harness::Error when `plugin` names no plugin of the list.
-std::string PluginsMarkdown(const nlohmann::json& plugins, const std::string& plugin);
+// One tracker type: a heading "plugin/type", its description and a table of its parameters.
+// With a schema (type.has_schema): the schema's order, and for each parameter its default, its
+// type and range (DescribeRange) and its description. Without: the defaults in key order, each
+// with its JSON type.
+std::string TrackerTypeMarkdown(const std::string& plugin, const TrackerTypeInfo& type);
+
+// Every tracker type of the plugin named `plugin` (of every plugin when empty), one after the
+// other. Throws Error listing the plugins found when `plugin` names none of them.
+std::string PluginsMarkdown(const std::vector<std::shared_ptr<const Plugin>>& plugins,
+                            const std::string& plugin);
 
 }  // namespace rgbdbench::harness
