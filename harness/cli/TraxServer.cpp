@@ -12,9 +12,7 @@
 #include "harness/trax/TraxMessage.h"
 #include "harness/trax/TraxRegion.h"
 
-#ifndef RGBDBENCH_VERSION
-#define RGBDBENCH_VERSION "unknown"
-#endif
+#include <rgbdbench/version.h>
 
 namespace rgbdbench::harness {
 
@@ -72,7 +70,7 @@ private:
         hello.Set("trax.name", options_.plugin->Name() + "/" + options_.tracker_type);
         hello.Set("trax.identifier", options_.plugin->Name() + " " + options_.plugin->Version() +
                                          " (" + options_.plugin->BinaryHash() +
-                                         "), rgbdbench " RGBDBENCH_VERSION);
+                                         "), rgbdbench " + std::string(kVersion));
         hello.Set("trax.image", "path;memory;buffer;");
         hello.Set("trax.region", "rectangle;polygon;");
         hello.Set("trax.channels", trax::FormatTraxChannels(options_.channels));

@@ -2,7 +2,7 @@
 // declared once: the tracker's own ones below, each component's in the component's option
 // struct (core/, preimage/), nested here with that struct's defaults; the JSON keys are flat
 // (OtrParameters.cpp lists each key once with its meaning and range). The defaults are
-// ../shared/docs/ALGORITHM.md's full OTR (preimage and view_specific both true); the fields
+// the paper's full OTR (docs/otr.md) (preimage and view_specific both true); the fields
 // marked "ours" are not the paper's.
 //
 // A few keys set one value that several components read; the component fields they fill are
@@ -59,7 +59,7 @@ struct OtrParameters {
     float channel_weight_learning_rate = 0.03f;  // EMA of the channel reliability weights
     // Multiply each channel's learning reliability by its detection reliability on the frame's
     // search (1 - second / first local maximum of its response, at least 0.5), as CSR-DCF's
-    // and the OTR reference code do. Off: ALGORITHM.md's main text (learning term only); on
+    // and the OTR reference code do. Off: the paper's description (learning term only); on
     // the rendered suite, three seeds, it changed OTR-3D-VS by at most 0.001 and costs 5%.
     bool channel_detection_reliability = false;
     bool use_segmentation_mask = true;  // false: the box is the learning mask
