@@ -26,8 +26,11 @@ add_library(rgbdbench_harness STATIC
   dataset/FrameLoader.cpp
   dataset/FramePrefetcher.cpp
   dataset/GroundTruth.cpp
+  dataset/ImageHeader.cpp
   dataset/PtbDataset.cpp
   dataset/StcDataset.cpp
+  dataset/VotDataset.cpp
+  dataset/VotRegion.cpp
   config/ExperimentConfig.cpp
   config/JsonReader.cpp
   plugin/Plugin.cpp
@@ -48,6 +51,7 @@ add_library(rgbdbench_harness STATIC
   run/Variant.cpp
   eval/EvaluateRun.cpp
   eval/PublishedResults.cpp
+  eval/VotResults.cpp
   synth/ContactSheet.cpp
   synth/KinectDepthModel.cpp
   synth/Mesh.cpp

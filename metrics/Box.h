@@ -15,6 +15,12 @@ struct Box {
 // reports the target absent).
 using MaybeBox = std::optional<Box>;
 
+// The size of a sequence's images in pixels; 0 x 0 when not known.
+struct ImageSize {
+    int width = 0, height = 0;
+    bool Known() const { return width > 0 && height > 0; }
+};
+
 // How pixel boxes are turned into areas (PROTOCOLS.md, "Boxes and overlap").
 enum class PixelConvention {
     kContinuous,  // x2 = x + w (PTB, GOT-10k, VOT)

@@ -7,5 +7,7 @@ add_library(rgbdbench_metrics STATIC
   MetricProfile.cpp
   Overlap.cpp
   ThresholdCurve.cpp
+  VotToolkitLongTerm.cpp
+  VotToolkitOverlap.cpp
 )
 target_include_directories(rgbdbench_metrics PUBLIC ${PROJECT_SOURCE_DIR})

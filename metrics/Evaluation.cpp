@@ -7,6 +7,7 @@
 #include "metrics/LongTermScores.h"
 #include "metrics/Overlap.h"
 #include "metrics/ThresholdCurve.h"
+#include "metrics/VotToolkitLongTerm.h"
 
 namespace rgbdbench::metrics {
 namespace {
@@ -22,6 +23,7 @@ struct SequenceFrames {
     int visible_count = 0, missed_count = 0;       // type I: visible, tracker reports absent
     int absent_count = 0, false_alarm_count = 0;   // type II: absent, tracker reports a box
     std::vector<LongTermFrame> long_term;
+    VotToolkitSequence vot_toolkit;  // only under LongTermMethod::kVotToolkit
 
     void Append(const SequenceFrames& other) {
         overlaps.insert(overlaps.end(), other.overlaps.begin(), other.overlaps.end());
@@ -74,7 +76,11 @@ SequenceFrames CollectFrames(const MetricProfile& profile, const TrackedSequence
         frames.absent_count += !visible;
         frames.false_alarm_count += !visible && reported;
     }
-    frames.long_term = MakeLongTermFrames(sequence, convention, profile.score_first_frame);
+    if (profile.long_term == LongTermMethod::kVotToolkit) {
+        frames.vot_toolkit = MakeVotToolkitSequence(sequence);
+    } else {
+        frames.long_term = MakeLongTermFrames(sequence, convention, profile.score_first_frame);
+    }
     return frames;
 }
 
@@ -142,19 +148,25 @@ void AverageOverSequences(const MetricProfile& profile,
     }
 }
 
-Scores ScoreGroup(const MetricProfile& profile, const std::vector<const SequenceFrames*>& group) {
+// `vot_thresholds`: the VOT toolkit's thresholds over all sequences (kVotToolkit only).
+Scores ScoreGroup(const MetricProfile& profile, const std::vector<const SequenceFrames*>& group,
+                  const std::vector<double>& vot_thresholds) {
     SequenceFrames pooled;
     std::vector<std::vector<LongTermFrame>> long_term;
+    std::vector<const VotToolkitSequence*> vot_toolkit;
     for (const SequenceFrames* frames : group) {
         pooled.Append(*frames);
         long_term.push_back(frames->long_term);
+        vot_toolkit.push_back(&frames->vot_toolkit);
     }
     Scores scores = ScoreFrames(profile, pooled);
     if (profile.averaging == Averaging::kPerSequence) AverageOverSequences(profile, group, scores);
     scores.sequence_count = static_cast<int>(group.size());
 
-    const LongTermScores lt =
-        ComputeLongTermScores(ComputeLongTermCurve(long_term, profile.averaging));
+    scores.lt_curve = profile.long_term == LongTermMethod::kVotToolkit
+                          ? ComputeVotToolkitCurve(vot_toolkit, vot_thresholds)
+                          : ComputeLongTermCurve(long_term, profile.averaging);
+    const LongTermScores lt = ComputeLongTermScores(scores.lt_curve);
     scores.lt_precision = lt.precision;
     scores.lt_recall = lt.recall;
     scores.lt_f = lt.f;
@@ -173,6 +185,14 @@ TrackerEvaluation EvaluateTracker(const MetricProfile& profile,
         frames.push_back(CollectFrames(profile, sequence));
     }
 
+    std::vector<double> vot_thresholds;
+    if (profile.long_term == LongTermMethod::kVotToolkit) {
+        std::vector<VotToolkitSequence> all_toolkit;
+        for (const SequenceFrames& f : frames) all_toolkit.push_back(f.vot_toolkit);
+        vot_thresholds =
+            DetermineVotToolkitThresholds(all_toolkit, profile.long_term_threshold_resolution);
+    }
+
     TrackerEvaluation evaluation;
     std::vector<const SequenceFrames*> all;
     std::map<std::string, std::vector<const SequenceFrames*>> by_category;
@@ -183,11 +203,12 @@ TrackerEvaluation EvaluateTracker(const MetricProfile& profile,
         for (const std::string& category : categories) {
             by_category[category].push_back(&frames[i]);
         }
-        evaluation.per_sequence[sequences[i].name] = ScoreGroup(profile, {&frames[i]});
+        evaluation.per_sequence[sequences[i].name] =
+            ScoreGroup(profile, {&frames[i]}, vot_thresholds);
     }
-    evaluation.overall = ScoreGroup(profile, all);
+    evaluation.overall = ScoreGroup(profile, all, vot_thresholds);
     for (const auto& [category, group] : by_category) {
-        evaluation.per_category[category] = ScoreGroup(profile, group);
+        evaluation.per_category[category] = ScoreGroup(profile, group, vot_thresholds);
     }
     return evaluation;
 }

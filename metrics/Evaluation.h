@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "metrics/LongTermScores.h"
 #include "metrics/MetricProfile.h"
 #include "metrics/TrackedSequence.h"
 
@@ -30,6 +31,7 @@ struct Scores {
     double lt_recall = 0;
     double lt_f = 0;
     double lt_threshold = 0;
+    LongTermCurve lt_curve;  // the curve those are the best point of (precision-recall, F plots)
 };
 
 struct TrackerEvaluation {
@@ -47,7 +49,11 @@ struct TrackerEvaluation {
 //  - kPerSequence averages each score over the sequences that have frames for it; frame_count
 //    and the type I/II rates are always pooled over the group's frames.
 //  - long-term scores: LongTermScores.h, with the profile's averaging; an empty confidence
-//    vector means confidence 1 where the tracker reports a box and 0 where it does not.
+//    vector means confidence 1 where the tracker reports a box and 0 where it does not. Under
+//    LongTermMethod::kVotToolkit: VotToolkitLongTerm.h, with the thresholds determined once
+//    from all sequences' confidences and used for every group (as the toolkit does), frame 0
+//    always its initialisation frame; this throws std::invalid_argument for a sequence without
+//    an image size.
 // Scores every sequence, every category and all of them together. Throws std::invalid_argument
 // (naming the sequence) if a sequence's vectors differ in length, if two sequences share a name,
 // or if a reported box has a non-finite confidence. A sequence listing a category twice

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 
 #include "metrics/Overlap.h"
@@ -110,10 +111,14 @@ LongTermCurve ComputeLongTermCurve(const std::vector<std::vector<LongTermFrame>>
 }
 
 LongTermScores ComputeLongTermScores(const LongTermCurve& curve) {
-    if (curve.f.empty()) return {};
-    const size_t best = std::max_element(curve.f.begin(), curve.f.end()) - curve.f.begin();
-    return LongTermScores{curve.precision[best], curve.recall[best], curve.f[best],
-                          curve.thresholds[best]};
+    // The first largest F; NaN never wins (as Python's max() over a list whose first value is a
+    // number, which is how the VOT toolkit picks it).
+    std::optional<size_t> best;
+    for (size_t i = 0; i < curve.f.size(); ++i)
+        if (!std::isnan(curve.f[i]) && (!best || curve.f[i] > curve.f[*best])) best = i;
+    if (!best) return {};
+    return LongTermScores{curve.precision[*best], curve.recall[*best], curve.f[*best],
+                          curve.thresholds[*best]};
 }
 
 }  // namespace rgbdbench::metrics

@@ -39,8 +39,8 @@ struct LongTermCurve {
 LongTermCurve ComputeLongTermCurve(const std::vector<std::vector<LongTermFrame>>& sequences,
                                    Averaging averaging);
 
-// The point of the curve with the largest F (the highest tau among equal F). All zeros for an
-// empty curve (no frame reported the target).
+// The point of the curve with the largest F (the highest tau among equal F; NaN values of F are
+// passed over). All zeros for an empty curve (no frame reported the target).
 struct LongTermScores {
     double precision = 0;
     double recall = 0;

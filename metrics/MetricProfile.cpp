@@ -77,10 +77,27 @@ MetricProfile VotLtProfile() {
     return p;
 }
 
+// vot_lt with the long-term scores computed exactly as the VOT toolkit's `vot analysis` does
+// (docs/metrics.md lists the differences); the other scores are vot_lt's.
+MetricProfile VotLtToolkitProfile() {
+    MetricProfile p = VotLtProfile();
+    p.name = "vot_lt_toolkit";
+    p.description =
+        "VOT toolkit long-term analysis: precision/recall/F at the best of at most 100 "
+        "confidence thresholds, every frame with confidence >= tau selected, overlaps of "
+        "rounded boxes bounded by the image, frame 1 the initialisation";
+    p.long_term = LongTermMethod::kVotToolkit;
+    return p;
+}
+
 }  // namespace
 
 std::vector<std::string> MetricProfileNames() {
-    return {"ptb", "stc", "stc_per_sequence", "otb", "vot_lt"};
+    return {"ptb", "stc", "stc_per_sequence", "otb", "vot_lt", "vot_lt_toolkit"};
+}
+
+bool ReportsLongTermScores(const MetricProfile& profile) {
+    return profile.name == "vot_lt" || profile.name == "vot_lt_toolkit";
 }
 
 MetricProfile GetMetricProfile(const std::string& name) {
@@ -89,6 +106,7 @@ MetricProfile GetMetricProfile(const std::string& name) {
     if (name == "stc_per_sequence") return StcPerSequenceProfile();
     if (name == "otb") return OtbProfile();
     if (name == "vot_lt") return VotLtProfile();
+    if (name == "vot_lt_toolkit") return VotLtToolkitProfile();
     std::string valid;
     for (const std::string& known : MetricProfileNames()) {
         valid += (valid.empty() ? "" : ", ") + known;

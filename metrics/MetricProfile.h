@@ -14,6 +14,12 @@ enum class Averaging {
     kPerSequence,   // one curve per sequence, then the mean of the curves (OTB, VOT-LT)
 };
 
+// How long-term precision, recall and F are computed.
+enum class LongTermMethod {
+    kRgbdbench,   // LongTermScores.h: every distinct confidence a threshold, reported frames only
+    kVotToolkit,  // VotToolkitLongTerm.h: the VOT toolkit's analysis, bit for bit in its rules
+};
+
 struct MetricProfile {
     std::string name;
     std::string description;  // one line, printed under every table
@@ -35,11 +41,18 @@ struct MetricProfile {
     bool both_absent_counts_as_one = true;
     // Whether frame 0 (the initialisation frame) is scored.
     bool score_first_frame = true;
+    // Long-term scores: our definition, or the VOT toolkit's with its threshold resolution
+    // (the toolkit's default: 100, i.e. at most 98 confidences plus +-inf).
+    LongTermMethod long_term = LongTermMethod::kRgbdbench;
+    int long_term_threshold_resolution = 100;
 };
 
-// The profiles: "ptb", "stc", "stc_per_sequence", "otb", "vot_lt".
+// The profiles: "ptb", "stc", "stc_per_sequence", "otb", "vot_lt", "vot_lt_toolkit".
 // Throws std::invalid_argument naming the valid profiles for an unknown name.
 MetricProfile GetMetricProfile(const std::string& name);
+// Whether reports show the long-term scores (LT Pr / Re / F, precision-recall and F plots):
+// vot_lt and vot_lt_toolkit.
+bool ReportsLongTermScores(const MetricProfile& profile);
 std::vector<std::string> MetricProfileNames();
 
 }  // namespace rgbdbench::metrics

@@ -17,6 +17,8 @@ struct TrackedSequence {
     std::vector<double> confidence;
     // Categories (PTB: human, animal, ...) or attributes (STC: IV, DV, ...) of the sequence.
     std::vector<std::string> categories;
+    // The images' size: the VOT toolkit's overlap is bounded by the image (vot_lt_toolkit).
+    ImageSize image_size;
 };
 
 }  // namespace rgbdbench::metrics

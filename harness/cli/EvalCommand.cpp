@@ -18,6 +18,7 @@ struct EvalOptions {
     std::string result_format;
     std::string gt_format = "xywh";
     std::string gt_note;
+    std::string vot_experiment;
     std::vector<std::string> published;
     bool json = false;
 };
@@ -34,8 +35,8 @@ Action AddEvalCommand(CLI::App& app) {
                    "Ground truth: a folder of GT_<seq>.txt / <seq>.txt files (x,y,w,h) or a "
                    "dataset folder");
     app.add_option("--profile", o->profiles,
-                   "Metric profile(s): ptb, stc, stc_per_sequence, otb, vot_lt (default: the run's "
-                   "own profiles; required with --gt)");
+                   "Metric profile(s): ptb, stc, stc_per_sequence, otb, vot_lt, vot_lt_toolkit "
+                   "(default: the run's own profiles; required with --gt)");
     app.add_option("--result-format", o->result_format,
                    "Box format of tracker files with --gt: xywh or x1y1x2y2 (default: x1y1x2y2 "
                    "for the ptb profile, else xywh)")
@@ -47,6 +48,9 @@ Action AddEvalCommand(CLI::App& app) {
     app.add_option("--gt-note", o->gt_note,
                    "Say under every table what the --gt boxes are when they are not annotations "
                    "(e.g. \"DAL's published boxes\")");
+    app.add_option("--vot-experiment", o->vot_experiment,
+                   "VOT result folders with --gt: the experiment folder to read when a tracker "
+                   "has several (e.g. longterm, rgbd-unsupervised, baseline)");
     app.add_option("--published", o->published,
                    "Published numbers to show beside ours, FILE#TABLE (e.g. "
                    "configs/published/otr_cvpr2019.json#stc_table2); repeatable");
@@ -65,6 +69,7 @@ Action AddEvalCommand(CLI::App& app) {
             options.ground_truth_format =
                 o->gt_format == "xywh" ? harness::BoxFormat::kXYWH : harness::BoxFormat::kX1Y1X2Y2;
             options.ground_truth_note = o->gt_note;
+            options.vot_experiment = o->vot_experiment;
             if (!o->result_format.empty())
                 options.result_format = o->result_format == "xywh" ? harness::BoxFormat::kXYWH
                                                                    : harness::BoxFormat::kX1Y1X2Y2;

@@ -59,7 +59,7 @@ DatasetConfig ReadDataset(JsonObjectReader reader, const fs::path& base, const s
     config.hint = reader.Optional<std::string>("hint", "");
     o.layout = ReadChoice(reader, "layout", DatasetLayout::kAuto,
                           {{"auto", DatasetLayout::kAuto}, {"ptb", DatasetLayout::kPtb},
-                           {"stc", DatasetLayout::kStc}});
+                           {"stc", DatasetLayout::kStc}, {"vot", DatasetLayout::kVot}});
     o.depth = ReadChoice(reader, "depth", DepthSource::kAuto,
                          {{"auto", DepthSource::kAuto}, {"raw", DepthSource::kRaw},
                           {"corrected", DepthSource::kCorrected}});

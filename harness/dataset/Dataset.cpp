@@ -8,8 +8,10 @@
 
 #include "harness/common/Error.h"
 #include "harness/common/JsonFile.h"
+#include "harness/dataset/ImageHeader.h"
 #include "harness/dataset/PtbDataset.h"
 #include "harness/dataset/StcDataset.h"
+#include "harness/dataset/VotDataset.h"
 
 namespace rgbdbench::harness {
 
@@ -20,6 +22,7 @@ const char* DatasetLayoutName(DatasetLayout layout) {
         case DatasetLayout::kAuto: return "auto";
         case DatasetLayout::kPtb: return "ptb";
         case DatasetLayout::kStc: return "stc";
+        case DatasetLayout::kVot: return "vot";
     }
     return "?";
 }
@@ -29,12 +32,16 @@ namespace {
 DatasetLayout LayoutOf(const fs::path& folder) {
     if (IsPtbSequence(folder)) return DatasetLayout::kPtb;
     if (IsStcSequence(folder)) return DatasetLayout::kStc;
+    if (IsVotSequence(folder)) return DatasetLayout::kVot;
     return DatasetLayout::kAuto;
 }
 
 Sequence LoadSequence(const fs::path& folder, DatasetLayout layout, const DatasetOptions& options) {
-    return layout == DatasetLayout::kPtb ? LoadPtbSequence(folder, options)
-                                         : LoadStcSequence(folder, options);
+    Sequence sequence = layout == DatasetLayout::kPtb   ? LoadPtbSequence(folder, options)
+                        : layout == DatasetLayout::kStc ? LoadStcSequence(folder, options)
+                                                        : LoadVotSequence(folder, options);
+    if (!sequence.image_size.Known()) sequence.image_size = ReadImageSize(sequence.frames.front().rgb);
+    return sequence;
 }
 
 std::map<std::string, std::vector<std::string>> ReadCategories(const fs::path& file) {
@@ -66,6 +73,16 @@ std::vector<Sequence> LoadDataset(const DatasetOptions& options) {
     const DatasetLayout own = LayoutOf(root);
     if (own != DatasetLayout::kAuto) {
         folders.emplace_back(root, own);
+    } else if (const auto listed = ReadVotSequenceList(root)) {
+        // A VOT dataset: list.txt names its sequences, other folders are not part of it.
+        for (const std::string& name : *listed) {
+            if (!IsVotSequence(root / name))
+                throw Error((root / "list.txt").string() + ": '" + name +
+                            "' is not a VOT sequence folder (no `sequence` file, no color/ with "
+                            "groundtruth.txt)");
+            folders.emplace_back(root / name, DatasetLayout::kVot);
+        }
+        std::sort(folders.begin(), folders.end());
     } else {
         for (const auto& entry : fs::directory_iterator(root)) {
             if (!entry.is_directory()) continue;
@@ -76,8 +93,9 @@ std::vector<Sequence> LoadDataset(const DatasetOptions& options) {
     }
     if (folders.empty())
         throw Error(root.string() +
-                    ": no sequences found (expected PTB folders with frames.json or STC folders "
-                    "with RGB/ and Depth/, or one such folder)");
+                    ": no sequences found (expected PTB folders with frames.json, STC folders "
+                    "with RGB/ and Depth/, VOT folders with a `sequence` file or color/ and "
+                    "groundtruth.txt, or one such folder)");
     if (options.layout != DatasetLayout::kAuto) {
         for (const auto& [folder, layout] : folders)
             if (layout != options.layout)

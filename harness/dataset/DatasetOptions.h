@@ -11,7 +11,7 @@
 
 namespace rgbdbench::harness {
 
-enum class DatasetLayout { kAuto, kPtb, kStc };
+enum class DatasetLayout { kAuto, kPtb, kStc, kVot };
 enum class DepthSource {
     kAuto,       // PTB: corrected_depth/ when present, else depth/ (raw bit-rotated)
     kRaw,        // PTB depth/ (bit-rotated)
@@ -31,7 +31,7 @@ struct DatasetOptions {
     std::string ground_truth_note;  // e.g. "reference: DAL's published boxes, not annotations"
     // JSON sidecar {"<seq>": ["rigid", "small", ...]}; default <path>/categories.json if present.
     std::filesystem::path categories_file;
-    // Camera intrinsics when the dataset has none (STC); PTB reads K from frames.json.
+    // Camera intrinsics when the dataset has none (STC, VOT); PTB reads K from frames.json.
     std::optional<Intrinsics> intrinsics;
 };
 

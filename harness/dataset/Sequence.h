@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,7 @@ struct FramePaths {
 // frames.size() entries.
 struct Sequence {
     std::string name;
-    std::string dataset;  // "ptb" or "stc" (the layout it was read from)
+    std::string dataset;  // "ptb", "stc" or "vot" (the layout it was read from)
     std::filesystem::path root;
     std::vector<FramePaths> frames;
     DepthEncoding depth_encoding = DepthEncoding::kMillimetres;
@@ -41,6 +42,10 @@ struct Sequence {
     // tracker's output); every table then says so.
     std::string ground_truth_note;
     std::vector<std::string> categories;
+    // Per-frame attributes (VOT *.tag / *.label files: name -> one flag per frame); a sequence
+    // is in the category of every tag set on at least one of its frames.
+    std::map<std::string, std::vector<bool>> frame_tags;
+    metrics::ImageSize image_size;  // of the colour frames (the VOT toolkit bounds overlaps by it)
 
     int FrameCount() const { return static_cast<int>(frames.size()); }
     bool HasGroundTruth() const { return !ground_truth.empty(); }

@@ -8,6 +8,7 @@
 #include "harness/common/Error.h"
 #include "harness/common/JsonFile.h"
 #include "harness/dataset/Dataset.h"
+#include "harness/eval/VotResults.h"
 #include "harness/results/ResultStore.h"
 #include "metrics/Evaluation.h"
 
@@ -141,9 +142,8 @@ ExperimentEvaluation EvaluateRunFolder(const fs::path& run_folder,
             update_time += job->UpdateTimeSeconds();
             init_time += job->InitTimeSeconds();
             update_frames += job->FrameCount() - 1;
-            tracked[v].push_back(
-                {SequenceLabel(*s, manifest), s->ground_truth, job->boxes, job->confidence,
-                 s->categories});
+            tracked[v].push_back({SequenceLabel(*s, manifest), s->ground_truth, job->boxes,
+                                  job->confidence, s->categories, s->image_size});
         }
         variant.fps = update_time > 0 ? update_frames / update_time : 0;
         variant.init_time_s = variant.jobs_done > 0 ? init_time / variant.jobs_done : 0;
@@ -159,6 +159,7 @@ struct GroundTruthSequence {
     std::string name;
     std::vector<metrics::MaybeBox> boxes;
     std::vector<std::string> categories;
+    metrics::ImageSize image_size;  // unknown for a folder of box files
 };
 
 // A folder of GT_<seq>.txt / <seq>.txt files, or any dataset folder LoadDataset reads.
@@ -168,14 +169,15 @@ std::vector<GroundTruthSequence> ReadGroundTruth(const fs::path& folder, BoxForm
     std::vector<fs::path> files;
     for (const auto& entry : fs::directory_iterator(folder))
         if (entry.is_regular_file() && entry.path().extension() == ".txt") files.push_back(entry.path());
-    if (!files.empty()) {
+    // A VOT dataset's root holds list.txt: it is a dataset folder, not a folder of box files.
+    if (!files.empty() && !fs::is_regular_file(folder / "list.txt")) {
         std::sort(files.begin(), files.end());
         for (const auto& file : files) {
             std::string name = file.stem().string();
             if (name.rfind("GT_", 0) == 0) name = name.substr(3);
             BoxFileOptions options;
             options.format = format;
-            sequences.push_back({name, ReadBoxFile(file, options), {}});
+            sequences.push_back({name, ReadBoxFile(file, options), {}, {}});
         }
         return sequences;
     }
@@ -183,15 +185,21 @@ std::vector<GroundTruthSequence> ReadGroundTruth(const fs::path& folder, BoxForm
     options.path = folder;
     for (const Sequence& s : LoadDataset(options)) {
         if (!s.HasGroundTruth()) throw Error(s.root.string() + ": sequence has no ground truth");
-        sequences.push_back({s.name, s.ground_truth, s.categories});
+        sequences.push_back({s.name, s.ground_truth, s.categories, s.image_size});
     }
     return sequences;
 }
 
+// One tracker's result on one sequence. `truth` is the sequence's ground truth (a VOT
+// trajectory's initialisation frame takes its first box); `repetitions` is set to the number
+// of VOT repetitions found (1 for other formats).
 std::vector<metrics::MaybeBox> ReadTrackerFile(const fs::path& tracker_folder,
                                                const std::string& tracker,
-                                               const std::string& sequence, BoxFormat format,
-                                               std::vector<double>* confidence) {
+                                               const GroundTruthSequence& truth, BoxFormat format,
+                                               const std::string& vot_experiment,
+                                               std::vector<double>* confidence, int* repetitions) {
+    const std::string& sequence = truth.name;
+    *repetitions = 1;
     const fs::path ours = tracker_folder / (sequence + ".json");
     if (fs::is_regular_file(ours)) {
         JobResult job = JobResultFromJson(ReadJsonFile(ours, "job result"), ours.string());
@@ -199,13 +207,23 @@ std::vector<metrics::MaybeBox> ReadTrackerFile(const fs::path& tracker_folder,
         *confidence = job.confidence;
         return job.boxes;
     }
+    if (const auto vot = FindVotTrajectory(tracker_folder, sequence, vot_experiment)) {
+        if (truth.boxes.empty() || !truth.boxes.front())
+            throw Error(vot->string() + ": a VOT trajectory starts at the initialisation, but the "
+                                        "ground truth of '" + sequence + "' has no first box");
+        VotTrajectory trajectory = ReadVotTrajectory(*vot, *truth.boxes.front());
+        *confidence = std::move(trajectory.confidence);
+        *repetitions = trajectory.repetitions;
+        return std::move(trajectory.boxes);
+    }
     BoxFileOptions options;
     options.format = format;
     for (const fs::path& candidate : {tracker_folder / (tracker + "_" + sequence + ".txt"),
                                       tracker_folder / (sequence + ".txt")})
         if (fs::is_regular_file(candidate)) return ReadBoxFile(candidate, options);
     throw Error(tracker_folder.string() + ": no result for sequence '" + sequence + "' (looked for " +
-                tracker + "_" + sequence + ".txt, " + sequence + ".txt, " + sequence + ".json)");
+                tracker + "_" + sequence + ".txt, " + sequence + ".txt, " + sequence + ".json, " +
+                "and VOT's [<experiment>/]" + sequence + "/" + sequence + "_001.{txt,bin})");
 }
 
 }  // namespace
@@ -238,6 +256,7 @@ ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
     evaluation.ground_truth_note = options.ground_truth_note;
 
     std::set<std::string> truncated;  // tracker/sequence whose file had rows past the last frame
+    std::set<std::string> repeated;   // tracker/sequence with VOT repetitions beyond the first
     // Formats may differ per profile (ptb defaults to x1,y1,x2,y2), so read per profile.
     for (const auto& profile : profiles) {
         const BoxFormat format = options.result_format
@@ -251,7 +270,12 @@ ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
             std::vector<metrics::TrackedSequence> sequences;
             for (const auto& s : ground_truth) {
                 std::vector<double> confidence;
-                auto boxes = ReadTrackerFile(folder, variant.variant, s.name, format, &confidence);
+                int repetitions = 1;
+                auto boxes = ReadTrackerFile(folder, variant.variant, s, format,
+                                             options.vot_experiment, &confidence, &repetitions);
+                if (repetitions > 1)
+                    repeated.insert(folder.filename().string() + "/" + s.name + " (" +
+                                    std::to_string(repetitions) + ")");
                 // Rows past the last frame are dropped (three files of the STC release carry
                 // such rows after a correct first row); a result shorter than the ground truth
                 // would leave frames unscored and is an error.
@@ -265,7 +289,7 @@ ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
                                 std::to_string(boxes.size()) + " frames, ground truth " +
                                 std::to_string(s.boxes.size()));
                 sequences.push_back({s.name, s.boxes, std::move(boxes), std::move(confidence),
-                                     s.categories});
+                                     s.categories, s.image_size});
                 ++variant.jobs_done;
             }
             variants.push_back(std::move(variant));
@@ -277,6 +301,12 @@ ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
         std::string list;
         for (const auto& t : truncated) list += (list.empty() ? "" : ", ") + t;
         evaluation.notes.push_back("result rows past the last ground-truth frame were ignored in: " + list);
+    }
+    if (!repeated.empty()) {
+        std::string list;
+        for (const auto& r : repeated) list += (list.empty() ? "" : ", ") + r;
+        evaluation.notes.push_back("only the first VOT repetition (_001) is scored; repetitions "
+                                   "found: " + list);
     }
     return evaluation;
 }

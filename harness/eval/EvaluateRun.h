@@ -27,10 +27,14 @@ struct ResultFolderOptions {
     // Format of the tracker files; default: x1,y1,x2,y2 for the ptb profile (PTB submissions),
     // x,y,w,h otherwise.
     std::optional<BoxFormat> result_format;
+    // VOT result folders (<tracker>/<experiment>/<seq>/<seq>_001.txt): the experiment to read
+    // when a tracker has several; empty = the only one.
+    std::string vot_experiment;
 };
 
 // Tracker files are found as <tracker>/<tracker>_<seq>.txt (STC release), <tracker>/<seq>.txt
-// (PTB submissions, DAL/DiMP results) or <tracker>/<seq>.json (our job result format). A tracker
+// (PTB submissions, DAL/DiMP results), <tracker>/<seq>.json (our job result format) or the VOT
+// toolkit's <tracker>/[<experiment>/]<seq>/<seq>_001.{txt,bin} (VotResults.h). A tracker
 // folder lacking a sequence, or a file whose length differs from the ground truth, is an Error
 // naming the file.
 ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options);

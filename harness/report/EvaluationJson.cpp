@@ -1,5 +1,6 @@
 #include "harness/report/EvaluationJson.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "harness/report/ReportedScore.h"
@@ -14,12 +15,24 @@ nlohmann::json OrNull(const std::optional<double>& value) {
     return value ? nlohmann::json(*value) : nlohmann::json();
 }
 
-nlohmann::json ScoresToJson(const VariantEvaluation& variant, const metrics::Scores& scores) {
+// `long_term`: the profile reports long-term scores (vot_lt, vot_lt_toolkit); their threshold
+// may be +-inf (the toolkit's end points), written as null like any non-finite number.
+nlohmann::json ScoresToJson(const VariantEvaluation& variant, const metrics::Scores& scores,
+                            bool long_term) {
     auto reported = [&](double value) { return OrNull(ReportedScore(variant, scores, value)); };
-    return {{"auc", reported(scores.auc)},
-            {"precision20", reported(scores.precision)},
-            {"success50", reported(scores.success_rate)},
-            {"average_overlap", reported(scores.average_overlap)}};
+    nlohmann::json json = {{"auc", reported(scores.auc)},
+                           {"precision20", reported(scores.precision)},
+                           {"success50", reported(scores.success_rate)},
+                           {"average_overlap", reported(scores.average_overlap)}};
+    if (long_term) {
+        json["lt_precision"] = reported(scores.lt_precision);
+        json["lt_recall"] = reported(scores.lt_recall);
+        json["lt_f"] = reported(scores.lt_f);
+        json["lt_threshold"] = std::isfinite(scores.lt_threshold)
+                                   ? reported(scores.lt_threshold)
+                                   : nlohmann::json();
+    }
+    return json;
 }
 
 }  // namespace
@@ -33,11 +46,12 @@ nlohmann::json ProfileToJson(const ProfileEvaluation& profile) {
             throw std::invalid_argument("profile '" + profile.profile.name +
                                         "': two variants are named '" + key + "'");
         }
-        nlohmann::json tracker = ScoresToJson(variant, variant.evaluation.overall);
+        const bool long_term = metrics::ReportsLongTermScores(profile.profile);
+        nlohmann::json tracker = ScoresToJson(variant, variant.evaluation.overall, long_term);
         tracker["fps"] = OrNull(ReportedFps(variant));
         nlohmann::json per_category = nlohmann::json::object();
         for (const auto& [category, scores] : variant.evaluation.per_category) {
-            per_category[category] = ScoresToJson(variant, scores);
+            per_category[category] = ScoresToJson(variant, scores, long_term);
         }
         tracker["per_category"] = std::move(per_category);
         tracker["failed_jobs"] = variant.jobs_failed;

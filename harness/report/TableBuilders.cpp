@@ -152,7 +152,7 @@ Table BuildOverallTable(const ExperimentEvaluation& experiment, const ProfileEva
         specs.push_back({ScoreColumn("Type II err.", Better::kLower),
                          [](const Scores& s) { return s.type2_error_rate; }});
     }
-    if (IsProfile(p, "vot_lt")) {
+    if (metrics::ReportsLongTermScores(p)) {
         specs.push_back({ScoreColumn("LT Pr"), [](const Scores& s) { return s.lt_precision; }});
         specs.push_back({ScoreColumn("LT Re"), [](const Scores& s) { return s.lt_recall; }});
         specs.push_back({ScoreColumn("LT F"), [](const Scores& s) { return s.lt_f; }});

@@ -21,13 +21,16 @@ json ToJson(const RunManifest& m) {
                             {"plugin_version", v.plugin_version}, {"tracker_type", v.tracker_type},
                             {"parameters", v.parameters}});
     json sequences = json::array();
-    for (const auto& s : m.sequences)
+    for (const auto& s : m.sequences) {
         sequences.push_back({{"dataset", s.dataset}, {"name", s.name},
                              {"fingerprint", s.fingerprint}, {"frames", s.frames},
                              {"ground_truth", BoxesToJson(s.ground_truth)},
                              {"ground_truth_file", s.ground_truth_file},
                              {"ground_truth_note", s.ground_truth_note},
                              {"categories", s.categories}});
+        if (s.image_size.Known())
+            sequences.back()["image_size"] = {s.image_size.width, s.image_size.height};
+    }
     return {{"format", "rgbdbench-run"}, {"format_version", 1},
             {"experiment", m.experiment}, {"description", m.description},
             {"config_file", m.config_file}, {"profiles", m.profiles},
@@ -65,6 +68,14 @@ RunManifest RunManifestFromJson(const json& d, const std::string& where) {
             seq.ground_truth_file = s.at("ground_truth_file").get<std::string>();
             seq.ground_truth_note = s.at("ground_truth_note").get<std::string>();
             seq.categories = s.at("categories").get<std::vector<std::string>>();
+            if (s.contains("image_size")) {  // [width, height]; older manifests have none
+                const std::string at = where + ": sequences[" + std::to_string(i) + "].image_size";
+                const json& size = s.at("image_size");
+                if (!size.is_array() || size.size() != 2)
+                    throw Error(at + ": expected [width, height]");
+                seq.image_size = {IntegerFromJson(size[0], at + "[0]", 1, 1 << 20),
+                                  IntegerFromJson(size[1], at + "[1]", 1, 1 << 20)};
+            }
             m.sequences.push_back(std::move(seq));
         }
         return m;

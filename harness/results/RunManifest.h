@@ -21,6 +21,7 @@ struct ManifestSequence {
     std::vector<metrics::MaybeBox> ground_truth;  // empty when the sequence has none
     std::string ground_truth_file, ground_truth_note;
     std::vector<std::string> categories;
+    metrics::ImageSize image_size;  // 0 x 0 in manifests written before it was recorded
 };
 
 struct RunManifest {

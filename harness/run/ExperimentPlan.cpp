@@ -75,7 +75,7 @@ RunManifest MakeManifest(const ExperimentConfig& config, const std::vector<Varia
             manifest.sequences.push_back({dataset.name, s.name, SequenceFingerprint(s),
                                           s.FrameCount(), s.ground_truth,
                                           s.ground_truth_file.string(), s.ground_truth_note,
-                                          s.categories});
+                                          s.categories, s.image_size});
     return manifest;
 }
 

@@ -63,12 +63,20 @@ TEST(RunManifestJson, RoundTripAndCheckedIntegers) {
     RunManifest manifest;
     manifest.experiment = "e";
     manifest.profiles = {"ptb"};
-    manifest.sequences.push_back({"data", "alpha", "ff", 2, {metrics::Box{1, 2, 3, 4}, std::nullopt}, "", "", {"rigid"}});
+    manifest.sequences.push_back({"data", "alpha", "ff", 2, {metrics::Box{1, 2, 3, 4}, std::nullopt}, "", "", {"rigid"}, {640, 480}});
     json doc = ToJson(manifest);
     const RunManifest back = RunManifestFromJson(doc, "manifest.json");
     ASSERT_EQ(back.sequences.size(), 1u);
     EXPECT_EQ(back.sequences[0].frames, 2);
     EXPECT_FALSE(back.sequences[0].ground_truth[1].has_value());
+    EXPECT_EQ(back.sequences[0].image_size.width, 640);
+    EXPECT_EQ(back.sequences[0].image_size.height, 480);
+    json older = doc;  // written before the image size was recorded
+    older["sequences"][0].erase("image_size");
+    EXPECT_FALSE(RunManifestFromJson(older, "manifest.json").sequences[0].image_size.Known());
+    doc["sequences"][0]["image_size"] = json::array({640});
+    EXPECT_THROW(RunManifestFromJson(doc, "manifest.json"), Error);
+    doc["sequences"][0]["image_size"] = json::array({640, 480});
     doc["sequences"][0]["frames"] = 2.5;
     EXPECT_THROW(RunManifestFromJson(doc, "manifest.json"), Error);
     doc["sequences"][0]["frames"] = 1e12;

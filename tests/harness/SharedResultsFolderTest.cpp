@@ -144,7 +144,7 @@ RunManifest Manifest(const std::string& experiment, int variants) {
         const std::string name = "T" + std::to_string(v);
         m.variants.push_back({name, name, "example", "1", "template_matcher", nlohmann::json::object()});
     }
-    m.sequences.push_back({"data", "alpha", "f1", 2, {metrics::Box{1, 2, 3, 4}, std::nullopt}, "gt.txt", "", {"rigid"}});
+    m.sequences.push_back({"data", "alpha", "f1", 2, {metrics::Box{1, 2, 3, 4}, std::nullopt}, "gt.txt", "", {"rigid"}, {}});
     return m;
 }
 

@@ -131,6 +131,52 @@ fs::path WriteStcSequence(const fs::path& parent, const SyntheticSequenceSpec& s
     return folder;
 }
 
+fs::path WriteVotSequence(const fs::path& parent, const SyntheticSequenceSpec& spec, VotShape shape) {
+    const fs::path folder = parent / spec.name;
+    fs::create_directories(folder / "color");
+    fs::create_directories(folder / "depth");
+    std::string gt, hidden_tag, never_tag;
+    const int hidden = spec.frames - 2;
+    for (int i = 0; i < spec.frames; ++i) {
+        cv::Mat bgr, depth;
+        RenderFrame(spec, i, bgr, depth);
+        char name[32];
+        std::snprintf(name, sizeof name, "%08d", i + 1);
+        cv::imwrite((folder / "color" / (std::string(name) + ".jpg")).string(), bgr,
+                    {cv::IMWRITE_JPEG_QUALITY, 95});
+        cv::imwrite((folder / "depth" / (std::string(name) + ".png")).string(), depth);
+        double b[4];
+        SquareBox(spec, i, b);
+        std::ostringstream row;
+        if (i == hidden) {
+            row << "nan,nan,nan,nan\n";
+        } else if (shape == VotShape::kCdtb && i == 2) {
+            row << b[0] << "," << b[1] << "," << b[0] + b[2] << "," << b[1] << "," << b[0] + b[2]
+                << "," << b[1] + b[3] << "," << b[0] << "," << b[1] + b[3] << "\n";
+        } else if (shape == VotShape::kDepthTrack && i == 3) {
+            // A mask over the square's pixels: offset (x, y), size w x h, one run of ones.
+            const int w = static_cast<int>(b[2]), h = static_cast<int>(b[3]);
+            row << "m" << b[0] << "," << b[1] << "," << w << "," << h << ",0," << w * h << "\n";
+        } else {
+            row << b[0] << "," << b[1] << "," << b[2] << "," << b[3] << "\n";
+        }
+        gt += row.str();
+        hidden_tag += i == hidden ? "1\n" : "0\n";
+        never_tag += "0\n";
+    }
+    WriteText(folder / "groundtruth.txt", gt);
+    if (shape == VotShape::kCdtb) {
+        WriteText(folder / "sequence",
+                  "channels.color=color/%08d.jpg\nchannels.depth=depth/%08d.png\nfps=30\n"
+                  "format=default\nname=" + spec.name + "\n");
+        WriteText(folder / "full-occlusion.tag", hidden_tag);
+        WriteText(folder / "camera-motion.tag", never_tag);
+    } else {
+        WriteText(folder / "occlusion.label", hidden_tag);
+    }
+    return folder;
+}
+
 fs::path SharedDataDir() {
     if (const char* env = std::getenv("RGBDBENCH_SHARED_DATA")) return env;
     const fs::path path = RGBDBENCH_SHARED_DATA_DIR;

@@ -38,6 +38,19 @@ std::filesystem::path WritePtbSequence(const std::filesystem::path& parent,
 std::filesystem::path WriteStcSequence(const std::filesystem::path& parent,
                                        const SyntheticSequenceSpec& spec);
 
+// The same content in the VOT toolkit's layout, as the VOT-RGBD datasets ship it:
+//  - kCdtb: a `sequence` file (channels.color=color/%08d.jpg, channels.depth=depth/%08d.png),
+//    JPEG colour, groundtruth.txt with frame 2 as a polygon (the square's corners) and the
+//    second-to-last frame "nan,nan,nan,nan", and full-occlusion.tag (set on that frame) and
+//    camera-motion.tag (never set);
+//  - kDepthTrack: DepthTrack's own release: no `sequence` file, color/%08d.jpg and
+//    depth/%08d.png, groundtruth.txt with frame 3 as a VOT2020 mask and the second-to-last
+//    frame "nan,nan,nan,nan", and occlusion.label (set on that frame).
+// list.txt is the caller's (it lists the sequences of a dataset folder).
+enum class VotShape { kCdtb, kDepthTrack };
+std::filesystem::path WriteVotSequence(const std::filesystem::path& parent,
+                                       const SyntheticSequenceSpec& spec, VotShape shape);
+
 // Ground-truth box of frame i (x, y, w, h).
 void SquareBox(const SyntheticSequenceSpec& spec, int frame, double box[4]);
 

@@ -6,6 +6,8 @@ add_executable(test_metrics
   OverlapTest.cpp
   StcGoldenTest.cpp
   ThresholdCurveTest.cpp
+  VotToolkitLongTermTest.cpp
+  VotToolkitOverlapTest.cpp
 )
 target_link_libraries(test_metrics PRIVATE rgbdbench_metrics GTest::gmock GTest::gtest_main)
 target_compile_definitions(test_metrics PRIVATE

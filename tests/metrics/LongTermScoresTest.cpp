@@ -41,9 +41,9 @@ TEST(LongTermScores, HandExampleSingleSequence) {
 // "a": 1 frame, IoU 1, confidence 1. "b": 2 visible frames, one found with IoU 0.5 at
 // confidence 0.5, one reported absent.
 std::vector<TrackedSequence> TwoSequences() {
-    TrackedSequence a{"a", {Box{0, 0, 10, 10}}, {Box{0, 0, 10, 10}}, {1.0}, {}};
+    TrackedSequence a{"a", {Box{0, 0, 10, 10}}, {Box{0, 0, 10, 10}}, {1.0}, {}, {}};
     TrackedSequence b{"b", {Box{0, 0, 10, 10}, Box{0, 0, 10, 10}}, {Box{0, 0, 10, 5}, std::nullopt},
-                      {0.5, 0.0}, {}};
+                      {0.5, 0.0}, {}, {}};
     return {a, b};
 }
 
