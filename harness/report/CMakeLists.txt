@@ -8,6 +8,7 @@ add_library(rgbdbench_report STATIC
   HtmlReporter.cpp
   JsonReporter.cpp
   LatexReporter.cpp
+  LongTermPlots.cpp
   MarkdownReporter.cpp
   MarkupEscape.cpp
   Plot.cpp

@@ -4,21 +4,12 @@
 #include <cctype>
 #include <stdexcept>
 
+#include "harness/report/LongTermPlots.h"
 #include "harness/report/ReportedScore.h"
 #include "harness/report/Table.h"
 
 namespace rgbdbench::harness {
 
-namespace {
-
-struct CurveSource {
-    std::string kind;                       // "success" / "precision"
-    const std::vector<double>* thresholds;  // the profile's x values
-    const std::vector<double>& (*curve)(const metrics::Scores&);
-    double (*score)(const metrics::Scores&);  // the legend number
-};
-
-// Variant name as a legend entry: markers spelled out in ASCII, since PNG text is ASCII.
 std::string LegendName(const VariantEvaluation& variant) {
     std::string name = variant.variant;
     if (variant.published) name += " (paper)";
@@ -34,6 +25,15 @@ std::string FileSafe(const std::string& text) {
     }
     return safe;
 }
+
+namespace {
+
+struct CurveSource {
+    std::string kind;                       // "success" / "precision"
+    const std::vector<double>* thresholds;  // the profile's x values
+    const std::vector<double>& (*curve)(const metrics::Scores&);
+    double (*score)(const metrics::Scores&);  // the legend number
+};
 
 std::optional<Plot> BuildCurvePlot(const ExperimentEvaluation& experiment,
                                    const ProfileEvaluation& profile, const std::string& category,
@@ -132,6 +132,10 @@ std::vector<Plot> BuildProfilePlots(const ExperimentEvaluation& experiment,
         }
         if (auto plot = BuildPrecisionPlot(experiment, profile, group)) {
             plots.push_back(std::move(*plot));
+        }
+        if (metrics::ReportsLongTermScores(profile.profile)) {
+            for (auto& plot : BuildLongTermPlots(experiment, profile, group))
+                plots.push_back(std::move(plot));
         }
     }
     return plots;

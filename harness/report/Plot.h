@@ -39,7 +39,13 @@ std::optional<Plot> BuildPrecisionPlot(const ExperimentEvaluation& experiment,
                                        const ProfileEvaluation& profile,
                                        const std::string& category = "");
 
-// Every plot of a profile: success and precision, overall and per experiment category.
+// Every plot of a profile: success and precision, overall and per experiment category; for the
+// long-term profiles also precision-recall and F-score (LongTermPlots.h).
+// A variant's legend name: "(paper)" and "(incomplete)" spelled out (PNG text is ASCII).
+std::string LegendName(const VariantEvaluation& variant);
+// `text` with everything but letters, digits, '-' and '_' replaced by '_' (plot file ids).
+std::string FileSafe(const std::string& text);
+
 std::vector<Plot> BuildProfilePlots(const ExperimentEvaluation& experiment,
                                     const ProfileEvaluation& profile);
 

@@ -1,5 +1,6 @@
 add_executable(test_report
   EvaluationJsonTest.cpp
+  LongTermPlotsTest.cpp
   PlotRendererTest.cpp
   PlotTest.cpp
   ReportTest.cpp
