@@ -31,6 +31,7 @@ add_library(rgbdbench_harness STATIC
   dataset/StcDataset.cpp
   dataset/VotDataset.cpp
   dataset/VotRegion.cpp
+  dataset/VotWriter.cpp
   config/ExperimentConfig.cpp
   config/JsonReader.cpp
   plugin/Plugin.cpp
@@ -80,6 +81,7 @@ add_executable(rgbdbench
   cli/RunCommand.cpp
   cli/RunJobCommand.cpp
   cli/ShowCommand.cpp
+  cli/ConvertCommand.cpp
   cli/Summary.cpp
   cli/SynthCommand.cpp
 )

@@ -27,6 +27,7 @@ Action AddReportCommand(CLI::App& app);
 Action AddPluginsCommand(CLI::App& app, const PluginOptions& plugins);
 Action AddSynthCommand(CLI::App& app);
 Action AddShowCommand(CLI::App& app);
+Action AddConvertCommand(CLI::App& app);
 
 // --plugin-dir folders, then the default search path.
 std::vector<std::filesystem::path> PluginFolders(const PluginOptions& options);

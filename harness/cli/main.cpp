@@ -51,6 +51,8 @@ int main(int argc, char** argv) {
         [&](CLI::App& c) { return cli::AddSynthCommand(c); });
     add("show", "Write a contact sheet PNG of a sequence: RGB beside depth, ground truth and tracker boxes",
         [&](CLI::App& c) { return cli::AddShowCommand(c); });
+    add("convert", "Write a dataset (PTB, STC, rendered, VOT) in the VOT toolkit's layout",
+        [&](CLI::App& c) { return cli::AddConvertCommand(c); });
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -28,6 +28,7 @@ add_executable(harness_tests
   PublishedResultsTest.cpp
   ShippedConfigsTest.cpp
   VotDatasetTest.cpp
+  VotLayoutTest.cpp
   VotRegionTest.cpp
 )
 target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -60,7 +61,7 @@ target_link_libraries(synth_tests PRIVATE rgbdbench_harness GTest::gtest_main)
 target_compile_definitions(synth_tests PRIVATE
   RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}"
   RGBDBENCH_CLI="$<TARGET_FILE:rgbdbench>")
-add_dependencies(synth_tests rgbdbench)
+add_dependencies(synth_tests rgbdbench rgbdbench_opencv)
 # The smoke suite is rendered once per ctest run (a fixture) and shared by every test process;
 # run on its own, synth_tests renders it into a temporary folder.
 set(synth_fixture_dir ${CMAKE_CURRENT_BINARY_DIR}/synth_fixture)

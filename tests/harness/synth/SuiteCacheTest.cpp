@@ -1,8 +1,9 @@
 // The config's "synthesize" key: render when missing or stale, reuse when current, never replace
-// a folder that is not ours; and the CLI commands synth and show.
+// a folder that is not ours; and the CLI commands synth, show and convert.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -145,6 +146,39 @@ TEST(SynthCli, SynthSkipsACurrentSuiteAndShowWritesASheet) {
     text.clear();
     EXPECT_EQ(RunCli("show " + out.string() + " --out " + sheet.string(), &text), 2) << text;
     EXPECT_NE(text.find("expected one sequence, found"), std::string::npos) << text;
+}
+
+// The rendered suite written in VOT layout by `rgbdbench convert` gives the same scores, under
+// every profile, as the suite itself: the same tracker run on both, the reports compared.
+TEST(SynthCli, ConvertedToVotLayoutTheSuiteScoresTheSame) {
+    testing::TemporaryFolder tmp("synth-vot");
+    const fs::path vot = tmp.Path() / "smoke_vot";
+    std::string text;
+    ASSERT_EQ(RunCli("convert " + testing::SmokeSuiteDir().string() + " --out " + vot.string(), &text), 0)
+        << text;
+    EXPECT_TRUE(fs::is_regular_file(vot / "list.txt"));
+    EXPECT_TRUE(fs::is_regular_file(vot / "smoke_occlusion" / "sequence"));
+    EXPECT_EQ(RunCli("convert " + testing::SmokeSuiteDir().string() + " --out " + vot.string(), &text), 2)
+        << text;  // never over an existing folder
+    json scores[2];
+    const fs::path datasets[2] = {testing::SmokeSuiteDir(), vot};
+    for (int k = 0; k < 2; ++k) {
+        const fs::path config = tmp.Path() / ("run" + std::to_string(k) + ".json");
+        testing::WriteText(config, json{{"name", "layouts"},
+                                        {"datasets", {{{"path", datasets[k].string()}}}},
+                                        {"trackers", {{{"name", "KCF"}, {"plugin", "opencv"}, {"type", "kcf"}}}},
+                                        {"profiles", {"ptb", "vot_lt", "vot_lt_toolkit"}},
+                                        {"output", (tmp.Path() / ("out" + std::to_string(k))).string()}}
+                                       .dump());
+        text.clear();
+        ASSERT_EQ(RunCli("run " + config.string(), &text), 0) << text;
+        std::ifstream in(tmp.Path() / ("out" + std::to_string(k)) / "report" / "evaluation.json");
+        scores[k] = json::parse(in).at("profiles");
+        for (json& profile : scores[k]) profile["trackers"]["KCF"].erase("fps");  // timing differs
+    }
+    ASSERT_EQ(scores[0].size(), 3u);
+    EXPECT_GT(scores[0][2]["trackers"]["KCF"]["lt_f"].get<double>(), 0.3) << scores[0].dump(1);
+    EXPECT_EQ(scores[0], scores[1]);
 }
 
 }  // namespace
