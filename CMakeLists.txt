@@ -27,7 +27,7 @@ set(RGBDBENCH_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs tracking)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio tracking)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 

@@ -62,12 +62,14 @@ add_library(rgbdbench_harness STATIC
   synth/Suite.cpp
   synth/SuiteWriter.cpp
   synth/Texture.cpp
+  synth/TrackingTile.cpp
+  synth/TrackingVideo.cpp
 )
 target_include_directories(rgbdbench_harness PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rgbdbench_harness PRIVATE RGBDBENCH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rgbdbench_harness PUBLIC
   rgbdbench_common rgbdbench_metrics rgbdbench_report rgbdbench::plugin_api
-  opencv_core opencv_imgproc opencv_imgcodecs
+  opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio
   nlohmann_json::nlohmann_json Threads::Threads Eigen3::Eigen ${CMAKE_DL_LIBS})
 
 # The CLI: build/rgbdbench.

@@ -49,7 +49,8 @@ int main(int argc, char** argv) {
         [&](CLI::App& c) { return cli::AddPluginsCommand(c, plugin_options); });
     add("synth", "Render a suite of RGB-D sequences with exact ground truth (PTB layout)",
         [&](CLI::App& c) { return cli::AddSynthCommand(c); });
-    add("show", "Write a contact sheet PNG of a sequence: RGB beside depth, ground truth and tracker boxes",
+    add("show", "Write a contact sheet PNG (or an MP4 with --video) of a sequence: RGB beside "
+               "depth, ground truth and tracker boxes",
         [&](CLI::App& c) { return cli::AddShowCommand(c); });
     add("convert", "Write a dataset (PTB, STC, rendered, VOT) in the VOT toolkit's layout",
         [&](CLI::App& c) { return cli::AddConvertCommand(c); });

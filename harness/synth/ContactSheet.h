@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "harness/dataset/Sequence.h"
+#include "harness/synth/TrackingTile.h"
 
 namespace rgbdbench::synth {
 
@@ -15,11 +16,6 @@ struct ContactSheetParams {
     int columns = 2;          // tiles per row
     double scale = 0.5;       // of each image in a tile
     double max_depth_m = 4.5; // depth colour map range: 0 .. max (missing depth is black)
-};
-
-struct TrackerBoxes {
-    std::string name;
-    std::vector<metrics::MaybeBox> boxes;  // one per frame; absent = reported "not visible"
 };
 
 // BGR image (for cv::imwrite). Throws harness::Error for params out of range or a frame that

@@ -27,6 +27,7 @@ add_executable(harness_tests
   SharedResultsFolderTest.cpp
   PublishedResultsTest.cpp
   ShippedConfigsTest.cpp
+  TrackingVideoTest.cpp
   VotDatasetTest.cpp
   VotLayoutTest.cpp
   VotRegionTest.cpp
