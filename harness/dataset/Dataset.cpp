@@ -135,6 +135,8 @@ std::vector<Sequence> LoadDataset(const DatasetOptions& options) {
             sequence.frames.resize(static_cast<size_t>(options.max_frames));
             if (sequence.HasGroundTruth())
                 sequence.ground_truth.resize(static_cast<size_t>(options.max_frames));
+            for (auto& [tag, flags] : sequence.frame_tags)
+                flags.resize(static_cast<size_t>(options.max_frames));
         }
         sequences.push_back(std::move(sequence));
     }

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "harness/common/Error.h"
+#include "harness/common/Text.h"
 #include "harness/dataset/ImageHeader.h"
 #include "harness/dataset/VotRegion.h"
 
@@ -17,13 +18,6 @@ namespace rgbdbench::harness {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string Trimmed(const std::string& text) {
-    const size_t begin = text.find_first_not_of(" \t\r\n");
-    if (begin == std::string::npos) return "";
-    const size_t end = text.find_last_not_of(" \t\r\n");
-    return text.substr(begin, end - begin + 1);
-}
 
 std::vector<std::string> ReadLines(const fs::path& file) {
     std::ifstream in(file, std::ios::binary);
@@ -56,18 +50,18 @@ Properties ReadProperties(const fs::path& file) {
     if (!fs::exists(file)) return properties;
     const std::vector<std::string> lines = ReadLines(file);
     for (size_t i = 0; i < lines.size(); ++i) {
-        const std::string line = Trimmed(lines[i]);
+        const std::string line = TrimWhitespace(lines[i]);
         const std::string where = file.string() + ":" + std::to_string(i + 1);
         if (line.empty() || line[0] == '#') continue;
         const size_t equals = line.find('=');
-        const std::string key = Trimmed(line.substr(0, equals == std::string::npos ? 0 : equals));
+        const std::string key = TrimWhitespace(line.substr(0, equals == std::string::npos ? 0 : equals));
         const bool valid_key =
             !key.empty() && std::all_of(key.begin(), key.end(), [](unsigned char c) {
                 return std::isalnum(c) || c == '_' || c == '-' || c == '.';
             });
         if (equals == std::string::npos || !valid_key)
             throw Error(where + ": expected key=value, found '" + line + "'");
-        properties.values[key] = {Trimmed(line.substr(equals + 1)), static_cast<int>(i + 1)};
+        properties.values[key] = {TrimWhitespace(line.substr(equals + 1)), static_cast<int>(i + 1)};
     }
     return properties;
 }
@@ -155,7 +149,7 @@ void AttachVotGroundTruth(Sequence& sequence, const fs::path& file) {
                                     "region initialises the tracker)");
     const std::vector<std::string> lines = ReadLines(file);
     size_t count = lines.size();
-    while (count > 0 && Trimmed(lines[count - 1]).empty()) --count;  // trailing blank lines
+    while (count > 0 && TrimWhitespace(lines[count - 1]).empty()) --count;  // trailing blank lines
     const size_t frames = sequence.frames.size();
     if (count > frames)
         throw Error(file.string() + ": " + std::to_string(count) + " regions but the sequence has " +
@@ -192,7 +186,7 @@ void AttachTags(Sequence& sequence, const fs::path& folder) {
         std::vector<bool> flags(frames, false);
         const std::vector<std::string> lines = ReadLines(file);
         for (size_t i = 0; i < lines.size(); ++i) {
-            const std::string value = Trimmed(lines[i]);
+            const std::string value = TrimWhitespace(lines[i]);
             if (value != "0" && value != "1" && !value.empty())
                 throw Error(file.string() + ":" + std::to_string(i + 1) +
                             ": a tag line must be 0 or 1, found '" + value + "'");
@@ -219,7 +213,7 @@ std::optional<std::vector<std::string>> ReadVotSequenceList(const fs::path& root
     std::vector<std::string> names;
     const std::vector<std::string> lines = ReadLines(file);
     for (size_t i = 0; i < lines.size(); ++i) {
-        const std::string name = Trimmed(lines[i]);
+        const std::string name = TrimWhitespace(lines[i]);
         if (name.empty()) continue;
         const std::string where = file.string() + ":" + std::to_string(i + 1);
         if (std::find(names.begin(), names.end(), name) != names.end())

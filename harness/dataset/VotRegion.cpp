@@ -10,24 +10,18 @@
 #include <vector>
 
 #include "harness/common/Error.h"
+#include "harness/common/Text.h"
 
 namespace rgbdbench::harness {
 
 namespace {
-
-std::string Trimmed(const std::string& text) {
-    const size_t begin = text.find_first_not_of(" \t\r\n");
-    if (begin == std::string::npos) return "";
-    const size_t end = text.find_last_not_of(" \t\r\n");
-    return text.substr(begin, end - begin + 1);
-}
 
 std::vector<std::string> SplitValues(const std::string& text) {
     std::vector<std::string> fields;
     if (text.find(',') != std::string::npos) {
         std::string field;
         std::istringstream in(text);
-        while (std::getline(in, field, ',')) fields.push_back(Trimmed(field));
+        while (std::getline(in, field, ',')) fields.push_back(TrimWhitespace(field));
         if (!text.empty() && text.back() == ',') fields.push_back("");
     } else {
         std::istringstream in(text);
@@ -72,7 +66,7 @@ metrics::MaybeBox MaskBounds(const std::string& text, const std::string& where) 
 }  // namespace
 
 VotRegion ParseVotRegion(const std::string& line, const std::string& where) {
-    const std::string text = Trimmed(line);
+    const std::string text = TrimWhitespace(line);
     if (text.empty()) throw Error(where + ": empty line (every frame needs a region; write 0 or "
                                           "nan,nan,nan,nan for none)");
     VotRegion region;

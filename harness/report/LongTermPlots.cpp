@@ -16,12 +16,8 @@ std::vector<Plot> BuildLongTermPlots(const ExperimentEvaluation& experiment,
     };
     std::vector<Entry> entries;
     for (const VariantEvaluation& variant : profile.variants) {
-        const metrics::Scores* scores = &variant.evaluation.overall;
-        if (!category.empty()) {
-            const auto found = variant.evaluation.per_category.find(category);
-            if (found == variant.evaluation.per_category.end()) continue;
-            scores = &found->second;
-        }
+        const metrics::Scores* scores = ScoresOf(variant, category);
+        if (!scores) continue;
         const metrics::LongTermCurve& curve = scores->lt_curve;
         const std::optional<double> f = ReportedScore(variant, *scores, scores->lt_f);
         if (curve.f.empty() || !f) continue;

@@ -10,6 +10,12 @@
 
 namespace rgbdbench::harness {
 
+const metrics::Scores* ScoresOf(const VariantEvaluation& variant, const std::string& category) {
+    if (category.empty()) return &variant.evaluation.overall;
+    const auto found = variant.evaluation.per_category.find(category);
+    return found == variant.evaluation.per_category.end() ? nullptr : &found->second;
+}
+
 std::string LegendName(const VariantEvaluation& variant) {
     std::string name = variant.variant;
     if (variant.published) name += " (paper)";
@@ -46,12 +52,8 @@ std::optional<Plot> BuildCurvePlot(const ExperimentEvaluation& experiment,
     };
     std::vector<Entry> entries;
     for (const VariantEvaluation& variant : profile.variants) {
-        const metrics::Scores* scores = &variant.evaluation.overall;
-        if (!category.empty()) {
-            const auto found = variant.evaluation.per_category.find(category);
-            if (found == variant.evaluation.per_category.end()) continue;
-            scores = &found->second;
-        }
+        const metrics::Scores* scores = ScoresOf(variant, category);
+        if (!scores) continue;
         const std::vector<double>& values = source.curve(*scores);
         const std::optional<double> score = ReportedScore(variant, *scores, source.score(*scores));
         if (values.empty() || !score) continue;

@@ -41,6 +41,9 @@ std::optional<Plot> BuildPrecisionPlot(const ExperimentEvaluation& experiment,
 
 // Every plot of a profile: success and precision, overall and per experiment category; for the
 // long-term profiles also precision-recall and F-score (LongTermPlots.h).
+// The variant's scores on `category` ("" = overall), or nullptr when it has none there.
+const metrics::Scores* ScoresOf(const VariantEvaluation& variant, const std::string& category);
+
 // A variant's legend name: "(paper)" and "(incomplete)" spelled out (PNG text is ASCII).
 std::string LegendName(const VariantEvaluation& variant);
 // `text` with everything but letters, digits, '-' and '_' replaced by '_' (plot file ids).

@@ -76,6 +76,10 @@ TEST(VotDataset, ReadsTheCdtbShapeThroughListTxt) {
     EXPECT_THAT(s.frame_tags.at("full-occlusion"),
                 ElementsAre(false, false, false, false, false, false, true, false));
     EXPECT_THAT(s.categories, ElementsAre("full-occlusion"));  // camera-motion is never set
+    DatasetOptions first_five;
+    first_five.path = dir.Path() / "box_room";
+    first_five.max_frames = 5;
+    EXPECT_EQ(LoadDataset(first_five).front().frame_tags.at("full-occlusion").size(), 5u);
 
     // Depth is plain millimetres: the target square at 1200 mm, the background at 3000 mm.
     FrameLoader loader(s);
