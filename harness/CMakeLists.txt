@@ -6,11 +6,11 @@
 #
 #   common    errors, atomic files, hashes, strict JSON reading
 #   metrics   (../metrics) pure functions over boxes: overlap, curves, ranks, profiles
-#   dataset   sequences on disk: PTB and STC layouts, box files, frame decoding
+#   dataset   sequences on disk: PTB, STC and VOT layouts, box files, frame decoding
 #   plugin    loading tracker plugins through the C ABI, one tracker instance
 #   trax      the TraX protocol: messages, regions, images (the trax plugin and trax-server);
 #             position-independent, as the plugin links it into a shared library
-#   synth     the renderer of the embedded benchmark
+#   synth     the renderer of the embedded benchmark; contact sheets and tracking videos
 #   results   what a job stores: boxes, timings, manifests, PTB submissions
 #   eval      results against ground truth into one ExperimentEvaluation; papers' numbers
 #   report    tables, plots and pages of an ExperimentEvaluation
@@ -37,7 +37,7 @@ rgbdbench_layer(trax TARGET rgbdbench_trax_protocol
 set_target_properties(rgbdbench_trax_protocol PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 rgbdbench_layer(synth LAYERS common dataset
-  LINKS Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)
+  LINKS Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio Threads::Threads)
 rgbdbench_layer(results LAYERS common dataset metrics)
 rgbdbench_layer(eval LAYERS common dataset results metrics)
 rgbdbench_layer(report LAYERS common eval metrics

@@ -28,6 +28,7 @@ Action AddPluginsCommand(CLI::App& app, const PluginOptions& plugins);
 Action AddSynthCommand(CLI::App& app);
 Action AddShowCommand(CLI::App& app);
 Action AddTraxServerCommand(CLI::App& app, const PluginOptions& plugins);
+Action AddConvertCommand(CLI::App& app);
 
 // --plugin-dir folders, then the default search path.
 std::vector<std::filesystem::path> PluginFolders(const PluginOptions& options);

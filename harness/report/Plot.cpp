@@ -4,21 +4,18 @@
 #include <cctype>
 #include <stdexcept>
 
+#include "harness/report/LongTermPlots.h"
 #include "harness/report/ReportedScore.h"
 #include "harness/report/Table.h"
 
 namespace rgbdbench::harness {
 
-namespace {
+const metrics::Scores* ScoresOf(const VariantEvaluation& variant, const std::string& category) {
+    if (category.empty()) return &variant.evaluation.overall;
+    const auto found = variant.evaluation.per_category.find(category);
+    return found == variant.evaluation.per_category.end() ? nullptr : &found->second;
+}
 
-struct CurveSource {
-    std::string kind;                       // "success" / "precision"
-    const std::vector<double>* thresholds;  // the profile's x values
-    const std::vector<double>& (*curve)(const metrics::Scores&);
-    double (*score)(const metrics::Scores&);  // the legend number
-};
-
-// Variant name as a legend entry: markers spelled out in ASCII, since PNG text is ASCII.
 std::string LegendName(const VariantEvaluation& variant) {
     std::string name = variant.variant;
     if (variant.published) name += " (paper)";
@@ -35,6 +32,15 @@ std::string FileSafe(const std::string& text) {
     return safe;
 }
 
+namespace {
+
+struct CurveSource {
+    std::string kind;                       // "success" / "precision"
+    const std::vector<double>* thresholds;  // the profile's x values
+    const std::vector<double>& (*curve)(const metrics::Scores&);
+    double (*score)(const metrics::Scores&);  // the legend number
+};
+
 std::optional<Plot> BuildCurvePlot(const ExperimentEvaluation& experiment,
                                    const ProfileEvaluation& profile, const std::string& category,
                                    const CurveSource& source) {
@@ -46,12 +52,8 @@ std::optional<Plot> BuildCurvePlot(const ExperimentEvaluation& experiment,
     };
     std::vector<Entry> entries;
     for (const VariantEvaluation& variant : profile.variants) {
-        const metrics::Scores* scores = &variant.evaluation.overall;
-        if (!category.empty()) {
-            const auto found = variant.evaluation.per_category.find(category);
-            if (found == variant.evaluation.per_category.end()) continue;
-            scores = &found->second;
-        }
+        const metrics::Scores* scores = ScoresOf(variant, category);
+        if (!scores) continue;
         const std::vector<double>& values = source.curve(*scores);
         const std::optional<double> score = ReportedScore(variant, *scores, source.score(*scores));
         if (values.empty() || !score) continue;
@@ -132,6 +134,10 @@ std::vector<Plot> BuildProfilePlots(const ExperimentEvaluation& experiment,
         }
         if (auto plot = BuildPrecisionPlot(experiment, profile, group)) {
             plots.push_back(std::move(*plot));
+        }
+        if (metrics::ReportsLongTermScores(profile.profile)) {
+            for (auto& plot : BuildLongTermPlots(experiment, profile, group))
+                plots.push_back(std::move(plot));
         }
     }
     return plots;

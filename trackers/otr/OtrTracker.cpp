@@ -314,8 +314,8 @@ FrameEvidence OtrTracker::Measure(const Localisation& at, const SegmentationResu
 
 void OtrTracker::Accept(const Localisation& at) {
     if (at.redetected && params_.view_specific) {
-        // Keep the filter that found the target (the reference loses it, ALGORITHM.md
-        // section 6). The target may be at another depth now: its color and depth models
+        // Keep the filter that found the target (the reference loses it, docs/otr.md,
+        // "The paper's, and ours"). The target may be at another depth now: its color and depth models
         // start again from this box (ResetHistograms, by the caller).
         if (at.snapshot >= 0)
             snapshots_.Adopt(at.snapshot, filter_, preimage_state_.aspect_ratio);
