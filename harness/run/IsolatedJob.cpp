@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "harness/common/Error.h"
+#include "harness/common/Pipe.h"
 #include "harness/run/ChildFailure.h"
 #include "harness/run/JobRunner.h"
 
@@ -30,33 +31,6 @@ using Clock = std::chrono::steady_clock;
 
 // How long the child's stderr is still read after the child has ended.
 constexpr std::chrono::milliseconds kStderrDrain{200};
-
-// Both ends close-on-exec: a child started by another worker thread at the same moment must not
-// inherit them, or this pipe would not see end-of-file when its own child dies.
-struct Pipe {
-    int read = -1;
-    int write = -1;
-    Pipe() {
-        int fds[2];
-        if (pipe2(fds, O_CLOEXEC) != 0) throw Error("pipe2: " + ErrnoText(errno));
-        read = fds[0];
-        write = fds[1];
-    }
-    ~Pipe() {
-        CloseRead();
-        CloseWrite();
-    }
-    Pipe(const Pipe&) = delete;
-    Pipe& operator=(const Pipe&) = delete;
-    void CloseRead() {
-        if (read >= 0) close(read);
-        read = -1;
-    }
-    void CloseWrite() {
-        if (write >= 0) close(write);
-        write = -1;
-    }
-};
 
 // Cuts a byte stream into lines (without the newline).
 class LineSplitter {

@@ -1,5 +1,8 @@
 #include "TrackerProcess.h"
 
+#include "harness/common/Error.h"
+#include "harness/common/Pipe.h"
+
 #include <fcntl.h>
 #include <poll.h>
 #include <pthread.h>
@@ -27,12 +30,6 @@ using Clock = std::chrono::steady_clock;
 constexpr size_t kTailLines = 40;
 constexpr size_t kTailBytes = 8000;
 constexpr size_t kTailLineLength = 400;
-
-std::string ErrnoName(int error) {
-    char buffer[256];
-    // The GNU strerror_r returns the message (maybe not in buffer).
-    return strerror_r(error, buffer, sizeof buffer);
-}
 
 // Blocks SIGPIPE in this thread while it writes to a pipe whose reader may be gone, so the
 // write fails with EPIPE instead of killing rgbdbench; a SIGPIPE this raised is consumed.
@@ -62,40 +59,6 @@ public:
 private:
     sigset_t pipe_{}, old_{};
     bool was_pending_ = false;
-};
-
-struct PipePair {
-    int read = -1, write = -1;
-    PipePair() {
-        int fds[2];
-        if (pipe2(fds, O_CLOEXEC) != 0) throw TrackerFailure("pipe2: " + ErrnoName(errno), "");
-        read = fds[0];
-        write = fds[1];
-    }
-    ~PipePair() {
-        CloseRead();
-        CloseWrite();
-    }
-    PipePair(const PipePair&) = delete;
-    PipePair& operator=(const PipePair&) = delete;
-    void CloseRead() {
-        if (read >= 0) close(read);
-        read = -1;
-    }
-    void CloseWrite() {
-        if (write >= 0) close(write);
-        write = -1;
-    }
-    int TakeRead() {
-        const int fd = read;
-        read = -1;
-        return fd;
-    }
-    int TakeWrite() {
-        const int fd = write;
-        write = -1;
-        return fd;
-    }
 };
 
 bool IsExecutableFile(const std::string& path) {
@@ -194,10 +157,10 @@ TrackerProcess::TrackerProcess(const TrackerCommand& command) {
     argv.push_back(nullptr);
     const std::string directory = command.working_directory.string();
 
-    PipePair in, out, err, status;
+    harness::Pipe in, out, err, status;
     const pid_t parent = getpid();
     const pid_t pid = fork();
-    if (pid < 0) throw TrackerFailure("cannot start the tracker: fork: " + ErrnoName(errno), "");
+    if (pid < 0) throw TrackerFailure("cannot start the tracker: fork: " + harness::ErrnoText(errno), "");
     if (pid == 0) {
         setpgid(0, 0);
         prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -237,7 +200,7 @@ TrackerProcess::TrackerProcess(const TrackerCommand& command) {
     if (n > 0) {  // exec failed: the pipe carried errno instead of closing on exec
         waitpid(pid_, &wait_status_, 0);
         reaped_ = true;
-        throw TrackerFailure("cannot start the tracker '" + resolved + "': " + ErrnoName(child_errno),
+        throw TrackerFailure("cannot start the tracker '" + resolved + "': " + harness::ErrnoText(child_errno),
                              "");
     }
     stdin_fd_ = in.TakeWrite();
@@ -301,7 +264,7 @@ bool TrackerProcess::Pump(const Deadline& deadline, short want_input_events) {
     while (true) {
         const int ready = poll(fds, count, MillisecondsUntil(deadline));
         if (ready < 0 && errno == EINTR) continue;
-        if (ready < 0) Fail("could not be watched: poll: " + ErrnoName(errno));
+        if (ready < 0) Fail("could not be watched: poll: " + harness::ErrnoText(errno));
         if (ready == 0) return false;
         break;
     }
@@ -355,7 +318,7 @@ void TrackerProcess::Write(const std::string& text, const Deadline& deadline,
         if (n < 0 && errno == EINTR) continue;
         if (n < 0 && errno == EPIPE)
             Fail(DescribeEnd(1.0) + " while being sent " + waiting_for);
-        if (n < 0 && errno != EAGAIN) Fail("could not be written to: " + ErrnoName(errno));
+        if (n < 0 && errno != EAGAIN) Fail("could not be written to: " + harness::ErrnoText(errno));
         if (Passed(deadline) || !Pump(deadline, POLLOUT))
             Fail("did not read " + waiting_for + " within the time limit");
         if (stdout_fd_ < 0) Fail(DescribeEnd(1.0) + " while being sent " + waiting_for);
