@@ -3,6 +3,10 @@
 # trackers, `rgbdbench trax-server` against scripted clients, the round trip through both, the
 # pure-Python module, and a Python tracker beside C++ plugins on the smoke suite.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# The interpreter itself, not a launcher (a pyenv shim takes seconds to start on a busy machine,
+# which the timeout tests would read as a hang).
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sys; print(sys.executable)"
+                OUTPUT_VARIABLE trax_test_python OUTPUT_STRIP_TRAILING_WHITESPACE)
 
 add_executable(trax_tests
   ../harness/TestData.cpp
@@ -18,6 +22,7 @@ target_compile_definitions(trax_tests PRIVATE
   RGBDBENCH_CLI="$<TARGET_FILE:rgbdbench>"
   RGBDBENCH_PLUGIN_DIR="${RGBDBENCH_PLUGIN_OUTPUT_DIR}"
   RGBDBENCH_TRAX_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  RGBDBENCH_TEST_PYTHON="${trax_test_python}"
   RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}")
 add_dependencies(trax_tests rgbdbench rgbdbench_trax rgbdbench_example rgbdbench_opencv)
 gtest_discover_tests(trax_tests TEST_PREFIX "trax." DISCOVERY_MODE PRE_TEST)

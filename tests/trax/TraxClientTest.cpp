@@ -20,10 +20,11 @@ using testing::SyntheticSequenceSpec;
 using testing::TemporaryFolder;
 
 const std::string kScript = std::string(RGBDBENCH_TRAX_TEST_DIR) + "/trackers/scripted_tracker.py";
+const std::string kPython = RGBDBENCH_TEST_PYTHON;
 
 std::string Scripted(const std::string& name, const std::string& mode, int frame = -1,
                      const std::string& extra = "") {
-    std::string command = R"(["python3", ")" + kScript + R"(", ")" + mode + "\"";
+    std::string command = R"([")" + kPython + R"(", ")" + kScript + R"(", ")" + mode + "\"";
     if (frame >= 0) command += ", \"" + std::to_string(frame) + "\"";
     command += "]";
     return R"({"name": ")" + name + R"(", "plugin": "trax", "type": "trax", "parameters": {"command": )" +
@@ -130,9 +131,20 @@ TEST_F(TraxClientTest, ImagesAreSentAsFilesWherePossibleElseAsPixels) {
     std::getline(raw_in, first);
     EXPECT_EQ(first, "1 color:path depth:image");
 
+    // STC layout (plain millimetres too): paths again.
+    fs::remove_all(dir_.Path() / "data");
+    testing::WriteStcSequence(dir_.Path() / "data", spec_);
+    fs::remove(record);
+    ASSERT_EQ(Run(Scripted("auto", "record", -1, env)).jobs_failed, 0);
+    std::ifstream stc_in(record);
+    std::getline(stc_in, first);
+    EXPECT_EQ(first, "1 color:path depth:path");
+    fs::remove_all(dir_.Path() / "data");
+    testing::WritePtbSequence(dir_.Path() / "data", raw);
+
     // Forced formats, and a tracker that takes only buffers.
     fs::remove(record);
-    ASSERT_EQ(Run(R"({"name": "memory", "plugin": "trax", "type": "trax", "parameters": {"command": ["python3", ")" +
+    ASSERT_EQ(Run(R"({"name": "memory", "plugin": "trax", "type": "trax", "parameters": {"command": [")" + kPython + R"(", ")" +
                   kScript + R"(", "record"], "image_format": "memory")" + env + "}}")
                   .jobs_failed,
               0);
@@ -140,7 +152,7 @@ TEST_F(TraxClientTest, ImagesAreSentAsFilesWherePossibleElseAsPixels) {
     std::getline(memory_in, first);
     EXPECT_EQ(first, "1 color:image depth:image");
     fs::remove(record);
-    ASSERT_EQ(Run(R"({"name": "buffer", "plugin": "trax", "type": "trax", "parameters": {"command": ["python3", ")" +
+    ASSERT_EQ(Run(R"({"name": "buffer", "plugin": "trax", "type": "trax", "parameters": {"command": [")" + kPython + R"(", ")" +
                   kScript + R"(", "record", "buffer"])" + env + "}}")
                   .jobs_failed,
               0);
@@ -148,7 +160,7 @@ TEST_F(TraxClientTest, ImagesAreSentAsFilesWherePossibleElseAsPixels) {
     std::getline(buffer_in, first);
     EXPECT_EQ(first, "1 color:data depth:data");
     // "path" insisted on with bit-rotated depth is refused, saying why.
-    Run(R"({"name": "path", "plugin": "trax", "type": "trax", "parameters": {"command": ["python3", ")" + kScript +
+    Run(R"({"name": "path", "plugin": "trax", "type": "trax", "parameters": {"command": [")" + kPython + R"(", ")" + kScript +
         R"(", "ok"], "image_format": "path"}})");
     EXPECT_NE(Failure("path").find("image_format is \"path\" but the depth image has no file"), std::string::npos)
         << Failure("path");
@@ -160,7 +172,7 @@ TEST_F(TraxClientTest, ACrashFailsTheJobWithTheExitStatusAndTheTailOfStderr) {
     EXPECT_EQ(summary.jobs_failed, 2);
     EXPECT_TRUE(Result("ok").ok);
     const std::string crash = Failure("crash");
-    EXPECT_NE(crash.find("TraX tracker 'python3' failed at frame 4: exited with status 3"), std::string::npos) << crash;
+    EXPECT_NE(crash.find("failed at frame 4: exited with status 3"), std::string::npos) << crash;
     EXPECT_NE(crash.find("scripted_tracker: crashing at frame 4"), std::string::npos) << crash;
     const std::string segv = Failure("segv");
     EXPECT_NE(segv.find("was killed by signal 11 (Segmentation fault)"), std::string::npos) << segv;
@@ -168,7 +180,14 @@ TEST_F(TraxClientTest, ACrashFailsTheJobWithTheExitStatusAndTheTailOfStderr) {
 }
 
 TEST_F(TraxClientTest, AHangPastTimeoutFailsTheJob) {
-    Run(Scripted("hang", "hang", 3, R"(, "timeout_s": 1)"));
+    // timeout_s bounds each frame after the first; the start-up has its own, longer allowance.
+    Run(Scripted("hang", "hang", 3, R"(, "timeout_s": 2)") + "," +
+        Scripted("silent", "silent", -1, R"(, "startup_timeout_s": 2)"));
+    const std::string silent = Failure("silent");
+    EXPECT_NE(silent.find("did not start a TraX session: did not send its hello within the time limit"),
+              std::string::npos)
+        << silent;
+    EXPECT_NE(silent.find("loading a very large model"), std::string::npos) << silent;
     const std::string hang = Failure("hang");
     EXPECT_NE(hang.find("failed at frame 3: did not send its state for frame 3 within the time limit"),
               std::string::npos)

@@ -77,9 +77,9 @@ TraxState ParseState(const TraxMessage& state) {
     return s;
 }
 
-TraxClient::TraxClient(TrackerProcess& process, double timeout_s)
-    : process_(process), timeout_s_(timeout_s) {
-    const TraxMessage hello = process_.ReadMessage(DeadlineIn(timeout_s_), "its hello");
+TraxClient::TraxClient(TrackerProcess& process, double startup_timeout_s, double frame_timeout_s)
+    : process_(process), startup_timeout_s_(startup_timeout_s), frame_timeout_s_(frame_timeout_s) {
+    const TraxMessage hello = process_.ReadMessage(DeadlineIn(startup_timeout_s_), "its hello");
     if (hello.type == TraxMessageType::kQuit)
         throw TraxProtocolError("it quit instead of saying hello" +
                                 (hello.Property("trax.reason") ? ": " + *hello.Property("trax.reason")
@@ -112,18 +112,19 @@ TraxState TraxClient::Initialize(const std::vector<std::string>& images, const T
         initialize.arguments.push_back(FormatTraxRegion(region));
         requests.push_back(std::move(initialize));
     }
-    TraxState state = Exchange(requests, "the first frame");
+    TraxState state = Exchange(requests, "the first frame", startup_timeout_s_);
     initialized_ = true;
     return state;
 }
 
 TraxState TraxClient::Frame(const std::vector<std::string>& images, const std::string& what) {
     if (!initialized_) throw std::logic_error("TraxClient::Frame before Initialize");
-    return Exchange({{TraxMessageType::kFrame, images, {}}}, what);
+    return Exchange({{TraxMessageType::kFrame, images, {}}}, what, frame_timeout_s_);
 }
 
-TraxState TraxClient::Exchange(const std::vector<TraxMessage>& requests, const std::string& what) {
-    const Deadline deadline = DeadlineIn(timeout_s_);
+TraxState TraxClient::Exchange(const std::vector<TraxMessage>& requests, const std::string& what,
+                               double timeout_s) {
+    const Deadline deadline = DeadlineIn(timeout_s);
     std::string text;
     for (const TraxMessage& request : requests) text += FormatTraxMessage(request);
     process_.Write(text, deadline, what);

@@ -42,8 +42,9 @@ TraxState ParseState(const TraxMessage& state);
 
 class TraxClient {
 public:
-    // Waits up to timeout_s for the hello. Throws TrackerFailure or TraxProtocolError.
-    TraxClient(TrackerProcess& process, double timeout_s);
+    // Waits up to startup_timeout_s for the hello; Initialize waits that long for its reply,
+    // Frame frame_timeout_s (<= 0: no limit). Throws TrackerFailure or TraxProtocolError.
+    TraxClient(TrackerProcess& process, double startup_timeout_s, double frame_timeout_s);
 
     const TraxCapabilities& Capabilities() const { return capabilities_; }
 
@@ -57,10 +58,11 @@ public:
     void Quit();
 
 private:
-    TraxState Exchange(const std::vector<TraxMessage>& requests, const std::string& what);
+    TraxState Exchange(const std::vector<TraxMessage>& requests, const std::string& what,
+                       double timeout_s);
 
     TrackerProcess& process_;
-    double timeout_s_;
+    double startup_timeout_s_, frame_timeout_s_;
     TraxCapabilities capabilities_;
     bool initialized_ = false;
 };

@@ -50,11 +50,11 @@ TraxParameters ParseTraxParameters(const std::string& text) {
         } else if (key == "working_directory") {
             if (!value.is_string()) throw Wrong(key, "a string", value);
             p.working_directory = value.get<std::string>();
-        } else if (key == "timeout_s") {
+        } else if (key == "timeout_s" || key == "startup_timeout_s") {
             if (!value.is_number() || !(value.get<double>() >= 0) ||
                 !(value.get<double>() <= kMaxTimeoutS))
                 throw Wrong(key, "a number of seconds in [0, 86400] (0: no limit)", value);
-            p.timeout_s = value.get<double>();
+            (key == "timeout_s" ? p.timeout_s : p.startup_timeout_s) = value.get<double>();
         } else if (key == "image_format") {
             if (!value.is_string() || std::find(ImageFormats().begin(), ImageFormats().end(),
                                                 value.get<std::string>()) == ImageFormats().end())
@@ -62,7 +62,8 @@ TraxParameters ParseTraxParameters(const std::string& text) {
             p.image_format = value.get<std::string>();
         } else {
             throw trackers::UnknownParameter(
-                key, kOwner, "command, environment, working_directory, timeout_s, image_format");
+                key, kOwner,
+                "command, environment, working_directory, timeout_s, startup_timeout_s, image_format");
         }
     }
     if (p.command.empty() || p.command[0].empty())
@@ -79,6 +80,7 @@ const char* TraxDefaultParametersJson() {
         out["environment"] = nlohmann::ordered_json::object();
         out["working_directory"] = d.working_directory;
         out["timeout_s"] = d.timeout_s;
+        out["startup_timeout_s"] = d.startup_timeout_s;
         out["image_format"] = d.image_format;
         return out.dump();
     }();
@@ -103,11 +105,15 @@ const char* TraxParameterSchemaJson() {
         add("environment", "object", "environment variables set for the program, {\"NAME\": \"value\"}");
         add("working_directory", "string",
             "folder the program runs in (relative paths in command start there); \"\" = rgbdbench's");
-        nlohmann::ordered_json* timeout =
-            add("timeout_s", "number",
-                "longest wait for the hello or one reply, s; 0 = no limit; longer fails the job");
-        (*timeout)["min"] = 0;
-        (*timeout)["max"] = kMaxTimeoutS;
+        for (const auto& [key, description] :
+             {std::pair{"timeout_s", "longest wait for the reply to a frame after the first, s; 0 = "
+                                     "no limit; longer fails the job"},
+              std::pair{"startup_timeout_s", "longest wait for the hello and the reply to the first "
+                                             "frame (start-up, model loading), s; 0 = no limit"}}) {
+            nlohmann::ordered_json* timeout = add(key, "number", description);
+            (*timeout)["min"] = 0;
+            (*timeout)["max"] = kMaxTimeoutS;
+        }
         nlohmann::ordered_json* format =
             add("image_format", "string",
                 "how images are sent: auto (the frame's files where TraX allows, else raw "

@@ -17,8 +17,11 @@ struct TraxParameters {
     // Where the program runs; "" = where rgbdbench runs. Relative paths in command are
     // relative to it.
     std::string working_directory;
-    // Longest wait for the program's hello or one reply, seconds; 0 = no limit.
+    // Longest wait for the reply to a frame after the first, seconds; 0 = no limit.
     double timeout_s = 30.0;
+    // Longest wait for the hello and for the reply to the first frame (the program starting
+    // up, loading its model, initialising), seconds; 0 = no limit.
+    double startup_timeout_s = 120.0;
     // How images are sent: "auto" = each frame's own files where the tracker takes paths and the
     // file holds what TraX means (8-bit colour; depth in plain millimetres), else raw pixels
     // ("memory") or, failing that, PNG ("buffer"); "path", "memory" or "buffer" insist.

@@ -138,7 +138,8 @@ void TraxTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
         Fail("could not be started", e);
     }
     try {
-        client_ = std::make_unique<TraxClient>(*process_, parameters_.timeout_s);
+        client_ = std::make_unique<TraxClient>(*process_, parameters_.startup_timeout_s,
+                                               parameters_.timeout_s);
     } catch (const std::exception& e) {
         Fail("did not start a TraX session", e);
     }

@@ -2,7 +2,7 @@
 // Each instance starts its own tracker process at init (so -j N runs N of them), sends it every
 // frame and reads back its region (axis-aligned bounds; no area = absent), its "confidence"
 // property (else 1 present, 0 absent) and any other numeric properties as diagnostics. A
-// tracker that crashes, exits, hangs past timeout_s or breaks the protocol fails the job with
+// tracker that crashes, exits, hangs past timeout_s (startup_timeout_s for its start) or breaks the protocol fails the job with
 // the reason and the tail of its stderr.
 #pragma once
 

@@ -18,6 +18,7 @@ initialization frame is 1):
   absent        report the region "0,0,0,0" (and confidence 0.25)
   empty         report the region ""
   no_hello      exit at once, before any hello (FRAME ignored)
+  silent        sleep for an hour before the hello (FRAME ignored)
   hello_args    a hello with an argument (FRAME ignored)
   bad_format    a hello offering the image format "jpeg" (FRAME ignored)
   ir            a hello asking for the ir channel (FRAME ignored)
@@ -68,6 +69,10 @@ def tokens(line):
     return parts
 
 
+if mode == "silent":
+    sys.stderr.write("scripted_tracker: loading a very large model\n")
+    sys.stderr.flush()
+    time.sleep(3600)
 if mode == "no_hello":
     sys.stderr.write("scripted_tracker: no hello today\n")
     sys.exit(5)
