@@ -112,35 +112,38 @@ def parse_message(line):
             i += 1
             closed = False
             while i < len(line):
-                c = line[i]
-                i += 1
-                if c == '"':
+                # The run up to the next quote or escape at once: images are megabytes.
+                quote, escape = line.find('"', i), line.find("\\", i)
+                if quote < 0 and escape < 0:
+                    break
+                stop = quote if escape < 0 or 0 <= quote < escape else escape
+                token.append(line[i:stop])
+                i = stop + 1
+                if stop == quote:
                     closed = True
                     break
-                if c == "\\":
-                    if i >= len(line):
-                        break
-                    e = line[i]
-                    i += 1
-                    token.append("\n" if e == "n" else e)
-                else:
-                    token.append(c)
+                if i >= len(line):
+                    break
+                token.append("\n" if line[i] == "n" else line[i])
+                i += 1
             if not closed:
                 raise ProtocolError("malformed TraX %s message: a quoted argument is not closed" % name)
             if i < len(line) and line[i] != " ":
                 raise ProtocolError("malformed TraX %s message: text straight after a closing quote" % name)
         else:
             while i < len(line) and line[i] != " ":
-                c = line[i]
+                space, escape = line.find(" ", i), line.find("\\", i)
+                space = len(line) if space < 0 else space
+                stop = space if escape < 0 or space < escape else escape
+                token.append(line[i:stop])
+                i = stop
+                if i >= len(line) or line[i] == " ":
+                    break
                 i += 1
-                if c == "\\":
-                    if i >= len(line):
-                        raise ProtocolError("malformed TraX %s message: it ends in an escape character" % name)
-                    e = line[i]
-                    i += 1
-                    token.append("\n" if e == "n" else e)
-                else:
-                    token.append(c)
+                if i >= len(line):
+                    raise ProtocolError("malformed TraX %s message: it ends in an escape character" % name)
+                token.append("\n" if line[i] == "n" else line[i])
+                i += 1
         token = "".join(token)
         key, equals, value = token.partition("=")
         if equals and _KEY.match(key):

@@ -171,14 +171,16 @@ private:
                 throw TrackerError(std::string(trax::TraxChannelName(channel)) + " image of frame " +
                                    std::to_string(frame_index_ + 1) + ": " + e.what());
             }
-            const bool path = trax::TraxImageFormatOf(images[i]) == trax::TraxImageFormat::kPath;
-            std::string file = images[i].rfind("file://", 0) == 0 ? images[i].substr(7) : images[i];
+            // A path image names its file: the plugin may use it (a TraX client plugin would).
+            std::filesystem::path file;
+            if (trax::TraxImageFormatOf(images[i]) == trax::TraxImageFormat::kPath)
+                file = trax::TraxImagePath(images[i]);
             if (channel == trax::TraxChannel::kColor) {
                 frame.rgb = image;
-                if (path) frame.paths.rgb = file;
+                frame.paths.rgb = file;
             } else if (channel == trax::TraxChannel::kDepth) {
                 frame.depth = image;
-                if (path) frame.paths.depth = file;
+                frame.paths.depth = file;
             }
         }
         if (frame.rgb.empty())

@@ -21,52 +21,47 @@ constexpr std::array<int8_t, 256> kDecode = DecodeTable();
 }  // namespace
 
 std::string Base64Encode(std::string_view bytes) {
-    std::string out;
-    out.reserve((bytes.size() + 2) / 3 * 4);
+    std::string out((bytes.size() + 2) / 3 * 4, '=');
+    const auto* in = reinterpret_cast<const uint8_t*>(bytes.data());
+    char* o = out.data();
     size_t i = 0;
-    for (; i + 2 < bytes.size(); i += 3) {
-        const uint32_t v = (static_cast<uint8_t>(bytes[i]) << 16) |
-                           (static_cast<uint8_t>(bytes[i + 1]) << 8) | static_cast<uint8_t>(bytes[i + 2]);
-        out += kAlphabet[(v >> 18) & 63];
-        out += kAlphabet[(v >> 12) & 63];
-        out += kAlphabet[(v >> 6) & 63];
-        out += kAlphabet[v & 63];
+    for (; i + 2 < bytes.size(); i += 3, o += 4) {
+        const uint32_t v = (in[i] << 16) | (in[i + 1] << 8) | in[i + 2];
+        o[0] = kAlphabet[(v >> 18) & 63];
+        o[1] = kAlphabet[(v >> 12) & 63];
+        o[2] = kAlphabet[(v >> 6) & 63];
+        o[3] = kAlphabet[v & 63];
     }
     const size_t left = bytes.size() - i;
     if (left > 0) {
-        uint32_t v = static_cast<uint8_t>(bytes[i]) << 16;
-        if (left == 2) v |= static_cast<uint8_t>(bytes[i + 1]) << 8;
-        out += kAlphabet[(v >> 18) & 63];
-        out += kAlphabet[(v >> 12) & 63];
-        out += left == 2 ? kAlphabet[(v >> 6) & 63] : '=';
-        out += '=';
+        uint32_t v = in[i] << 16;
+        if (left == 2) v |= in[i + 1] << 8;
+        o[0] = kAlphabet[(v >> 18) & 63];
+        o[1] = kAlphabet[(v >> 12) & 63];
+        if (left == 2) o[2] = kAlphabet[(v >> 6) & 63];  // else stays '=', as o[3] does
     }
     return out;
 }
 
 std::optional<std::string> Base64Decode(std::string_view text) {
     if (text.size() % 4 != 0) return std::nullopt;
-    std::string out;
-    out.reserve(text.size() / 4 * 3);
+    size_t padding = 0;
+    if (!text.empty() && text.back() == '=') ++padding;
+    if (text.size() >= 2 && text[text.size() - 2] == '=') ++padding;
+    std::string out(text.size() / 4 * 3 - padding, '\0');
+    char* o = out.data();
     for (size_t i = 0; i < text.size(); i += 4) {
         const bool last = i + 4 == text.size();
-        int8_t d[4];
-        int padding = 0;
-        for (int k = 0; k < 4; ++k) {
-            const char c = text[i + k];
-            if (c == '=' && last && k >= 2) {
-                d[k] = 0;
-                ++padding;
-                continue;
-            }
-            if (padding > 0) return std::nullopt;  // data after padding
-            d[k] = kDecode[static_cast<unsigned char>(c)];
-            if (d[k] < 0) return std::nullopt;
+        const size_t data = last ? 4 - padding : 4;  // characters of this group that carry bits
+        uint32_t v = 0;
+        for (size_t k = 0; k < 4; ++k) {
+            const int8_t d = k < data ? kDecode[static_cast<unsigned char>(text[i + k])] : 0;
+            if (d < 0) return std::nullopt;  // outside the alphabet, or '=' before the end
+            v = (v << 6) | static_cast<uint32_t>(d);
         }
-        const uint32_t v = (d[0] << 18) | (d[1] << 12) | (d[2] << 6) | d[3];
-        out += static_cast<char>((v >> 16) & 255);
-        if (padding < 2) out += static_cast<char>((v >> 8) & 255);
-        if (padding < 1) out += static_cast<char>(v & 255);
+        *o++ = static_cast<char>((v >> 16) & 255);
+        if (data > 2) *o++ = static_cast<char>((v >> 8) & 255);
+        if (data > 3) *o++ = static_cast<char>(v & 255);
     }
     return out;
 }

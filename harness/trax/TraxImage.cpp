@@ -82,7 +82,7 @@ cv::Mat DecodeFile(const std::string& path, TraxChannel channel) {
 
 cv::Mat DecodeMemory(const std::string& text) {
     // image:<w>;<h>;<format>;<base64>
-    const std::string body = text.substr(6);
+    const std::string_view body = std::string_view(text).substr(6);
     const size_t a = body.find(';'), b = a == std::string::npos ? a : body.find(';', a + 1),
                  c = b == std::string::npos ? b : body.find(';', b + 1);
     if (c == std::string::npos)
@@ -91,9 +91,9 @@ cv::Mat DecodeMemory(const std::string& text) {
     int width = 0, height = 0;
     try {
         size_t used = 0;
-        width = std::stoi(body.substr(0, a), &used);
+        width = std::stoi(std::string(body.substr(0, a)), &used);
         if (used != a) throw std::invalid_argument("w");
-        height = std::stoi(body.substr(a + 1, b - a - 1), &used);
+        height = std::stoi(std::string(body.substr(a + 1, b - a - 1)), &used);
         if (used != b - a - 1) throw std::invalid_argument("h");
     } catch (const std::exception&) {
         throw TraxProtocolError("memory image '" + Shorten(text) + "': width and height must be integers");
@@ -101,7 +101,7 @@ cv::Mat DecodeMemory(const std::string& text) {
     if (width < 1 || height < 1 || static_cast<long long>(width) * height > (1LL << 28))
         throw TraxProtocolError("memory image '" + Shorten(text) + "': size " + std::to_string(width) +
                                 "x" + std::to_string(height) + " out of range");
-    const std::string format = body.substr(b + 1, c - b - 1);
+    const std::string format(body.substr(b + 1, c - b - 1));
     int type;
     if (format == "rgb") type = CV_8UC3;
     else if (format == "gray8") type = CV_8UC1;
@@ -109,7 +109,7 @@ cv::Mat DecodeMemory(const std::string& text) {
     else
         throw TraxProtocolError("memory image: unknown pixel format '" + format +
                                 "' (rgb, gray8, gray16)");
-    const std::optional<std::string> bytes = Base64Decode(std::string_view(body).substr(c + 1));
+    const std::optional<std::string> bytes = Base64Decode(body.substr(c + 1));
     if (!bytes) throw TraxProtocolError("memory image " + std::to_string(width) + "x" +
                                         std::to_string(height) + " " + format + ": the data is not valid base64");
     cv::Mat image(height, width, type);
@@ -256,6 +256,12 @@ TraxImageFormat TraxImageFormatOf(const std::string& text) {
     return TraxImageFormat::kUrl;
 }
 
+std::string TraxImagePath(const std::string& text) {
+    if (text.rfind("file://", 0) == 0) return text.substr(7);
+    if (text.rfind("file:", 0) == 0) return text.substr(5);
+    return text;
+}
+
 cv::Mat DecodeTraxImage(const std::string& text, TraxChannel channel,
                         const std::vector<TraxImageFormat>& accepted) {
     if (channel == TraxChannel::kIr) throw TraxProtocolError("the ir channel is not supported");
@@ -266,9 +272,7 @@ cv::Mat DecodeTraxImage(const std::string& text, TraxChannel channel,
                                 FormatTraxImageFormats(accepted));
     switch (format) {
         case TraxImageFormat::kPath: {
-            std::string path = text;
-            if (path.rfind("file://", 0) == 0) path = path.substr(7);
-            else if (path.rfind("file:", 0) == 0) path = path.substr(5);
+            const std::string path = TraxImagePath(text);
             if (path.empty()) throw TraxProtocolError("an empty image path");
             return DecodeFile(path, channel);
         }

@@ -47,4 +47,8 @@ cv::Mat DecodeTraxImage(const std::string& text, TraxChannel channel,
 // Which format an argument uses (by its scheme).
 TraxImageFormat TraxImageFormatOf(const std::string& text);
 
+// The file a path image names: "file:///a/b.png", "file:/a/b.png" and "/a/b.png" all give
+// "/a/b.png".
+std::string TraxImagePath(const std::string& text);
+
 }  // namespace rgbdbench::trax

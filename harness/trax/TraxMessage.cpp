@@ -1,6 +1,8 @@
 #include "harness/trax/TraxMessage.h"
 
+#include <algorithm>
 #include <cctype>
+#include <cstring>
 
 namespace rgbdbench::trax {
 
@@ -25,17 +27,28 @@ std::optional<TraxMessageType> TypeOf(const std::string& name) {
     return std::nullopt;
 }
 
+// The first of the characters in `set` at or after `from`, or text.size(): one memchr per
+// character, each bounded by what the one before found (an image argument is megabytes, and
+// memchr scans them many times faster than a loop over the set).
+size_t FindFirst(const std::string& text, size_t from, const char* set) {
+    size_t end = text.size();
+    for (const char* c = set; *c; ++c) {
+        if (from >= end) break;
+        const void* hit = std::memchr(text.data() + from, *c, end - from);
+        if (hit) end = static_cast<size_t>(static_cast<const char*>(hit) - text.data());
+    }
+    return end;
+}
+
 void AppendQuoted(std::string& out, const std::string& text) {
     out += '"';
-    for (char c : text) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (c == '\n') {
-            out += "\\n";
-        } else {
-            out += c;
-        }
+    for (size_t i = 0; i < text.size();) {
+        const size_t stop = FindFirst(text, i, "\"\\\n");
+        out.append(text, i, stop - i);
+        if (stop == text.size()) break;
+        out += '\\';
+        out += text[stop] == '\n' ? 'n' : text[stop];
+        i = stop + 1;
     }
     out += '"';
 }
@@ -135,18 +148,21 @@ std::optional<TraxMessage> ParseTraxLine(const std::string& raw) {
             ++i;
             bool closed = false;
             while (i < line.size()) {
-                const char c = line[i++];
-                if (c == '"') {
+                // Copy the run up to the next quote or escape at once (images are megabytes).
+                const size_t stop = FindFirst(line, i, "\"\\");
+                if (stop == line.size()) {
+                    i = line.size();
+                    break;
+                }
+                token.append(line, i, stop - i);
+                i = stop + 1;
+                if (line[stop] == '"') {
                     closed = true;
                     break;
                 }
-                if (c == '\\') {
-                    if (i >= line.size()) break;
-                    const char e = line[i++];
-                    token += e == 'n' ? '\n' : e;
-                } else {
-                    token += c;
-                }
+                if (i >= line.size()) break;  // a dangling escape: not closed
+                const char e = line[i++];
+                token += e == 'n' ? '\n' : e;
             }
             if (!closed)
                 throw TraxProtocolError("malformed TraX " + name +
@@ -156,16 +172,15 @@ std::optional<TraxMessage> ParseTraxLine(const std::string& raw) {
                                         " message: text straight after a closing quote");
         } else {
             while (i < line.size() && line[i] != ' ') {
-                const char c = line[i++];
-                if (c == '\\') {
-                    if (i >= line.size())
-                        throw TraxProtocolError("malformed TraX " + name +
-                                                " message: it ends in an escape character");
-                    const char e = line[i++];
-                    token += e == 'n' ? '\n' : e;
-                } else {
-                    token += c;
-                }
+                const size_t stop = FindFirst(line, i, " \\");
+                token.append(line, i, stop - i);
+                i = stop;
+                if (i >= line.size() || line[i] == ' ') break;
+                if (++i >= line.size())  // past the backslash
+                    throw TraxProtocolError("malformed TraX " + name +
+                                            " message: it ends in an escape character");
+                const char e = line[i++];
+                token += e == 'n' ? '\n' : e;
             }
         }
         AddToken(message, std::move(token));
