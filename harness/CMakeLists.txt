@@ -46,6 +46,7 @@ add_library(rgbdbench_harness STATIC
   run/JobRunner.cpp
   run/ProgressBar.cpp
   run/Variant.cpp
+  eval/BoxFormatHint.cpp
   eval/EvaluateRun.cpp
   eval/PublishedResults.cpp
   synth/ContactSheet.cpp

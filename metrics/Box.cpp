@@ -9,6 +9,12 @@ bool IsPresent(const MaybeBox& box) {
            std::isfinite(box->h);
 }
 
+bool IsWithinRange(const Box& box) {
+    for (double v : {box.x, box.y, box.w, box.h})
+        if (!(std::fabs(v) <= kMaxBoxCoordinate)) return false;
+    return true;
+}
+
 Box BoxFromCorners(double x1, double y1, double x2, double y2, PixelConvention convention) {
     const double one = convention == PixelConvention::kInclusive ? 1.0 : 0.0;
     return Box{x1, y1, x2 - x1 + one, y2 - y1 + one};

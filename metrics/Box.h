@@ -32,6 +32,15 @@ enum class PixelConvention {
 // Zero-area and negative-size boxes are present; they overlap nothing.
 bool IsPresent(const MaybeBox& box);
 
+// The largest magnitude of a box coordinate or size the metrics accept, in pixels. Far beyond
+// any image, and small enough that areas, unions and centre distances of such boxes stay finite
+// (1.7e308 would make x + w infinite and the overlap NaN). Readers of box files, result files
+// and tracker output refuse boxes beyond it, and the evaluation checks its input against it.
+constexpr double kMaxBoxCoordinate = 1e9;
+
+// True when x, y, w and h are all within [-kMaxBoxCoordinate, kMaxBoxCoordinate] (so finite).
+bool IsWithinRange(const Box& box);
+
 // The box with top-left (x1, y1) and bottom-right (x2, y2) corners under `convention`.
 Box BoxFromCorners(double x1, double y1, double x2, double y2, PixelConvention convention);
 

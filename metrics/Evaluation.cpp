@@ -51,6 +51,19 @@ void ValidateSequences(const std::vector<TrackedSequence>& sequences) {
         if (!names.insert(s.name).second) {
             throw std::invalid_argument("sequence '" + s.name + "' is given twice");
         }
+        // Out-of-range boxes would give infinite areas and NaN overlaps, i.e. silently wrong
+        // averages and ranks: refuse them by frame.
+        for (const auto* boxes : {&s.ground_truth, &s.prediction}) {
+            for (size_t i = 0; i < boxes->size(); ++i) {
+                const MaybeBox& box = (*boxes)[i];
+                if (IsPresent(box) && !IsWithinRange(*box)) {
+                    throw std::invalid_argument(
+                        "sequence '" + s.name + "', frame " + std::to_string(i + 1) + ": the " +
+                        (boxes == &s.ground_truth ? "ground-truth" : "predicted") +
+                        " box has a coordinate beyond +-1e9 px, outside what can be scored");
+                }
+            }
+        }
     }
 }
 

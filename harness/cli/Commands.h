@@ -18,6 +18,15 @@ struct PluginOptions {
 
 using Action = std::function<int()>;
 
+// --opencv-threads accepts 1..this: more threads than any machine has cores only slows the
+// trackers down, and TBB crashes at exit when asked for 100000.
+constexpr int kMaxOpenCvThreads = 256;
+
+// CLI11 checks: a finite number >= 0, and an integer >= 1 (CLI::NonNegativeNumber lets "nan"
+// through; its and CLI::PositiveNumber's messages print DBL_MAX in 309 digits).
+CLI::Validator FiniteNonNegativeNumber();
+CLI::Validator PositiveInteger();
+
 Action AddRunCommand(CLI::App& app, const PluginOptions& plugins);
 // The hidden child mode of `run --isolate` (RunJobCommand.cpp).
 Action AddRunJobCommand(CLI::App& app, const PluginOptions& plugins);

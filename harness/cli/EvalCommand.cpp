@@ -36,24 +36,31 @@ Action AddEvalCommand(CLI::App& app) {
     app.add_option("--profile", o->profiles,
                    "Metric profile(s): ptb, stc, stc_per_sequence, otb, vot_lt (default: the run's "
                    "own profiles; required with --gt)");
-    app.add_option("--result-format", o->result_format,
+    CLI::Option* result_format = app.add_option("--result-format", o->result_format,
                    "Box format of tracker files with --gt: xywh or x1y1x2y2 (default: x1y1x2y2 "
                    "for the ptb profile, else xywh)")
         ->check(CLI::IsMember({"xywh", "x1y1x2y2"}));
-    app.add_option("--gt-format", o->gt_format,
+    CLI::Option* gt_format = app.add_option("--gt-format", o->gt_format,
                    "Box format of the --gt files: xywh (default) or x1y1x2y2 (e.g. a reference "
                    "tracker's PTB-format output used as ground truth)")
         ->check(CLI::IsMember({"xywh", "x1y1x2y2"}));
-    app.add_option("--gt-note", o->gt_note,
+    CLI::Option* gt_note = app.add_option("--gt-note", o->gt_note,
                    "Say under every table what the --gt boxes are when they are not annotations "
                    "(e.g. \"DAL's published boxes\")");
     app.add_option("--published", o->published,
                    "Published numbers to show beside ours, FILE#TABLE (e.g. "
                    "configs/published/otr_cvpr2019.json#stc_table2); repeatable");
     app.add_flag("--json", o->json, "Print the numbers as JSON instead of tables");
-    return [o] {
+    return [o, result_format, gt_format, gt_note] {
         harness::ExperimentEvaluation evaluation;
         if (o->ground_truth.empty()) {
+            // A run folder is scored against the ground truth it recorded, in our own format:
+            // these options would change nothing, and ignoring them silently misleads.
+            for (const CLI::Option* option : {result_format, gt_format, gt_note})
+                if (option->count() > 0)
+                    throw harness::Error(option->get_name() +
+                                         " applies to result folders scored with --gt only; a "
+                                         "run folder is scored against the ground truth it recorded");
             evaluation = harness::EvaluateRunFolder(o->results, o->profiles);
         } else {
             if (o->profiles.empty())

@@ -19,11 +19,30 @@ void AddPublishedTables(harness::ExperimentEvaluation& evaluation,
             evaluation, harness::ReadPublishedTable(harness::ParsePublishedReference(reference)));
 }
 
+namespace {
+
+// A report replaces index.html, report.md, tables/, plots/ and ptb_submission/ in its folder:
+// only a folder that is new, empty or an earlier report (every report writes ptb_submission/
+// first) may be written into.
+void RefuseForeignReportFolder(const std::filesystem::path& out) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::is_directory(out, ec) || fs::is_empty(out, ec)) return;
+    if (fs::is_directory(out / "ptb_submission", ec) || fs::is_regular_file(out / "evaluation.json", ec))
+        return;
+    throw harness::Error(out.string() + ": is not empty and holds no earlier report (no "
+                         "ptb_submission/ or evaluation.json); a report would overwrite its "
+                         "files: give --out a new or empty folder");
+}
+
+}  // namespace
+
 bool WriteRunReport(const std::filesystem::path& run_folder, const std::filesystem::path& out,
                     const std::vector<std::string>& profiles,
                     const std::vector<std::string>& published, bool print_tables,
                     std::ostream& log) {
     const harness::RunManifest manifest = harness::ResultStore(run_folder).ReadManifest();
+    RefuseForeignReportFolder(out);
     const int submissions = harness::WritePtbSubmissions(run_folder, out / "ptb_submission");
     log << "PTB submission: " << submissions << " files in " << (out / "ptb_submission").string()
         << "\n";

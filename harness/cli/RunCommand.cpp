@@ -51,15 +51,16 @@ Action AddRunCommand(CLI::App& app, const PluginOptions& plugins) {
                    "folder of sequences or one sequence; repeatable)");
     app.add_option("--out", o->out, "Output folder (default: the config's \"output\")");
     app.add_option("-j,--jobs", o->jobs, "Parallel jobs (default: the config's \"jobs\")")
-        ->check(CLI::PositiveNumber);
+        ->check(PositiveInteger());
     app.add_flag("--force", o->force, "Recompute every job, even those already stored");
     app.add_option("--shard", o->shard,
                    "Run only slice K/N of the job list (jobs at positions j with j % N == K; "
                    "stable across re-runs): one slice per Slurm array task");
     app.add_option("--opencv-threads", o->opencv_threads,
                    "Threads of OpenCV's parallel loops inside the trackers (process-wide; 1 "
-                   "measures single-core speed; default: OpenCV's own choice)")
-        ->check(CLI::PositiveNumber);
+                   "measures single-core speed; at most " + std::to_string(kMaxOpenCvThreads) +
+                   "; default: OpenCV's own choice)")
+        ->check(CLI::Range(1, kMaxOpenCvThreads));
     CLI::Option* isolate = app.add_flag(
         "--isolate,!--no-isolate", o->isolate,
         "Run each job in its own process: a tracker that crashes, aborts or exceeds the "
@@ -70,7 +71,7 @@ Action AddRunCommand(CLI::App& app, const PluginOptions& plugins) {
                        "Isolated runs: kill a job when one frame (the first includes creating the "
                        "tracker) takes longer than this many seconds; 0: no limit (default: the "
                        "config's \"frame_timeout_s\", 300)")
-            ->check(CLI::NonNegativeNumber);
+            ->check(FiniteNonNegativeNumber());
     app.add_flag("--no-report", o->no_report, "Do not evaluate and write the report afterwards");
     return [o, &plugins, isolate, frame_timeout] {
         const harness::ExperimentConfig config = harness::ReadExperimentConfig(o->config);

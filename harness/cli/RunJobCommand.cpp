@@ -23,6 +23,10 @@ namespace rgbdbench::cli {
 
 namespace {
 
+// The job's process leads its own process group (IsolatedJob.cpp): when the run dies, this
+// ends the whole group, i.e. the job and whatever its tracker started. Async-signal-safe.
+void EndOwnProcessGroup(int) { kill(0, SIGKILL); }
+
 struct RunJobOptions {
     std::filesystem::path config;
     std::vector<std::filesystem::path> datasets;
@@ -40,15 +44,25 @@ Action AddRunJobCommand(CLI::App& app, const PluginOptions& plugins) {
     app.add_option("config", o->config, "Experiment config (JSON)")->required();
     app.add_option("--dataset", o->datasets, "As `run --dataset`");
     app.add_option("--out", o->out, "As `run --out`");
-    app.add_option("--opencv-threads", o->opencv_threads, "As `run --opencv-threads`");
+    app.add_option("--opencv-threads", o->opencv_threads, "As `run --opencv-threads`")
+        ->check(CLI::Range(1, kMaxOpenCvThreads));
     app.add_option("--position", o->position, "The job's position in the full job list")->required();
     app.add_option("--key", o->key, "The job key the parent planned")->required();
     app.add_option("--parent", o->parent, "The parent's pid: die with it");
     return [o, &plugins] {
         if (o->parent > 0) {
-            // Die with the parent (Ctrl-C, SIGTERM or kill -9 of `run` leaves no orphans); if it
-            // is gone already, before prctl took effect, stop now.
-            prctl(PR_SET_PDEATHSIG, SIGKILL);
+            // Die with the parent (Ctrl-C, SIGTERM or kill -9 of `run` leaves no orphans), and
+            // take the processes the tracker started along; if the parent is gone already,
+            // before prctl took effect, stop now.
+            if (getpgrp() == getpid()) {
+                struct sigaction action {};
+                action.sa_handler = EndOwnProcessGroup;
+                sigemptyset(&action.sa_mask);
+                sigaction(SIGTERM, &action, nullptr);
+                prctl(PR_SET_PDEATHSIG, SIGTERM);
+            } else {
+                prctl(PR_SET_PDEATHSIG, SIGKILL);
+            }
             if (getppid() != o->parent) return 1;
         }
         const harness::ChildProgress progress;

@@ -52,9 +52,9 @@ Action AddShowCommand(CLI::App& app) {
     app.add_option("--out", o->out, "Contact sheet PNG to write")->required();
     app.add_option("--results", o->results, "Run folder: draw every variant's boxes on this sequence");
     app.add_option("--frames", o->sheet.frames, "Frames shown, sampled evenly")->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(PositiveInteger());
     app.add_option("--columns", o->sheet.columns, "Tiles per row")->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(PositiveInteger());
     app.add_option("--scale", o->sheet.scale, "Scale of each image")->capture_default_str()
         ->check(CLI::Range(0.05, 2.0));
     return [o] {

@@ -29,7 +29,7 @@ Action AddSynthCommand(CLI::App& app) {
     app.add_option("--out", o->out, "Output folder (one PTB-layout sequence per subfolder)")->required();
     app.add_option("--seed", o->seed, "Random seed (textures, layout, sensor noise)")->capture_default_str();
     app.add_option("-j,--jobs", o->jobs, "Sequences rendered in parallel (default: all cores)")
-        ->check(CLI::PositiveNumber);
+        ->check(PositiveInteger());
     app.add_flag("--force", o->force, "Render even when the folder holds this suite already");
     app.add_flag("--exact-depth", o->exact_depth,
                  "No Kinect noise, edge loss, dropouts or range limit: depth = z rounded to mm");

@@ -1,6 +1,9 @@
 // rgbdbench: run RGB-D tracker plugins on PTB/STC-layout data, evaluate and report.
+#include <cmath>
 #include <iostream>
 #include <map>
+#include <optional>
+#include <string>
 
 #include "harness/cli/Commands.h"
 #include "harness/common/Error.h"
@@ -13,6 +16,73 @@ std::vector<std::filesystem::path> PluginFolders(const PluginOptions& options) {
     for (auto& folder : harness::DefaultPluginFolders()) folders.push_back(folder);
     return folders;
 }
+
+namespace {
+
+// The whole of `text` as a number, or nullopt.
+std::optional<double> WholeNumber(const std::string& text) {
+    try {
+        size_t used = 0;
+        const double value = std::stod(text, &used);
+        if (used == text.size()) return value;
+    } catch (const std::exception&) {
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+// CLI11's PositiveNumber and NonNegativeNumber let "nan" through and print their bound, DBL_MAX,
+// as a 309-digit number: these say what is expected in words.
+CLI::Validator FiniteNonNegativeNumber() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            const std::optional<double> value = WholeNumber(text);
+            if (!value || !std::isfinite(*value) || *value < 0)
+                return "expected a finite number >= 0, found " + text;
+            return "";
+        },
+        "NUMBER >= 0");
+}
+
+CLI::Validator PositiveInteger() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            const std::optional<double> value = WholeNumber(text);
+            if (!value || !(*value >= 1 && *value <= 2147483647.0) || *value != std::floor(*value))
+                return "expected an integer >= 1, found " + text;
+            return "";
+        },
+        "INTEGER >= 1");
+}
+
+namespace {
+
+// CLI11 quotes the offending value whole: a 300-digit number, or a pasted paragraph, would fill
+// the screen. Words longer than this are shortened to their start and their length.
+constexpr size_t kLongestQuotedWord = 40;
+
+std::string ShortenLongWords(const std::string& text) {
+    std::string out, word;
+    auto flush = [&] {
+        if (word.size() > kLongestQuotedWord)
+            word = word.substr(0, 24) + "... (" + std::to_string(word.size()) + " characters)";
+        out += word;
+        word.clear();
+    };
+    for (char c : text) {
+        if (c == ' ' || c == '\n') {
+            flush();
+            out += c;
+        } else {
+            word += c;
+        }
+    }
+    flush();
+    return out;
+}
+
+}  // namespace
 
 }  // namespace rgbdbench::cli
 
@@ -51,10 +121,16 @@ int main(int argc, char** argv) {
         [&](CLI::App& c) { return cli::AddSynthCommand(c); });
     add("show", "Write a contact sheet PNG of a sequence: RGB beside depth, ground truth and tracker boxes",
         [&](CLI::App& c) { return cli::AddShowCommand(c); });
+    // Command-line errors are one line, like every other error, and exit 2 as documented
+    // (CLI11's own codes, 105, 106, ..., are not); --help and --version exit 0.
+    app.failure_message([](const CLI::App*, const CLI::Error& e) {
+        return "rgbdbench: error: " + cli::ShortenLongWords(e.what()) +
+               "\nRun with --help for more information.\n";
+    });
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        return app.exit(e) == static_cast<int>(CLI::ExitCodes::Success) ? 0 : 2;
     }
     try {
         for (auto& [command, action] : actions)

@@ -22,6 +22,25 @@ fs::path Resolve(const fs::path& base, const std::string& value) {
     return path.is_absolute() ? path : (base / path).lexically_normal();
 }
 
+void CheckNameLength(const JsonObjectReader& reader, const std::string& key, const std::string& name) {
+    if (name.size() > kMaxNameLength)
+        throw Error(reader.ErrorPrefix(key) + "is " + std::to_string(name.size()) +
+                    " characters long; names become file names and may have at most " +
+                    std::to_string(kMaxNameLength));
+}
+
+// Names that become file or folder names (the experiment's run folder, a dataset's and a
+// tracker variant's folders under jobs/) must be one path component that stays inside its
+// parent and fits a file system's name limit, whatever characters display names may hold.
+void CheckFileName(const JsonObjectReader& reader, const std::string& key, const std::string& name) {
+    if (name.empty()) throw Error(reader.ErrorPrefix(key) + "must not be empty");
+    CheckNameLength(reader, key, name);
+    if (name == "." || name == ".." || name.find('/') != std::string::npos ||
+        name.find('\0') != std::string::npos)
+        throw Error(reader.ErrorPrefix(key) + "'" + name +
+                    "' is not a single folder name (no '/', not '.' or '..')");
+}
+
 template <class Enum>
 Enum ReadChoice(JsonObjectReader& reader, const std::string& key, Enum fallback,
                 const std::vector<std::pair<std::string, Enum>>& choices) {
@@ -55,7 +74,8 @@ DatasetConfig ReadDataset(JsonObjectReader reader, const fs::path& base, const s
     config.where = where + ": " + path;
     DatasetOptions& o = config.options;
     o.path = Resolve(base, reader.Required<std::string>("path"));
-    config.name = reader.Optional<std::string>("name", o.path.filename().string());
+    config.name = reader.Optional<std::string>("name", DefaultDatasetName(o.path));
+    CheckFileName(reader, "name", config.name);
     config.hint = reader.Optional<std::string>("hint", "");
     o.layout = ReadChoice(reader, "layout", DatasetLayout::kAuto,
                           {{"auto", DatasetLayout::kAuto}, {"ptb", DatasetLayout::kPtb},
@@ -129,6 +149,7 @@ std::vector<SweepPoint> ReadSweepPoints(const json& sweep, const JsonObjectReade
         point.json_path = tracker.PathOf("sweep") + "[" + std::to_string(i) + "]";
         JsonObjectReader reader(sweep[i], tracker.Where(), point.json_path);
         point.name = reader.Optional<std::string>("name", "");
+        CheckNameLength(reader, "name", point.name);
         if (const json* parameters = reader.OptionalValue("parameters")) {
             if (!parameters->is_object())
                 throw Error(reader.ErrorPrefix("parameters") + "expected an object, found " +
@@ -152,6 +173,7 @@ TrackerConfig ReadTracker(JsonObjectReader reader, const std::string& path, cons
     config.plugin = reader.Required<std::string>("plugin");
     config.type = reader.Required<std::string>("type");
     config.name = reader.Optional<std::string>("name", config.plugin + "/" + config.type);
+    CheckNameLength(reader, "name", config.name);
     if (const json* parameters = reader.OptionalValue("parameters")) {
         if (!parameters->is_object())
             throw Error(reader.ErrorPrefix("parameters") + "expected an object, found " +
@@ -185,6 +207,18 @@ TrackerConfig ReadTracker(JsonObjectReader reader, const std::string& path, cons
 
 }  // namespace
 
+std::size_t VariantCount(const TrackerConfig& tracker) {
+    if (!tracker.points.empty()) return tracker.points.size();
+    std::size_t count = 1;
+    for (const auto& [key, values] : tracker.sweep) count = std::min(count * values.size(), kMaxVariants + 1);
+    return count;
+}
+
+std::string DefaultDatasetName(const fs::path& folder) {
+    const fs::path normal = folder.lexically_normal();
+    return (normal.has_filename() ? normal : normal.parent_path()).filename().string();
+}
+
 ExperimentConfig ParseExperimentConfig(const json& document, const fs::path& source) {
     const std::string where = source.string();
     const fs::path base = source.has_parent_path() ? source.parent_path() : fs::path(".");
@@ -192,8 +226,7 @@ ExperimentConfig ParseExperimentConfig(const json& document, const fs::path& sou
     ExperimentConfig config;
     config.source = source;
     config.name = reader.Required<std::string>("name");
-    if (config.name.empty() || config.name.find('/') != std::string::npos)
-        throw Error(reader.ErrorPrefix("name") + "must be non-empty and contain no '/'");
+    CheckFileName(reader, "name", config.name);
     config.description = reader.Optional<std::string>("description", "");
 
     const json& datasets = reader.RequiredValue("datasets");
@@ -208,10 +241,20 @@ ExperimentConfig ParseExperimentConfig(const json& document, const fs::path& sou
     const json& trackers = reader.RequiredValue("trackers");
     if (!trackers.is_array() || trackers.empty())
         throw Error(reader.ErrorPrefix("trackers") + "expected a non-empty array");
+    std::size_t variants = 0;
     for (size_t i = 0; i < trackers.size(); ++i) {
         const std::string path = "trackers[" + std::to_string(i) + "]";
         config.trackers.push_back(
             ReadTracker(JsonObjectReader(trackers[i], where, path), path, base));
+        std::string grid;
+        for (const auto& [key, values] : config.trackers.back().sweep)
+            grid += (grid.empty() ? " (" : " x ") + std::to_string(values.size());
+        variants += VariantCount(config.trackers.back());
+        if (variants > kMaxVariants)
+            throw Error(where + ": " + path + ".sweep: the config declares more than " +
+                        std::to_string(kMaxVariants) + " tracker variants" +
+                        (grid.empty() ? "" : grid + " in this entry's grid)") +
+                        "; that is the limit per config: split the sweep over several configs");
     }
 
     config.profiles = reader.Optional<std::vector<std::string>>("profiles", config.profiles);

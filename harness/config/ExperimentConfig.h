@@ -3,6 +3,7 @@
 // documents every key.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -13,6 +14,15 @@
 #include "harness/dataset/DatasetOptions.h"
 
 namespace rgbdbench::harness {
+
+// The longest experiment, dataset and tracker variant name, in bytes: each names a folder
+// (results/<experiment>/jobs/<variant>/<dataset>/), and file systems allow 255 per name.
+constexpr std::size_t kMaxNameLength = 200;
+
+// The most tracker variants one config may declare (all entries, all sweep points together).
+// Checked before a sweep is expanded: a 1000 x 1000 grid is refused when the config is read,
+// not after it has filled the memory.
+constexpr std::size_t kMaxVariants = 10000;
 
 // A dataset rendered by the harness itself (harness/synth/): `run` renders the suite into the
 // dataset's path when it is missing or stale (its stamp names another generator version, suite
@@ -65,6 +75,13 @@ struct ExperimentConfig {
     double frame_timeout_s = 300;  // isolated jobs: per-frame limit, 0 none (`--frame-timeout`)
     std::filesystem::path source;  // the config file
 };
+
+// The number of variants a tracker entry declares: 1, a list sweep's points, or the product of
+// a grid's value counts (saturating just above kMaxVariants, so that it cannot overflow).
+std::size_t VariantCount(const TrackerConfig& tracker);
+
+// A dataset's name when its entry gives none: its folder's name ("data/ptb/" -> "ptb").
+std::string DefaultDatasetName(const std::filesystem::path& folder);
 
 // Relative paths inside the file are resolved against the file's folder. Throws Error naming the
 // file and JSON path for unknown keys, wrong types, bad values and missing dataset folders.

@@ -90,10 +90,13 @@ template <>
 int JsonObjectReader::Convert<int>(const nlohmann::json& v, const std::string& key) const {
     if (!v.is_number_integer())
         throw Error(ErrorPrefix(key) + "expected an integer, found " + JsonTypeName(v));
-    const long long value = v.get<long long>();
-    if (value < -2147483647LL || value > 2147483647LL)
-        throw Error(ErrorPrefix(key) + "integer out of range");
-    return static_cast<int>(value);
+    const bool fits = v.is_number_unsigned() ? v.get<unsigned long long>() <= 2147483647ULL
+                                             : v.get<long long>() >= -2147483647LL &&
+                                                   v.get<long long>() <= 2147483647LL;
+    if (!fits)
+        throw Error(ErrorPrefix(key) + v.dump() +
+                    " is outside the range of an integer here (-2147483647 to 2147483647)");
+    return static_cast<int>(v.get<long long>());
 }
 
 template <>

@@ -74,6 +74,9 @@ metrics::MaybeBox ParseBoxLine(const std::string& line, const BoxFileOptions& op
         if (std::isnan(v[i])) ++nan_count;
         else if (!std::isfinite(v[i]))
             throw Error(where + ": column " + std::to_string(i + 1) + " is infinite");
+        else if (std::fabs(v[i]) > metrics::kMaxBoxCoordinate)
+            throw Error(where + ": column " + std::to_string(i + 1) + " is " + fields[static_cast<size_t>(i)] +
+                        ", beyond the range of a box coordinate (+-1e9 px)");
     }
     if (nan_count == 4) return std::nullopt;
     if (nan_count > 0) throw Error(where + ": some but not all of the 4 numbers are NaN");

@@ -32,6 +32,16 @@ DatasetLayout LayoutOf(const fs::path& folder) {
     return DatasetLayout::kAuto;
 }
 
+// Why a folder is not a sequence of any layout, naming what it lacks.
+std::string WhyNotASequence(const fs::path& folder) {
+    auto has = [&](const char* sub) { return fs::is_directory(folder / sub); };
+    if (has("RGB") && !has("Depth")) return "has RGB/ but no Depth/";
+    if (has("Depth") && !has("RGB")) return "has Depth/ but no RGB/";
+    for (const char* sub : {"rgb", "depth", "corrected_depth"})
+        if (has(sub)) return "has " + std::string(sub) + "/ but no frames.json";
+    return "neither frames.json (PTB) nor RGB/ and Depth/ (STC)";
+}
+
 Sequence LoadSequence(const fs::path& folder, DatasetLayout layout, const DatasetOptions& options) {
     return layout == DatasetLayout::kPtb ? LoadPtbSequence(folder, options)
                                          : LoadStcSequence(folder, options);
@@ -57,7 +67,19 @@ std::map<std::string, std::vector<std::string>> ReadCategories(const fs::path& f
 
 }  // namespace
 
-std::vector<Sequence> LoadDataset(const DatasetOptions& options) {
+std::string DescribeSkippedFolders(const std::string& dataset,
+                                   const std::vector<SkippedFolder>& skipped) {
+    std::string text = dataset + ": skipped " + std::to_string(skipped.size()) + " folder" +
+                       (skipped.size() == 1 ? "" : "s") + " that " +
+                       (skipped.size() == 1 ? "is" : "are") + " no sequence:";
+    for (size_t i = 0; i < skipped.size(); ++i)
+        text += (i ? ", " : " ") + skipped[i].folder.filename().string() + " (" +
+                skipped[i].reason + ")";
+    return text;
+}
+
+std::vector<Sequence> LoadDataset(const DatasetOptions& options,
+                                  std::vector<SkippedFolder>* skipped) {
     const fs::path& root = options.path;
     if (!fs::is_directory(root)) throw Error(root.string() + ": dataset folder does not exist");
 
@@ -67,12 +89,18 @@ std::vector<Sequence> LoadDataset(const DatasetOptions& options) {
     if (own != DatasetLayout::kAuto) {
         folders.emplace_back(root, own);
     } else {
+        std::vector<SkippedFolder> not_sequences;
         for (const auto& entry : fs::directory_iterator(root)) {
             if (!entry.is_directory()) continue;
             const DatasetLayout layout = LayoutOf(entry.path());
             if (layout != DatasetLayout::kAuto) folders.emplace_back(entry.path(), layout);
+            else if (entry.path().filename().string().rfind('.', 0) != 0)
+                not_sequences.push_back({entry.path(), WhyNotASequence(entry.path())});
         }
         std::sort(folders.begin(), folders.end());
+        std::sort(not_sequences.begin(), not_sequences.end(),
+                  [](const SkippedFolder& a, const SkippedFolder& b) { return a.folder < b.folder; });
+        if (skipped) *skipped = std::move(not_sequences);
     }
     if (folders.empty())
         throw Error(root.string() +

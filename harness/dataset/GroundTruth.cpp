@@ -12,13 +12,16 @@ void AttachGroundTruth(Sequence& sequence, const std::vector<std::filesystem::pa
         BoxFormat format;
         std::string note;
     };
+    // The dataset entry's "ground_truth" is an explicit choice: it wins over the sequence's own
+    // file (and a sequence it has no file for is an error, below).
     std::vector<Candidate> candidates;
-    for (const auto& path : own) candidates.push_back({path, BoxFormat::kXYWH, ""});
     if (!options.ground_truth_dir.empty()) {
         for (const char* prefix : {"", "GT_"})
             candidates.push_back(
                 {options.ground_truth_dir / (std::string(prefix) + sequence.name + ".txt"),
                  options.ground_truth_format, options.ground_truth_note});
+    } else {
+        for (const auto& path : own) candidates.push_back({path, BoxFormat::kXYWH, ""});
     }
     for (const auto& candidate : candidates) {
         if (!std::filesystem::exists(candidate.path)) continue;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/common/Error.h"
+#include "harness/common/JsonFile.h"
 #include "harness/dataset/BoxFile.h"
 #include "harness/dataset/GroundTruth.h"
 
@@ -57,12 +58,7 @@ Intrinsics ReadIntrinsics(const json& doc, const std::string& file) {
 }  // namespace
 
 PtbFrameList ParsePtbFramesJson(const std::string& text, const std::string& where) {
-    json doc;
-    try {
-        doc = json::parse(text);
-    } catch (const json::exception& e) {
-        throw Error(where + ": not valid JSON: " + e.what());
-    }
+    const json doc = ParseJsonText(text, where);
     if (!doc.is_object()) throw Error(where + ": expected a JSON object");
     const json& length_value = RequireKey(doc, "length", where);
     if (!length_value.is_number_integer() || length_value.get<long long>() < 1 ||

@@ -8,6 +8,7 @@
 #include "harness/common/Error.h"
 #include "harness/common/JsonFile.h"
 #include "harness/dataset/Dataset.h"
+#include "harness/eval/BoxFormatHint.h"
 #include "harness/results/ResultStore.h"
 #include "metrics/Evaluation.h"
 
@@ -123,18 +124,17 @@ ExperimentEvaluation EvaluateRunFolder(const fs::path& run_folder,
         double update_time = 0, init_time = 0;
         long update_frames = 0;
         for (const auto* s : scored) {
-            const fs::path path = store.JobPath(mv.id, s->dataset, s->name);
             std::string problem;
-            const auto job = store.ReadJob(path, &problem);
+            const auto job = store.ReadSlot(manifest, mv, *s, &problem);
             if (!job || !job->ok || job->FrameCount() != s->frames) {
                 ++variant.jobs_failed;
-                variant.failed_sequences.push_back(
-                    s->dataset + "/" + s->name + ": " +
-                    (!problem.empty() ? problem
-                     : !job           ? std::string("not run")
-                     : !job->ok       ? job->error
-                                      : "stored result has " + std::to_string(job->FrameCount()) +
-                                      " frames, the sequence " + std::to_string(s->frames)));
+                variant.failed_sequences.push_back(SequenceLabel(*s, manifest));
+                variant.failure_reasons.push_back(
+                    !problem.empty() ? problem
+                    : !job           ? std::string("not run")
+                    : !job->ok       ? job->error
+                                     : "stored result has " + std::to_string(job->FrameCount()) +
+                                     " frames, the sequence " + std::to_string(s->frames));
                 continue;
             }
             ++variant.jobs_done;
@@ -161,8 +161,10 @@ struct GroundTruthSequence {
     std::vector<std::string> categories;
 };
 
-// A folder of GT_<seq>.txt / <seq>.txt files, or any dataset folder LoadDataset reads.
-std::vector<GroundTruthSequence> ReadGroundTruth(const fs::path& folder, BoxFormat format) {
+// A folder of GT_<seq>.txt / <seq>.txt files, or any dataset folder LoadDataset reads (its
+// subfolders that are no sequence are described in *skipped_note).
+std::vector<GroundTruthSequence> ReadGroundTruth(const fs::path& folder, BoxFormat format,
+                                                 std::string* skipped_note) {
     if (!fs::is_directory(folder)) throw Error(folder.string() + ": ground-truth folder does not exist");
     std::vector<GroundTruthSequence> sequences;
     std::vector<fs::path> files;
@@ -181,31 +183,54 @@ std::vector<GroundTruthSequence> ReadGroundTruth(const fs::path& folder, BoxForm
     }
     DatasetOptions options;
     options.path = folder;
-    for (const Sequence& s : LoadDataset(options)) {
+    std::vector<SkippedFolder> skipped;
+    const std::vector<Sequence> loaded = LoadDataset(options, &skipped);
+    if (!skipped.empty()) *skipped_note = DescribeSkippedFolders("ground truth " + folder.string(), skipped);
+    for (const Sequence& s : loaded) {
         if (!s.HasGroundTruth()) throw Error(s.root.string() + ": sequence has no ground truth");
         sequences.push_back({s.name, s.ground_truth, s.categories});
     }
     return sequences;
 }
 
+// format_note says how the box files are read and how to read them otherwise, for messages.
+// *from_box_file: the boxes came from a text file (not our .json), in `format`.
 std::vector<metrics::MaybeBox> ReadTrackerFile(const fs::path& tracker_folder,
                                                const std::string& tracker,
                                                const std::string& sequence, BoxFormat format,
-                                               std::vector<double>* confidence) {
-    const fs::path ours = tracker_folder / (sequence + ".json");
-    if (fs::is_regular_file(ours)) {
-        JobResult job = JobResultFromJson(ReadJsonFile(ours, "job result"), ours.string());
-        if (!job.ok) throw Error(ours.string() + ": the job failed: " + job.error);
+                                               const std::string& format_note,
+                                               std::vector<double>* confidence,
+                                               bool* from_box_file) {
+    const std::vector<fs::path> candidates = {tracker_folder / (sequence + ".json"),
+                                              tracker_folder / (tracker + "_" + sequence + ".txt"),
+                                              tracker_folder / (sequence + ".txt")};
+    std::vector<fs::path> found;
+    for (const fs::path& candidate : candidates)
+        if (fs::is_regular_file(candidate)) found.push_back(candidate);
+    if (found.empty())
+        throw Error(tracker_folder.string() + ": no result for sequence '" + sequence + "' (looked for " +
+                    tracker + "_" + sequence + ".txt, " + sequence + ".txt, " + sequence + ".json)");
+    if (found.size() > 1) {
+        std::string names;
+        for (const fs::path& file : found) names += (names.empty() ? "" : " and ") + file.filename().string();
+        throw Error(tracker_folder.string() + ": holds " + names + " for sequence '" + sequence +
+                    "'; which one is the result is not clear: keep one");
+    }
+    const fs::path& file = found.front();
+    *from_box_file = file.extension() == ".txt";
+    if (!*from_box_file) {
+        JobResult job = JobResultFromJson(ReadJsonFile(file, "job result"), file.string());
+        if (!job.ok) throw Error(file.string() + ": the job failed: " + job.error);
         *confidence = job.confidence;
         return job.boxes;
     }
     BoxFileOptions options;
     options.format = format;
-    for (const fs::path& candidate : {tracker_folder / (tracker + "_" + sequence + ".txt"),
-                                      tracker_folder / (sequence + ".txt")})
-        if (fs::is_regular_file(candidate)) return ReadBoxFile(candidate, options);
-    throw Error(tracker_folder.string() + ": no result for sequence '" + sequence + "' (looked for " +
-                tracker + "_" + sequence + ".txt, " + sequence + ".txt, " + sequence + ".json)");
+    try {
+        return ReadBoxFile(file, options);
+    } catch (const Error& e) {
+        throw Error(std::string(e.what()) + " (" + format_note + ")");
+    }
 }
 
 }  // namespace
@@ -213,7 +238,9 @@ std::vector<metrics::MaybeBox> ReadTrackerFile(const fs::path& tracker_folder,
 ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
     const auto profiles = ResolveProfiles(options.profiles);
     if (profiles.empty()) throw Error("--profile: give at least one metric profile");
-    const auto ground_truth = ReadGroundTruth(options.ground_truth, options.ground_truth_format);
+    std::string skipped_note;
+    const auto ground_truth =
+        ReadGroundTruth(options.ground_truth, options.ground_truth_format, &skipped_note);
     if (!fs::is_directory(options.results))
         throw Error(options.results.string() + ": results folder does not exist");
     std::vector<fs::path> trackers;
@@ -236,6 +263,7 @@ ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
                                      Plural(frames, "frame") + ")";
     evaluation.categories = OrderCategories(categories);
     evaluation.ground_truth_note = options.ground_truth_note;
+    if (!skipped_note.empty()) evaluation.notes.push_back(skipped_note);
 
     std::set<std::string> truncated;  // tracker/sequence whose file had rows past the last frame
     // Formats may differ per profile (ptb defaults to x1,y1,x2,y2), so read per profile.
@@ -243,15 +271,25 @@ ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
         const BoxFormat format = options.result_format
                                      ? *options.result_format
                                      : (profile.name == "ptb" ? BoxFormat::kX1Y1X2Y2 : BoxFormat::kXYWH);
+        const std::string format_note =
+            std::string("read as ") + (format == BoxFormat::kXYWH ? "x,y,w,h" : "x1,y1,x2,y2") +
+            (options.result_format ? ", as --result-format says"
+                                   : ", the default of profile " + profile.name) +
+            "; --result-format " + (format == BoxFormat::kXYWH ? "x1y1x2y2" : "xywh") +
+            " reads them the other way";
         std::vector<VariantEvaluation> variants;
         std::vector<std::vector<metrics::TrackedSequence>> tracked;
         for (const auto& folder : trackers) {
             VariantEvaluation variant;
             variant.variant = folder.filename().string();
             std::vector<metrics::TrackedSequence> sequences;
+            bool all_box_files = true;
             for (const auto& s : ground_truth) {
                 std::vector<double> confidence;
-                auto boxes = ReadTrackerFile(folder, variant.variant, s.name, format, &confidence);
+                bool from_box_file = false;
+                auto boxes = ReadTrackerFile(folder, variant.variant, s.name, format, format_note,
+                                             &confidence, &from_box_file);
+                all_box_files = all_box_files && from_box_file;
                 // Rows past the last frame are dropped (three files of the STC release carry
                 // such rows after a correct first row); a result shorter than the ground truth
                 // would leave frames unscored and is an error.
@@ -267,6 +305,14 @@ ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
                 sequences.push_back({s.name, s.boxes, std::move(boxes), std::move(confidence),
                                      s.categories});
                 ++variant.jobs_done;
+            }
+            if (all_box_files) {
+                std::vector<ReadBoxes> read;
+                for (const auto& sequence : sequences) read.push_back({&sequence.ground_truth, &sequence.prediction});
+                const std::string hint = BoxFormatHint(variant.variant, read, format);
+                if (!hint.empty() &&
+                    std::find(evaluation.notes.begin(), evaluation.notes.end(), hint) == evaluation.notes.end())
+                    evaluation.notes.push_back(hint);
             }
             variants.push_back(std::move(variant));
             tracked.push_back(std::move(sequences));

@@ -21,7 +21,10 @@ struct VariantEvaluation {
     double init_time_s = 0;    // mean init() time per sequence
     int jobs_done = 0;
     int jobs_failed = 0;       // failed jobs are listed, never scored as zeros
-    std::vector<std::string> failed_sequences;
+    std::vector<std::string> failed_sequences;  // labels of the sequences whose job failed
+    // Why, one per failed_sequences entry (may be empty when unknown). Reports print each
+    // distinct reason once, with the sequences it holds for.
+    std::vector<std::string> failure_reasons;
     metrics::TrackerEvaluation evaluation;
 };
 

@@ -35,9 +35,14 @@ PluginRegistry::PluginRegistry(const std::vector<fs::path>& folders) : folders_(
     }
 }
 
-std::shared_ptr<const Plugin> PluginRegistry::Find(const std::string& name_or_path) const {
-    if (name_or_path.find('/') != std::string::npos || fs::path(name_or_path).extension() == ".so")
-        return Plugin::Load(name_or_path);
+std::shared_ptr<const Plugin> PluginRegistry::Find(const std::string& name_or_path,
+                                                   const fs::path& relative_to) const {
+    if (name_or_path.find('/') != std::string::npos || fs::path(name_or_path).extension() == ".so") {
+        const fs::path path(name_or_path);
+        return Plugin::Load(path.is_absolute() || relative_to.empty()
+                                ? path
+                                : (relative_to / path).lexically_normal());
+    }
     for (const auto& plugin : plugins_)
         if (plugin->Name() == name_or_path) return plugin;
     std::ostringstream message;

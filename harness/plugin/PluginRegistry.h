@@ -17,9 +17,12 @@ public:
     // that fails to load does not stop the others: its message is kept in LoadErrors().
     explicit PluginRegistry(const std::vector<std::filesystem::path>& folders);
 
-    // By declared plugin name, or by a path to a library file. Throws Error listing the known
-    // plugins (and any load errors) when not found.
-    std::shared_ptr<const Plugin> Find(const std::string& name_or_path) const;
+    // By declared plugin name, or by a path to a library file (anything holding a '/' or ending
+    // in ".so"); a relative path is resolved against `relative_to` when given (a config's
+    // folder), else against the current folder. Throws Error listing the known plugins (and any
+    // load errors) when not found.
+    std::shared_ptr<const Plugin> Find(const std::string& name_or_path,
+                                       const std::filesystem::path& relative_to = {}) const;
 
     const std::vector<std::shared_ptr<const Plugin>>& Plugins() const { return plugins_; }
     const std::vector<std::string>& LoadErrors() const { return load_errors_; }

@@ -60,11 +60,11 @@ TrackerOutput TrackerInstance::Update(const Frame& frame, const Intrinsics& intr
     output.confidence = result.confidence;
     const RgbdbenchBox& b = result.box;
     if (result.present) {
-        if (!std::isfinite(b.x) || !std::isfinite(b.y) || !std::isfinite(b.w) ||
-            !std::isfinite(b.h) || b.w < 0 || b.h < 0)
-            throw Error(Describe() + ": frame " + std::to_string(frame.index + 1) +
-                        ": tracker reported an invalid box (non-finite or negative size)");
         output.box = metrics::Box{b.x, b.y, b.w, b.h};
+        if (!metrics::IsWithinRange(*output.box) || b.w < 0 || b.h < 0)
+            throw Error(Describe() + ": frame " + std::to_string(frame.index + 1) +
+                        ": tracker reported an invalid box (non-finite, beyond +-1e9 px or "
+                        "negative size)");
     }
     if (result.diagnostic_count < 0 || result.diagnostic_count > RGBDBENCH_MAX_DIAGNOSTICS)
         throw Error(Describe() + ": frame " + std::to_string(frame.index + 1) +

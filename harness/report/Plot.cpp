@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <set>
 #include <stdexcept>
 
 #include "harness/report/ReportedScore.h"
@@ -35,9 +36,10 @@ std::string FileSafe(const std::string& text) {
     return safe;
 }
 
+// file_stem: the category's part of the plot's file name (unique among the profile's plots).
 std::optional<Plot> BuildCurvePlot(const ExperimentEvaluation& experiment,
                                    const ProfileEvaluation& profile, const std::string& category,
-                                   const CurveSource& source) {
+                                   const std::string& file_stem, const CurveSource& source) {
     const std::vector<double>& thresholds = *source.thresholds;
     if (thresholds.empty()) return std::nullopt;
     struct Entry {
@@ -71,7 +73,7 @@ std::optional<Plot> BuildCurvePlot(const ExperimentEvaluation& experiment,
 
     Plot plot;
     const std::string where = category.empty() ? "overall" : category;
-    plot.id = FileSafe(profile.profile.name + "_" + source.kind + "_" + where);
+    plot.id = FileSafe(profile.profile.name + "_" + source.kind + "_") + file_stem;
     plot.category = category;
     plot.subtitle = "profile " + profile.profile.name;
     if (!experiment.ground_truth_note.empty()) {
@@ -79,6 +81,14 @@ std::optional<Plot> BuildCurvePlot(const ExperimentEvaluation& experiment,
     }
     plot.x_min = std::min(0.0, *std::min_element(thresholds.begin(), thresholds.end()));
     plot.x_max = *std::max_element(thresholds.begin(), thresholds.end());
+    // A sweep of thousands of variants would draw thousands of curves and legend rows (a PNG
+    // of tens of MB that no one can read): the best kMaxPlotCurves are drawn, and the subtitle
+    // says so; the tables list every variant.
+    if (entries.size() > kMaxPlotCurves) {
+        plot.subtitle += "; the " + std::to_string(kMaxPlotCurves) + " best of " +
+                         std::to_string(entries.size()) + " variants";
+        entries.resize(kMaxPlotCurves);
+    }
     for (Entry& entry : entries) plot.curves.push_back(std::move(entry.curve));
     if (source.kind == "success") {
         plot.title = "Success plot - " + where;
@@ -105,18 +115,25 @@ CurveSource PrecisionSource(const ProfileEvaluation& profile) {
         [](const metrics::Scores& s) { return s.precision; }};
 }
 
+
+std::string CategoryStem(const std::string& category) {
+    return FileSafe(category.empty() ? "overall" : category);
+}
+
 }  // namespace
 
 std::optional<Plot> BuildSuccessPlot(const ExperimentEvaluation& experiment,
                                      const ProfileEvaluation& profile,
                                      const std::string& category) {
-    return BuildCurvePlot(experiment, profile, category, SuccessSource(profile));
+    return BuildCurvePlot(experiment, profile, category, CategoryStem(category),
+                          SuccessSource(profile));
 }
 
 std::optional<Plot> BuildPrecisionPlot(const ExperimentEvaluation& experiment,
                                        const ProfileEvaluation& profile,
                                        const std::string& category) {
-    return BuildCurvePlot(experiment, profile, category, PrecisionSource(profile));
+    return BuildCurvePlot(experiment, profile, category, CategoryStem(category),
+                          PrecisionSource(profile));
 }
 
 std::vector<Plot> BuildProfilePlots(const ExperimentEvaluation& experiment,
@@ -125,12 +142,17 @@ std::vector<Plot> BuildProfilePlots(const ExperimentEvaluation& experiment,
     for (const std::string& category : ReportedCategories(experiment, profile)) {
         groups.push_back(category);
     }
+    // Names that differ only in characters a file name cannot hold ("a/b", "a b", "a_b") get
+    // one stem each: the first keeps it, the others are numbered, so no plot overwrites another.
+    std::set<std::string> stems;
     std::vector<Plot> plots;
     for (const std::string& group : groups) {
-        if (auto plot = BuildSuccessPlot(experiment, profile, group)) {
+        std::string stem = CategoryStem(group);
+        for (int n = 2; !stems.insert(stem).second; ++n) stem = CategoryStem(group) + "-" + std::to_string(n);
+        if (auto plot = BuildCurvePlot(experiment, profile, group, stem, SuccessSource(profile))) {
             plots.push_back(std::move(*plot));
         }
-        if (auto plot = BuildPrecisionPlot(experiment, profile, group)) {
+        if (auto plot = BuildCurvePlot(experiment, profile, group, stem, PrecisionSource(profile))) {
             plots.push_back(std::move(*plot));
         }
     }

@@ -3,6 +3,7 @@
 // them. Rendered by PlotRenderer on any Canvas (SVG, PNG).
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,8 +28,12 @@ struct Plot {
     std::vector<PlotCurve> curves;  // in legend order (best first)
 };
 
+// At most this many curves in one plot: the best ones (the subtitle says "the 20 best of N").
+constexpr std::size_t kMaxPlotCurves = 20;
+
 // Success plot of the profile's variants on `category` ("" = all sequences): one curve per
-// variant with a success curve, legend "name [AUC]", sorted by AUC descending. nullopt when the
+// variant with a success curve, legend "name [AUC]", sorted by AUC descending (the best
+// kMaxPlotCurves of them). nullopt when the
 // profile has no success thresholds or no variant has a curve there. Throws
 // std::invalid_argument naming the variant when a curve's length differs from the thresholds'.
 std::optional<Plot> BuildSuccessPlot(const ExperimentEvaluation& experiment,

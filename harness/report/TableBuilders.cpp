@@ -72,6 +72,29 @@ std::string JoinNames(const std::vector<std::string>& names) {
     return text;
 }
 
+// " (a, b)" when the reasons are unknown; else each distinct reason once, in the order they
+// first occur, with the sequences it holds for: ": <reason> (12 sequences: a, b, ...); ...".
+std::string FailureGroups(const VariantEvaluation& variant) {
+    const auto& names = variant.failed_sequences;
+    const auto& reasons = variant.failure_reasons;
+    if (reasons.size() != names.size()) return " (" + JoinNames(names) + ")";
+    std::vector<std::pair<std::string, std::vector<std::string>>> groups;
+    for (size_t i = 0; i < names.size(); ++i) {
+        auto group = std::find_if(groups.begin(), groups.end(),
+                                  [&](const auto& g) { return g.first == reasons[i]; });
+        if (group == groups.end()) group = groups.insert(groups.end(), {reasons[i], {}});
+        group->second.push_back(names[i]);
+    }
+    std::string text;
+    for (const auto& [reason, sequences] : groups) {
+        text += (text.empty() ? ": " : "; ") + (reason.empty() ? std::string("no reason given") : reason) +
+                " (" + (sequences.size() == 1 ? std::string()
+                                               : std::to_string(sequences.size()) + " sequences: ") +
+                JoinNames(sequences) + ")";
+    }
+    return text;
+}
+
 // The notes every table of a profile carries: the profile, the data, the reference ground
 // truth, the markers in use, the failed jobs.
 std::vector<std::string> CommonNotes(const ExperimentEvaluation& experiment,
@@ -99,9 +122,7 @@ std::vector<std::string> CommonNotes(const ExperimentEvaluation& experiment,
         const int jobs = variant.jobs_done + variant.jobs_failed;
         std::string note = variant.variant + ": " + std::to_string(variant.jobs_failed) + " of " +
                            std::to_string(jobs) + " jobs failed";
-        if (!variant.failed_sequences.empty()) {
-            note += " (" + JoinNames(variant.failed_sequences) + ")";
-        }
+        if (!variant.failed_sequences.empty()) note += FailureGroups(variant);
         note += AllJobsFailed(variant)
                     ? "; no scores"
                     : std::string("; ") + kIncompleteMarker +

@@ -25,8 +25,12 @@ std::vector<metrics::MaybeBox> BoxesFromJson(const json& array, const std::strin
             boxes.emplace_back(std::nullopt);
         } else if (b.is_array() && b.size() == 4 && b[0].is_number() && b[1].is_number() &&
                    b[2].is_number() && b[3].is_number()) {
-            boxes.emplace_back(metrics::Box{b[0].get<double>(), b[1].get<double>(),
-                                            b[2].get<double>(), b[3].get<double>()});
+            const metrics::Box box{b[0].get<double>(), b[1].get<double>(), b[2].get<double>(),
+                                   b[3].get<double>()};
+            if (!metrics::IsWithinRange(box))
+                throw Error(where + "[" + std::to_string(i) + "]: " + b.dump() +
+                            " has a coordinate beyond the range of a box (+-1e9 px)");
+            boxes.emplace_back(box);
         } else {
             throw Error(where + "[" + std::to_string(i) + "]: must be null or [x, y, w, h]");
         }

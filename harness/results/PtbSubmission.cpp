@@ -32,7 +32,7 @@ int WritePtbSubmissions(const std::filesystem::path& run_folder,
     std::set<fs::path> written;
     for (const auto& variant : manifest.variants) {
         for (const auto& sequence : manifest.sequences) {
-            const auto job = store.ReadJob(store.JobPath(variant.id, sequence.dataset, sequence.name));
+            const auto job = store.ReadSlot(manifest, variant, sequence);
             if (!job || !job->ok) continue;
             const fs::path file = folder / variant.id / (SequenceLabel(sequence, manifest) + ".txt");
             WriteFileAtomically(file, FormatPtbSubmission(job->boxes));

@@ -35,7 +35,7 @@ std::vector<DatasetConfig> EffectiveDatasets(const ExperimentConfig& config,
     for (const fs::path& path : overrides) {
         DatasetConfig dataset;
         dataset.options.path = fs::absolute(path).lexically_normal();
-        dataset.name = dataset.options.path.filename().string();
+        dataset.name = DefaultDatasetName(dataset.options.path);
         dataset.where = "--dataset " + path.string();
         datasets.push_back(std::move(dataset));
     }
@@ -44,8 +44,10 @@ std::vector<DatasetConfig> EffectiveDatasets(const ExperimentConfig& config,
 
 namespace {
 
+// warn: say which subfolders were skipped (not in an isolated job's own process, which plans
+// what its parent has planned and said already).
 std::vector<LoadedDataset> LoadDatasets(const std::vector<DatasetConfig>& configs,
-                                        std::ostream& log) {
+                                        std::ostream& log, bool warn) {
     std::vector<LoadedDataset> datasets;
     std::set<std::string> names;
     for (const DatasetConfig& config : configs) {
@@ -54,9 +56,30 @@ std::vector<LoadedDataset> LoadDatasets(const std::vector<DatasetConfig>& config
         if (!names.insert(config.name).second)
             throw Error(config.where + ": a second dataset named '" + config.name +
                         "' (set \"name\" to tell them apart)");
-        datasets.push_back({config.name, LoadDataset(config.options)});
+        std::vector<SkippedFolder> skipped;
+        datasets.push_back({config.name, LoadDataset(config.options, &skipped)});
+        if (warn && !skipped.empty())
+            log << "warning: " << DescribeSkippedFolders(config.where, skipped) << "\n";
     }
     return datasets;
+}
+
+// Results inside a dataset folder would sit among its sequences (a loader sees a folder that is
+// no sequence; re-rendering a synthesized suite refuses to delete them): refused.
+void RefuseOutputInsideDatasets(const fs::path& output, const std::vector<DatasetConfig>& datasets) {
+    std::error_code ec;
+    const fs::path out = fs::weakly_canonical(fs::absolute(output), ec);
+    if (ec) return;
+    for (const DatasetConfig& dataset : datasets) {
+        const fs::path data = fs::weakly_canonical(fs::absolute(dataset.options.path), ec);
+        if (ec) continue;
+        const fs::path relative = out.lexically_relative(data);  // "." when the same folder
+        if (relative.empty() || *relative.begin() == "..") continue;
+        throw Error(output.string() + ": the output folder is inside the dataset folder " +
+                    dataset.options.path.string() + " (" + dataset.where +
+                    "): results must not be written among the data; give another --out or "
+                    "\"output\"");
+    }
 }
 
 RunManifest MakeManifest(const ExperimentConfig& config, const std::vector<Variant>& variants,
@@ -87,7 +110,9 @@ std::unique_ptr<ExperimentPlan> PlanExperiment(const ExperimentConfig& config,
     auto plan = std::make_unique<ExperimentPlan>();
     plan->output = options.output ? *options.output : config.output;
     plan->variants = ExpandVariants(config, plugins);
-    plan->datasets = LoadDatasets(EffectiveDatasets(config, options.dataset_overrides), log);
+    const std::vector<DatasetConfig> datasets = EffectiveDatasets(config, options.dataset_overrides);
+    RefuseOutputInsideDatasets(plan->output, datasets);
+    plan->datasets = LoadDatasets(datasets, log, !options.only_position);
     const ResultStore store(plan->output);
     const Shard shard = options.shard.value_or(Shard{});
     // One fingerprint per sequence (it stats every frame file), shared by all variants; the

@@ -105,7 +105,10 @@ pid_t SpawnChild(const IsolationOptions& options, const std::vector<std::string>
     for (int signal : {SIGPIPE, SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&defaults, signal);
     posix_spawnattr_setsigmask(&attributes, &none);
     posix_spawnattr_setsigdefault(&attributes, &defaults);
-    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+    // Its own process group (id = its pid), so that what the tracker starts can be ended with it.
+    posix_spawnattr_setpgroup(&attributes, 0);
+    posix_spawnattr_setflags(&attributes,
+                             POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETPGROUP);
     pid_t pid = -1;
     const int failed =
         posix_spawn(&pid, options.executable.c_str(), &actions, &attributes, argv.data(), environ);
@@ -115,6 +118,16 @@ pid_t SpawnChild(const IsolationOptions& options, const std::vector<std::string>
         throw Error("could not start the job's process (" + options.executable.string() + "): " +
                     ErrnoText(failed));
     return pid;
+}
+
+// The job's process has ended (not yet reaped): ends every process left in its group (what the
+// tracker started and left running), then reaps the job's process. Returns its wait status.
+int EndProcessGroup(pid_t pid) {
+    kill(-pid, SIGKILL);  // ESRCH when nothing but the zombie is left: nothing to end
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    return status;
 }
 
 }  // namespace
@@ -222,21 +235,28 @@ IsolatedJobOutcome RunJobIsolated(const Job& job, int position, const IsolationO
     error_lines.Finish(on_error);
 
     // Both pipes closed (the child is ending) or the time is up. The wait is bounded as well, for
-    // a child that closed its descriptors and went on running.
-    int status = 0;
+    // a child that closed its descriptors and went on running. The child is not reaped before
+    // its process group is ended (EndProcessGroup): until then its pid, and so the group's id,
+    // cannot be taken by another process.
     while (true) {
-        const pid_t waited = waitpid(pid, &status, end.killed_for_time ? 0 : WNOHANG);
-        if (waited == pid) break;
-        if (waited < 0 && errno != EINTR) return fail("waitpid: " + ErrnoText(errno));
+        siginfo_t info{};
+        const int waited = waitid(P_PID, static_cast<id_t>(pid), &info,
+                                  WEXITED | WNOWAIT | (end.killed_for_time ? 0 : WNOHANG));
+        if (waited == 0 && info.si_pid == pid) break;
+        if (waited < 0 && errno != EINTR) {
+            EndProcessGroup(pid);
+            return fail("waitid: " + ErrnoText(errno));
+        }
         if (end.killed_for_time) continue;  // interrupted; SIGKILL cannot be ignored
         if (overdue()) {
             end.time_limit_s = limit();
             end.killed_for_time = true;
-            kill(pid, SIGKILL);
+            kill(-pid, SIGKILL);  // the child and whatever it started
         } else {
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
         }
     }
+    const int status = EndProcessGroup(pid);
     // Killed by us only if it had not ended on its own first.
     if (end.killed_for_time && !(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL))
         end.killed_for_time = false;

@@ -1,5 +1,6 @@
 #include "harness/run/Variant.h"
 
+#include <cstdint>
 #include <map>
 #include <set>
 
@@ -39,6 +40,17 @@ void CheckParameter(const std::string& where, const json& defaults, const std::s
     if (!SameKind(defaults.at(key), value))
         throw Error(where + ": expected " + JsonTypeName(defaults.at(key)) + " like the default " +
                     defaults.at(key).dump() + ", found " + JsonTypeName(value));
+    // Integer parameters are 32-bit in the plugins (C++ int, OpenCV's FileStorage): a larger
+    // value would wrap inside the plugin, or fail every job, rather than be refused here.
+    if (defaults.at(key).is_number_integer() && value.is_number_integer()) {
+        const bool fits = value.is_number_unsigned()
+                              ? value.get<std::uint64_t>() <= std::uint64_t{2147483647}
+                              : value.get<std::int64_t>() >= -2147483648LL &&
+                                    value.get<std::int64_t>() <= 2147483647LL;
+        if (!fits)
+            throw Error(where + ": " + value.dump() +
+                        " is outside the range of an integer parameter (-2147483648 to 2147483647)");
+    }
 }
 
 std::string ValueText(const json& value) {
@@ -80,12 +92,15 @@ json JobParameters(const Variant& variant, const std::string& dataset, const std
 
 std::vector<Variant> ExpandVariants(const ExperimentConfig& config, const PluginRegistry& plugins) {
     const std::string file = config.source.string();
+    // A plugin given by path is found relative to the config file, like every path in it.
+    const std::filesystem::path base =
+        config.source.has_parent_path() ? config.source.parent_path() : std::filesystem::path(".");
     std::vector<Variant> variants;
     std::set<std::string> names, ids;
     for (const TrackerConfig& tracker : config.trackers) {
         std::shared_ptr<const Plugin> plugin;
         try {
-            plugin = plugins.Find(tracker.plugin);
+            plugin = plugins.Find(tracker.plugin, base);
         } catch (const Error& e) {
             throw Error(file + ": " + tracker.json_path + ".plugin: " + e.what());
         }
@@ -107,6 +122,13 @@ std::vector<Variant> ExpandVariants(const ExperimentConfig& config, const Plugin
                                defaults, key, values[i], label);
 
         auto add = [&](Variant variant) {
+            if (variant.name.size() > kMaxNameLength)
+                throw Error(file + ": " + tracker.json_path + ": the variant name '" +
+                            variant.name.substr(0, 60) + "...' is " +
+                            std::to_string(variant.name.size()) +
+                            " characters long; it becomes a folder name and may have at most " +
+                            std::to_string(kMaxNameLength) +
+                            " (shorten the entry's \"name\", or name the points of a list sweep)");
             variant.id = SafeFileName(variant.name);
             variant.parameters = defaults;
             variant.parameters.update(variant.overrides);

@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -11,6 +12,7 @@
 #include <fstream>
 #include <iomanip>
 #include <mutex>
+#include <set>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -237,7 +239,11 @@ class RenderLock {
 public:
     RenderLock(const fs::path& path, std::ostream& log)
         : fd_(::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
-        while (fd_ >= 0 && ::flock(fd_, LOCK_EX) != 0) {
+        while (fd_ >= 0) {
+            if (::flock(fd_, LOCK_EX) == 0) {
+                held_ = true;
+                break;
+            }
             if (errno == EINTR) continue;
             log << "synth: cannot lock " << path.string() << " (" << harness::ErrnoText(errno)
                 << "); rendering without it\n";
@@ -247,12 +253,118 @@ public:
     ~RenderLock() {
         if (fd_ >= 0) ::close(fd_);  // releases the lock; the file stays (removing it would race)
     }
+    // False when the render goes on unlocked (no lock support where the suite lives).
+    bool Held() const { return held_; }
     RenderLock(const RenderLock&) = delete;
     RenderLock& operator=(const RenderLock&) = delete;
 
 private:
     int fd_;
+    bool held_ = false;
 };
+
+// The temporary sibling a render writes into: ".<name>.partial-<pid>".
+std::string PartialPrefix(const std::string& name) { return "." + name + ".partial-"; }
+
+// Renders killed before their swap leave their temporary folders behind. While this process
+// holds the render lock no other renderer of this suite folder is running, so every one of them
+// is stale: remove them (they hold only what a render wrote).
+void RemoveStalePartials(const fs::path& parent, const std::string& name, std::ostream& log) {
+    const std::string prefix = PartialPrefix(name);
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(parent, ec)) {
+        const std::string file = entry.path().filename().string();
+        if (file.rfind(prefix, 0) != 0 || !entry.is_directory()) continue;
+        const std::string pid = file.substr(prefix.size());
+        if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+        std::error_code removed;
+        fs::remove_all(entry.path(), removed);
+        log << "synth: removed " << entry.path().string() << ", left by an interrupted render"
+            << (removed ? " (failed: " + removed.message() + ")" : std::string()) << "\n";
+    }
+}
+
+// The entries of a suite folder that a render did not write (what re-rendering would delete):
+// anything beside synth.json, categories.json and the folders of the sequences its stamp lists,
+// and inside those anything beside a sequence's own files (SuiteWriter.h). Left-over temporary
+// files of our atomic writes (<file>.tmp.*) count as ours.
+std::vector<fs::path> ForeignEntries(const fs::path& out_dir) {
+    std::set<std::string> sequences;
+    try {
+        std::ifstream in(out_dir / kStampFile);
+        const json stamp = json::parse(in);
+        for (const json& s : stamp.at("sequences")) sequences.insert(s.at("name").get<std::string>());
+    } catch (const json::exception&) {
+        // An unreadable stamp lists no sequence: every sequence folder counts as foreign.
+    }
+    auto ours_or_temporary = [](const std::string& file, const std::set<std::string>& names) {
+        for (const std::string& name : names)
+            if (file == name || file.rfind(name + ".tmp.", 0) == 0) return true;
+        return false;
+    };
+    // rgb/r-*.png, depth/d-*.png, mask/m-*.png.
+    auto image_prefix = [](const std::string& folder) -> std::string {
+        if (folder == "rgb") return "r-";
+        if (folder == "depth") return "d-";
+        if (folder == "mask") return "m-";
+        return "";
+    };
+    auto is_image = [](const std::string& file, const std::string& prefix) {
+        return file.size() > prefix.size() + 4 && file.rfind(prefix, 0) == 0 &&
+               file.compare(file.size() - 4, 4, ".png") == 0;
+    };
+    std::vector<fs::path> foreign;
+    for (const auto& entry : fs::directory_iterator(out_dir)) {
+        const std::string file = entry.path().filename().string();
+        if (entry.is_symlink()) {  // a render writes none
+            foreign.push_back(entry.path());
+            continue;
+        }
+        if (!entry.is_directory()) {
+            if (!ours_or_temporary(file, {kStampFile, "categories.json"})) foreign.push_back(entry.path());
+            continue;
+        }
+        if (!sequences.count(file)) {
+            foreign.push_back(entry.path());
+            continue;
+        }
+        const std::set<std::string> own_files{"frames.json", "init.txt", file + ".txt", "poses.txt",
+                                              "visibility.txt"};
+        for (const auto& inner : fs::directory_iterator(entry.path())) {
+            const std::string name = inner.path().filename().string();
+            const std::string prefix = image_prefix(name);
+            if (inner.is_symlink()) {
+                foreign.push_back(inner.path());
+            } else if (!inner.is_directory()) {
+                if (!ours_or_temporary(name, own_files)) foreign.push_back(inner.path());
+            } else if (prefix.empty()) {
+                foreign.push_back(inner.path());
+            } else {
+                for (const auto& image : fs::directory_iterator(inner.path()))
+                    if (image.is_symlink() || image.is_directory() || !is_image(image.path().filename().string(), prefix))
+                        foreign.push_back(image.path());
+            }
+        }
+    }
+    std::sort(foreign.begin(), foreign.end());
+    return foreign;
+}
+
+// Throws Error naming what re-rendering out_dir would delete that a render did not write.
+void RefuseForeignEntries(const fs::path& out_dir) {
+    if (!fs::is_directory(out_dir)) return;
+    const std::vector<fs::path> foreign = ForeignEntries(out_dir);
+    if (foreign.empty()) return;
+    constexpr size_t kNamed = 5;
+    std::string names;
+    for (size_t i = 0; i < foreign.size() && i < kNamed; ++i)
+        names += (i ? ", " : "") + foreign[i].lexically_relative(out_dir).string() +
+                 (fs::is_directory(foreign[i]) ? "/" : "");
+    if (foreign.size() > kNamed) names += " and " + std::to_string(foreign.size() - kNamed) + " more";
+    throw harness::Error(out_dir.string() + ": holds files that rgbdbench synth did not write (" +
+                         names + "); rendering the suite again would delete them: move them out, "
+                         "or render into another folder");
+}
 
 }  // namespace
 
@@ -268,13 +380,17 @@ bool EnsureSynthesizedSuite(const fs::path& out_dir, const std::string& suite,
     if (fs::exists(out_dir) && !fs::is_empty(out_dir) && !fs::exists(out_dir / kStampFile))
         throw harness::Error(out_dir.string() + ": exists and was not rendered by rgbdbench synth "
                              "(no " + std::string(kStampFile) + "); refusing to replace it");
-    const fs::path partial =
-        parent / ("." + out_dir.filename().string() + ".partial-" + std::to_string(getpid()));
+    RefuseForeignEntries(out_dir);
+    if (lock.Held()) RemoveStalePartials(parent, out_dir.filename().string(), log);
+    const fs::path partial = parent / (PartialPrefix(out_dir.filename().string()) +
+                                       std::to_string(getpid()));
     log << "synth: rendering suite '" << suite << "' (seed " << params.seed << ") into "
         << out_dir.string() << "\n";
     fs::remove_all(partial);
     try {
         const double seconds = SynthesizeSuite(suite, partial, params, log);
+        // Checked again: the render took a while, and the folder is in the user's hands.
+        RefuseForeignEntries(out_dir);
         fs::remove_all(out_dir);
         fs::rename(partial, out_dir);
         log << "synth: rendered in " << std::fixed << std::setprecision(1) << seconds << " s\n";

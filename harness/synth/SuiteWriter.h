@@ -64,9 +64,12 @@ bool IsSuiteCurrent(const std::filesystem::path& out_dir, const std::string& sui
                     const SynthParams& params);
 
 // Renders the suite into out_dir unless it is current. Renders into a sibling temporary folder
-// and swaps it in, so an interrupted render never leaves a folder that looks complete. Refuses
-// (Error) to replace a non-empty folder that has no synth.json (not ours). Returns true when it
-// rendered. force: render even when current.
+// ".<name>.partial-<pid>" and swaps it in, so an interrupted render never leaves a folder that
+// looks complete; such folders left by killed renders are removed by the next render (while it
+// holds the render lock). Never deletes what a render did not write: refuses (Error naming the
+// entries) to replace a non-empty folder that has no synth.json, or one holding anything beside
+// the files of the sequences its stamp lists (a user's notes, a run's results). Returns true
+// when it rendered. force: render even when current.
 bool EnsureSynthesizedSuite(const std::filesystem::path& out_dir, const std::string& suite,
                             const SynthParams& params, std::ostream& log, bool force = false);
 

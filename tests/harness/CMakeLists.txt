@@ -27,6 +27,7 @@ add_executable(harness_tests
   SharedResultsFolderTest.cpp
   PublishedResultsTest.cpp
   ShippedConfigsTest.cpp
+  HostileInputTest.cpp
 )
 target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harness_tests PRIVATE rgbdbench_harness GTest::gtest_main)

@@ -81,6 +81,22 @@ std::vector<int> ProcessesMentioning(const std::string& text) {
     return found;
 }
 
+// Pids of live processes whose environment holds `entry` ("NAME=value"): what a process started
+// by a test inherits, whatever its command line.
+std::vector<int> ProcessesWithEnvironment(const std::string& entry) {
+    std::vector<int> found;
+    for (const auto& process : fs::directory_iterator("/proc")) {
+        const std::string name = process.path().filename().string();
+        if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+        const std::string environment = ReadText(process.path() / "environ");
+        if (environment.find(entry + '\0') != std::string::npos ||
+            (environment.size() >= entry.size() &&
+             environment.compare(environment.size() - entry.size(), entry.size(), entry) == 0))
+            if (std::stoi(name) != getpid()) found.push_back(std::stoi(name));
+    }
+    return found;
+}
+
 // Waits (up to `patience`) for every process mentioning `text` to be gone.
 std::vector<int> SurvivorsAfter(const std::string& text, std::chrono::milliseconds patience) {
     const auto deadline = std::chrono::steady_clock::now() + patience;
@@ -222,13 +238,24 @@ TEST(Isolate, AProcessTheTrackerStartedDoesNotKeepTheJobWaiting) {
                            "datasets": [{"path": "data"}], "trackers": [)" +
                            Tracker("Spawns", "spawns_sleeper") + "]}");
     const auto start = std::chrono::steady_clock::now();
+    // Every process of this run, the tracker's sleeper included, inherits the tag.
+    const std::string tag = "RGBDBENCH_TEST_TAG=" + dir.Path().string();
+    setenv("RGBDBENCH_TEST_TAG", dir.Path().c_str(), 1);
     // No time limit: before, the run waited for the sleeper (37 s) to close its stderr.
     const CliRun run = RunCli({"run", (dir.Path() / "exp.json").string(), "--isolate",
                                "--frame-timeout", "0"},
                               dir.Path() / "run.log");
+    unsetenv("RGBDBENCH_TEST_TAG");
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    for (const int pid : ProcessesMentioning("sleep 37.125")) kill(pid, SIGKILL);
+    // Issue 14: the job's process group is ended with the job, so the sleeper is gone too.
+    std::vector<int> survivors = ProcessesWithEnvironment(tag);
+    for (int i = 0; i < 100 && !survivors.empty(); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        survivors = ProcessesWithEnvironment(tag);
+    }
+    for (const int pid : survivors) kill(pid, SIGKILL);
+    EXPECT_TRUE(survivors.empty()) << "a process the tracker started outlived its job";
     EXPECT_EQ(run.exit_code, 0) << run.output;
     EXPECT_LT(seconds, 20) << run.output;
     const ResultStore store(dir.Path() / "out");

@@ -126,6 +126,25 @@ TEST(OverallTable, FailedJobsReadFailedNeverZero) {
               notes.end());
 }
 
+// Issue 14: the same reason for 12 failed jobs was printed 12 times under every table.
+TEST(OverallTable, EachDistinctFailureReasonIsNamedOnceWithItsSequences) {
+    ExperimentEvaluation experiment = SmallExperiment();
+    VariantEvaluation& broken = experiment.profiles[0].variants[2];
+    broken.jobs_failed = 12;
+    broken.failed_sequences.clear();
+    for (int i = 0; i < 12; ++i) {
+        broken.failed_sequences.push_back("s" + std::to_string(i));
+        broken.failure_reasons.push_back(i == 5 ? "crashed at frame 4" : "create failed: no table");
+    }
+    const Table table = BuildOverallTable(experiment, experiment.profiles[0]);
+    std::string note;
+    for (const std::string& n : table.notes)
+        if (n.rfind("broken:", 0) == 0) note = n;
+    EXPECT_EQ(note,
+              "broken: 12 of 12 jobs failed: create failed: no table (11 sequences: s0, s1, s2, "
+              "s3, s4, s6, s7, s8, ... (3 more)); crashed at frame 4 (s5); no scores");
+}
+
 TEST(OverallTable, PublishedRowsAreMarkedAndTheirMissingNumbersAreNotAvailable) {
     ExperimentEvaluation experiment = SmallExperiment();
     VariantEvaluation paper;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -18,6 +19,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+std::string FileText(const fs::path& file) {
+    std::ifstream in(file);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The CLI's exit code, its stdout and stderr appended to *output (defined below).
+int RunCli(const std::string& arguments, std::string* output);
 
 harness::DatasetConfig SmokeDataset(const fs::path& path, int seed) {
     const json document = {{"name", "t"},
@@ -60,6 +69,59 @@ TEST(SynthCache, ReusesWhenCurrentRerendersWhenStaleNeverReplacesForeignFolders)
     EXPECT_TRUE(fs::exists(path / "smoke_turn" / "frames.json"));
     for (const auto& entry : fs::directory_iterator(path.parent_path()))
         EXPECT_EQ(entry.path().filename().string().find(".smoke.partial"), std::string::npos);
+}
+
+// Issue 14, case 1: rendering another seed into a folder deleted a user's folder inside it, and a
+// run whose "synthesize" seed changed deleted results stored there.
+TEST(SynthCache, ReRenderingNeverDeletesWhatARenderDidNotWrite) {
+    testing::TemporaryFolder tmp("synth-foreign");
+    const fs::path path = tmp.Path() / "smoke";
+    fs::copy(testing::SmokeSuiteDir(), path, fs::copy_options::recursive);
+    testing::WriteText(path / "mine" / "notes.txt", "keep");
+    testing::WriteText(path / "smoke_turn" / "results" / "x.json", "{}");
+    testing::WriteText(path / "smoke_turn" / "rgb" / "notes.txt", "keep");
+    testing::WriteText(path / "README", "keep");
+    std::string error;
+    std::ostringstream log;
+    try {
+        harness::PrepareSynthesizedDataset(SmokeDataset(path, 2), log);
+    } catch (const harness::Error& e) {
+        error = e.what();
+    }
+    EXPECT_EQ(error, "/cfg/x.json: datasets[0].synthesize: " + path.string() +
+                         ": holds files that rgbdbench synth did not write (README, mine/, "
+                         "smoke_turn/results/, smoke_turn/rgb/notes.txt); rendering the suite "
+                         "again would delete them: move them out, or render into another folder");
+    EXPECT_EQ(FileText(path / "mine" / "notes.txt"), "keep");
+    EXPECT_TRUE(IsSuiteCurrent(path, "smoke", SynthParams{}));  // untouched, seed 1 still
+
+    // The CLI says the same and exits 2; once the foreign entries are gone it renders.
+    std::string text;
+    EXPECT_EQ(RunCli("synth --suite smoke --seed 2 --out " + path.string(), &text), 2) << text;
+    EXPECT_NE(text.find("holds files that rgbdbench synth did not write (README, mine/"),
+              std::string::npos)
+        << text;
+    for (const char* foreign : {"mine", "README", "smoke_turn/results", "smoke_turn/rgb/notes.txt"})
+        fs::remove_all(path / foreign);
+    EXPECT_TRUE(harness::PrepareSynthesizedDataset(SmokeDataset(path, 2), log));
+}
+
+// Issue 14: a killed render left its .partial-PID folder forever; the next render removes it.
+TEST(SynthCache, ARenderRemovesTheTemporaryFoldersOfKilledRenders) {
+    testing::TemporaryFolder tmp("synth-stale");
+    const fs::path path = tmp.Path() / "smoke";
+    fs::copy(testing::SmokeSuiteDir(), path, fs::copy_options::recursive);
+    const fs::path stale = tmp.Path() / ".smoke.partial-999999999";
+    testing::WriteText(stale / "smoke_turn" / "frames.json", "{}");
+    const fs::path other = tmp.Path() / ".other.partial-999999999";  // another suite's: kept
+    testing::WriteText(other / "x", "");
+    std::ostringstream log;
+    EXPECT_TRUE(harness::PrepareSynthesizedDataset(SmokeDataset(path, 3), log));
+    EXPECT_FALSE(fs::exists(stale)) << log.str();
+    EXPECT_TRUE(fs::exists(other));
+    EXPECT_NE(log.str().find("removed " + stale.string() + ", left by an interrupted render"),
+              std::string::npos)
+        << log.str();
 }
 
 TEST(SynthCache, ConfigChecksTheSynthesizeEntry) {
