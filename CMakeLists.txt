@@ -30,6 +30,12 @@ find_package(CLI11 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs tracking)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# CI builds with warnings as errors (.ci/run); off by default so that a newer compiler's new
+# warning never stops a user's build.
+option(RGBDBENCH_WERROR "Treat compiler warnings as errors" OFF)
+if(RGBDBENCH_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 include(cmake/RgbdbenchPlugin.cmake)
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package rgbdbench needs and builds it (Release) into build/.
 # Idempotent; run as root on Debian 12 (or with sudo available). Usage: scripts/setup.sh
+# (RGBDBENCH_WERROR=ON scripts/setup.sh: warnings are errors, as in CI).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -15,21 +16,10 @@ packages=(
   libbenchmark-dev                      # bench/
 )
 
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "setup: installing ${missing[*]}"
-  SUDO=""
-  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
-else
-  echo "setup: all Debian packages present"
-fi
+scripts/install-packages.sh "${packages[@]}"
 
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+# RGBDBENCH_WERROR=ON (as .ci/run sets it): compiler warnings are errors.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DRGBDBENCH_WERROR="${RGBDBENCH_WERROR:-OFF}"
 cmake --build build -j "$jobs"
 echo "setup: built build/rgbdbench and build/plugins/"

@@ -2,11 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
 #include <set>
-#include <cstdio>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
 #include "TestData.h"
 
@@ -15,22 +12,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Output {
-    int exit_code = -1;
-    std::string text;
-};
+using Output = testing::CliOutput;
 
 Output Cli(const std::string& arguments, bool merge_stderr = true) {
-    const std::string command = std::string(RGBDBENCH_CLI) + " " + arguments + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-    Output out;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return out;
-    std::array<char, 4096> buffer{};
-    size_t n;
-    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.text.append(buffer.data(), n);
-    const int status = pclose(pipe);
-    out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return out;
+    return testing::RunCliCommand(arguments, merge_stderr);
 }
 
 // The OTR paper's STC table (AUC) and the folder names of the released results.

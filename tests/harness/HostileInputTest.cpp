@@ -3,10 +3,7 @@
 // reported as what it is. Cases 1 (re-rendering a suite) and 6 (category plots) live with their
 // code: tests/harness/synth/SuiteCacheTest.cpp and tests/report/PlotTest.cpp.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -29,24 +26,11 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct Output {
-    int exit_code = -1;
-    std::string text;  // stdout and stderr
-};
+using Output = testing::CliOutput;
 
-// The CLI run from `folder` (the current folder by default).
+// The CLI run from `folder` (the current folder by default), stderr merged into the text.
 Output Cli(const std::string& arguments, const fs::path& folder = {}) {
-    const std::string command = (folder.empty() ? "" : "cd '" + folder.string() + "' && ") +
-                                std::string(RGBDBENCH_CLI) + " " + arguments + " 2>&1";
-    Output out;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return out;
-    std::array<char, 4096> buffer{};
-    size_t n;
-    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.text.append(buffer.data(), n);
-    const int status = pclose(pipe);
-    out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return out;
+    return testing::RunCliCommand(arguments, true, folder);
 }
 
 bool Contains(const std::string& text, const std::string& part) {

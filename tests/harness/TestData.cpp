@@ -1,8 +1,10 @@
 #include "TestData.h"
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdio>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -29,6 +31,21 @@ TemporaryFolder::~TemporaryFolder() {
 void WriteText(const fs::path& path, const std::string& text) {
     fs::create_directories(path.parent_path());
     std::ofstream(path, std::ios::binary) << text;
+}
+
+CliOutput RunCliCommand(const std::string& arguments, bool merge_stderr, const fs::path& folder) {
+    const std::string command = (folder.empty() ? "" : "cd '" + folder.string() + "' && ") +
+                                std::string(RGBDBENCH_CLI) + " " + arguments +
+                                (merge_stderr ? " 2>&1" : " 2>/dev/null");
+    CliOutput out;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return out;
+    char buffer[4096];
+    size_t n;
+    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) out.text.append(buffer, n);
+    const int status = pclose(pipe);
+    out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return out;
 }
 
 void SquareBox(const SyntheticSequenceSpec& spec, int frame, double box[4]) {

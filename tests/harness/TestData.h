@@ -46,4 +46,15 @@ std::filesystem::path SharedDataDir();
 
 void WriteText(const std::filesystem::path& path, const std::string& text);
 
+// What the rgbdbench CLI (RGBDBENCH_CLI) printed and its exit code (-1: killed by a signal).
+struct CliOutput {
+    int exit_code = -1;
+    std::string text;
+};
+
+// Runs `rgbdbench <arguments>` through the shell, from `folder` when given; the text is stdout
+// with stderr merged in, or stdout alone when merge_stderr is false.
+CliOutput RunCliCommand(const std::string& arguments, bool merge_stderr = true,
+                        const std::filesystem::path& folder = {});
+
 }  // namespace rgbdbench::testing

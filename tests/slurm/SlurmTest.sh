@@ -24,25 +24,8 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 started=$SECONDS
 
 # --- Debian packages ------------------------------------------------------------------------
-needed=(slurmctld slurmd slurm-client munge)
-missing=()
-for p in "${needed[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "installing ${missing[*]} (apt-get, no recommends)"
-  apt_install() { DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" > "$1" 2>&1; }
-  apt_log=$(mktemp)
-  # A fresh machine may have no package lists yet: update once and retry.
-  if ! apt_install "$apt_log"; then
-    if ! { apt-get update -qq && apt_install "$apt_log"; }; then
-      cat "$apt_log" >&2
-      fail "apt-get install ${missing[*]} failed"
-    fi
-  fi
-  rm -f "$apt_log"
-  echo "installed in $((SECONDS - started)) s"
-fi
+"$source_dir/scripts/install-packages.sh" slurmctld slurmd slurm-client munge ||
+  fail "apt-get install slurmctld slurmd slurm-client munge failed"
 
 # --- a single-node cluster in a temporary folder --------------------------------------------
 tmp=$(mktemp -d /tmp/rgbdbench-slurm.XXXXXX)

@@ -86,7 +86,10 @@ public:
     // defaults overridden by the keys of the JSON object text. Throws BadParameters.
     Params Parse(const std::string& text, Params defaults) const {
         const nlohmann::json json = ParseJsonObject(text, owner_);
-        for (const auto& [key, value] : json.items()) {
+        for (const auto& item : json.items()) {
+            // Named, not a structured binding: C++17 lambdas cannot capture those (clang).
+            const std::string& key = item.key();
+            const nlohmann::json& value = item.value();
             const ParameterField<Params>* field = Find(key);
             if (field == nullptr) throw UnknownParameter(key, owner_, KnownKeys());
             std::visit([&](const auto& member) { Read(value, member, key, defaults); },

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# Builds rgbdbench with sanitizers (clang) into a folder of its own and runs tests there:
+#   scripts/sanitize.sh address   AddressSanitizer + UndefinedBehaviorSanitizer, build-asan/:
+#                                 the whole test suite (bench/ is not built); the same build
+#                                 holds the libFuzzer targets that scripts/fuzz.sh runs
+#   scripts/sanitize.sh thread    ThreadSanitizer, build-tsan/: the tests of the parts that run
+#                                 threads (parallel runner, frame prefetcher, isolated jobs,
+#                                 shards on one results folder, suite rendering)
+# Warnings are errors in both builds (RGBDBENCH_WERROR). Any sanitizer report fails its test
+# (halt_on_error), so a red run names the test and the report is in its output. Needs clang and
+# libclang-rt (scripts/ci-packages.sh installs them). Extra arguments go to ctest; with
+# --build TARGET... only those targets are built and no test runs (scripts/fuzz.sh does that).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+kind=${1:?usage: scripts/sanitize.sh address|thread [ctest arguments]}
+shift
+jobs=$(nproc 2>/dev/null || echo 2)
+common="-O1 -g1 -fno-omit-frame-pointer"
+case "$kind" in
+  address)
+    folder=build-asan
+    # fuzzer-no-link: coverage instrumentation, so that scripts/fuzz.sh links its targets from
+    # this same build instead of compiling the harness a third time.
+    flags="$common -fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined"
+    link="-fsanitize=address,undefined"
+    extra=(-DRGBDBENCH_FUZZ=ON)
+    # Leaks: OpenCV, TBB and dlopen'ed plugins keep what they allocate once until exit on
+    # purpose; the suppressions name them, anything else leaking fails.
+    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:detect_stack_use_after_return=0"
+    export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
+    export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$PWD/tests/sanitizers/ubsan.supp"
+    # Building the example plugin against an installed tree tests the install, not memory; the
+    # Slurm test installs and starts daemons. Both run in the plain build only.
+    exclude='plugins.OutOfTreeExampleBuild|slurm\.'
+    only=''
+    ;;
+  thread)
+    folder=build-tsan
+    flags="$common -fsanitize=thread"
+    link="-fsanitize=thread"
+    extra=()
+    export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/sanitizers/tsan.supp"
+    exclude=''
+    # The runner (parallel jobs), the prefetcher, isolation (threads driving child processes),
+    # shards writing one folder, resume after interruption, and the parallel suite renderer.
+    only='^harness\.(Runner|Resume|Isolate|SharedResultsFolder|FrameLoader|FramePrefetcher|HostileInput)|^synth\.(SynthCache|SuiteWriter)|^synth\.Render'
+    ;;
+  *)
+    echo "sanitize.sh: unknown kind '$kind' (address or thread)" >&2
+    exit 2
+    ;;
+esac
+
+targets=()
+if [ "${1:-}" = "--build" ]; then
+  shift
+  targets=(--target "$@")
+  set --
+fi
+
+start=$SECONDS
+mkdir -p "$folder"
+cmake -S . -B "$folder" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRGBDBENCH_WERROR=ON \
+  -DRGBDBENCH_BUILD_BENCH=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" \
+  -DCMAKE_EXE_LINKER_FLAGS="$link" -DCMAKE_SHARED_LINKER_FLAGS="$link" \
+  -DCMAKE_MODULE_LINKER_FLAGS="$link" "${extra[@]}" > "$folder/configure.log"
+cmake --build "$folder" -j "$jobs" "${targets[@]}"
+echo "sanitize.sh: $kind build took $((SECONDS - start)) s"
+[ ${#targets[@]} -gt 0 ] && exit 0
+start=$SECONDS
+args=(--test-dir "$folder" --output-on-failure -j "$jobs")
+[ -n "$exclude" ] && args+=(-E "$exclude")
+[ -n "$only" ] && args+=(-R "$only")
+ctest "${args[@]}" "$@"
+echo "sanitize.sh: $kind tests took $((SECONDS - start)) s"
