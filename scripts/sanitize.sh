@@ -14,7 +14,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 kind=${1:?usage: scripts/sanitize.sh address|thread [ctest arguments]}
 shift
-jobs=$(nproc 2>/dev/null || echo 2)
+jobs=${RGBDBENCH_JOBS:-$(nproc 2>/dev/null || echo 2)}  # RGBDBENCH_JOBS: parallel compiles and tests
 common="-O1 -g1 -fno-omit-frame-pointer"
 case "$kind" in
   address)
@@ -33,6 +33,7 @@ case "$kind" in
     # Slurm test installs and starts daemons. Both run in the plain build only.
     exclude='plugins.OutOfTreeExampleBuild|slurm\.'
     only=''
+    build_only=()
     ;;
   thread)
     folder=build-tsan
@@ -41,9 +42,11 @@ case "$kind" in
     extra=()
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/sanitizers/tsan.supp"
     exclude=''
+    # Only what those tests run: the CLI, the plugins it loads and the two test programs.
+    build_only=(rgbdbench harness_tests synth_tests)
     # The runner (parallel jobs), the prefetcher, isolation (threads driving child processes),
     # shards writing one folder, resume after interruption, and the parallel suite renderer.
-    only='^harness\.(Runner|Resume|Isolate|SharedResultsFolder|FrameLoader|FramePrefetcher|HostileInput)|^synth\.(SynthCache|SuiteWriter)|^synth\.Render'
+    only='^harness\.(Runner|Resume|Isolate|SharedResultsFolder|FrameLoader|FramePrefetcher|HostileInput)|^synth\.(SynthCache|SynthSuite)'
     ;;
   *)
     echo "sanitize.sh: unknown kind '$kind' (address or thread)" >&2
@@ -52,9 +55,12 @@ case "$kind" in
 esac
 
 targets=()
+[ ${#build_only[@]} -gt 0 ] && targets=(--target "${build_only[@]}")
+build_only_then_stop=false
 if [ "${1:-}" = "--build" ]; then
   shift
   targets=(--target "$@")
+  build_only_then_stop=true
   set --
 fi
 
@@ -67,7 +73,7 @@ cmake -S . -B "$folder" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRGBDBENCH_WERROR=ON 
   -DCMAKE_MODULE_LINKER_FLAGS="$link" "${extra[@]}" > "$folder/configure.log"
 cmake --build "$folder" -j "$jobs" "${targets[@]}"
 echo "sanitize.sh: $kind build took $((SECONDS - start)) s"
-[ ${#targets[@]} -gt 0 ] && exit 0
+$build_only_then_stop && exit 0
 start=$SECONDS
 args=(--test-dir "$folder" --output-on-failure -j "$jobs")
 [ -n "$exclude" ] && args+=(-E "$exclude")
