@@ -36,6 +36,12 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio trackin
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# CI builds with warnings as errors (.ci/run); off by default so that a newer compiler's new
+# warning never stops a user's build.
+option(RGBDBENCH_WERROR "Treat compiler warnings as errors" OFF)
+if(RGBDBENCH_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 include(cmake/RgbdbenchPlugin.cmake)
 include(cmake/RgbdbenchLayers.cmake)

@@ -63,9 +63,9 @@ Action AddShowCommand(CLI::App& app) {
         ->capture_default_str()
         ->check(CLI::Range(0.1, 240.0));
     app.add_option("--frames", o->sheet.frames, "Frames shown, sampled evenly")->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(PositiveInteger());
     app.add_option("--columns", o->sheet.columns, "Tiles per row")->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(PositiveInteger());
     auto* scale = app.add_option("--scale", o->sheet.scale,
                                  "Scale of each image (default 0.5; 1 in a video)")
                       ->check(CLI::Range(0.05, 2.0));

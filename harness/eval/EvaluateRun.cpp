@@ -8,6 +8,7 @@
 #include "harness/common/Error.h"
 #include "harness/common/JsonFile.h"
 #include "harness/dataset/Dataset.h"
+#include "harness/eval/BoxFormatHint.h"
 #include "harness/eval/VotResults.h"
 #include "harness/results/ResultStore.h"
 #include "metrics/Evaluation.h"
@@ -124,18 +125,17 @@ ExperimentEvaluation EvaluateRunFolder(const fs::path& run_folder,
         double update_time = 0, init_time = 0;
         long update_frames = 0;
         for (const auto* s : scored) {
-            const fs::path path = store.JobPath(mv.id, s->dataset, s->name);
             std::string problem;
-            const auto job = store.ReadJob(path, &problem);
+            const auto job = store.ReadSlot(manifest, mv, *s, &problem);
             if (!job || !job->ok || job->FrameCount() != s->frames) {
                 ++variant.jobs_failed;
-                variant.failed_sequences.push_back(
-                    s->dataset + "/" + s->name + ": " +
-                    (!problem.empty() ? problem
-                     : !job           ? std::string("not run")
-                     : !job->ok       ? job->error
-                                      : "stored result has " + std::to_string(job->FrameCount()) +
-                                      " frames, the sequence " + std::to_string(s->frames)));
+                variant.failed_sequences.push_back(SequenceLabel(*s, manifest));
+                variant.failure_reasons.push_back(
+                    !problem.empty() ? problem
+                    : !job           ? std::string("not run")
+                    : !job->ok       ? job->error
+                                     : "stored result has " + std::to_string(job->FrameCount()) +
+                                     " frames, the sequence " + std::to_string(s->frames));
                 continue;
             }
             ++variant.jobs_done;
@@ -162,8 +162,10 @@ struct GroundTruthSequence {
     metrics::ImageSize image_size;  // unknown for a folder of box files
 };
 
-// A folder of GT_<seq>.txt / <seq>.txt files, or any dataset folder LoadDataset reads.
-std::vector<GroundTruthSequence> ReadGroundTruth(const fs::path& folder, BoxFormat format) {
+// A folder of GT_<seq>.txt / <seq>.txt files, or any dataset folder LoadDataset reads (its
+// subfolders that are no sequence are described in *skipped_note).
+std::vector<GroundTruthSequence> ReadGroundTruth(const fs::path& folder, BoxFormat format,
+                                                 std::string* skipped_note) {
     if (!fs::is_directory(folder)) throw Error(folder.string() + ": ground-truth folder does not exist");
     std::vector<GroundTruthSequence> sequences;
     std::vector<fs::path> files;
@@ -183,47 +185,72 @@ std::vector<GroundTruthSequence> ReadGroundTruth(const fs::path& folder, BoxForm
     }
     DatasetOptions options;
     options.path = folder;
-    for (const Sequence& s : LoadDataset(options)) {
+    std::vector<SkippedFolder> skipped;
+    const std::vector<Sequence> loaded = LoadDataset(options, &skipped);
+    if (!skipped.empty()) *skipped_note = DescribeSkippedFolders("ground truth " + folder.string(), skipped);
+    for (const Sequence& s : loaded) {
         if (!s.HasGroundTruth()) throw Error(s.root.string() + ": sequence has no ground truth");
         sequences.push_back({s.name, s.ground_truth, s.categories, s.image_size});
     }
     return sequences;
 }
 
-// One tracker's result on one sequence. `truth` is the sequence's ground truth (a VOT
-// trajectory's initialisation frame takes its first box); `repetitions` is set to the number
-// of VOT repetitions found (1 for other formats).
+// One tracker's result on one sequence: our .json, a box file, or a VOT trajectory. `truth` is
+// the sequence's ground truth (a VOT trajectory's initialisation frame takes its first box);
+// `repetitions` is set to the number of VOT repetitions found (1 for other formats).
+// format_note says how the box files are read and how to read them otherwise, for messages.
+// *from_box_file: the boxes came from a text file (not our .json or VOT's), in `format`.
 std::vector<metrics::MaybeBox> ReadTrackerFile(const fs::path& tracker_folder,
                                                const std::string& tracker,
                                                const GroundTruthSequence& truth, BoxFormat format,
+                                               const std::string& format_note,
                                                const std::string& vot_experiment,
-                                               std::vector<double>* confidence, int* repetitions) {
+                                               std::vector<double>* confidence, int* repetitions,
+                                               bool* from_box_file) {
     const std::string& sequence = truth.name;
     *repetitions = 1;
-    const fs::path ours = tracker_folder / (sequence + ".json");
-    if (fs::is_regular_file(ours)) {
-        JobResult job = JobResultFromJson(ReadJsonFile(ours, "job result"), ours.string());
-        if (!job.ok) throw Error(ours.string() + ": the job failed: " + job.error);
+    *from_box_file = false;
+    const std::vector<fs::path> candidates = {tracker_folder / (sequence + ".json"),
+                                              tracker_folder / (tracker + "_" + sequence + ".txt"),
+                                              tracker_folder / (sequence + ".txt")};
+    std::vector<fs::path> found;
+    for (const fs::path& candidate : candidates)
+        if (fs::is_regular_file(candidate)) found.push_back(candidate);
+    if (found.size() > 1) {
+        std::string names;
+        for (const fs::path& file : found) names += (names.empty() ? "" : " and ") + file.filename().string();
+        throw Error(tracker_folder.string() + ": holds " + names + " for sequence '" + sequence +
+                    "'; which one is the result is not clear: keep one");
+    }
+    if (found.empty()) {
+        if (const auto vot = FindVotTrajectory(tracker_folder, sequence, vot_experiment)) {
+            if (truth.boxes.empty() || !truth.boxes.front())
+                throw Error(vot->string() + ": a VOT trajectory starts at the initialisation, but the "
+                                            "ground truth of '" + sequence + "' has no first box");
+            VotTrajectory trajectory = ReadVotTrajectory(*vot, *truth.boxes.front());
+            *confidence = std::move(trajectory.confidence);
+            *repetitions = trajectory.repetitions;
+            return std::move(trajectory.boxes);
+        }
+        throw Error(tracker_folder.string() + ": no result for sequence '" + sequence + "' (looked for " +
+                    tracker + "_" + sequence + ".txt, " + sequence + ".txt, " + sequence + ".json, " +
+                    "and VOT's [<experiment>/]" + sequence + "/" + sequence + "_001.{txt,bin})");
+    }
+    const fs::path& file = found.front();
+    if (file.extension() == ".json") {
+        JobResult job = JobResultFromJson(ReadJsonFile(file, "job result"), file.string());
+        if (!job.ok) throw Error(file.string() + ": the job failed: " + job.error);
         *confidence = job.confidence;
         return job.boxes;
     }
-    if (const auto vot = FindVotTrajectory(tracker_folder, sequence, vot_experiment)) {
-        if (truth.boxes.empty() || !truth.boxes.front())
-            throw Error(vot->string() + ": a VOT trajectory starts at the initialisation, but the "
-                                        "ground truth of '" + sequence + "' has no first box");
-        VotTrajectory trajectory = ReadVotTrajectory(*vot, *truth.boxes.front());
-        *confidence = std::move(trajectory.confidence);
-        *repetitions = trajectory.repetitions;
-        return std::move(trajectory.boxes);
-    }
+    *from_box_file = true;
     BoxFileOptions options;
     options.format = format;
-    for (const fs::path& candidate : {tracker_folder / (tracker + "_" + sequence + ".txt"),
-                                      tracker_folder / (sequence + ".txt")})
-        if (fs::is_regular_file(candidate)) return ReadBoxFile(candidate, options);
-    throw Error(tracker_folder.string() + ": no result for sequence '" + sequence + "' (looked for " +
-                tracker + "_" + sequence + ".txt, " + sequence + ".txt, " + sequence + ".json, " +
-                "and VOT's [<experiment>/]" + sequence + "/" + sequence + "_001.{txt,bin})");
+    try {
+        return ReadBoxFile(file, options);
+    } catch (const Error& e) {
+        throw Error(std::string(e.what()) + " (" + format_note + ")");
+    }
 }
 
 }  // namespace
@@ -231,7 +258,9 @@ std::vector<metrics::MaybeBox> ReadTrackerFile(const fs::path& tracker_folder,
 ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
     const auto profiles = ResolveProfiles(options.profiles);
     if (profiles.empty()) throw Error("--profile: give at least one metric profile");
-    const auto ground_truth = ReadGroundTruth(options.ground_truth, options.ground_truth_format);
+    std::string skipped_note;
+    const auto ground_truth =
+        ReadGroundTruth(options.ground_truth, options.ground_truth_format, &skipped_note);
     if (!fs::is_directory(options.results))
         throw Error(options.results.string() + ": results folder does not exist");
     std::vector<fs::path> trackers;
@@ -254,6 +283,7 @@ ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
                                      Plural(frames, "frame") + ")";
     evaluation.categories = OrderCategories(categories);
     evaluation.ground_truth_note = options.ground_truth_note;
+    if (!skipped_note.empty()) evaluation.notes.push_back(skipped_note);
 
     std::set<std::string> truncated;  // tracker/sequence whose file had rows past the last frame
     std::set<std::string> repeated;   // tracker/sequence with VOT repetitions beyond the first
@@ -262,20 +292,30 @@ ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
         const BoxFormat format = options.result_format
                                      ? *options.result_format
                                      : (profile.name == "ptb" ? BoxFormat::kX1Y1X2Y2 : BoxFormat::kXYWH);
+        const std::string format_note =
+            std::string("read as ") + (format == BoxFormat::kXYWH ? "x,y,w,h" : "x1,y1,x2,y2") +
+            (options.result_format ? ", as --result-format says"
+                                   : ", the default of profile " + profile.name) +
+            "; --result-format " + (format == BoxFormat::kXYWH ? "x1y1x2y2" : "xywh") +
+            " reads them the other way";
         std::vector<VariantEvaluation> variants;
         std::vector<std::vector<metrics::TrackedSequence>> tracked;
         for (const auto& folder : trackers) {
             VariantEvaluation variant;
             variant.variant = folder.filename().string();
             std::vector<metrics::TrackedSequence> sequences;
+            bool all_box_files = true;
             for (const auto& s : ground_truth) {
                 std::vector<double> confidence;
                 int repetitions = 1;
-                auto boxes = ReadTrackerFile(folder, variant.variant, s, format,
-                                             options.vot_experiment, &confidence, &repetitions);
+                bool from_box_file = false;
+                auto boxes = ReadTrackerFile(folder, variant.variant, s, format, format_note,
+                                             options.vot_experiment, &confidence, &repetitions,
+                                             &from_box_file);
                 if (repetitions > 1)
                     repeated.insert(folder.filename().string() + "/" + s.name + " (" +
                                     std::to_string(repetitions) + ")");
+                all_box_files = all_box_files && from_box_file;
                 // Rows past the last frame are dropped (three files of the STC release carry
                 // such rows after a correct first row); a result shorter than the ground truth
                 // would leave frames unscored and is an error.
@@ -291,6 +331,14 @@ ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
                 sequences.push_back({s.name, s.boxes, std::move(boxes), std::move(confidence),
                                      s.categories, s.image_size});
                 ++variant.jobs_done;
+            }
+            if (all_box_files) {
+                std::vector<ReadBoxes> read;
+                for (const auto& sequence : sequences) read.push_back({&sequence.ground_truth, &sequence.prediction});
+                const std::string hint = BoxFormatHint(variant.variant, read, format);
+                if (!hint.empty() &&
+                    std::find(evaluation.notes.begin(), evaluation.notes.end(), hint) == evaluation.notes.end())
+                    evaluation.notes.push_back(hint);
             }
             variants.push_back(std::move(variant));
             tracked.push_back(std::move(sequences));
