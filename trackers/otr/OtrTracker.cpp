@@ -398,7 +398,7 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
             scale_estimator_.Update(rgb, centre_, scale_,
                                     at.scale_kept ? &at.scale_samples : nullptr);
         }
-        if (verdict.learn_histograms) segmenter_.Update(here.rgb, here.depth, here.box);
+        if (verdict.learn_histograms) segmenter_.Update(here.rgb, here.depth, here.box, seg.mask);
     } else {
         ++lost_frames_;
     }

@@ -53,9 +53,15 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_TRUE(p.presence.lost_needs_both_cues);
     EXPECT_TRUE(p.rules.freeze_learning_on_area_cue);  // the reference implementation's update flag
     EXPECT_EQ(p.snapshots.max_count, 10);  // ours
+    // Ours, not the reference code's (docs/otr-vs-reference.md, section 2).
+    EXPECT_FLOAT_EQ(p.segmentation.class_prior_object, p.segmentation.class_prior_background);
+    EXPECT_FLOAT_EQ(p.segmentation.kernel_radius_half_sizes, 1.0f);
+    EXPECT_FLOAT_EQ(p.segmentation.background_ring_box_sizes, 0.0f);
+    EXPECT_FALSE(p.segmentation.foreground_from_mask);
+    EXPECT_FLOAT_EQ(p.segmentation.depth_fg_peak_regulariser, 0.0f);
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
-    EXPECT_EQ(defaults.size(), 100u);
+    EXPECT_EQ(defaults.size(), 107u);
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 
@@ -85,6 +91,14 @@ TEST(OtrParameters, NestedKeysSetTheirComponentsFields) {
     EXPECT_DOUBLE_EQ(p.preimage_options.icp.degenerate_eigenvalue_ratio, 0.25);
     EXPECT_FALSE(p.presence.recovery_needs_both_cues);
     EXPECT_TRUE(p.presence.lost_needs_both_cues);
+    const OtrParameters reference = ParseOtrParameters(
+        R"({"class_prior_background": 1.6666666, "background_ring_box_sizes": 0.5,
+            "foreground_from_mask": true, "depth_bg_total_regulariser": 0.2})");
+    EXPECT_FLOAT_EQ(reference.segmentation.class_prior_background, 1.6666666f);
+    EXPECT_FLOAT_EQ(reference.segmentation.background_ring_box_sizes, 0.5f);
+    EXPECT_TRUE(reference.segmentation.foreground_from_mask);
+    EXPECT_FLOAT_EQ(reference.segmentation.depth_bg_total_regulariser, 0.2f);
+    EXPECT_NE(ErrorOf(R"({"class_prior_object": 0})").find("class_prior_object"), std::string::npos);
     const auto json = nlohmann::json::parse(ToJson(p));
     EXPECT_EQ(json["icp_iterations_coarse"], 7);
     EXPECT_EQ(json["icp_iterations_middle"], 5);

@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
 
 namespace rgbdbench::otr {
 namespace {
@@ -100,6 +103,152 @@ TEST(Segmentation, DepthSeparatesRegionsOfTheSameColour) {
     const SegmentationResult r = s.Segment(t.rgb, t.depth, t.box);
     EXPECT_GT(Fraction(r.mask != 0, t.truth != 0), 0.85);
     EXPECT_LT(Fraction(r.mask != 0, t.truth == 0), 0.05);
+}
+
+
+// Two exact colours and no noise, so that every histogram value is known: red (A) fills the
+// box's left half, blue (B) its right half (equal Epanechnikov weight: the halves mirror each
+// other); outside the box a band of 21 full rows at the top is red (2100 pixels) and the rest
+// blue (6300): the background histogram is 1/4 red, 3/4 blue.
+struct TwoColors {
+    cv::Mat rgb, left_half;  // left_half: CV_8U, 1 on the box's red half
+    cv::Rect2f box{20, 40, 40, 40};
+};
+
+TwoColors MakeTwoColors() {
+    TwoColors t;
+    t.rgb = cv::Mat(100, 100, CV_8UC3, cv::Scalar(0, 0, 255));
+    t.rgb(cv::Rect(0, 0, 100, 21)).setTo(cv::Scalar(255, 0, 0));
+    t.rgb(cv::Rect(20, 40, 20, 40)).setTo(cv::Scalar(255, 0, 0));
+    t.left_half = cv::Mat::zeros(100, 100, CV_8U);
+    t.left_half(cv::Rect(20, 40, 20, 40)).setTo(1);
+    return t;
+}
+
+SegmentationOptions Exact() {
+    SegmentationOptions o;
+    o.histogram_regulariser = 0.0f;
+    return o;
+}
+
+// Posterior of a pixel of each colour, with equal location priors.
+std::pair<float, float> RedAndBluePosterior(const ColorDepthSegmenter& s, const TwoColors& t) {
+    const cv::Mat half(t.rgb.size(), CV_32F, cv::Scalar(0.5));
+    const cv::Mat p = s.ColorPosterior(t.rgb, half, half);
+    return {p.at<float>(60, 25), p.at<float>(60, 50)};
+}
+
+TEST(Segmentation, ClassPriorsWeighTheColorPosterior) {
+    const TwoColors t = MakeTwoColors();
+    // h_o(red) = h_o(blue) = 1/2, h_b(red) = 1/4, h_b(blue) = 3/4.
+    ColorDepthSegmenter equal(Exact());
+    equal.Init(t.rgb, cv::Mat(), t.box);
+    auto [red, blue] = RedAndBluePosterior(equal, t);
+    EXPECT_NEAR(red, 0.5 / (0.5 + 0.25), 1e-5);
+    EXPECT_NEAR(blue, 0.5 / (0.5 + 0.75), 1e-5);
+    SegmentationOptions authors = Exact();
+    authors.class_prior_background = 5.0f / 3.0f;
+    authors.class_prior_object = 1.0f / (1.0f + authors.class_prior_background);
+    ColorDepthSegmenter weighted(authors);
+    weighted.Init(t.rgb, cv::Mat(), t.box);
+    std::tie(red, blue) = RedAndBluePosterior(weighted, t);
+    EXPECT_NEAR(red, 0.375 * 0.5 / (0.375 * 0.5 + 5.0 / 3.0 * 0.25), 1e-5);   // 0.310
+    EXPECT_NEAR(blue, 0.375 * 0.5 / (0.375 * 0.5 + 5.0 / 3.0 * 0.75), 1e-5);  // 0.130
+}
+
+TEST(Segmentation, TheBackgroundRingLeavesFarPixelsOut) {
+    const TwoColors t = MakeTwoColors();
+    ColorDepthSegmenter whole(Exact());
+    whole.Init(t.rgb, cv::Mat(), t.box);
+    SegmentationOptions o = Exact();
+    o.background_ring_box_sizes = 0.5f;  // x 0..80, y 20..100 around the box
+    ColorDepthSegmenter ring(o);
+    ring.Init(t.rgb, cv::Mat(), t.box);
+    // The histograms hold two non-zero bins: red's is the smaller one in the background.
+    auto smaller = [](const std::vector<float>& h) {
+        std::vector<float> nz;
+        for (float v : h)
+            if (v > 0) nz.push_back(v);
+        return nz.size() == 2 ? std::min(nz[0], nz[1]) : -1.0f;
+    };
+    EXPECT_NEAR(smaller(whole.ColorBackground()), 0.25, 1e-6);
+    // In the ring only row 20 is red: 80 of its 80 x 80 - 40 x 40 = 4800 pixels.
+    EXPECT_NEAR(smaller(ring.ColorBackground()), 80.0 / 4800.0, 1e-6);
+    EXPECT_EQ(whole.ColorForeground(), ring.ColorForeground());
+}
+
+TEST(Segmentation, TheKernelRadiusWidensTheLocationPrior) {
+    SegmentationOptions o;
+    o.location_prior_min = 0.0f;
+    o.location_prior_max = 1.0f;
+    const cv::Rect2f box(20, 20, 40, 40);  // centre (40, 40), half-size 20
+    for (const float radius : {1.0f, 1.4142f}) {
+        SCOPED_TRACE(radius);
+        o.kernel_radius_half_sizes = radius;
+        const ColorDepthSegmenter s(o);
+        const cv::Mat p = s.LocationPrior(cv::Size(80, 80), box);
+        // Epanechnikov: 1 - r^2, r the distance of the pixel's centre in radius x 20 px.
+        auto expected = [&](int x, int y) {
+            const double dx = (x + 0.5 - 40) / (radius * 20), dy = (y + 0.5 - 40) / (radius * 20);
+            return std::max(0.0, 1.0 - dx * dx - dy * dy);
+        };
+        for (const cv::Point q : {cv::Point(49, 39), cv::Point(59, 39), cv::Point(20, 20), cv::Point(5, 70)})
+            EXPECT_NEAR(p.at<float>(q), expected(q.x, q.y), 1e-5) << q;
+    }
+    // The middle of the box's side is the kernel's edge at radius 1, half-way up at sqrt 2.
+    o.kernel_radius_half_sizes = 1.0f;
+    EXPECT_LT(ColorDepthSegmenter(o).LocationPrior(cv::Size(80, 80), box).at<float>(39, 59), 0.05f);
+    o.kernel_radius_half_sizes = 1.4142f;
+    EXPECT_NEAR(ColorDepthSegmenter(o).LocationPrior(cv::Size(80, 80), box).at<float>(39, 59), 0.52f, 0.01f);
+}
+
+TEST(Segmentation, ForegroundHistogramsFromTheMask) {
+    const TwoColors t = MakeTwoColors();
+    cv::Mat depth(100, 100, CV_16UC1, cv::Scalar(3000));
+    depth(cv::Rect(20, 40, 20, 40)).setTo(1250);  // red half: bin 12
+    depth(cv::Rect(40, 40, 20, 40)).setTo(1550);  // blue half: bin 15, inside the depth window
+    for (const bool from_mask : {false, true}) {
+        SCOPED_TRACE(from_mask);
+        SegmentationOptions o = Exact();
+        o.foreground_from_mask = from_mask;
+        ColorDepthSegmenter s(o);
+        s.Init(t.rgb, depth, t.box);
+        const std::vector<float> before = s.ColorForeground(), depth_before = s.DepthForeground();
+        s.Update(t.rgb, depth, t.box, t.left_half);  // the mask: the red, near half
+        const std::vector<float> after = s.ColorForeground();
+        const size_t red = std::max_element(after.begin(), after.end()) - after.begin();
+        const float lr = o.color_learning_rate, depth_lr = o.depth_fg_learning_rate;
+        if (!from_mask) {
+            EXPECT_EQ(after, before);  // the box again: half red, half blue
+            EXPECT_NEAR(after[red], 0.5, 1e-6);
+            EXPECT_GT(s.DepthForeground()[15], (1 - depth_lr) * depth_before[15] + 0.01f);
+        } else {
+            // The mask's sample is all red and all near: red moves towards 1 by the learning
+            // rate, the far half's depth bin only decays.
+            EXPECT_NEAR(after[red], (1 - lr) * before[red] + lr, 1e-5);
+            EXPECT_NEAR(s.DepthForeground()[15], (1 - depth_lr) * depth_before[15], 1e-6);
+        }
+    }
+}
+
+TEST(Segmentation, AuthorsDepthRegularisersAreATriangleAndAnEvenFloor) {
+    const TwoColors t = MakeTwoColors();
+    cv::Mat depth(100, 100, CV_16UC1, cv::Scalar(3050));  // background: bin 30
+    depth(cv::Rect(20, 40, 40, 40)).setTo(1250);          // the whole box: bin 12
+    SegmentationOptions o = Exact();
+    o.depth_fg_peak_regulariser = 0.02f;
+    o.depth_bg_total_regulariser = 0.2f;
+    ColorDepthSegmenter s(o);
+    s.Init(t.rgb, depth, t.box);
+    const int n = o.depth_bins;
+    double triangle = 0;
+    for (int i = 0; i < n; ++i) triangle += 0.02 * (1.0 - std::abs(i - 12) / static_cast<double>(n));
+    const auto& fg = s.DepthForeground();
+    EXPECT_NEAR(fg[12], (1 + 0.02) / (1 + triangle), 1e-6);
+    EXPECT_NEAR(fg[50], 0.02 * (1 - 38.0 / n) / (1 + triangle), 1e-7);
+    const auto& bg = s.DepthBackground();
+    EXPECT_NEAR(bg[30], (1 + 0.2 / n) / 1.2, 1e-6);
+    EXPECT_NEAR(bg[12], 0.2 / n / 1.2, 1e-7);
 }
 
 }  // namespace

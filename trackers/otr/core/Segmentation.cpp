@@ -24,11 +24,25 @@ void BlendInto(std::vector<float>& model, const std::vector<float>& sample, floa
     for (size_t i = 0; i < model.size(); ++i) model[i] = (1 - rate) * model[i] + rate * sample[i];
 }
 
-// Epanechnikov weight of (x, y) for box: 1 - r^2, r the box-normalised distance to its centre.
-float Epanechnikov(float x, float y, const cv::Rect2f& box) {
+// Epanechnikov weight of (x, y) for box: 1 - r^2, r the distance to the box's centre in units
+// of radius x its half-sizes.
+float Epanechnikov(float x, float y, const cv::Rect2f& box, float radius) {
     const float cx = box.x + box.width / 2, cy = box.y + box.height / 2;
-    const float dx = (x - cx) / (box.width / 2), dy = (y - cy) / (box.height / 2);
+    const float dx = (x - cx) / (radius * box.width / 2), dy = (y - cy) / (radius * box.height / 2);
     return std::max(0.0f, 1.0f - dx * dx - dy * dy);
+}
+
+// The authors' depth regularisers: a triangle at the foreground's mode, an even background.
+void AddDepthRegularisers(std::vector<float>& fg, std::vector<float>& bg, float fg_peak, float bg_total) {
+    if (fg_peak <= 0 && bg_total <= 0) return;
+    const int n = static_cast<int>(fg.size());
+    const int mode = static_cast<int>(std::max_element(fg.begin(), fg.end()) - fg.begin());
+    for (int i = 0; i < n; ++i) {
+        fg[i] += fg_peak * (1.0f - static_cast<float>(std::abs(i - mode)) / n);
+        bg[i] += bg_total / n;
+    }
+    Normalise(fg, 0.0f);
+    Normalise(bg, 0.0f);
 }
 
 // Gaussian kernel of half-size h, sigma h/3, normalised to sum 1 without its centre; the centre
@@ -57,6 +71,15 @@ ColorDepthSegmenter::ColorDepthSegmenter(SegmentationOptions options) : options_
     if (options_.color_bins < 1 || options_.color_bins > 64 || options_.depth_bins < 1 ||
         options_.depth_bin_mm <= 0 || options_.area_px < 16)
         throw std::invalid_argument("ColorDepthSegmenter: bad bin counts or area");
+    if (!(options_.class_prior_object > 0) || !(options_.class_prior_background > 0) ||
+        !(options_.kernel_radius_half_sizes > 0) || options_.background_ring_box_sizes < 0 ||
+        options_.depth_fg_peak_regulariser < 0 || options_.depth_bg_total_regulariser < 0)
+        throw std::invalid_argument("ColorDepthSegmenter: class priors and kernel radius must be "
+                                    "positive, ring and regularisers non-negative");
+}
+
+float ColorDepthSegmenter::Kernel(float x, float y, const cv::Rect2f& box) const {
+    return Epanechnikov(x, y, box, options_.kernel_radius_half_sizes);
 }
 
 cv::Mat ColorDepthSegmenter::ColorBins(const cv::Mat& rgb) const {
@@ -79,7 +102,8 @@ cv::Mat ColorDepthSegmenter::ColorBins(const cv::Mat& rgb) const {
 ColorDepthSegmenter::Histograms ColorDepthSegmenter::Extract(const cv::Mat& rgb,
                                                                const cv::Mat& depth,
                                                                const cv::Rect2f& box,
-                                                               int depth_peak_bin) const {
+                                                               int depth_peak_bin,
+                                                               const cv::Mat& mask) const {
     const int nc = options_.color_bins * options_.color_bins * options_.color_bins;
     Histograms h;
     h.color_fg.assign(nc, 0.0f);
@@ -88,20 +112,39 @@ ColorDepthSegmenter::Histograms ColorDepthSegmenter::Extract(const cv::Mat& rgb,
     h.depth_bg.assign(options_.depth_bins, 0.0f);
     const cv::Mat bins = ColorBins(rgb);
     const bool with_depth = !depth.empty();
+    // The background colour's ring: the box grown by ring x its size on every side.
+    const float ring = options_.background_ring_box_sizes;
+    const cv::Rect2f outer = ring > 0 ? cv::Rect2f(box.x - ring * box.width, box.y - ring * box.height,
+                                                   box.width * (1 + 2 * ring), box.height * (1 + 2 * ring))
+                                      : cv::Rect2f(0, 0, static_cast<float>(rgb.cols), static_cast<float>(rgb.rows));
+    // The foreground from the mask when it has any weight inside the box, else from the box.
+    bool from_mask = options_.foreground_from_mask && !mask.empty();
+    if (from_mask) {
+        CV_Assert(mask.size() == rgb.size() && mask.type() == CV_8U);
+        double weight = 0;
+        for (int y = 0; y < rgb.rows && weight <= 0; ++y)
+            for (int x = 0; x < rgb.cols; ++x)
+                if (mask.at<uchar>(y, x) != 0 && box.contains(cv::Point2f(x + 0.5f, y + 0.5f)))
+                    weight += Kernel(x + 0.5f, y + 0.5f, box);
+        from_mask = weight > 0;
+    }
     for (int y = 0; y < rgb.rows; ++y) {
         const int* b = bins.ptr<int>(y);
         const uint16_t* d = with_depth ? depth.ptr<uint16_t>(y) : nullptr;
+        const uchar* m = from_mask ? mask.ptr<uchar>(y) : nullptr;
         for (int x = 0; x < rgb.cols; ++x) {
-            const bool inside = box.contains(cv::Point2f(x + 0.5f, y + 0.5f));
-            const float w = inside ? Epanechnikov(x + 0.5f, y + 0.5f, box) : 0.0f;
-            if (inside) h.color_fg[b[x]] += w;
-            else h.color_bg[b[x]] += 1.0f;
+            const cv::Point2f centre(x + 0.5f, y + 0.5f);
+            const bool inside = box.contains(centre);
+            const bool target = inside && (m == nullptr || m[x] != 0);
+            const float w = target ? Kernel(centre.x, centre.y, box) : 0.0f;
+            if (target) h.color_fg[b[x]] += w;
+            else if (!inside && outer.contains(centre)) h.color_bg[b[x]] += 1.0f;
             // Missing depth goes into no bin at all (never into bin 0).
             if (d != nullptr && d[x] >= options_.depth_min_mm) {
                 const int db = std::min(options_.depth_bins - 1,
                                         static_cast<int>(d[x] / options_.depth_bin_mm));
-                if (inside) h.depth_fg[db] += w;
-                else h.depth_bg[db] += 1.0f;
+                if (target) h.depth_fg[db] += m != nullptr ? 1.0f : w;
+                else if (!inside) h.depth_bg[db] += 1.0f;
             }
         }
     }
@@ -121,25 +164,36 @@ ColorDepthSegmenter::Histograms ColorDepthSegmenter::Extract(const cv::Mat& rgb,
     Normalise(h.color_bg, reg);
     Normalise(h.depth_fg, reg);
     Normalise(h.depth_bg, reg);
+    if (with_depth)
+        AddDepthRegularisers(h.depth_fg, h.depth_bg, options_.depth_fg_peak_regulariser,
+                             options_.depth_bg_total_regulariser);
     return h;
 }
 
 void ColorDepthSegmenter::Init(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box) {
-    Histograms h = Extract(rgb, depth, box, -1);
+    Histograms h = Extract(rgb, depth, box, -1, cv::Mat());
     color_fg_ = std::move(h.color_fg);
     color_bg_ = std::move(h.color_bg);
     depth_fg_ = std::move(h.depth_fg);
     depth_bg_ = std::move(h.depth_bg);
     has_depth_model_ = !depth.empty();
+    if (!options_.foreground_from_mask) return;
+    // As the authors' initialisation: segment with the box's histograms, then take the
+    // foreground's again from the mask (the background's do not change).
+    const SegmentationResult first = Segment(rgb, depth, box);
+    Histograms refined = Extract(rgb, depth, box, -1, first.mask);
+    color_fg_ = std::move(refined.color_fg);
+    if (has_depth_model_) depth_fg_ = std::move(refined.depth_fg);
 }
 
-void ColorDepthSegmenter::Update(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box) {
+void ColorDepthSegmenter::Update(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box,
+                                  const cv::Mat& mask) {
     if (color_fg_.empty()) throw std::logic_error("ColorDepthSegmenter::Update before Init");
     const int peak = has_depth_model_
                          ? static_cast<int>(std::max_element(depth_fg_.begin(), depth_fg_.end()) -
                                             depth_fg_.begin())
                          : -1;
-    Histograms h = Extract(rgb, depth, box, peak);
+    Histograms h = Extract(rgb, depth, box, peak, mask);
     BlendInto(color_fg_, h.color_fg, options_.color_learning_rate);
     BlendInto(color_bg_, h.color_bg, options_.color_learning_rate);
     if (!depth.empty()) {
@@ -179,9 +233,37 @@ cv::Mat ColorDepthSegmenter::LocationPrior(cv::Size size, const cv::Rect2f& box)
     for (int y = 0; y < size.height; ++y)
         for (int x = 0; x < size.width; ++x)
             p.at<float>(y, x) =
-                std::clamp(Epanechnikov(x + 0.5f, y + 0.5f, box), options_.location_prior_min,
+                std::clamp(Kernel(x + 0.5f, y + 0.5f, box), options_.location_prior_min,
                            options_.location_prior_max);
     return p;
+}
+
+void ColorDepthSegmenter::ColorPosteriors(const cv::Mat& rgb, const cv::Mat& prior_o,
+                                           const cv::Mat& prior_b, cv::Mat& prob_o,
+                                           cv::Mat& prob_b) const {
+    if (color_fg_.empty()) throw std::logic_error("ColorDepthSegmenter: segmenting before Init");
+    CV_Assert(prior_o.size() == rgb.size() && prior_b.size() == rgb.size() &&
+              prior_o.type() == CV_32F && prior_b.type() == CV_32F);
+    const float tiny = std::numeric_limits<float>::epsilon();
+    const float p_o = options_.class_prior_object, p_b = options_.class_prior_background;
+    const cv::Mat bins = ColorBins(rgb);
+    prob_o.create(rgb.size(), CV_32F);
+    prob_b.create(rgb.size(), CV_32F);
+    for (int y = 0; y < rgb.rows; ++y)
+        for (int x = 0; x < rgb.cols; ++x) {
+            const int b = bins.at<int>(y, x);
+            const float o = p_o * color_fg_[b] * prior_o.at<float>(y, x) + tiny;
+            const float g = p_b * color_bg_[b] * prior_b.at<float>(y, x) + tiny;
+            prob_o.at<float>(y, x) = o / (o + g);
+            prob_b.at<float>(y, x) = g / (o + g);
+        }
+}
+
+cv::Mat ColorDepthSegmenter::ColorPosterior(const cv::Mat& rgb, const cv::Mat& prior_o,
+                                             const cv::Mat& prior_b) const {
+    cv::Mat prob_o, prob_b;
+    ColorPosteriors(rgb, prior_o, prior_b, prob_o, prob_b);
+    return prob_o;
 }
 
 SegmentationResult ColorDepthSegmenter::Segment(const cv::Mat& rgb, const cv::Mat& depth,
@@ -212,16 +294,8 @@ SegmentationResult ColorDepthSegmenter::Segment(const cv::Mat& rgb, const cv::Ma
     NormalisePair(prior_o, prior_b);
 
     // Colour likelihoods and their Bayes posterior.
-    const cv::Mat bins = ColorBins(srgb);
-    cv::Mat like_o(small, CV_32F), like_b(small, CV_32F);
-    for (int y = 0; y < small.height; ++y)
-        for (int x = 0; x < small.width; ++x) {
-            const int b = bins.at<int>(y, x);
-            like_o.at<float>(y, x) = color_fg_[b] * prior_o.at<float>(y, x);
-            like_b.at<float>(y, x) = color_bg_[b] * prior_b.at<float>(y, x);
-        }
-    cv::Mat prob_o = like_o + tiny, prob_b = like_b + tiny;
-    NormalisePair(prob_o, prob_b);
+    cv::Mat prob_o, prob_b;
+    ColorPosteriors(srgb, prior_o, prior_b, prob_o, prob_b);
 
     // Kristan et al.: alternate smoothing of the priors and of the posteriors.
     const int hsize = std::max(1, static_cast<int>(std::lround(small.width * 3.0 / 50.0)));

@@ -28,6 +28,29 @@ struct SegmentationOptions {
     float area_px = 1000.0f;             // the MRF runs on the patch resized to about this area
     int mrf_max_iterations = 50;
     float mrf_convergence = 0.1f;        // stop when the mean log-likelihood changes less
+
+    // Where the authors' code (ugurkart/OTR, on CSR-DCF's) differs, docs/otr-vs-reference.md
+    // section 2 gives the measured choice; the values in brackets are theirs.
+    // Class priors of the colour posterior: p_o h_o(c) L_o / (p_o h_o(c) L_o + p_b h_b(c) L_b),
+    // L the location and depth priors [p_b = 5/3, p_o = 1 / (1 + p_b) = 0.375].
+    float class_prior_object = 1.0f;
+    float class_prior_background = 1.0f;
+    // Radius of the Epanechnikov kernel of the location prior and of the foreground colour
+    // histogram's weights, in half-sizes of the box: 1 reaches the middle of its sides, sqrt 2
+    // its corners [1.4142].
+    float kernel_radius_half_sizes = 1.0f;
+    // The background colour histogram counts the pixels outside the box but within this many
+    // box widths (heights) of it on either side [0.5]; 0: every pixel of the patch outside it.
+    float background_ring_box_sizes = 0.0f;
+    // Foreground colour and depth histograms from the segmentation mask inside the box (colour
+    // weighted by the kernel, depth counted) instead of the whole kernel-weighted box [true].
+    bool foreground_from_mask = false;
+    // Depth regularisers added to the normalised histograms (then normalised again): to the
+    // foreground a triangle peaking at its mode, falling by peak / depth_bins per bin [0.02];
+    // to the background this much in all, spread evenly [0.2]. The authors add nothing to the
+    // colour histograms [histogram_regulariser 0].
+    float depth_fg_peak_regulariser = 0.0f;
+    float depth_bg_total_regulariser = 0.0f;
 };
 
 struct SegmentationResult {
@@ -40,20 +63,31 @@ class ColorDepthSegmenter {
 public:
     explicit ColorDepthSegmenter(SegmentationOptions options = {});
 
-    // Builds the histograms from scratch.
+    // Builds the histograms from scratch (with foreground_from_mask: from the box, then again
+    // from the segmentation of this patch with them).
     void Init(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box);
     // Segments the patch with the current histograms.
     SegmentationResult Segment(const cv::Mat& rgb, const cv::Mat& depth,
                                const cv::Rect2f& box) const;
-    // Blends histograms extracted at box into the model (learning rates above).
-    void Update(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box);
+    // Blends histograms extracted at box into the model (learning rates above). mask (CV_8U,
+    // patch size, non-zero = target; e.g. this frame's SegmentationResult::mask) is where the
+    // foreground histograms come from with foreground_from_mask; empty, or no mask pixel with
+    // weight inside the box: the box.
+    void Update(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box,
+                const cv::Mat& mask = cv::Mat());
 
     // Per-pixel p_d = h_fg / (h_fg + h_bg) of the patch's depth (CV_32F, patch size); 0 where
     // depth is missing. Empty depth or use_depth off: 0.5 everywhere.
     cv::Mat DepthPrior(const cv::Mat& depth) const;
     // Epanechnikov kernel over box, normalised to max 1, clipped to [min, max] (CV_32F).
     cv::Mat LocationPrior(cv::Size size, const cv::Rect2f& box) const;
+    // The colour posterior before the MRF (CV_32F, rgb's size) for per-pixel object and
+    // background priors prior_o, prior_b (CV_32F, rgb's size): with the class priors p_o, p_b,
+    // p_o h_o L_o / (p_o h_o L_o + p_b h_b L_b).
+    cv::Mat ColorPosterior(const cv::Mat& rgb, const cv::Mat& prior_o, const cv::Mat& prior_b) const;
 
+    const std::vector<float>& ColorForeground() const { return color_fg_; }
+    const std::vector<float>& ColorBackground() const { return color_bg_; }
     const std::vector<float>& DepthForeground() const { return depth_fg_; }
     const std::vector<float>& DepthBackground() const { return depth_bg_; }
 
@@ -62,7 +96,10 @@ private:
         std::vector<float> color_fg, color_bg, depth_fg, depth_bg;
     };
     Histograms Extract(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box,
-                       int depth_peak_bin) const;
+                       int depth_peak_bin, const cv::Mat& mask) const;
+    float Kernel(float x, float y, const cv::Rect2f& box) const;  // Epanechnikov, max 1
+    void ColorPosteriors(const cv::Mat& rgb, const cv::Mat& prior_o, const cv::Mat& prior_b,
+                         cv::Mat& prob_o, cv::Mat& prob_b) const;
     cv::Mat ColorBins(const cv::Mat& rgb) const;  // CV_32S bin index per pixel
 
     SegmentationOptions options_;
