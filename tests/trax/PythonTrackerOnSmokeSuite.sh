@@ -2,7 +2,8 @@
 # A Python TraX tracker (python/examples/ncc_tracker.py, through the "trax" plugin) beside C++
 # plugins in one sweep on the smoke suite: every job succeeds, the Python tracker tracks (its
 # success rate is that of a working tracker, close to the C++ template matcher it mirrors), and
-# -j 2 in process and --isolate give the same boxes.
+# -j 2 in process and --isolate give the same boxes; and on the same suite written in VOT layout
+# (`rgbdbench convert`) the Python tracker gives the same boxes as on the PTB layout.
 #
 # usage: PythonTrackerOnSmokeSuite.sh <rgbdbench> <source dir> <smoke suite dir>
 set -euo pipefail
@@ -23,12 +24,15 @@ done
 work=$(mktemp -d "${TMPDIR:-/tmp}/rgbdbench-python-tracker.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 
+"$rgbdbench" convert "$smoke" --out "$work/vot" > "$work/convert.log" 2>&1 \
+  || { cat "$work/convert.log"; fail "rgbdbench convert failed"; }
+
 cat > "$work/sweep.json" <<JSON
 {
   "name": "python_beside_cpp",
   "output": "out",
   "profiles": ["ptb", "vot_lt"],
-  "datasets": [{"path": "$smoke"}],
+  "datasets": [{"path": "$smoke", "name": "ptb"}, {"path": "$work/vot", "name": "vot", "layout": "vot"}],
   "trackers": [
     {"name": "NCC (Python)", "plugin": "trax", "type": "trax",
      "parameters": {"command": ["$python", "$source_dir/python/examples/ncc_tracker.py"], "timeout_s": 60}},
@@ -73,5 +77,11 @@ assert a and a.keys() == b.keys(), "sequences differ: %s vs %s" % (sorted(a), so
 for sequence in a:
     assert a[sequence] == b[sequence], "%s: --isolate gave other boxes" % sequence
 print("isolated run: the same boxes on %d sequences" % len(a))
+ptb = {k.replace(os.sep + "ptb" + os.sep, "/"): v for k, v in a.items() if os.sep + "ptb" + os.sep in k}
+vot = {k.replace(os.sep + "vot" + os.sep, "/"): v for k, v in a.items() if os.sep + "vot" + os.sep in k}
+assert ptb and ptb.keys() == vot.keys(), "PTB and VOT layouts ran other sequences: %s vs %s" % (sorted(ptb), sorted(vot))
+for sequence in ptb:
+    assert ptb[sequence] == vot[sequence], "%s: the VOT layout gave other boxes than the PTB layout" % sequence
+print("VOT layout: the same boxes as the PTB layout on %d sequences" % len(ptb))
 PY
 echo "Python TraX tracker beside C++ plugins on the smoke suite: OK"
