@@ -15,6 +15,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(RGBDBENCH_BUILD_TESTS "Build the tests" ON)
 option(RGBDBENCH_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 option(RGBDBENCH_BUILD_BENCH "Build the Google Benchmark timings in bench/ (not run by ctest)" ON)
+option(RGBDBENCH_BUILD_TOOLS "Build the measuring and drawing programs in tools/ (no test runs them)" ON)
 
 # The CLI lands at build/rgbdbench, plugins in build/plugins/ (the CLI looks there by default).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -62,7 +63,9 @@ if(RGBDBENCH_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-add_subdirectory(tools)
+if(RGBDBENCH_BUILD_TOOLS OR RGBDBENCH_BUILD_BENCH)  # bench/ reads sequences through tools/
+  add_subdirectory(tools)
+endif()
 if(RGBDBENCH_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

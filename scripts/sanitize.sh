@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # Builds rgbdbench with sanitizers (clang) into a folder of its own and runs tests there:
 #   scripts/sanitize.sh address   AddressSanitizer + UndefinedBehaviorSanitizer, build-asan/:
-#                                 the whole test suite (bench/ is not built); the same build
-#                                 holds the libFuzzer targets that scripts/fuzz.sh runs
+#                                 the whole test suite (bench/ and tools/ are not built); the
+#                                 same build holds the libFuzzer targets that scripts/fuzz.sh runs
 #   scripts/sanitize.sh thread    ThreadSanitizer, build-tsan/: the tests of the parts that run
 #                                 threads (parallel runner, frame prefetcher, isolated jobs,
 #                                 shards on one results folder, suite rendering)
 # Warnings are errors in both builds (RGBDBENCH_WERROR). Any sanitizer report fails its test
 # (halt_on_error), so a red run names the test and the report is in its output. Needs clang and
-# libclang-rt (scripts/ci-packages.sh installs them). Extra arguments go to ctest; with
-# --build TARGET... only those targets are built and no test runs (scripts/fuzz.sh does that).
+# libclang-rt-14-dev (.ci/run installs them with scripts/install-packages.sh). Extra arguments
+# go to ctest; with --build TARGET... only those targets are built and no test runs
+# (scripts/fuzz.sh does that).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 kind=${1:?usage: scripts/sanitize.sh address|thread [ctest arguments]}
@@ -67,7 +68,7 @@ fi
 start=$SECONDS
 mkdir -p "$folder"
 cmake -S . -B "$folder" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRGBDBENCH_WERROR=ON \
-  -DRGBDBENCH_BUILD_BENCH=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DRGBDBENCH_BUILD_BENCH=OFF -DRGBDBENCH_BUILD_TOOLS=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="$link" -DCMAKE_SHARED_LINKER_FLAGS="$link" \
   -DCMAKE_MODULE_LINKER_FLAGS="$link" "${extra[@]}" > "$folder/configure.log"
