@@ -33,6 +33,17 @@ case "$kind" in
     # Building the example plugin against an installed tree tests the install, not memory; the
     # Slurm test installs and starts daemons. Both run in the plain build only.
     exclude='plugins.OutOfTreeExampleBuild|slurm\.'
+    # To keep CI near 30 minutes on 2 cores (docs/ci.md): the longest end-to-end tests (15-47 s
+    # each in Release, several times that under ASan) run in the Release stage only. Their code
+    # stays covered here by shorter tests: OTR by trackers.otr.OtrTracker.TracksAMovingSquare,
+    # FollowsAScaleChange and the other trackers.* tests, the renderer by synth.RenderSmokeSuite;
+    # and the synth ones run under TSan. RGBDBENCH_ASAN_ALL=1 runs them too.
+    if [ "${RGBDBENCH_ASAN_ALL:-0}" != 1 ]; then
+      exclude+='|^trackers\.otr\.OtrTracker\.(ATwinPassing|ViewSpecificReDetection)'
+      exclude+='|^trackers\.preimage\.(OtrTrackerSnapshots\.|SurfelFusion\.ATurningBox|OtrTrackerPreimage\.Learns)'
+      exclude+='|^synth\.SynthCache\.(Reuses|ReRendering|ARenderRemoves)|^synth\.SynthSuite\.SameSeed'
+      exclude+='|^harness\.SharedResultsFolder\.ShardsFinding'
+    fi
     only=''
     build_only=()
     ;;
