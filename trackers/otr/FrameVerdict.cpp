@@ -23,8 +23,7 @@ FrameVerdict JudgeFrame(const FrameEvidence& evidence, const PresenceOptions& pr
         doubtful || v.covered || (rules.freeze_learning_on_area_cue && cues.area_cue);
     v.learn_filter = !frozen;
     v.learn_histograms = !doubtful && !v.covered;
-    v.keep_view = v.learn_filter;
-    v.refresh_occluder = !v.covered && !cues.response_cue && !cues.area_cue;
+    v.confident = !v.covered && !cues.response_cue && !cues.area_cue;
     return v;
 }
 

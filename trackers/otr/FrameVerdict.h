@@ -15,10 +15,11 @@
 //   learn the filter (its channel weights and the scale model): present, not doubtful, not
 //              covered, and not (the area cue fired and freeze_learning_on_area_cue);
 //   learn the histograms (colour and depth): present, not doubtful, not covered;
-//   keep a view (a view-specific snapshot may be stored; ViewSnapshots decides on the aspect
-//              and the tracker on the pre-image's fit): when the filter learns;
-//   refresh the occluder cue's reference depth: present, and no cue fired (neither presence
-//              cue, not covered).
+//   confident = present and no cue fired (neither presence cue, not covered): only then
+//              is a view kept (a view-specific snapshot may be stored; ViewSnapshots decides on
+//              the aspect and the novelty, the tracker on the pre-image's fit), may a snapshot
+//              take over from the current filter, and is the occluder cue's reference depth
+//              taken again. So a snapshot never makes a doubtful frame "present".
 #pragma once
 
 #include "core/PresenceTest.h"
@@ -56,8 +57,9 @@ struct FrameVerdict {
     bool covered = false;
     bool learn_filter = false;      // filter, channel weights, scale model
     bool learn_histograms = false;  // the segmentation's colour and depth histograms
-    bool keep_view = false;         // a view-specific snapshot may be stored
-    bool refresh_occluder = false;  // the occluder cue's reference depth may be taken again
+    // Present and no cue fired: a snapshot may be stored or take over, the occluder cue's
+    // reference depth may be taken again.
+    bool confident = false;
 };
 
 FrameVerdict JudgeFrame(const FrameEvidence& evidence, const PresenceOptions& presence,

@@ -148,6 +148,11 @@ ParameterTable<P> BuildTable() {
          "N_R: frames between snapshot evaluations", Range::AtLeast(1)},
         {"snapshot_max_count", snapshot(&ViewSnapshotOptions::max_count),
          "most snapshots kept (ours; 0: no limit)", non_negative},
+        {"snapshot_near_copy_ratio", snapshot(&ViewSnapshotOptions::near_copy_ratio),
+         "a kept snapshot peaking at this share of the current filter's on the view: not "
+         "stored again (ours; 0: off)", non_negative},
+        {"snapshot_takeover_needs_confidence", &P::snapshot_takeover_needs_confidence,
+         "a snapshot replaces the current filter only on a confident frame (ours)"},
         {"redetection_growth", redetection(&RedetectionOptions::growth),
          "alpha_s: search region growth per lost frame", Range::AtLeast(1)},
         {"redetection_max_factor", redetection(&RedetectionOptions::max_factor),

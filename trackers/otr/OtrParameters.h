@@ -71,6 +71,11 @@ struct OtrParameters {
     FrameRules rules;                   // presence test on/off, learning pauses, occluder cue
     OccluderOptions occluder;           // ours: what is in front of the target
     ViewSnapshotOptions snapshots;      // view_specific only
+    // On an evaluation frame a snapshot that beats the current filter takes over only when
+    // the frame's verdict with it is confident (present, no cue fired); else the current
+    // filter's own localisation is judged. false: the best raw peak takes over, lost or not
+    // (before issue 12).
+    bool snapshot_takeover_needs_confidence = true;
     RedetectionOptions redetection;     // while lost
     preimage::PreimageOptions preimage_options;  // preimage only
 

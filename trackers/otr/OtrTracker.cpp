@@ -136,9 +136,8 @@ cv::Mat OtrTracker::LearningMask(const Patch& patch, const SegmentationResult* s
     return mask_small;
 }
 
-void OtrTracker::Learn(const Patch& patch, const SegmentationResult* seg, bool first,
-                       const cv::Mat& projected) {
-    const std::vector<cv::Mat> spectra = FeatureSpectra(patch);
+void OtrTracker::Learn(const Patch& patch, const std::vector<cv::Mat>& spectra,
+                       const SegmentationResult* seg, bool first, const cv::Mat& projected) {
     const cv::Mat mask = LearningMask(patch, seg, projected);
     std::vector<cv::Mat> h = LearnConstrainedFilter(spectra, label_fft_, mask, params_.admm);
     std::vector<float> w = ChannelReliability(spectra, h);
@@ -192,7 +191,7 @@ void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
     segmenter_ = ColorDepthSegmenter(params_.segmentation);
     segmenter_.Init(patch.rgb, patch.depth, patch.box);
     const SegmentationResult seg = segmenter_.Segment(patch.rgb, patch.depth, patch.box);
-    Learn(patch, &seg, true);
+    Learn(patch, FeatureSpectra(patch), &seg, true);
     scale_estimator_ = ScaleEstimator(params_.scale);
     scale_estimator_.Init(rgb, centre_, base_size_, scale_);
     presence_ = PresenceTest(params_.presence);
@@ -227,24 +226,28 @@ void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
     initialised_ = true;
 }
 
-OtrTracker::Localisation OtrTracker::Localise(const cv::Mat& rgb, const cv::Mat& depth) {
-    // At the last position and scale; every N_R frames with every snapshot too, and a winning
-    // snapshot becomes the current filter.
-    Localisation at;
+OtrTracker::Candidates OtrTracker::Localise(const cv::Mat& rgb, const cv::Mat& depth) const {
+    // At the last position and scale with the current filter; every N_R frames every snapshot
+    // too, and the best one, if it beats the current filter, is a candidate.
+    Candidates c;
     const Patch search = Cut(rgb, depth, centre_, scale_);
-    const std::vector<cv::Mat> spectra = FeatureSpectra(search);
+    c.spectra = FeatureSpectra(search);
+    const float cell = g_.cell_px / g_.rescale * scale_;
+    c.current.peak = FindPeak(WeightedResponse(c.spectra, filter_.spectra, filter_.weights));
+    c.current.centre = centre_ + c.current.peak.displacement * cell;
+    c.current.scale = scale_;
     if (params_.view_specific && snapshots_.EvaluationDue(frame_)) {
-        const FilterChoice best = snapshots_.Evaluate(spectra, filter_);
-        if (best.index >= 0) snapshots_.Adopt(best.index, filter_, preimage_state_.aspect_ratio);
-        at.peak = best.peak;
-    } else {
-        at.peak = FindPeak(WeightedResponse(spectra, filter_.spectra, filter_.weights));
+        const FilterChoice best = snapshots_.Evaluate(c.spectra, filter_);
+        if (best.index >= 0) {
+            Localisation at;
+            at.peak = best.peak;
+            at.snapshot = best.index;
+            at.centre = centre_ + best.peak.displacement * cell;
+            at.scale = scale_;
+            c.snapshot = at;
+        }
     }
-    if (params_.channel_detection_reliability)
-        detection_reliability_ = DetectionReliability(spectra, filter_.spectra);
-    at.centre = centre_ + at.peak.displacement * (g_.cell_px / g_.rescale * scale_);
-    at.scale = scale_;
-    return at;
+    return c;
 }
 
 OtrTracker::Localisation OtrTracker::Redetect(const cv::Mat& rgb, const cv::Mat& depth) {
@@ -303,23 +306,32 @@ FrameEvidence OtrTracker::Measure(const Localisation& at, const SegmentationResu
     e.was_lost = at.redetected;
     if (params_.rules.use_presence_test) e.cues = presence_.Measure(at.peak.value, seg.box_area_ratio);
     // The occluder cue, at the box reported (or re-detected) this frame.
-    if (params_.rules.use_occluder_cue) {
-        const cv::Size2f size(base_size_.width * at.scale, base_size_.height * at.scale);
-        e.occluder_ratio = occluder_.Measure(
-            depth, cv::Rect2f(at.centre.x - size.width / 2, at.centre.y - size.height / 2,
-                              size.width, size.height));
-    }
+    const cv::Size2f size(base_size_.width * at.scale, base_size_.height * at.scale);
+    const cv::Rect2f box(at.centre.x - size.width / 2, at.centre.y - size.height / 2, size.width,
+                         size.height);
+    if (params_.rules.use_occluder_cue) e.occluder_ratio = occluder_.Measure(depth, box);
     return e;
 }
 
+OtrTracker::Examination OtrTracker::Examine(const cv::Mat& rgb, const cv::Mat& depth,
+                                            Localisation at) const {
+    Examination x;
+    at.centre.x = std::clamp(at.centre.x, 0.0f, static_cast<float>(rgb.cols - 1));
+    at.centre.y = std::clamp(at.centre.y, 0.0f, static_cast<float>(rgb.rows - 1));
+    if (!at.redetected) EstimateScale(rgb, at);
+    x.here = Cut(rgb, depth, at.centre, at.scale);
+    x.seg = segmenter_.Segment(x.here.rgb, x.here.depth, x.here.box);
+    x.evidence = Measure(at, x.seg, depth);
+    x.verdict = JudgeFrame(x.evidence, params_.presence, params_.rules);
+    x.at = std::move(at);
+    return x;
+}
+
 void OtrTracker::Accept(const Localisation& at) {
-    if (at.redetected && params_.view_specific) {
-        // Keep the filter that found the target (the reference loses it, ALGORITHM.md
-        // section 6). The target may be at another depth now: its color and depth models
-        // start again from this box (ResetHistograms, by the caller).
-        if (at.snapshot >= 0)
-            snapshots_.Adopt(at.snapshot, filter_, preimage_state_.aspect_ratio);
-    }
+    // The snapshot that localised the target becomes the current filter (after a re-detection:
+    // keep the filter that found it, which the reference loses, ALGORITHM.md section 6).
+    if (at.snapshot >= 0 && (!at.redetected || params_.view_specific))
+        snapshots_.Adopt(at.snapshot, filter_, preimage_state_.aspect_ratio);
     lost_frames_ = 0;
     centre_ = at.centre;
     scale_ = at.scale;
@@ -350,10 +362,12 @@ cv::Mat OtrTracker::FitPreimage(const RgbdbenchFrame& frame, const cv::Mat& rgb,
     return projected;
 }
 
-void OtrTracker::OfferSnapshot(const preimage::PreimageStep& step) {
+void OtrTracker::OfferSnapshot(const preimage::PreimageStep& step,
+                               const std::vector<cv::Mat>& view_fft) {
     // "Pre-image successfully updated": the fit passed and its projection was usable, which
-    // is also when rho_t (the projection's aspect) is this frame's.
-    snapshots_.Offer(filter_, preimage_state_.aspect_ratio, true, step.mask_usable);
+    // is also when rho_t (the projection's aspect) is this frame's. The caller has checked
+    // that the frame is confident.
+    snapshots_.Offer(filter_, preimage_state_.aspect_ratio, true, step.mask_usable, view_fft);
 }
 
 RgbdbenchBox OtrTracker::CurrentBox() const {
@@ -367,20 +381,34 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     const cv::Mat rgb = RgbView(frame), depth = DepthView(frame);
     ++frame_;
 
-    // Where the target is: tracked from the last position, or searched for while lost; then
-    // its scale (not while lost: there is no target to measure) and segmentation there.
-    Localisation at = lost_frames_ > 0 ? Redetect(rgb, depth) : Localise(rgb, depth);
-    at.centre.x = std::clamp(at.centre.x, 0.0f, static_cast<float>(frame.width - 1));
-    at.centre.y = std::clamp(at.centre.y, 0.0f, static_cast<float>(frame.height - 1));
-    if (!at.redetected) EstimateScale(rgb, at);
-    const Patch here = Cut(rgb, depth, at.centre, at.scale);
-    const SegmentationResult seg = segmenter_.Segment(here.rgb, here.depth, here.box);
-
-    // Whether it is there, and what may learn from this frame.
-    const FrameEvidence evidence = Measure(at, seg, depth);
-    const FrameVerdict verdict = JudgeFrame(evidence, params_.presence, params_.rules);
+    // Where the target is (tracked from the last position, or searched for while lost), its
+    // scale there (not while lost: there is no target to measure), its segmentation, and the
+    // frame's verdict: is it there, and what may learn from this frame.
+    std::optional<Examination> x;
+    std::vector<cv::Mat> search_spectra;
+    if (lost_frames_ > 0) {
+        x = Examine(rgb, depth, Redetect(rgb, depth));
+    } else {
+        Candidates c = Localise(rgb, depth);
+        search_spectra = std::move(c.spectra);
+        // A snapshot that beats the current filter takes over only from a frame it explains
+        // with confidence, judged by the same presence test as tracking; else the current
+        // filter's own localisation is judged.
+        if (c.snapshot) {
+            x = Examine(rgb, depth, *c.snapshot);
+            if (params_.snapshot_takeover_needs_confidence && !x->verdict.confident) x.reset();
+        }
+        if (!x) x = Examine(rgb, depth, c.current);
+    }
+    const Localisation& at = x->at;
+    const Patch& here = x->here;
+    const SegmentationResult& seg = x->seg;
+    const FrameVerdict& verdict = x->verdict;
     if (verdict.present && params_.rules.use_presence_test) presence_.Remember(at.peak.value);
-    occluder_.Advance(here.depth, here.box, verdict.refresh_occluder, seg.mask);
+    occluder_.Advance(here.depth, here.box, verdict.confident, seg.mask);
+    // Without confidence a winning snapshot still takes over here (the old rule), lost or not.
+    if (!verdict.present && at.snapshot >= 0 && !at.redetected)
+        snapshots_.Adopt(at.snapshot, filter_, preimage_state_.aspect_ratio);
 
     preimage::PreimageStep pstep;
     preimage_state_.passed = preimage_state_.mask_used = false;
@@ -388,13 +416,16 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     if (verdict.present) {
         const bool restart_histograms = at.redetected && params_.view_specific;
         Accept(at);
+        if (params_.channel_detection_reliability && !at.redetected)
+            detection_reliability_ = DetectionReliability(search_spectra, filter_.spectra);
         if (restart_histograms) segmenter_.Init(here.rgb, here.depth, here.box);
         last_masks_.segmentation = SegmentationInImage(seg, here, centre_, scale_, rgb.size());
         const cv::Mat projected = FitPreimage(frame, rgb, depth, pstep);
         redetector_.Forget();  // the current filter may change (and the snapshots)
         if (verdict.learn_filter) {
-            Learn(here, &seg, false, projected);
-            if (params_.view_specific && verdict.keep_view) OfferSnapshot(pstep);
+            const std::vector<cv::Mat> spectra = FeatureSpectra(here);
+            Learn(here, spectra, &seg, false, projected);
+            if (params_.view_specific && verdict.confident) OfferSnapshot(pstep, spectra);
             scale_estimator_.Update(rgb, centre_, scale_,
                                     at.scale_kept ? &at.scale_samples : nullptr);
         }
@@ -402,7 +433,7 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     } else {
         ++lost_frames_;
     }
-    return Report(verdict, evidence, at, seg, pstep);
+    return Report(verdict, x->evidence, at, seg, pstep);
 }
 
 TrackResult OtrTracker::Report(const FrameVerdict& verdict, const FrameEvidence& evidence,

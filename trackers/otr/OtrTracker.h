@@ -94,7 +94,9 @@ private:
     // when not empty.
     cv::Mat LearningMask(const Patch& patch, const SegmentationResult* segmentation,
                          const cv::Mat& projected) const;
-    void Learn(const Patch& patch, const SegmentationResult* segmentation, bool first,
+    // spectra: FeatureSpectra(patch).
+    void Learn(const Patch& patch, const std::vector<cv::Mat>& spectra,
+               const SegmentationResult* segmentation, bool first,
                const cv::Mat& projected = cv::Mat());
     // The segmentation inside the box, in image coordinates.
     cv::Mat SegmentationInImage(const SegmentationResult& seg, const Patch& patch,
@@ -108,13 +110,18 @@ private:
         cv::Point2f centre;    // image pixels
         float scale = 1;
         bool redetected = false;  // searched for as lost (Redetect), not tracked (Localise)
-        int snapshot = -1;        // Redetect: the snapshot that found it (-1: the current filter)
+        int snapshot = -1;        // the snapshot that found it (-1: the current filter)
         cv::Mat scale_samples;    // EstimateScale's samples at (centre, the last scale) ...
         bool scale_kept = false;  // ... reusable by the scale update when the scale stayed
     };
-    // Tracking: the current filter (every N_R frames the best snapshot, which then becomes the
-    // current filter) at the last position and scale.
-    Localisation Localise(const cv::Mat& rgb, const cv::Mat& depth);
+    // Tracking: the current filter at the last position and scale, and every N_R frames the
+    // best snapshot when it beats the current filter.
+    struct Candidates {
+        std::vector<cv::Mat> spectra;  // of the search patch
+        Localisation current;
+        std::optional<Localisation> snapshot;
+    };
+    Candidates Localise(const cv::Mat& rgb, const cv::Mat& depth) const;
     // Re-detection: the best candidate filter over the grown search region around centre_,
     // with view_specific refined at the depth-ratio scale.
     Localisation Redetect(const cv::Mat& rgb, const cv::Mat& depth);
@@ -123,6 +130,16 @@ private:
     // The presence cues and the occluder cue at the localised box.
     FrameEvidence Measure(const Localisation& at, const SegmentationResult& seg,
                           const cv::Mat& depth) const;
+    // One localisation judged, without changing the tracker: clamped to the image, scaled
+    // (EstimateScale unless re-detected), segmented, measured and given the frame's verdict.
+    struct Examination {
+        Localisation at;
+        Patch here;  // at the localised centre and scale
+        SegmentationResult seg;
+        FrameEvidence evidence;
+        FrameVerdict verdict;
+    };
+    Examination Examine(const cv::Mat& rgb, const cv::Mat& depth, Localisation at) const;
     // The target is present: tracking goes on from where it was localised (after a
     // view-specific re-detection, with the filter that found it).
     void Accept(const Localisation& at);
@@ -130,8 +147,8 @@ private:
     // coordinates when it may be the learning mask (else empty).
     cv::Mat FitPreimage(const RgbdbenchFrame& frame, const cv::Mat& rgb, const cv::Mat& depth,
                         preimage::PreimageStep& step);
-    // View-specific snapshots after a frame the target was present in.
-    void OfferSnapshot(const preimage::PreimageStep& step);
+    // View-specific snapshots after a confident frame; view_fft: its training features.
+    void OfferSnapshot(const preimage::PreimageStep& step, const std::vector<cv::Mat>& view_fft);
     TrackResult Report(const FrameVerdict& verdict, const FrameEvidence& evidence,
                        const Localisation& at, const SegmentationResult& seg,
                        const preimage::PreimageStep& pstep) const;

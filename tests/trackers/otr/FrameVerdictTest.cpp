@@ -25,8 +25,7 @@ TEST(FrameVerdict, ACleanFrameLearnsEverythingAndMayKeepTheView) {
     EXPECT_TRUE(v.present);
     EXPECT_TRUE(v.learn_filter);
     EXPECT_TRUE(v.learn_histograms);
-    EXPECT_TRUE(v.keep_view);
-    EXPECT_TRUE(v.refresh_occluder);
+    EXPECT_TRUE(v.confident);
     EXPECT_FALSE(v.hidden);
     EXPECT_FALSE(v.covered);
 }
@@ -36,8 +35,7 @@ TEST(FrameVerdict, ATrackedTargetIsLostWhenBothCuesFireAndThenNothingLearns) {
     EXPECT_FALSE(v.present);
     EXPECT_FALSE(v.learn_filter);
     EXPECT_FALSE(v.learn_histograms);
-    EXPECT_FALSE(v.keep_view);
-    EXPECT_FALSE(v.refresh_occluder);
+    EXPECT_FALSE(v.confident);
     // Either cue alone loses it under the paper's wording.
     PresenceOptions either;
     either.lost_needs_both_cues = false;
@@ -50,9 +48,8 @@ TEST(FrameVerdict, TheAreaCueFreezesTheFilterButNotTheHistograms) {
     const FrameVerdict v = Judge(Cues(false, true));
     EXPECT_TRUE(v.present);
     EXPECT_FALSE(v.learn_filter);
-    EXPECT_FALSE(v.keep_view);
     EXPECT_TRUE(v.learn_histograms);
-    EXPECT_FALSE(v.refresh_occluder);
+    EXPECT_FALSE(v.confident);
     FrameRules no_freeze;
     no_freeze.freeze_learning_on_area_cue = false;
     EXPECT_TRUE(Judge(Cues(false, true), no_freeze).learn_filter);
@@ -63,14 +60,14 @@ TEST(FrameVerdict, TheResponseCueFreezesEverythingOnlyWhenAskedTo) {
     EXPECT_TRUE(lenient.present);
     EXPECT_TRUE(lenient.learn_filter);
     EXPECT_TRUE(lenient.learn_histograms);
-    EXPECT_FALSE(lenient.refresh_occluder) << "a doubtful response never refreshes the depth";
+    EXPECT_FALSE(lenient.confident) << "a doubtful response keeps no view, takes no depth";
     FrameRules strict;
     strict.freeze_learning_on_response_cue = true;
     const FrameVerdict v = Judge(Cues(true, false), strict);
     EXPECT_TRUE(v.present);
     EXPECT_FALSE(v.learn_filter);
     EXPECT_FALSE(v.learn_histograms);
-    EXPECT_FALSE(v.keep_view);
+    EXPECT_FALSE(v.confident);
 }
 
 TEST(FrameVerdict, ACoveredBoxLearnsNothingAndAHiddenTargetIsAbsent) {
@@ -80,8 +77,7 @@ TEST(FrameVerdict, ACoveredBoxLearnsNothingAndAHiddenTargetIsAbsent) {
     EXPECT_TRUE(covered.present);
     EXPECT_FALSE(covered.learn_filter);
     EXPECT_FALSE(covered.learn_histograms);
-    EXPECT_FALSE(covered.keep_view);
-    EXPECT_FALSE(covered.refresh_occluder);
+    EXPECT_FALSE(covered.confident);
     const FrameVerdict hidden = Judge(Cues(false, false, 0.6f));
     EXPECT_TRUE(hidden.hidden);
     EXPECT_FALSE(hidden.present) << "hidden whatever the presence cues say";
@@ -120,7 +116,7 @@ TEST(FrameVerdict, WithoutThePresenceTestTheTargetIsAlwaysPresent) {
     EXPECT_FALSE(v.learn_filter) << "the occluder cue still pauses learning";
     const FrameVerdict clean = Judge(Cues(true, true), off);
     EXPECT_TRUE(clean.learn_filter) << "the presence cues are not measured";
-    EXPECT_TRUE(clean.refresh_occluder);
+    EXPECT_TRUE(clean.confident);
 }
 
 }  // namespace

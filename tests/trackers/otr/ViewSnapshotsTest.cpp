@@ -20,10 +20,13 @@ std::vector<cv::Mat> View(int seed, int channels = 6) {
     return c;
 }
 
-std::vector<cv::Mat> Windowed(std::vector<cv::Mat> channels) {
+// (A new vector of new maps: assigning c.mul(w) to a header would write into the view's own
+// pixels, which the caller still holds.)
+std::vector<cv::Mat> Windowed(const std::vector<cv::Mat>& channels) {
     const cv::Mat w = HannWindow(kMap);
-    for (auto& c : channels) c = c.mul(w);
-    return channels;
+    std::vector<cv::Mat> out;
+    for (const auto& c : channels) out.push_back(c.mul(w));
+    return out;
 }
 
 // A filter learnt on one view, constrained to the central box like the tracker's.
@@ -44,12 +47,12 @@ double MaxAbsDifference(const FilterModel& a, const FilterModel& b) {
     return worst;
 }
 
-TEST(ViewSnapshots, StoresOnlyWhenPresentFitPassedAndTheAspectMovedMoreThanTau) {
+TEST(ViewSnapshots, StoresOnlyWhenConfidentFitPassedAndTheAspectMovedMoreThanTau) {
     ViewSnapshots set;  // tau_rho = 0.2
     set.Reset(1.0f);
     const FilterModel f = LearnOn(View(1));
     EXPECT_FALSE(set.Offer(f, 1.15f, true, true)) << "|delta rho| = 0.15 <= tau";
-    EXPECT_FALSE(set.Offer(f, 1.3f, false, true)) << "target absent";
+    EXPECT_FALSE(set.Offer(f, 1.3f, false, true)) << "not a confident frame";
     EXPECT_FALSE(set.Offer(f, 1.3f, true, false)) << "pre-image fit failed";
     EXPECT_EQ(set.Size(), 0u);
     EXPECT_FLOAT_EQ(set.ReferenceAspect(), 1.0f) << "a refused offer leaves rho_0 alone";
@@ -66,6 +69,31 @@ TEST(ViewSnapshots, StoresOnlyWhenPresentFitPassedAndTheAspectMovedMoreThanTau) 
     set.Reset(2.0f);
     EXPECT_EQ(set.Size(), 0u);
     EXPECT_TRUE(set.Offer(f, 1.7f, true, true));
+}
+
+TEST(ViewSnapshots, AViewAKeptSnapshotAlreadyFindsIsNotStoredAgain) {
+    const auto a = View(1), b = View(2);
+    ViewSnapshots set;  // near_copy_ratio 0.9
+    set.Reset(1.0f);
+    ASSERT_TRUE(set.Offer(LearnOn(a), 1.3f, true, true, Fft(Windowed(a))));
+    // Back at view a with the aspect moved again: the snapshot of a finds it as well as a
+    // filter learnt there, so it is a near copy; view b is new.
+    const FilterModel again = LearnOn(a);
+    EXPECT_TRUE(set.IsNearCopy(Fft(Windowed(a)), again));
+    EXPECT_FALSE(set.Offer(again, 1.0f, true, true, Fft(Windowed(a))));
+    EXPECT_FLOAT_EQ(set.ReferenceAspect(), 1.3f) << "a refused offer leaves rho_0 alone";
+    const FilterModel other = LearnOn(b);
+    EXPECT_FALSE(set.IsNearCopy(Fft(Windowed(b)), other));
+    EXPECT_TRUE(set.Offer(other, 1.0f, true, true, Fft(Windowed(b))));
+    EXPECT_EQ(set.Size(), 2u);
+    // Without features, or with the check off, only the aspect decides.
+    ViewSnapshotOptions off;
+    off.near_copy_ratio = 0;
+    ViewSnapshots unchecked(off);
+    unchecked.Reset(1.0f);
+    ASSERT_TRUE(unchecked.Offer(LearnOn(a), 1.3f, true, true, Fft(Windowed(a))));
+    EXPECT_FALSE(unchecked.IsNearCopy(Fft(Windowed(a)), again));
+    EXPECT_TRUE(unchecked.Offer(again, 1.0f, true, true, Fft(Windowed(a))));
 }
 
 TEST(ViewSnapshots, ASnapshotIsAFrozenCopyOfTheCurrentFilter) {
@@ -147,6 +175,9 @@ TEST(ViewSnapshots, RejectsMeaninglessOptions) {
     EXPECT_THROW(ViewSnapshots{o}, std::invalid_argument);
     o = {};
     o.max_count = -1;
+    EXPECT_THROW(ViewSnapshots{o}, std::invalid_argument);
+    o = {};
+    o.near_copy_ratio = -0.5f;
     EXPECT_THROW(ViewSnapshots{o}, std::invalid_argument);
 }
 

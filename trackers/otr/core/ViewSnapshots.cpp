@@ -8,10 +8,10 @@ namespace rgbdbench::otr {
 
 ViewSnapshots::ViewSnapshots(ViewSnapshotOptions options) : options_(options) {
     if (!(options_.aspect_threshold >= 0) || options_.evaluation_interval_frames < 1 ||
-        options_.max_count < 0)
+        options_.max_count < 0 || !(options_.near_copy_ratio >= 0))
         throw std::invalid_argument(
             "ViewSnapshots: aspect_threshold must be >= 0, evaluation_interval_frames >= 1, "
-            "max_count >= 0");
+            "max_count >= 0, near_copy_ratio >= 0");
 }
 
 void ViewSnapshots::Reset(float initial_aspect) {
@@ -19,13 +19,26 @@ void ViewSnapshots::Reset(float initial_aspect) {
     reference_aspect_ = initial_aspect;
 }
 
-bool ViewSnapshots::Offer(const FilterModel& current, float aspect, bool present,
-                          bool fit_passed) {
-    if (!present || !fit_passed || !std::isfinite(aspect) || current.Empty()) return false;
+bool ViewSnapshots::Offer(const FilterModel& current, float aspect, bool confident,
+                          bool fit_passed, const std::vector<cv::Mat>& view_fft) {
+    if (!confident || !fit_passed || !std::isfinite(aspect) || current.Empty()) return false;
     if (!(std::abs(reference_aspect_ - aspect) > options_.aspect_threshold)) return false;
+    if (!view_fft.empty() && IsNearCopy(view_fft, current)) return false;
     Store(ViewSnapshot{current.Clone(), aspect});
     reference_aspect_ = aspect;
     return true;
+}
+
+bool ViewSnapshots::IsNearCopy(const std::vector<cv::Mat>& view_fft,
+                               const FilterModel& current) const {
+    if (!(options_.near_copy_ratio > 0) || snapshots_.empty()) return false;
+    const float own = FindPeak(WeightedResponse(view_fft, current.spectra, current.weights)).value;
+    for (const ViewSnapshot& s : snapshots_) {
+        const float peak =
+            FindPeak(WeightedResponse(view_fft, s.model.spectra, s.model.weights)).value;
+        if (peak >= options_.near_copy_ratio * own) return true;
+    }
+    return false;
 }
 
 bool ViewSnapshots::EvaluationDue(int frame) const {

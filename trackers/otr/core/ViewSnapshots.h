@@ -26,6 +26,10 @@ struct ViewSnapshotOptions {
     // paper reports ~4 per sequence on PTB, and every adopted snapshot also returns the filter
     // it replaced to the set.
     int max_count = 10;
+    // Ours: a view is not stored again. A candidate is a near copy when a kept snapshot finds
+    // the frame's target (its training features) with a peak of at least this fraction of the
+    // current filter's: that view is kept already (0: no such check).
+    float near_copy_ratio = 0.9f;
 };
 
 struct ViewSnapshot {
@@ -47,10 +51,16 @@ public:
     // A new sequence: no snapshots; rho_0 = initial_aspect.
     void Reset(float initial_aspect);
 
-    // The creation rule: stores a copy of current (with aspect) when the target is present,
-    // the pre-image fit passed and |rho_0 - aspect| > tau_rho; then rho_0 <- aspect.
+    // The creation rule: stores a copy of current (with aspect) when the target was tracked
+    // with confidence (present, no cue fired), the pre-image fit passed,
+    // |rho_0 - aspect| > tau_rho and, given the frame's features view_fft (windowed, the map
+    // size), the view is not a near copy of a kept one (IsNearCopy); then rho_0 <- aspect.
     // Returns whether it stored one.
-    bool Offer(const FilterModel& current, float aspect, bool present, bool fit_passed);
+    bool Offer(const FilterModel& current, float aspect, bool confident, bool fit_passed,
+               const std::vector<cv::Mat>& view_fft = {});
+    // Whether a kept snapshot finds the target in view_fft with a peak of at least
+    // near_copy_ratio times current's (false when near_copy_ratio is 0 or the set is empty).
+    bool IsNearCopy(const std::vector<cv::Mat>& view_fft, const FilterModel& current) const;
 
     // Whether frame (frames since initialisation, the first update is 1) is an evaluation
     // frame: every N_R-th frame, and only when there is a snapshot to compare with.

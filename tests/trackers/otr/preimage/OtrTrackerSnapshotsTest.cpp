@@ -3,7 +3,9 @@
 // a snapshot; OTR-VS stores none.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <opencv2/core.hpp>
 
 #include "OtrTracker.h"
 #include "RenderedObject.h"
@@ -63,6 +65,50 @@ TEST(OtrTrackerSnapshots, OtrVsStoresNone) {
     const TurnRun vs = TrackTheTurn(R"({"view_specific": false})");
     EXPECT_TRUE(vs.snapshot_aspects.empty());
     EXPECT_EQ(vs.last_snapshot_count, -1) << "no snapshot diagnostics without view_specific";
+}
+
+double Diagnostic(const TrackResult& r, const std::string& name) {
+    for (const auto& [key, value] : r.diagnostics)
+        if (key == name) return value;
+    return std::nan("");
+}
+
+bool CentreInside(const RgbdbenchBox& box, const RgbdbenchBox& in) {
+    const double x = box.x + box.w / 2, y = box.y + box.h / 2;
+    return x >= in.x && x <= in.x + in.w && y >= in.y && y <= in.y + in.h;
+}
+
+// A small box, 1.6 m away, crossing the image fast (~18 px per frame) while it turns by 6 deg
+// per frame, then gone (the wall only).
+Eigen::Isometry3f FastTurn(int i) {
+    return PoseAt(-0.45f + 0.05f * static_cast<float>(i), 0.02f * std::sin(0.3f * i), 1.6f,
+                  10.0f + 6.0f * static_cast<float>(i), 25.0f);
+}
+
+TEST(OtrTrackerSnapshots, SnapshotsDoNotKeepAFastTurningTargetPresentOnceItIsGone) {
+    constexpr int kTracked = 14, kGone = 30;
+    const auto box = TexturedBox();
+    otr::OtrTracker tracker("{}");
+    RenderedView view = Render(box, FastTurn(0));
+    tracker.Init(FrameOf(view, 0), BoxOf(view.mask));
+    int tracked = 0, present_after = 0;
+    double snapshots = 0;
+    for (int i = 1; i <= kTracked + kGone; ++i) {
+        const bool gone = i > kTracked;
+        view = Render(gone ? nullptr : box, FastTurn(i));
+        const TrackResult r = tracker.Update(FrameOf(view, i));
+        if (!gone) {
+            tracked += r.present && CentreInside(r.box, BoxOf(view.mask)) ? 1 : 0;
+            snapshots = Diagnostic(r, "snapshot_count");
+        } else if (i > kTracked + 2) {
+            present_after += r.present ? 1 : 0;
+        }
+    }
+    // (The box keeps its first size while the target turns, so the centre leaves the target's
+    // box on the last frames: issue 12 part 2.)
+    ASSERT_GE(tracked, kTracked / 2) << "the fast turn itself must be tracked";
+    ASSERT_GE(snapshots, 1) << "the turn must store snapshots";
+    EXPECT_EQ(present_after, 0) << "of " << kGone - 2 << " frames after it vanished";
 }
 
 }  // namespace

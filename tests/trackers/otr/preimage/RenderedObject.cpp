@@ -34,6 +34,17 @@ synth::MeshPtr TexturedBox() {
         6));
 }
 
+Photo PhotoOf(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object,
+              float distance_m) {
+    const RenderedView view = Render(mesh, camera_from_object);
+    const cv::Rect box = cv::boundingRect(view.mask);
+    synth::Material print;
+    print.texture = view.rgb(box).clone();
+    const float metres_per_px = distance_m / static_cast<float>(SynthCamera().fx);
+    const Eigen::Vector2f size(box.width * metres_per_px, box.height * metres_per_px);
+    return {std::make_shared<const synth::Mesh>(synth::MakeRectangle(size, print)), size};
+}
+
 synth::MeshPtr TexturedSphere(float radius_m) {
     return std::make_shared<const synth::Mesh>(
         synth::MakeSphere(radius_m, Noise({180, 120, 60}, 7), 48));
@@ -48,6 +59,11 @@ PinholeCamera Camera() {
 cv::Size ImageSize() { return {SynthCamera().width_px, SynthCamera().height_px}; }
 
 RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object) {
+    return Render(mesh, camera_from_object, {});
+}
+
+RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object,
+                    const std::vector<Prop>& props) {
     synth::FrameScene scene;
     scene.camera = SynthCamera();  // camera frame = world frame
     static const synth::MeshPtr wall = std::make_shared<const synth::Mesh>(
@@ -60,7 +76,15 @@ RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_
     target.mesh = mesh;
     target.world_from_object = camera_from_object.cast<double>();
     target.id = kObjectId;
-    scene.objects = {back, target};
+    scene.objects = {back};
+    if (mesh != nullptr) scene.objects.push_back(target);
+    for (const Prop& prop : props) {
+        synth::SceneObject o;
+        o.mesh = prop.mesh;
+        o.world_from_object = prop.camera_from_object.cast<double>();
+        o.id = 2;
+        scene.objects.push_back(o);
+    }
     const synth::RenderedFrame frame = synth::RenderScene(scene);
     RenderedView view;
     view.rgb = frame.rgb;
