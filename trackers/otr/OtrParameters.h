@@ -10,8 +10,7 @@
 //   depth_min_mm (segmentation.depth_min_mm)       -> occluder, pre-image depth (in metres);
 //   surfel_stable_confidence (fusion.stable_confidence) -> ICP's and projection's
 //                                                    min_confidence;
-//   surfel_max_splat_px (icp.max_splat_px)         -> fusion.max_splat_px;
-//   view_specific                                   -> re-detection's region (unbounded).
+//   surfel_max_splat_px (icp.max_splat_px)         -> fusion.max_splat_px.
 #pragma once
 
 #include <string>
@@ -76,7 +75,10 @@ struct OtrParameters {
     // filter's own localisation is judged. false: the best raw peak takes over, lost or not
     // (before issue 12).
     bool snapshot_takeover_needs_confidence = true;
-    RedetectionOptions redetection;     // while lost
+    RedetectionOptions redetection;     // while lost, every variant
+    // Re-acquired: the color and depth histograms start again from the re-detected box (the
+    // authors' code restarts the depth histograms only); false: they are kept.
+    bool redetection_restarts_histograms = true;
     preimage::PreimageOptions preimage_options;  // preimage only
 
     // Where to write the reconstructed target as PLY when the tracker ends (empty: nowhere).

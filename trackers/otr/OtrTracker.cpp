@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -13,13 +12,6 @@
 namespace rgbdbench::otr {
 
 namespace {
-
-RedetectionOptions RedetectionOptionsFor(const OtrParameters& p) {
-    RedetectionOptions o = p.redetection;
-    // With view_specific the region is clipped to the image, which bounds it.
-    if (p.view_specific) o.max_factor = std::numeric_limits<float>::infinity();
-    return o;
-}
 
 // Divides by the sum (unless it is not positive).
 void NormaliseToSumOne(std::vector<float>& w) {
@@ -56,7 +48,7 @@ OtrTracker::OtrTracker(const OtrParameters& p)
       presence_(params_.presence),
       occluder_(params_.occluder),
       snapshots_(params_.snapshots),
-      redetector_(RedetectionOptionsFor(params_)) {
+      redetector_(params_.redetection) {
     if (params_.features.use_color_names) {
         if (params_.color_names_path.empty()) {
             table_ = ColorNamesTable::Embedded();
@@ -251,13 +243,14 @@ OtrTracker::Candidates OtrTracker::Localise(const cv::Mat& rgb, const cv::Mat& d
 }
 
 OtrTracker::Localisation OtrTracker::Redetect(const cv::Mat& rgb, const cv::Mat& depth) {
+    // One re-detection for every variant (FuCoLoT): the current filter and every snapshot,
+    // zero-padded, over the region around the last confident position grown by alpha_s per
+    // lost frame (clipped to the image and to max_factor template sides).
     detection_reliability_.clear();  // no search at the target's scale and window
     const float factor = redetector_.SearchFactor(lost_frames_);
     const float side = g_.region_px.width * scale_;
     const SearchRegion region =
-        params_.view_specific
-            ? Redetector::RegionInImage(centre_, side, g_.map_size.width, factor, rgb.size())
-            : Redetector::SquareRegion(centre_, side, g_.map_size.width, factor);
+        Redetector::RegionInImage(centre_, side, g_.map_size.width, factor, rgb.size());
     const cv::Size region_px(region.map.width * g_.cell_px, region.map.height * g_.cell_px);
     const cv::Mat patch_rgb =
         ExtractPatch(rgb, region.centre_px, region.size_px, region_px, PatchBorder::kReplicate);
@@ -274,17 +267,18 @@ OtrTracker::Localisation OtrTracker::Redetect(const cv::Mat& rgb, const cv::Mat&
     at.peak = choice.peak;
     at.centre = region.centre_px + at.peak.displacement * (g_.cell_px / g_.rescale * scale_);
     at.scale = scale_;
-    if (!params_.view_specific) return at;
-
-    // FuCoLoT's second step: the scale from depth, then the winning filter once more, windowed,
-    // at that scale, so that the presence test sees a response comparable to tracking ones.
-    const cv::Size2f box(base_size_.width * scale_, base_size_.height * scale_);
-    const auto now_mm = MedianDepthMm(
-        depth, cv::Rect2f(at.centre.x - box.width / 2, at.centre.y - box.height / 2, box.width,
-                          box.height),
-        params_.segmentation.depth_min_mm);
-    if (const auto s = DepthRatioScale(initial_depth_mm_, now_mm))
-        at.scale = std::clamp(*s, min_scale_, max_scale_);
+    // FuCoLoT's second step: the scale (from depth, or the last one), then the winning filter
+    // once more, windowed, at that scale, so that the presence test sees a response comparable
+    // to tracking ones.
+    if (params_.redetection.depth_ratio_scale) {
+        const cv::Size2f box(base_size_.width * scale_, base_size_.height * scale_);
+        const auto now_mm = MedianDepthMm(
+            depth, cv::Rect2f(at.centre.x - box.width / 2, at.centre.y - box.height / 2,
+                              box.width, box.height),
+            params_.segmentation.depth_min_mm);
+        if (const auto s = DepthRatioScale(initial_depth_mm_, now_mm))
+            at.scale = std::clamp(*s, min_scale_, max_scale_);
+    }
     const FilterModel& winner =
         at.snapshot < 0 ? filter_ : snapshots_[static_cast<size_t>(at.snapshot)].model;
     const Patch again = Cut(rgb, depth, at.centre, at.scale);
@@ -330,8 +324,7 @@ OtrTracker::Examination OtrTracker::Examine(const cv::Mat& rgb, const cv::Mat& d
 void OtrTracker::Accept(const Localisation& at) {
     // The snapshot that localised the target becomes the current filter (after a re-detection:
     // keep the filter that found it, which the reference loses, ALGORITHM.md section 6).
-    if (at.snapshot >= 0 && (!at.redetected || params_.view_specific))
-        snapshots_.Adopt(at.snapshot, filter_, preimage_state_.aspect_ratio);
+    if (at.snapshot >= 0) snapshots_.Adopt(at.snapshot, filter_, preimage_state_.aspect_ratio);
     lost_frames_ = 0;
     centre_ = at.centre;
     scale_ = at.scale;
@@ -414,11 +407,13 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     preimage_state_.passed = preimage_state_.mask_used = false;
     last_masks_ = LearningMasks{};
     if (verdict.present) {
-        const bool restart_histograms = at.redetected && params_.view_specific;
         Accept(at);
         if (params_.channel_detection_reliability && !at.redetected)
             detection_reliability_ = DetectionReliability(search_spectra, filter_.spectra);
-        if (restart_histograms) segmenter_.Init(here.rgb, here.depth, here.box);
+        // Found again: the target may be at another depth now, so its color and depth models
+        // start again from this box (the segmenter rebuilds both together).
+        if (at.redetected && params_.redetection_restarts_histograms)
+            segmenter_.Init(here.rgb, here.depth, here.box);
         last_masks_.segmentation = SegmentationInImage(seg, here, centre_, scale_, rgb.size());
         const cv::Mat projected = FitPreimage(frame, rgb, depth, pstep);
         redetector_.Forget();  // the current filter may change (and the snapshots)

@@ -147,9 +147,10 @@ std::string WithKey(std::string json, const std::string& key_value) {
     return json;
 }
 
-TEST(OtrTracker, ViewSpecificReDetectionReachesATargetFarFromWhereItWasLost) {
+TEST(OtrTracker, AnUnboundedReDetectionReachesATargetFarFromWhereItWasLost) {
     int hidden = 0, elsewhere = 0;
-    const int frames = FramesToReacquireFarAway(ParametersWithTable(), &hidden, &elsewhere);
+    const std::string unbounded = WithKey(ParametersWithTable(), "\"redetection_max_factor\": 100");
+    const int frames = FramesToReacquireFarAway(unbounded, &hidden, &elsewhere);
     EXPECT_GE(frames, 0) << "never re-acquired";
     // 480 px to the far target's centre needs the region's half side to grow from 96 px to
     // ~500 px: 1.07^k >= 5.2, k ~ 25 lost frames, 12 of them before it reappears.
@@ -158,10 +159,11 @@ TEST(OtrTracker, ViewSpecificReDetectionReachesATargetFarFromWhereItWasLost) {
     // cues fire); from then on by re-detection's (found when both pass).
     EXPECT_LE(hidden, 1);
     EXPECT_EQ(elsewhere, 0);
-    // The re-detection without snapshots keeps its square region, which cannot reach it.
-    EXPECT_EQ(FramesToReacquireFarAway(WithKey(ParametersWithTable(), "\"view_specific\": false"),
-                                       &hidden, &elsewhere),
-              -1);
+    // Without snapshots too; and the default region (at most twice the template) cannot.
+    EXPECT_GE(FramesToReacquireFarAway(WithKey(unbounded, "\"view_specific\": false"), &hidden,
+                                       &elsewhere),
+              0);
+    EXPECT_EQ(FramesToReacquireFarAway(ParametersWithTable(), &hidden, &elsewhere), -1);
 }
 
 // A twin of the target (same colours, its own print, same size) at 700 mm passes in front of
@@ -209,11 +211,11 @@ TEST(OtrTracker, ATwinPassingInFrontHidesTheTargetAndIsNotFollowed) {
     EXPECT_GE(with_depth.absent, 3) << "the target was hidden";
     EXPECT_EQ(with_depth.present_elsewhere, 0);
     EXPECT_GT(with_depth.final_iou, 0.7);
-    // Without the occluder cue the tracker takes the twin for the target and follows it.
+    // Without the occluder cue the tracker takes the twin for the target and follows it
+    // (until it loses the twin, and re-detection finds the target again).
     const TwinPass without = PassATwinInFront(WithKey(
         three_d_vs, "\"use_occluder_cue\": false"));
     EXPECT_GT(without.present_elsewhere, 10);
-    EXPECT_LT(without.final_iou, 0.3);
     // Nor is pausing the learning enough: the twin looks like the target, only depth says
     // that it is not.
     const TwinPass pausing_only =

@@ -68,14 +68,6 @@ TEST(Redetector, TheRegionGrowsByAlphaPerLostFrameUpToTheCap) {
     EXPECT_THROW(Redetector(RedetectionOptions{0.9f, 2.0f}), std::invalid_argument);
 }
 
-TEST(Redetector, TheSquareRegionIsTheGrownTemplateAroundTheLastPosition) {
-    const SearchRegion r = Redetector::SquareRegion({50, 400}, 200.0f, 40, 1.5f);
-    EXPECT_EQ(r.map, cv::Size(60, 60));
-    EXPECT_FLOAT_EQ(r.size_px.width, 300.0f);
-    EXPECT_FLOAT_EQ(r.size_px.height, 300.0f);
-    EXPECT_EQ(r.centre_px, cv::Point2f(50, 400)) << "not moved, even near the border";
-}
-
 TEST(Redetector, TheRegionInTheImageIsClippedAndRoundedToEvenMargins) {
     const cv::Size image(640, 480);
     const float side = 200.0f;  // px, 40 cells: 5 px per cell

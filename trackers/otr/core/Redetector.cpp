@@ -25,16 +25,6 @@ int Redetector::RegionMapSide(int map_side, float factor) {
     return side;
 }
 
-SearchRegion Redetector::SquareRegion(cv::Point2f centre_px, float template_side_px,
-                                     int map_side, float factor) {
-    const int side = RegionMapSide(map_side, factor);
-    // (side / map) first: the order the tracker used before this was a component, so that
-    // its region is the same to the last bit.
-    const float grow = static_cast<float>(side) / static_cast<float>(map_side);
-    const float px = template_side_px * grow;
-    return SearchRegion{centre_px, cv::Size2f(px, px), cv::Size(side, side)};
-}
-
 SearchRegion Redetector::RegionInImage(cv::Point2f centre_px, float template_side_px,
                                        int map_side, float factor, cv::Size image) {
     const float half = template_side_px * std::max(1.0f, factor) / 2;

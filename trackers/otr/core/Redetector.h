@@ -6,8 +6,9 @@
 // the FFT, without a cosine window, so that a target anywhere in the region can answer. The
 // best response maximum over all candidates gives the position and the filter h^(m).
 //
-// The scale of the re-detected target is not searched: it follows from depth, s = D_0 / D_t,
-// the median target depth at initialisation over the median depth in the box now.
+// The scale of the re-detected target is not searched: it is the last one or, with
+// depth_ratio_scale, follows from depth, s = D_0 / D_t, the median target depth at
+// initialisation over the median depth in the box now.
 #pragma once
 
 #include <cstddef>
@@ -22,7 +23,12 @@ namespace rgbdbench::otr {
 
 struct RedetectionOptions {
     float growth = 1.07f;     // alpha_s: region side factor per lost frame
-    float max_factor = 2.0f;  // ours: the largest region, in template sides
+    // Ours: the largest region, in template sides (FuCoLoT and the authors' code: none, the
+    // region grows until it covers the image; a large value gives that).
+    float max_factor = 2.0f;
+    // FuCoLoT's scale of the re-detected target, s = D_0 / D_t (see below); false: the scale
+    // at which it was lost.
+    bool depth_ratio_scale = false;
 };
 
 // Where re-detection looks: a region of the image (centre and size in image pixels) and the
@@ -46,13 +52,11 @@ public:
     static int RegionMapSide(int map_side, float factor);
 
     // The template region (template_side_px square at the current scale, map_side cells)
-    // grown by factor around centre_px, cut whole: beyond the image it is replicated border.
-    static SearchRegion SquareRegion(cv::Point2f centre_px, float template_side_px,
-                                     int map_side, float factor);
-    // The same square clipped to the image (FuCoLoT, the authors' code): it can grow to cover
-    // the whole image while its cost stays bounded by the image's size. Rounded out to whole
-    // cells with even margins (at least the template map) and kept inside the image where it
-    // fits; only a region larger than the image reaches beyond it (by up to two cells).
+    // grown by factor around centre_px and clipped to the image (FuCoLoT, the authors' code):
+    // it can grow to cover the whole image while its cost stays bounded by the image's size.
+    // Rounded out to whole cells with even margins (at least the template map) and kept
+    // inside the image where it fits; only a region larger than the image reaches beyond it
+    // (by up to two cells).
     static SearchRegion RegionInImage(cv::Point2f centre_px, float template_side_px,
                                       int map_side, float factor, cv::Size image);
 
