@@ -237,6 +237,13 @@ ParameterTable<P> BuildTable() {
          "projected mask dilation, px", Range::AtLeast(1)},
         {"projection_min_area_px", pre(&PreimageOptions::min_mask_area_px),
          "smaller projected masks are not learnt from, px", non_negative},
+        {"box_from_model",
+         trackers::NamedChoice<P>{&P::box_from_model,
+                                  {{"off", P::kBoxFromFilter},
+                                   {"size", P::kBoxSizeFromModel},
+                                   {"box", P::kBoxFromModel}}},
+         "reported box when the fit passed: \"off\" the filter's, \"size\" the projection's "
+         "size at the filter's centre, \"box\" the projection's box (ours)"},
         {"export_model_path", &P::export_model_path, "PLY of the model at the end; empty: none"},
     });
 }

@@ -80,6 +80,13 @@ struct OtrParameters {
     // authors' code restarts the depth histograms only); false: they are kept.
     bool redetection_restarts_histograms = true;
     preimage::PreimageOptions preimage_options;  // preimage only
+    // Ours (issue 12): what the reported box takes from the model's projection on a frame whose
+    // pre-image fit passed (the filter's own template and scale are never touched):
+    //   kBoxFromFilter: nothing, the filter's box (it keeps the first box's aspect);
+    //   kBoxSizeFromModel: the projection box's width and height, the filter's centre;
+    //   kBoxFromModel: the projection's box itself.
+    enum BoxSource { kBoxFromFilter = 0, kBoxSizeFromModel = 1, kBoxFromModel = 2 };
+    int box_from_model = kBoxFromFilter;
 
     // Where to write the reconstructed target as PLY when the tracker ends (empty: nowhere).
     std::string export_model_path;

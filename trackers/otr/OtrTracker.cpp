@@ -434,7 +434,18 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
 TrackResult OtrTracker::Report(const FrameVerdict& verdict, const FrameEvidence& evidence,
                                const Localisation& at, const SegmentationResult& seg,
                                const preimage::PreimageStep& pstep) const {
-    TrackResult result = verdict.present ? TrackResult::At(CurrentBox(), evidence.cues.q)
+    // The model's box this frame (its projection's) when the fit passed.
+    RgbdbenchBox box = CurrentBox();
+    if (verdict.present && pstep.mask_usable) {
+        const cv::Rect& m = pstep.projection.box;
+        if (params_.box_from_model == OtrParameters::kBoxSizeFromModel)
+            box = RgbdbenchBox{centre_.x - m.width / 2.0, centre_.y - m.height / 2.0,
+                               static_cast<double>(m.width), static_cast<double>(m.height)};
+        else if (params_.box_from_model == OtrParameters::kBoxFromModel)
+            box = RgbdbenchBox{static_cast<double>(m.x), static_cast<double>(m.y),
+                               static_cast<double>(m.width), static_cast<double>(m.height)};
+    }
+    TrackResult result = verdict.present ? TrackResult::At(box, evidence.cues.q)
                                          : TrackResult::Absent(evidence.cues.q);
     result.diagnostics = {{"peak_response", at.peak.value},
                           {"q_t", evidence.cues.q},

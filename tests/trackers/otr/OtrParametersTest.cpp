@@ -55,7 +55,7 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_EQ(p.snapshots.max_count, 10);  // ours
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
-    EXPECT_EQ(defaults.size(), 104u);
+    EXPECT_EQ(defaults.size(), 105u);
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 
