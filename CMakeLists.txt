@@ -32,13 +32,25 @@ set(RGBDBENCH_SHARED_DATA_DIR "${rgbdbench_parent_dir}/shared/data" CACHE PATH
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs tracking)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio tracking)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# CI builds with warnings as errors (.ci/run); off by default so that a newer compiler's new
+# warning never stops a user's build.
+option(RGBDBENCH_WERROR "Treat compiler warnings as errors" OFF)
+if(RGBDBENCH_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 include(cmake/RgbdbenchPlugin.cmake)
 include(cmake/RgbdbenchLayers.cmake)
+
+# The version, from project(VERSION) above and nowhere else: <rgbdbench/version.h>
+# (rgbdbench::kVersion), generated into the build tree for the targets that report it.
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/rgbdbench/version.h @ONLY)
+add_library(rgbdbench_version INTERFACE)
+target_include_directories(rgbdbench_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
 
 add_subdirectory(metrics)
 add_subdirectory(harness)

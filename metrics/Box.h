@@ -15,7 +15,13 @@ struct Box {
 // reports the target absent).
 using MaybeBox = std::optional<Box>;
 
-// How pixel boxes are turned into areas (PROTOCOLS.md, "Boxes and overlap").
+// The size of a sequence's images in pixels; 0 x 0 when not known.
+struct ImageSize {
+    int width = 0, height = 0;
+    bool Known() const { return width > 0 && height > 0; }
+};
+
+// How pixel boxes are turned into areas (docs/metrics.md, "Boxes and overlap").
 enum class PixelConvention {
     kContinuous,  // x2 = x + w (PTB, GOT-10k, VOT)
     kInclusive,   // x2 = x + w - 1, intersection + 1 (OTB MATLAB, pytracking)
@@ -31,6 +37,15 @@ enum class PixelConvention {
 // infinity (as read from a "NaN,NaN,NaN,NaN" row) is absent, exactly like std::nullopt.
 // Zero-area and negative-size boxes are present; they overlap nothing.
 bool IsPresent(const MaybeBox& box);
+
+// The largest magnitude of a box coordinate or size the metrics accept, in pixels. Far beyond
+// any image, and small enough that areas, unions and centre distances of such boxes stay finite
+// (1.7e308 would make x + w infinite and the overlap NaN). Readers of box files, result files
+// and tracker output refuse boxes beyond it, and the evaluation checks its input against it.
+constexpr double kMaxBoxCoordinate = 1e9;
+
+// True when x, y, w and h are all within [-kMaxBoxCoordinate, kMaxBoxCoordinate] (so finite).
+bool IsWithinRange(const Box& box);
 
 // The box with top-left (x1, y1) and bottom-right (x2, y2) corners under `convention`.
 Box BoxFromCorners(double x1, double y1, double x2, double y2, PixelConvention convention);

@@ -19,5 +19,12 @@ target_link_libraries(preimage_mask_iou PRIVATE rgbdbench_otr_tracker rgbdbench_
 add_executable(render_surfel_ply RenderSurfelPly.cpp)
 target_link_libraries(render_surfel_ply PRIVATE opencv_imgcodecs opencv_imgproc Eigen3::Eigen)
 
-set_target_properties(preimage_mask_iou render_surfel_ply PROPERTIES
+# Issue 18: the tracker's per-frame thread CPU time, instructions and surfel count per 100 frames
+# over a long sequence (the full OTR unless PARAMETERS_JSON says otherwise):
+#   build/tools/otr_cost_over_length SEQUENCES_DIR [PARAMETERS_JSON] [GROUND_TRUTH_DIR] [BLOCK]
+add_executable(otr_cost_over_length OtrCostOverLength.cpp)
+target_link_libraries(otr_cost_over_length PRIVATE rgbdbench_otr_tracker rgbdbench_sequence_frames
+                                                   nlohmann_json::nlohmann_json)
+
+set_target_properties(preimage_mask_iou render_surfel_ply otr_cost_over_length PROPERTIES
                       RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)

@@ -3,6 +3,7 @@
 // them. Rendered by PlotRenderer on any Canvas (SVG, PNG).
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,8 +28,12 @@ struct Plot {
     std::vector<PlotCurve> curves;  // in legend order (best first)
 };
 
+// At most this many curves in one plot: the best ones (the subtitle says "the 20 best of N").
+constexpr std::size_t kMaxPlotCurves = 20;
+
 // Success plot of the profile's variants on `category` ("" = all sequences): one curve per
-// variant with a success curve, legend "name [AUC]", sorted by AUC descending. nullopt when the
+// variant with a success curve, legend "name [AUC]", sorted by AUC descending (the best
+// kMaxPlotCurves of them). nullopt when the
 // profile has no success thresholds or no variant has a curve there. Throws
 // std::invalid_argument naming the variant when a curve's length differs from the thresholds'.
 std::optional<Plot> BuildSuccessPlot(const ExperimentEvaluation& experiment,
@@ -39,7 +44,16 @@ std::optional<Plot> BuildPrecisionPlot(const ExperimentEvaluation& experiment,
                                        const ProfileEvaluation& profile,
                                        const std::string& category = "");
 
-// Every plot of a profile: success and precision, overall and per experiment category.
+// Every plot of a profile: success and precision, overall and per experiment category; for the
+// long-term profiles also precision-recall and F-score (LongTermPlots.h).
+// The variant's scores on `category` ("" = overall), or nullptr when it has none there.
+const metrics::Scores* ScoresOf(const VariantEvaluation& variant, const std::string& category);
+
+// A variant's legend name: "(paper)" and "(incomplete)" spelled out (PNG text is ASCII).
+std::string LegendName(const VariantEvaluation& variant);
+// `text` with everything but letters, digits, '-' and '_' replaced by '_' (plot file ids).
+std::string FileSafe(const std::string& text);
+
 std::vector<Plot> BuildProfilePlots(const ExperimentEvaluation& experiment,
                                     const ProfileEvaluation& profile);
 

@@ -1,5 +1,6 @@
 #include "harness/run/Variant.h"
 
+#include <cstdint>
 #include <map>
 #include <set>
 
@@ -29,7 +30,7 @@ bool SameKind(const json& a, const json& b) {
 }
 
 void CheckParameter(const std::string& where, const json& defaults, const std::string& key,
-                    const json& value, const std::string& tracker) {
+                    const json& value, const std::string& tracker, const TrackerTypeInfo& type) {
     if (!defaults.contains(key)) {
         std::string known;
         for (const auto& item : defaults.items()) known += (known.empty() ? "" : ", ") + item.key();
@@ -39,6 +40,20 @@ void CheckParameter(const std::string& where, const json& defaults, const std::s
     if (!SameKind(defaults.at(key), value))
         throw Error(where + ": expected " + JsonTypeName(defaults.at(key)) + " like the default " +
                     defaults.at(key).dump() + ", found " + JsonTypeName(value));
+    if (const ParameterSpec* spec = type.FindParameter(key))
+        if (const std::string problem = ParameterProblem(*spec, value); !problem.empty())
+            throw Error(where + ": " + problem + " (" + tracker + ": " + spec->description + ")");
+    // Integer parameters are 32-bit in the plugins (C++ int, OpenCV's FileStorage): a larger
+    // value would wrap inside the plugin, or fail every job, rather than be refused here.
+    if (defaults.at(key).is_number_integer() && value.is_number_integer()) {
+        const bool fits = value.is_number_unsigned()
+                              ? value.get<std::uint64_t>() <= std::uint64_t{2147483647}
+                              : value.get<std::int64_t>() >= -2147483648LL &&
+                                    value.get<std::int64_t>() <= 2147483647LL;
+        if (!fits)
+            throw Error(where + ": " + value.dump() +
+                        " is outside the range of an integer parameter (-2147483648 to 2147483647)");
+    }
 }
 
 std::string ValueText(const json& value) {
@@ -80,12 +95,15 @@ json JobParameters(const Variant& variant, const std::string& dataset, const std
 
 std::vector<Variant> ExpandVariants(const ExperimentConfig& config, const PluginRegistry& plugins) {
     const std::string file = config.source.string();
+    // A plugin given by path is found relative to the config file, like every path in it.
+    const std::filesystem::path base =
+        config.source.has_parent_path() ? config.source.parent_path() : std::filesystem::path(".");
     std::vector<Variant> variants;
     std::set<std::string> names, ids;
     for (const TrackerConfig& tracker : config.trackers) {
         std::shared_ptr<const Plugin> plugin;
         try {
-            plugin = plugins.Find(tracker.plugin);
+            plugin = plugins.Find(tracker.plugin, base);
         } catch (const Error& e) {
             throw Error(file + ": " + tracker.json_path + ".plugin: " + e.what());
         }
@@ -99,14 +117,21 @@ std::vector<Variant> ExpandVariants(const ExperimentConfig& config, const Plugin
         const std::string label = plugin->Name() + "/" + type->name;
         for (const auto& item : tracker.parameters.items())
             CheckParameter(file + ": " + tracker.json_path + ".parameters." + item.key(), defaults,
-                           item.key(), item.value(), label);
+                           item.key(), item.value(), label, *type);
         for (const auto& [key, values] : tracker.sweep)
             for (size_t i = 0; i < values.size(); ++i)
                 CheckParameter(file + ": " + tracker.json_path + ".sweep." + key + "[" +
                                    std::to_string(i) + "]",
-                               defaults, key, values[i], label);
+                               defaults, key, values[i], label, *type);
 
         auto add = [&](Variant variant) {
+            if (variant.name.size() > kMaxNameLength)
+                throw Error(file + ": " + tracker.json_path + ": the variant name '" +
+                            variant.name.substr(0, 60) + "...' is " +
+                            std::to_string(variant.name.size()) +
+                            " characters long; it becomes a folder name and may have at most " +
+                            std::to_string(kMaxNameLength) +
+                            " (shorten the entry's \"name\", or name the points of a list sweep)");
             variant.id = SafeFileName(variant.name);
             variant.parameters = defaults;
             variant.parameters.update(variant.overrides);
@@ -141,7 +166,7 @@ std::vector<Variant> ExpandVariants(const ExperimentConfig& config, const Plugin
             std::string suffix;
             for (const auto& item : point.parameters.items()) {
                 CheckParameter(file + ": " + point.json_path + ".parameters." + item.key(),
-                               defaults, item.key(), item.value(), label);
+                               defaults, item.key(), item.value(), label, *type);
                 variant.overrides[item.key()] = item.value();
                 suffix += (suffix.empty() ? "" : ",") + item.key() + "=" + ValueText(item.value());
             }

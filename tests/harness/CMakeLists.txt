@@ -3,7 +3,7 @@
 
 # Plugins that misbehave on purpose, loaded by the tests (not installed, not in build/plugins).
 set(fixture_dir ${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins)
-foreach(fixture WrongAbiPlugin NoEntryPlugin MisbehavingPlugin)
+foreach(fixture WrongAbiPlugin AbiV1Plugin BadSchemaPlugin NoEntryPlugin MisbehavingPlugin)
   file(GLOB fixture_source ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/${fixture}.c*)
   add_library(fixture_${fixture} MODULE ${fixture_source})
   target_link_libraries(fixture_${fixture} PRIVATE rgbdbench::plugin_api)
@@ -19,6 +19,7 @@ add_executable(harness_tests
   FrameLoaderTest.cpp
   ConfigTest.cpp
   PluginLoaderTest.cpp
+  FrameSourceTest.cpp
   RunnerTest.cpp
   CliTest.cpp
   ResumeTest.cpp
@@ -27,6 +28,12 @@ add_executable(harness_tests
   SharedResultsFolderTest.cpp
   PublishedResultsTest.cpp
   ShippedConfigsTest.cpp
+  PluginMarkdownTest.cpp
+  TrackingVideoTest.cpp
+  VotDatasetTest.cpp
+  VotLayoutTest.cpp
+  VotRegionTest.cpp
+  HostileInputTest.cpp
 )
 target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harness_tests PRIVATE rgbdbench_harness GTest::gtest_main)
@@ -34,13 +41,17 @@ target_compile_definitions(harness_tests PRIVATE
   RGBDBENCH_DATA_DIR="${RGBDBENCH_DATA_DIR}"
   RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}"
   RGBDBENCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs"
+  RGBDBENCH_PROJECT_VERSION="${PROJECT_VERSION}"
   RGBDBENCH_CLI="$<TARGET_FILE:rgbdbench>"
   RGBDBENCH_PLUGIN_DIR="${RGBDBENCH_PLUGIN_OUTPUT_DIR}"
   RGBDBENCH_WRONG_ABI_PLUGIN="$<TARGET_FILE:fixture_WrongAbiPlugin>"
+  RGBDBENCH_ABI_V1_PLUGIN="$<TARGET_FILE:fixture_AbiV1Plugin>"
+  RGBDBENCH_BAD_SCHEMA_PLUGIN="$<TARGET_FILE:fixture_BadSchemaPlugin>"
   RGBDBENCH_NO_ENTRY_PLUGIN="$<TARGET_FILE:fixture_NoEntryPlugin>"
   RGBDBENCH_MISBEHAVING_PLUGIN="$<TARGET_FILE:fixture_MisbehavingPlugin>")
 add_dependencies(harness_tests rgbdbench rgbdbench_example rgbdbench_opencv rgbdbench_otr
-  fixture_WrongAbiPlugin fixture_NoEntryPlugin fixture_MisbehavingPlugin)
+  fixture_WrongAbiPlugin fixture_AbiV1Plugin fixture_BadSchemaPlugin fixture_NoEntryPlugin
+  fixture_MisbehavingPlugin)
 gtest_discover_tests(harness_tests TEST_PREFIX "harness." DISCOVERY_MODE PRE_TEST)
 
 # Tests of the renderer of the embedded benchmark (harness/synth/): its own executable, so that
@@ -51,6 +62,7 @@ add_executable(synth_tests
   synth/KinectDepthModelTest.cpp
   synth/PlyMeshTest.cpp
   synth/RasterizerTest.cpp
+  synth/RevisitSequencesTest.cpp
   synth/SuiteCacheTest.cpp
   synth/SuiteWriterTest.cpp
 )
@@ -60,7 +72,7 @@ target_compile_definitions(synth_tests PRIVATE
   RGBDBENCH_DATA_DIR="${RGBDBENCH_DATA_DIR}"
   RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}"
   RGBDBENCH_CLI="$<TARGET_FILE:rgbdbench>")
-add_dependencies(synth_tests rgbdbench)
+add_dependencies(synth_tests rgbdbench rgbdbench_opencv)
 # The smoke suite is rendered once per ctest run (a fixture) and shared by every test process;
 # run on its own, synth_tests renders it into a temporary folder.
 set(synth_fixture_dir ${CMAKE_CURRENT_BINARY_DIR}/synth_fixture)

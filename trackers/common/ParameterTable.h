@@ -1,16 +1,17 @@
 // The JSON face of a parameter struct: which of its fields a config may set, under which key,
 // what each one means and which values it accepts. Each tracker type lists every exposed field
-// once, in one table; from that table come both the default-parameter JSON (written from a
+// once, in one table; from that table come the default-parameter JSON (written from a
 // default-constructed struct, so that every default is the struct's own and cannot drift: for
-// OpenCV's Params, OpenCV's) and the strict parser (an unknown key, a wrong type, an unknown
-// choice or a value out of the field's range is a BadParameters error naming the key and the
-// tracker type).
+// OpenCV's Params, OpenCV's), the parameter schema the plugin publishes (plugin_abi.h) and the
+// strict parser (an unknown key, a wrong type, an unknown choice or a value out of the field's
+// range is a BadParameters error naming the key and the tracker type).
 //
 // A field is a data member (&Params::x) or a member of a nested options struct
 // (MemberPath<Params>(&Params::scale, &ScaleOptions::step)), so that a tracker can nest its
 // components' option structs and still give each field one flat JSON key.
 #pragma once
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <functional>
@@ -47,17 +48,24 @@ inline BadParameters UnknownParameter(const std::string& key, const std::string&
     return BadParameters("unknown parameter '" + key + "' for " + owner + "; known: " + known);
 }
 
-// The values a numeric field accepts: an interval, each end closed, open or absent.
+// The values a field accepts: for a number an interval, each end closed, open or absent; for
+// a string field, optionally a list of the allowed values.
 struct Range {
     std::optional<double> min, max;
     bool min_open = false, max_open = false;
+    std::vector<std::string> choices;  // string fields: the allowed values (empty: any)
 
     static Range Any() { return {}; }
-    static Range AtLeast(double lo) { return {lo, std::nullopt, false, false}; }
-    static Range Above(double lo) { return {lo, std::nullopt, true, false}; }
-    static Range Closed(double lo, double hi) { return {lo, hi, false, false}; }   // [lo, hi]
-    static Range LeftOpen(double lo, double hi) { return {lo, hi, true, false}; }  // (lo, hi]
-    static Range RightOpen(double lo, double hi) { return {lo, hi, false, true}; } // [lo, hi)
+    static Range AtLeast(double lo) { return {lo, std::nullopt, false, false, {}}; }
+    static Range Above(double lo) { return {lo, std::nullopt, true, false, {}}; }
+    static Range Closed(double lo, double hi) { return {lo, hi, false, false, {}}; }   // [lo, hi]
+    static Range LeftOpen(double lo, double hi) { return {lo, hi, true, false, {}}; }  // (lo, hi]
+    static Range RightOpen(double lo, double hi) { return {lo, hi, false, true, {}}; } // [lo, hi)
+    static Range OneOf(std::vector<std::string> names) {
+        Range r;
+        r.choices = std::move(names);
+        return r;
+    }
     static Range UnitInterval() { return Closed(0, 1); }
 
     bool Bounded() const { return min.has_value() || max.has_value(); }
@@ -76,13 +84,19 @@ struct Range {
         return "any number";
     }
 
-private:
-    static std::string Number(double v) {  // the shortest text that reads back as v
+    // The shortest text that reads back as v.
+    static std::string Number(double v) {
         char text[64];
         const auto written = std::to_chars(text, text + sizeof(text), v);
         return std::string(text, written.ptr);
     }
 };
+
+// The short spellings the OpenCV tables use.
+inline Range AtLeast(double lo) { return Range::AtLeast(lo); }
+inline Range Above(double lo) { return Range::Above(lo); }
+inline Range Between(double lo, double hi) { return Range::Closed(lo, hi); }
+inline Range OneOf(std::vector<std::string> names) { return Range::OneOf(std::move(names)); }
 
 // Where a field of Params lives: one accessor that reaches it in a Params object.
 template <class Params, class T>
@@ -138,7 +152,7 @@ struct ParameterField {
     std::string key;      // the JSON key; OpenCV's own field name wherever possible
     Member member;        // where the value goes
     std::string meaning;  // one line, with the unit
-    Range range = {};     // numeric fields: the values accepted (checked by Parse)
+    Range range = {};     // the values accepted: checked by Parse, published by SchemaJson
 };
 
 // Invariant: keys are unique (checked by the constructor); ToJson refuses (std::logic_error) a
@@ -172,13 +186,42 @@ public:
     // defaults overridden by the keys of the JSON object text. Throws BadParameters.
     Params Parse(const std::string& text, Params defaults) const {
         const nlohmann::json json = ParseJsonObject(text, owner_);
-        for (const auto& [key, value] : json.items()) {
+        for (const auto& item : json.items()) {
+            // Named, not a structured binding: C++17 lambdas cannot capture those (clang).
+            const std::string& key = item.key();
+            const nlohmann::json& value = item.value();
             const ParameterField<Params>* field = Find(key);
             if (field == nullptr) throw UnknownParameter(key, owner_, KnownKeys());
             std::visit([&](const auto& member) { Read(value, member, *field, defaults); },
                        field->member);
         }
         return defaults;
+    }
+
+    // The parameter schema (plugin_abi.h, RgbdbenchTrackerType::parameter_schema) of the exposed
+    // fields, with the defaults of p, in table order.
+    std::string SchemaJson(const Params& p) const {
+        const nlohmann::ordered_json defaults = nlohmann::ordered_json::parse(ToJson(p));
+        nlohmann::ordered_json schema = nlohmann::ordered_json::array();
+        for (const auto& field : fields_) {
+            nlohmann::ordered_json entry;
+            entry["key"] = field.key;
+            entry["type"] = std::visit([](const auto& member) { return TypeName(member); },
+                                       field.member);
+            entry["default"] = defaults.at(field.key);
+            const Range& r = field.range;
+            if (r.min) entry[r.min_open ? "exclusive_min" : "min"] = Bound(*r.min);
+            if (r.max) entry[r.max_open ? "exclusive_max" : "max"] = Bound(*r.max);
+            if (!r.choices.empty()) entry["choices"] = r.choices;
+            if (const auto* c = std::get_if<NamedChoice<Params>>(&field.member)) {
+                nlohmann::ordered_json names = nlohmann::ordered_json::array();
+                for (const auto& choice : c->choices) names.push_back(choice.first);
+                entry["choices"] = names;
+            }
+            entry["description"] = field.meaning;
+            schema.push_back(std::move(entry));
+        }
+        return schema.dump();
     }
 
     // "a, b, c".
@@ -200,6 +243,19 @@ private:
         for (const auto& field : fields_)
             if (field.key == key) return &field;
         return nullptr;
+    }
+
+    static const char* TypeName(const FieldRef<Params, bool>&) { return "boolean"; }
+    static const char* TypeName(const FieldRef<Params, int>&) { return "integer"; }
+    static const char* TypeName(const FieldRef<Params, float>&) { return "number"; }
+    static const char* TypeName(const FieldRef<Params, double>&) { return "number"; }
+    static const char* TypeName(const FieldRef<Params, std::string>&) { return "string"; }
+    static const char* TypeName(const NamedChoice<Params>&) { return "string"; }
+
+    // A bound as JSON: integral values as integers.
+    static nlohmann::ordered_json Bound(double v) {
+        if (std::floor(v) == v && std::fabs(v) < 1e15) return static_cast<long long>(v);
+        return v;
     }
 
     std::string Wrong(const std::string& key, const std::string& expected,
@@ -284,6 +340,13 @@ private:
     void Read(const nlohmann::json& v, const FieldRef<Params, std::string>& ref,
               const ParameterField<Params>& field, Params& p) const {
         if (!v.is_string()) throw BadParameters(Wrong(field.key, "a string", v));
+        const auto& choices = field.range.choices;
+        if (!choices.empty() &&
+            std::find(choices.begin(), choices.end(), v.get<std::string>()) == choices.end()) {
+            std::string names;
+            for (const auto& name : choices) names += (names.empty() ? "\"" : ", \"") + name + "\"";
+            throw BadParameters(Wrong(field.key, "one of " + names, v));
+        }
         ref(p) = v.get<std::string>();
     }
     void Read(const nlohmann::json& v, const NamedChoice<Params>& c,

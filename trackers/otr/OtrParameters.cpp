@@ -288,4 +288,9 @@ const char* OtrDefaultParametersJson() {
     return json.c_str();
 }
 
+const char* OtrParameterSchemaJson() {
+    static const std::string json = Table().SchemaJson(OtrParameters{});
+    return json.c_str();
+}
+
 }  // namespace rgbdbench::otr

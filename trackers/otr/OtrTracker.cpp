@@ -323,7 +323,8 @@ OtrTracker::Examination OtrTracker::Examine(const cv::Mat& rgb, const cv::Mat& d
 
 void OtrTracker::Accept(const Localisation& at) {
     // The snapshot that localised the target becomes the current filter (after a re-detection:
-    // keep the filter that found it, which the reference loses, ALGORITHM.md section 6).
+    // keep the filter that found it, which the reference loses, docs/otr.md, "The paper's, and
+    // ours").
     if (at.snapshot >= 0) snapshots_.Adopt(at.snapshot, filter_, preimage_state_.aspect_ratio);
     lost_frames_ = 0;
     centre_ = at.centre;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
+#include <random>
 #include <vector>
 #include <rgbdbench/plugin_abi.h>
 
@@ -29,6 +30,9 @@ cv::Size ImageSize();
 
 // mesh at camera_from_object in front of a textured wall 2.5 m away.
 RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object);
+// The same with the suite's Kinect v1 depth model (axial noise, edge loss, dropouts) from rng.
+RenderedView RenderWithSensorNoise(const synth::MeshPtr& mesh,
+                                   const Eigen::Isometry3f& camera_from_object, std::mt19937& rng);
 
 // The same with other objects in the scene (never part of the mask), e.g. a poster on the
 // wall; mesh may be null (the target is gone).
