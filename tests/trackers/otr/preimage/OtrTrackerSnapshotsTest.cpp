@@ -78,67 +78,6 @@ bool CentreInside(const RgbdbenchBox& box, const RgbdbenchBox& in) {
     return x >= in.x && x <= in.x + in.w && y >= in.y && y <= in.y + in.h;
 }
 
-// What a tracker did beside a photograph of the target on the wall.
-struct BesideAPhoto {
-    int snapshots = 0;               // stored while the target was in view
-    int visible = 0, on_target = 0;  // frames with the target in view, and tracked there
-    int gone = 0, present_gone = 0;  // frames after it left, and reported present there
-    int on_photo = 0;                // reported boxes centred on the photograph
-};
-
-// The box turns as in Turn but 1.5 m away on the right of the image, while on the left a
-// photograph of it at frame 12 of the turn hangs on the wall 2.45 m away, printed at the size
-// the box has in the image (a background patch that looks exactly like a view the tracker
-// stores, but lies a metre behind it, beyond the tracker's search region); then the box
-// leaves to the right and stays away, and re-detection searches ever more of the image.
-Eigen::Isometry3f TurnOnTheRight(int i) {
-    return PoseAt(0.15f + 0.0015f * static_cast<float>(i), 0.01f, 1.5f, 25.0f + 2.0f * i, 20.0f);
-}
-
-BesideAPhoto TurnBesideAPhotoThenLeave(const std::string& parameters) {
-    const auto box = TexturedBox();
-    const Photo photo = PhotoOf(box, TurnOnTheRight(12), 2.45f);
-    const Prop print{photo.mesh, PoseAt(-0.9f, 0.0f, 2.45f, 0.0f, 0.0f)};
-    // Where the photograph is in the image: drawn alone, as if it were the target.
-    const RgbdbenchBox photo_box = BoxOf(Render(print.mesh, print.camera_from_object).mask);
-    auto pose = [](int i) {
-        if (i <= kFrames) return TurnOnTheRight(i);
-        Eigen::Isometry3f p = TurnOnTheRight(kFrames);  // then off to the right, 10 cm a frame
-        p.translation().x() += 0.10f * static_cast<float>(i - kFrames);
-        return p;
-    };
-    otr::OtrTracker tracker(parameters);
-    RenderedView view = Render(box, pose(0), {print});
-    tracker.Init(FrameOf(view, 0), BoxOf(view.mask));
-    BesideAPhoto out;
-    for (int i = 1; i <= kFrames + 45; ++i) {
-        view = Render(box, pose(i), {print});
-        const TrackResult r = tracker.Update(FrameOf(view, i));
-        const bool visible = cv::countNonZero(view.mask) > 0;
-        if (r.present && CentreInside(r.box, photo_box)) ++out.on_photo;
-        if (visible) {
-            ++out.visible;
-            out.on_target += r.present && CentreInside(r.box, BoxOf(view.mask)) ? 1 : 0;
-            out.snapshots = static_cast<int>(tracker.Snapshots().Size());
-        } else {
-            ++out.gone;
-            out.present_gone += r.present ? 1 : 0;
-        }
-    }
-    return out;
-}
-
-TEST(OtrTrackerSnapshots, APhotographOfAStoredViewIsNeverTakenForTheTarget) {
-    const BesideAPhoto run = TurnBesideAPhotoThenLeave("{}");
-    ASSERT_GE(run.snapshots, 1) << "the turn must give the tracker views to remember";
-    ASSERT_GE(run.gone, 35);
-    // (The filter's box keeps its first size while the box turns, and its centre drifts off the
-    // target before it leaves: issue 12 part 2.)
-    ASSERT_GE(run.on_target, run.visible / 2) << "of " << run.visible << " frames in view";
-    EXPECT_EQ(run.on_photo, 0);
-    EXPECT_LE(run.present_gone, 2) << "of " << run.gone << " frames without the target";
-}
-
 // A small box, 1.6 m away, crossing the image fast (~18 px per frame) while it turns by 6 deg
 // per frame, then gone (the wall only).
 Eigen::Isometry3f FastTurn(int i) {

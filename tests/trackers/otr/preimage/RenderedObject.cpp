@@ -35,17 +35,6 @@ synth::MeshPtr TexturedBox() {
         6));
 }
 
-Photo PhotoOf(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object,
-              float distance_m) {
-    const RenderedView view = Render(mesh, camera_from_object);
-    const cv::Rect box = cv::boundingRect(view.mask);
-    synth::Material print;
-    print.texture = view.rgb(box).clone();
-    const float metres_per_px = distance_m / static_cast<float>(SynthCamera().fx);
-    const Eigen::Vector2f size(box.width * metres_per_px, box.height * metres_per_px);
-    return {std::make_shared<const synth::Mesh>(synth::MakeRectangle(size, print)), size};
-}
-
 synth::MeshPtr TexturedSphere(float radius_m) {
     return std::make_shared<const synth::Mesh>(
         synth::MakeSphere(radius_m, Noise({180, 120, 60}, 7), 48));
@@ -62,8 +51,7 @@ cv::Size ImageSize() { return {SynthCamera().width_px, SynthCamera().height_px};
 namespace {
 
 synth::RenderedFrame RenderFrame(const synth::MeshPtr& mesh,
-                                 const Eigen::Isometry3f& camera_from_object,
-                                 const std::vector<Prop>& props) {
+                                 const Eigen::Isometry3f& camera_from_object) {
     synth::FrameScene scene;
     scene.camera = SynthCamera();  // camera frame = world frame
     static const synth::MeshPtr wall = std::make_shared<const synth::Mesh>(
@@ -78,25 +66,13 @@ synth::RenderedFrame RenderFrame(const synth::MeshPtr& mesh,
     target.id = kObjectId;
     scene.objects = {back};
     if (mesh != nullptr) scene.objects.push_back(target);
-    for (const Prop& prop : props) {
-        synth::SceneObject o;
-        o.mesh = prop.mesh;
-        o.world_from_object = prop.camera_from_object.cast<double>();
-        o.id = 2;
-        scene.objects.push_back(o);
-    }
     return synth::RenderScene(scene);
 }
 
 }  // namespace
 
 RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object) {
-    return Render(mesh, camera_from_object, {});
-}
-
-RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object,
-                    const std::vector<Prop>& props) {
-    const synth::RenderedFrame frame = RenderFrame(mesh, camera_from_object, props);
+    const synth::RenderedFrame frame = RenderFrame(mesh, camera_from_object);
     RenderedView view;
     view.rgb = frame.rgb;
     frame.depth_m.convertTo(view.depth_mm, CV_16U, 1000.0);
@@ -106,7 +82,7 @@ RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_
 
 RenderedView RenderWithSensorNoise(const synth::MeshPtr& mesh,
                                    const Eigen::Isometry3f& camera_from_object, std::mt19937& rng) {
-    const synth::RenderedFrame frame = RenderFrame(mesh, camera_from_object, {});
+    const synth::RenderedFrame frame = RenderFrame(mesh, camera_from_object);
     RenderedView view;
     view.rgb = frame.rgb;
     view.depth_mm = synth::ApplyKinectDepthModel(frame.depth_m, synth::KinectDepthParams{}, rng);

@@ -5,7 +5,6 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 #include <random>
-#include <vector>
 #include <rgbdbench/plugin_abi.h>
 
 #include "harness/synth/Mesh.h"
@@ -28,31 +27,11 @@ synth::MeshPtr TexturedSphere(float radius_m);
 PinholeCamera Camera();
 cv::Size ImageSize();
 
-// mesh at camera_from_object in front of a textured wall 2.5 m away.
+// mesh at camera_from_object in front of a textured wall 2.5 m away (mesh null: the wall only).
 RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object);
 // The same with the suite's Kinect v1 depth model (axial noise, edge loss, dropouts) from rng.
 RenderedView RenderWithSensorNoise(const synth::MeshPtr& mesh,
                                    const Eigen::Isometry3f& camera_from_object, std::mt19937& rng);
-
-// The same with other objects in the scene (never part of the mask), e.g. a poster on the
-// wall; mesh may be null (the target is gone).
-struct Prop {
-    synth::MeshPtr mesh;
-    Eigen::Isometry3f camera_from_object;
-};
-RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object,
-                    const std::vector<Prop>& props);
-
-// A photograph of mesh at camera_from_object (its bounding box in Render's view, printed on
-// a flat rectangle facing the camera) for a wall distance_m away, printed at the size that
-// makes it cover the same image area there as the object does: a decoy that looks exactly
-// like that view of the object but lies at another depth. Returns the picture and its size.
-struct Photo {
-    synth::MeshPtr mesh;
-    Eigen::Vector2f size_m;
-};
-Photo PhotoOf(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object,
-              float distance_m);
 
 // A pose at distance_m in front of the camera, turned by yaw (about y) and pitch (about x).
 Eigen::Isometry3f PoseAt(float x_m, float y_m, float distance_m, float yaw_deg, float pitch_deg);
