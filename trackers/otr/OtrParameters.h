@@ -10,8 +10,7 @@
 //   depth_min_mm (segmentation.depth_min_mm)       -> occluder, pre-image depth (in metres);
 //   surfel_stable_confidence (fusion.stable_confidence) -> ICP's and projection's
 //                                                    min_confidence;
-//   surfel_max_splat_px (icp.max_splat_px)         -> fusion.max_splat_px;
-//   view_specific                                   -> re-detection's region (unbounded).
+//   surfel_max_splat_px (icp.max_splat_px)         -> fusion.max_splat_px.
 #pragma once
 
 #include <string>
@@ -71,8 +70,23 @@ struct OtrParameters {
     FrameRules rules;                   // presence test on/off, learning pauses, occluder cue
     OccluderOptions occluder;           // ours: what is in front of the target
     ViewSnapshotOptions snapshots;      // view_specific only
-    RedetectionOptions redetection;     // while lost
+    // On an evaluation frame a snapshot that beats the current filter takes over only when
+    // the frame's verdict with it is confident (present, no cue fired); else the current
+    // filter's own localisation is judged. false: the best raw peak takes over, lost or not
+    // (before issue 12).
+    bool snapshot_takeover_needs_confidence = true;
+    RedetectionOptions redetection;     // while lost, every variant
+    // Re-acquired: the color and depth histograms start again from the re-detected box (the
+    // authors' code restarts the depth histograms only); false: they are kept.
+    bool redetection_restarts_histograms = true;
     preimage::PreimageOptions preimage_options;  // preimage only
+    // Ours (issue 12): what the reported box takes from the model's projection on a frame whose
+    // pre-image fit passed (the filter's own template and scale are never touched):
+    //   kBoxFromFilter: nothing, the filter's box (it keeps the first box's aspect);
+    //   kBoxSizeFromModel: the projection box's width and height, the filter's centre;
+    //   kBoxFromModel: the projection's box itself.
+    enum BoxSource { kBoxFromFilter = 0, kBoxSizeFromModel = 1, kBoxFromModel = 2 };
+    int box_from_model = kBoxFromFilter;
 
     // Where to write the reconstructed target as PLY when the tracker ends (empty: nowhere).
     std::string export_model_path;

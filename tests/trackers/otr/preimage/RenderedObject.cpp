@@ -64,7 +64,8 @@ synth::RenderedFrame RenderFrame(const synth::MeshPtr& mesh,
     target.mesh = mesh;
     target.world_from_object = camera_from_object.cast<double>();
     target.id = kObjectId;
-    scene.objects = {back, target};
+    scene.objects = {back};
+    if (mesh != nullptr) scene.objects.push_back(target);
     return synth::RenderScene(scene);
 }
 

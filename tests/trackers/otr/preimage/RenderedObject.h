@@ -27,7 +27,7 @@ synth::MeshPtr TexturedSphere(float radius_m);
 PinholeCamera Camera();
 cv::Size ImageSize();
 
-// mesh at camera_from_object in front of a textured wall 2.5 m away.
+// mesh at camera_from_object in front of a textured wall 2.5 m away (mesh null: the wall only).
 RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object);
 // The same with the suite's Kinect v1 depth model (axial noise, edge loss, dropouts) from rng.
 RenderedView RenderWithSensorNoise(const synth::MeshPtr& mesh,
