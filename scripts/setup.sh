@@ -13,6 +13,7 @@ packages=(
   libtbb-dev                            # parallel loops (trackers)
   libgtest-dev libgmock-dev             # tests
   libbenchmark-dev                      # bench/
+  libpcl-dev                            # the pre-image's PCL registration and normals backends
 )
 
 missing=()

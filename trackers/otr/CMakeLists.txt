@@ -51,9 +51,25 @@ add_library(rgbdbench_preimage STATIC
   preimage/ModelPruning.cpp
   preimage/ModelProjection.cpp
   preimage/Preimage.cpp
-  preimage/PlyExport.cpp)
+  preimage/PlyExport.cpp
+  preimage/PclBackends.cpp)
 target_include_directories(rgbdbench_preimage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rgbdbench_preimage PUBLIC opencv_core opencv_imgproc Eigen3::Eigen)
+# PCL's registration and organised normals (libpcl-dev, scripts/setup.sh); only PclBackends.cpp
+# includes PCL's headers (they cost compile time). pcl_features' CMake interface lists ~30 VTK
+# libraries that libpcl_features.so itself does not need: link PCL's library files directly, so
+# that the plugin does not load VTK.
+find_package(PCL 1.10 REQUIRED COMPONENTS common kdtree octree search sample_consensus filters
+                                          features registration)
+set(rgbdbench_pcl_includes ${PCL_INCLUDE_DIRS})
+list(FILTER rgbdbench_pcl_includes EXCLUDE REGEX "^/usr/include/?$")
+target_include_directories(rgbdbench_preimage SYSTEM PRIVATE ${rgbdbench_pcl_includes})
+foreach(component registration features filters sample_consensus search octree kdtree common)
+  target_link_libraries(rgbdbench_preimage PRIVATE $<TARGET_FILE:pcl_${component}>)
+endforeach()
+# GCC 12 reports -Warray-bounds inside Eigen's SSE loads as PCL instantiates Eigen::umeyama (a
+# known false positive of that compiler in Eigen 3.4); only this file instantiates it.
+set_source_files_properties(preimage/PclBackends.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
 set_target_properties(rgbdbench_preimage PROPERTIES CXX_VISIBILITY_PRESET hidden
                                                     VISIBILITY_INLINES_HIDDEN ON)
 

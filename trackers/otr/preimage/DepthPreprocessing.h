@@ -10,7 +10,18 @@
 
 namespace rgbdbench::preimage {
 
+// How the pre-image's normals are estimated (issue 12: PCL's beside ours).
+enum class NormalBackend {
+    kCentralDifferences,  // ours: cross product of the 4-neighbours' differences
+    kPclIntegralImage,    // pcl::IntegralImageNormalEstimation (average 3D gradient)
+};
+
 struct DepthPreprocessingOptions {
+    NormalBackend normal_backend = NormalBackend::kCentralDifferences;
+    float pcl_normal_smoothing_px = 5.0f;       // kPclIntegralImage's window (level 0; halved per
+                                                // level, at least 2.5: PCL computes none
+                                                // at 2 or less)
+    float pcl_max_depth_change_factor = 0.02f;  // ... no normal across a jump of this * z
     float bilateral_sigma_space_px = 4.5f;
     float bilateral_sigma_depth_m = 0.03f;
     int bilateral_radius_px = 6;           // kernel side 2 r + 1; 0 disables the filter

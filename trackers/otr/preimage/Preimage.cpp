@@ -1,5 +1,7 @@
 #include "Preimage.h"
 
+#include "PclBackends.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -89,6 +91,13 @@ cv::Rect Grown(const cv::Rect& r, int margin) {
 }
 
 }  // namespace
+
+IcpResult AlignModel(const FramePyramid& frame, const SurfelModel& model,
+                     const Eigen::Isometry3f& predicted, const IcpOptions& options) {
+    return options.backend == IcpBackend::kProjective
+               ? AlignProjectiveIcp(frame, model, predicted, options)
+               : AlignWithPcl(frame, model, predicted, options);
+}
 
 Preimage::Preimage(PreimageOptions options) : options_(std::move(options)) {}
 
@@ -190,7 +199,7 @@ PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
     step.ms.prediction = Lap(t);
     const FramePyramid frame = PreprocessDepth(depth_mm, rgb, layer, camera, roi, options_.depth);
     step.ms.preprocessing = Lap(t);
-    step.icp = AlignProjectiveIcp(frame, model_, predicted, options_.icp);
+    step.icp = AlignModel(frame, model_, predicted, options_.icp);
     step.ms.icp = Lap(t);
     step.fitted = step.icp.passed;
     model_.camera_from_object = step.icp.camera_from_object;  // the prediction when it failed

@@ -52,6 +52,10 @@ struct PreimageStep {
     size_t surfel_count = 0;
 };
 
+// model aligned to frame from predicted by options.backend (ours or PCL's, PclBackends.h).
+IcpResult AlignModel(const FramePyramid& frame, const SurfelModel& model,
+                     const Eigen::Isometry3f& predicted, const IcpOptions& options);
+
 class Preimage {
 public:
     explicit Preimage(PreimageOptions options = {});

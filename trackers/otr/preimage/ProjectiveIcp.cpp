@@ -68,6 +68,85 @@ Vector6 ConstrainedStep(const Accumulated& acc, double ratio) {
     return s.asDiagonal() * step;
 }
 
+// One association pass: every stride-th pixel of the frame level, moved by inc, is looked up
+// in the model's view; inliers add their point-to-plane (and photometric) rows.
+Accumulated Accumulate(const FrameLevel& f, const ModelView& view, const Eigen::Isometry3f& inc,
+                       int stride, const IcpOptions& o, double brightness_offset) {
+    const float cos_max = std::cos(o.max_normal_angle_deg * static_cast<float>(M_PI) / 180.0f);
+    const float max_d2 = o.max_distance_m * o.max_distance_m;
+    const double wg2 = static_cast<double>(o.geometric_weight) * o.geometric_weight;
+    Accumulated acc;
+    const Eigen::Matrix3f R = inc.linear();
+    const Eigen::Vector3f t = inc.translation();
+    for (int y = 0; y < f.vertices.rows; y += stride) {
+        const cv::Vec3f* vrow = f.vertices[y];
+        const cv::Vec3f* nrow = f.normals[y];
+        for (int x = 0; x < f.vertices.cols; x += stride) {
+            const cv::Vec3f& nv = nrow[x];
+            if (nv[0] == 0 && nv[1] == 0 && nv[2] == 0) continue;
+            const Eigen::Vector3f p = R * Eigen::Vector3f(vrow[x][0], vrow[x][1], vrow[x][2]) + t;
+            if (p.z() <= 0) continue;
+            const float u = f.camera.fx * p.x() / p.z() + f.camera.cx;
+            const float v = f.camera.fy * p.y() / p.z() + f.camera.cy;
+            const int iu = NearestPixel(u);
+            const int iv = NearestPixel(v);
+            if (iu < 0 || iv < 0 || iu >= view.index.cols || iv >= view.index.rows) continue;
+            if (view.index(iv, iu) < 0) continue;
+            ++acc.associated;
+            const cv::Vec3f& mv = view.vertices(iv, iu);
+            const cv::Vec3f& mn = view.normals(iv, iu);
+            const Eigen::Vector3f q(mv[0], mv[1], mv[2]);
+            const Eigen::Vector3f m(mn[0], mn[1], mn[2]);
+            const Eigen::Vector3f n = R * Eigen::Vector3f(nv[0], nv[1], nv[2]);
+            if ((p - q).squaredNorm() > max_d2 || n.dot(m) < cos_max) continue;
+            ++acc.inliers;
+            const double r = m.dot(p - q);
+            Vector6 J;
+            J.head<3>() = m.cast<double>();
+            J.tail<3>() = p.cross(m).cast<double>();
+            acc.A.noalias() += wg2 * J * J.transpose();
+            acc.b.noalias() += wg2 * J * r;
+            acc.geometric_sq += r * r;
+            acc.depth_sum += p.z();
+            Eigen::Vector2f g;
+            if (o.use_photometric && IntensityGradient(view, iu, iv, g)) {
+                // d(I_model(pi(p')))/dp' = grad * dpi/dp'.
+                const float iz = 1.0f / p.z();
+                const Eigen::Vector3f gp(g.x() * f.camera.fx * iz, g.y() * f.camera.fy * iz,
+                                         -(g.x() * f.camera.fx * p.x() +
+                                           g.y() * f.camera.fy * p.y()) * iz * iz);
+                const double rp =
+                    view.intensity(iv, iu) - f.intensity(y, x) - brightness_offset;
+                acc.photometric_sum += rp + brightness_offset;
+                ++acc.photometric_pairs;
+                Vector6 Jp;
+                Jp.head<3>() = gp.cast<double>();
+                Jp.tail<3>() = p.cross(gp).cast<double>();
+                acc.A.noalias() += Jp * Jp.transpose();
+                acc.b.noalias() += Jp * rp;
+            }
+        }
+    }
+    return acc;
+}
+
+// The result of the alignment inc (frame camera -> predicted camera) whose finest-level pass
+// accumulated acc: Co-Fusion's error, the RMS, and the pass test (the prediction when it fails).
+IcpResult Result(const Accumulated& acc, bool finite, const Eigen::Isometry3f& inc,
+                 const Eigen::Isometry3f& predicted, const IcpOptions& o) {
+    IcpResult result;
+    const int n = acc.inliers;
+    result.inliers = n;
+    result.inlier_ratio = acc.associated > 0 ? static_cast<float>(n) / acc.associated : 0.0f;
+    result.icp_error = n > 0 ? std::sqrt(acc.geometric_sq) / n : INFINITY;
+    result.rms_m = n > 0 ? std::sqrt(acc.geometric_sq / n) : INFINITY;
+    result.camera_from_object = inc.inverse() * predicted;
+    result.passed = finite && n >= o.min_inliers && result.inlier_ratio >= o.min_inlier_ratio &&
+                    result.icp_error < o.error_threshold;
+    if (!result.passed) result.camera_from_object = predicted;
+    return result;
+}
+
 }  // namespace
 
 IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model,
@@ -75,9 +154,6 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
     IcpResult result;
     result.camera_from_object = predicted;
     if (frame.levels.empty() || model.Empty()) return result;
-    const float cos_max = std::cos(o.max_normal_angle_deg * static_cast<float>(M_PI) / 180.0f);
-    const float max_d2 = o.max_distance_m * o.max_distance_m;
-    const double wg2 = static_cast<double>(o.geometric_weight) * o.geometric_weight;
     const RenderOptions render{o.min_confidence, o.max_splat_px};
 
     // inc maps the frame's camera to the predicted camera: p' = inc * p lands on the model as
@@ -102,58 +178,8 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
         Accumulated previous;
         Eigen::Isometry3f before_step = inc;
         for (int it = 0; it < iterations; ++it) {
-            Accumulated acc;
-            const Eigen::Matrix3f R = inc.linear();
-            const Eigen::Vector3f t = inc.translation();
-            for (int y = 0; y < f.vertices.rows; y += stride) {
-                const cv::Vec3f* vrow = f.vertices[y];
-                const cv::Vec3f* nrow = f.normals[y];
-                for (int x = 0; x < f.vertices.cols; x += stride) {
-                    const cv::Vec3f& nv = nrow[x];
-                    if (nv[0] == 0 && nv[1] == 0 && nv[2] == 0) continue;
-                    const Eigen::Vector3f p = R * Eigen::Vector3f(vrow[x][0], vrow[x][1], vrow[x][2]) + t;
-                    if (p.z() <= 0) continue;
-                    const float u = f.camera.fx * p.x() / p.z() + f.camera.cx;
-                    const float v = f.camera.fy * p.y() / p.z() + f.camera.cy;
-                    const int iu = NearestPixel(u);
-                    const int iv = NearestPixel(v);
-                    if (iu < 0 || iv < 0 || iu >= view.index.cols || iv >= view.index.rows) continue;
-                    if (view.index(iv, iu) < 0) continue;
-                    ++acc.associated;
-                    const cv::Vec3f& mv = view.vertices(iv, iu);
-                    const cv::Vec3f& mn = view.normals(iv, iu);
-                    const Eigen::Vector3f q(mv[0], mv[1], mv[2]);
-                    const Eigen::Vector3f m(mn[0], mn[1], mn[2]);
-                    const Eigen::Vector3f n = R * Eigen::Vector3f(nv[0], nv[1], nv[2]);
-                    if ((p - q).squaredNorm() > max_d2 || n.dot(m) < cos_max) continue;
-                    ++acc.inliers;
-                    const double r = m.dot(p - q);
-                    Vector6 J;
-                    J.head<3>() = m.cast<double>();
-                    J.tail<3>() = p.cross(m).cast<double>();
-                    acc.A.noalias() += wg2 * J * J.transpose();
-                    acc.b.noalias() += wg2 * J * r;
-                    acc.geometric_sq += r * r;
-                    acc.depth_sum += p.z();
-                    Eigen::Vector2f g;
-                    if (o.use_photometric && IntensityGradient(view, iu, iv, g)) {
-                        // d(I_model(pi(p')))/dp' = grad * dpi/dp'.
-                        const float iz = 1.0f / p.z();
-                        const Eigen::Vector3f gp(g.x() * f.camera.fx * iz, g.y() * f.camera.fy * iz,
-                                                 -(g.x() * f.camera.fx * p.x() +
-                                                   g.y() * f.camera.fy * p.y()) * iz * iz);
-                        const double rp =
-                            view.intensity(iv, iu) - f.intensity(y, x) - brightness_offset;
-                        acc.photometric_sum += rp + brightness_offset;
-                        ++acc.photometric_pairs;
-                        Vector6 Jp;
-                        Jp.head<3>() = gp.cast<double>();
-                        Jp.tail<3>() = p.cross(gp).cast<double>();
-                        acc.A.noalias() += Jp * Jp.transpose();
-                        acc.b.noalias() += Jp * rp;
-                    }
-                }
-            }
+            const Accumulated acc =
+                Accumulate(f, view, inc, stride, o, brightness_offset);
             if (it > 0 && acc.inliers < o.min_inliers_kept * previous.inliers) {
                 // The last step threw most inliers away (a diverging step, e.g. the photometric
                 // term on a small, finely textured target at a coarse level): undo it, and let
@@ -177,16 +203,18 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
         }
         if (!finite) break;
     }
-    const int n = last.inliers;
-    result.inliers = n;
-    result.inlier_ratio = last.associated > 0 ? static_cast<float>(n) / last.associated : 0.0f;
-    result.icp_error = n > 0 ? std::sqrt(last.geometric_sq) / n : INFINITY;
-    result.rms_m = n > 0 ? std::sqrt(last.geometric_sq / n) : INFINITY;
-    result.camera_from_object = inc.inverse() * predicted;
-    result.passed = finite && n >= o.min_inliers && result.inlier_ratio >= o.min_inlier_ratio &&
-                    result.icp_error < o.error_threshold;
-    if (!result.passed) result.camera_from_object = predicted;
-    return result;
+    return Result(last, finite, inc, predicted, o);
+}
+
+IcpResult ScoreAlignment(const FramePyramid& frame, const SurfelModel& model,
+                         const Eigen::Isometry3f& predicted, const Eigen::Isometry3f& inc,
+                         bool finite, const IcpOptions& o) {
+    if (frame.levels.empty() || model.Empty()) return IcpResult{predicted};
+    const FrameLevel& f = frame.levels[0];
+    const ModelView view = RenderModel(model, predicted, f.camera, f.vertices.size(),
+                                       RenderOptions{o.min_confidence, o.max_splat_px});
+    const Accumulated acc = Accumulate(f, view, inc, std::max(1, o.fine_stride_px), o, 0.0);
+    return Result(acc, finite && inc.matrix().allFinite(), inc, predicted, o);
 }
 
 }  // namespace rgbdbench::preimage

@@ -11,7 +11,18 @@
 
 namespace rgbdbench::preimage {
 
+// Which registration aligns the model to the frame (issue 12: PCL's beside ours). All of them
+// are judged by the same test (ScoreAlignment) and start from the same prediction.
+enum class IcpBackend {
+    kProjective,       // ours: projective association, point-to-plane (+ photometric), pyramid
+    kPclPointToPlane,  // pcl::IterativeClosestPointWithNormals (k-d tree association)
+    kPclGicp,          // pcl::GeneralizedIterativeClosestPoint (plane-to-plane)
+};
+
 struct IcpOptions {
+    IcpBackend backend = IcpBackend::kProjective;
+    int pcl_max_points = 3000;     // PCL backends: each cloud subsampled to at most this many
+    int pcl_max_iterations = 30;   // PCL backends: their own iteration limit
     std::array<int, 3> iterations = {10, 5, 4};  // per level, finest first (coarse-to-fine: 4, 5, 10)
     float max_distance_m = 0.10f;        // inlier: frame point within this of its model point
     float max_normal_angle_deg = 20.0f;  // and normals within this angle
@@ -48,5 +59,13 @@ struct IcpResult {
 // (camera_from_object). The model's own pose is not read.
 IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model,
                              const Eigen::Isometry3f& predicted, const IcpOptions& options);
+
+// Judges an alignment found by another method exactly as AlignProjectiveIcp judges its own: inc
+// maps the frame's camera to the predicted one (the new pose is inc^-1 * predicted); one
+// projective association pass at the finest level gives the error, the RMS, the inliers and the
+// pass test. finite: the method's own solve stayed finite.
+IcpResult ScoreAlignment(const FramePyramid& frame, const SurfelModel& model,
+                         const Eigen::Isometry3f& predicted, const Eigen::Isometry3f& inc,
+                         bool finite, const IcpOptions& options);
 
 }  // namespace rgbdbench::preimage

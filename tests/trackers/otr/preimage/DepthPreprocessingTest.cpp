@@ -1,5 +1,6 @@
 // Pre-processing of a tilted plane: vertices back-project to the plane, normals are the plane's
-// and face the camera on every level, masked-out pixels stay empty, the crop keeps its camera.
+// and face the camera on every level (with our normals and with PCL's), masked-out pixels stay
+// empty, the crop keeps its camera.
 #include "preimage/DepthPreprocessing.h"
 
 #include <gtest/gtest.h>
@@ -20,7 +21,9 @@ cv::Mat PlaneDepth(const PinholeCamera& cam, cv::Size size, const Eigen::Vector3
     return depth;
 }
 
-TEST(DepthPreprocessing, ATiltedPlaneGivesItsNormalOnEveryLevel) {
+class DepthPreprocessingTest : public ::testing::TestWithParam<NormalBackend> {};
+
+TEST_P(DepthPreprocessingTest, ATiltedPlaneGivesItsNormalOnEveryLevel) {
     const PinholeCamera cam{300, 300, 159.5f, 119.5f};
     const cv::Size size(320, 240);
     const Eigen::Vector3f n = Eigen::Vector3f(0.3f, -0.2f, -1.0f).normalized();  // faces the camera
@@ -30,6 +33,7 @@ TEST(DepthPreprocessing, ATiltedPlaneGivesItsNormalOnEveryLevel) {
     cv::Mat mask = cv::Mat::zeros(size, CV_8U);
     mask(cv::Rect(100, 60, 120, 100)).setTo(255);
     DepthPreprocessingOptions o;
+    o.normal_backend = GetParam();
     const FramePyramid p = PreprocessDepth(depth, rgb, mask, cam, cv::Rect(90, 50, 141, 121), o);
     ASSERT_EQ(p.levels.size(), 3u);
     EXPECT_EQ(p.roi, cv::Rect(90, 50, 140, 120));  // a multiple of 4
@@ -52,12 +56,24 @@ TEST(DepthPreprocessing, ATiltedPlaneGivesItsNormalOnEveryLevel) {
                 ASSERT_NEAR(uv.x(), x, 0.6f);
                 ASSERT_NEAR(uv.y(), y, 0.6f);
             }
-        EXPECT_GT(valid, 0.7 * (120 >> level) * (100 >> level)) << level;
+        // PCL gives no normal within its smoothing window of the mask's border (wider, in
+        // pixels of the level, on coarser levels).
+        const double share = GetParam() == NormalBackend::kCentralDifferences ? 0.7 : 0.4;
+        EXPECT_GT(valid, share * (120 >> level) * (100 >> level)) << level;
         // Only masked pixels: nothing in the crop's left 10 columns (outside the mask).
         for (int y = 0; y < f.vertices.rows; ++y)
             for (int x = 0; x < (8 >> level); ++x) ASSERT_EQ(f.vertices(y, x)[2], 0.0f);
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(Normals, DepthPreprocessingTest,
+                         ::testing::Values(NormalBackend::kCentralDifferences,
+                                           NormalBackend::kPclIntegralImage),
+                         [](const auto& info) {
+                             return info.param == NormalBackend::kCentralDifferences
+                                        ? "CentralDifferences"
+                                        : "PclIntegralImage";
+                         });
 
 TEST(DepthPreprocessing, RejectsMismatchedImages) {
     const PinholeCamera cam{300, 300, 160, 120};

@@ -1,9 +1,11 @@
-// ICP on exactly rendered views: a known 6-DoF motion is recovered; another object is rejected.
+// ICP on exactly rendered views, by every backend (ours with and without the photometric term,
+// PCL's point-to-plane and GICP): a known 6-DoF motion is recovered; another object is rejected.
 #include "preimage/ProjectiveIcp.h"
 
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 #include "RenderedObject.h"
 #include "preimage/Preimage.h"
@@ -30,15 +32,27 @@ Eigen::Isometry3f Moved(const Eigen::Isometry3f& pose) {
     return moved;
 }
 
-class ProjectiveIcpTest : public ::testing::TestWithParam<bool> {};
+struct Backend {
+    const char* name;
+    IcpBackend backend;
+    bool photometric;
+};
+
+PreimageOptions OptionsFor(const Backend& b) {
+    PreimageOptions options;
+    options.icp.backend = b.backend;
+    options.icp.use_photometric = b.photometric;
+    options.icp.geometric_weight = b.photometric ? 100.0f : options.icp.geometric_weight;
+    return options;
+}
+
+class ProjectiveIcpTest : public ::testing::TestWithParam<Backend> {};
 
 TEST_P(ProjectiveIcpTest, RecoversAKnownMotionOfARenderedBox) {
     const auto box = TexturedBox();
     const Eigen::Isometry3f a = PoseAt(0.02f, -0.01f, 0.8f, 35, 25);
     const RenderedView first = Render(box, a);
-    PreimageOptions options;
-    options.icp.use_photometric = GetParam();
-    options.icp.geometric_weight = GetParam() ? 100.0f : options.icp.geometric_weight;
+    const PreimageOptions options = OptionsFor(GetParam());
     Preimage preimage(options);
     ASSERT_TRUE(preimage.Init(first.rgb, first.depth_mm, Camera(), first.mask, 0));
     // The model's object frame, seen from the mesh's.
@@ -51,7 +65,7 @@ TEST_P(ProjectiveIcpTest, RecoversAKnownMotionOfARenderedBox) {
     const Eigen::Isometry3f start = preimage.Model().camera_from_object;
     const Eigen::Isometry3f truth = b * mesh_from_model;
     ASSERT_GT(DistanceM(start, truth), 0.015f);  // the motion is not negligible
-    const IcpResult r = AlignProjectiveIcp(frame, preimage.Model(), start, options.icp);
+    const IcpResult r = AlignModel(frame, preimage.Model(), start, options.icp);
     EXPECT_TRUE(r.passed);
     EXPECT_LT(DistanceM(r.camera_from_object, truth), 0.002f);
     EXPECT_LT(AngleDeg(r.camera_from_object, truth), 1.0f);
@@ -60,23 +74,24 @@ TEST_P(ProjectiveIcpTest, RecoversAKnownMotionOfARenderedBox) {
     EXPECT_GT(r.inliers, 1000);
 }
 
-INSTANTIATE_TEST_SUITE_P(GeometricAndPhotometric, ProjectiveIcpTest, ::testing::Bool(),
-                         [](const auto& info) { return info.param ? "WithPhotometric" : "Geometric"; });
-
-TEST(ProjectiveIcp, RejectsAnotherObject) {
+TEST_P(ProjectiveIcpTest, RejectsAnotherObject) {
     const Eigen::Isometry3f a = PoseAt(0.02f, -0.01f, 0.8f, 35, 25);
     const RenderedView first = Render(TexturedBox(), a);
-    PreimageOptions options;
+    const PreimageOptions options = OptionsFor(GetParam());
     Preimage preimage(options);
     ASSERT_TRUE(preimage.Init(first.rgb, first.depth_mm, Camera(), first.mask, 0));
     // A ball where the box was.
     const RenderedView other = Render(TexturedSphere(0.09f), a);
     const FramePyramid frame = PreprocessDepth(other.depth_mm, other.rgb, other.mask, Camera(),
                                                Around(other.mask, 16), options.depth);
-    const IcpResult r = AlignProjectiveIcp(frame, preimage.Model(),
-                                           preimage.Model().camera_from_object, options.icp);
+    const IcpResult r =
+        AlignModel(frame, preimage.Model(), preimage.Model().camera_from_object, options.icp);
     EXPECT_FALSE(r.passed);
-    EXPECT_GT(r.icp_error, options.icp.error_threshold);
+    // GICP slides the ball onto a corner of the box with a small error over few inliers: the
+    // inlier ratio rejects it there, the error itself for our ICP and PCL's point-to-plane.
+    if (GetParam().backend != IcpBackend::kPclGicp) {
+        EXPECT_GT(r.icp_error, options.icp.error_threshold);
+    }
     EXPECT_GT(r.rms_m, 0.005);
     // Preimage::Track keeps the model as it was: no fusion of the wrong data.
     const size_t before = preimage.Model().surfels.size();
@@ -87,6 +102,14 @@ TEST(ProjectiveIcp, RejectsAnotherObject) {
     EXPECT_FALSE(step.mask_usable);
     EXPECT_EQ(preimage.Model().surfels.size(), before);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Backends, ProjectiveIcpTest,
+    ::testing::Values(Backend{"Geometric", IcpBackend::kProjective, false},
+                      Backend{"WithPhotometric", IcpBackend::kProjective, true},
+                      Backend{"PclPointToPlane", IcpBackend::kPclPointToPlane, false},
+                      Backend{"PclGicp", IcpBackend::kPclGicp, false}),
+    [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace rgbdbench::preimage
