@@ -7,7 +7,8 @@
 //
 //   build/tools/preimage_mask_iou SUITE_DIR [PARAMETERS_JSON] [DUMP_DIR]
 //
-// PREIMAGE_MASK_IOU_TRACE=1 prints every frame's ICP diagnostics to stderr. With DUMP_DIR, every
+// PREIMAGE_MASK_IOU_TRACE=1 prints every scored frame's ICP diagnostics, the projection's depth
+// agreement (its quality signal) and both masks' IoU to stderr. With DUMP_DIR, every
 // 10th frame is written as DUMP_DIR/<seq>-<frame>.png: the colour image with the true mask's
 // outline (green), the segmentation (red), the projection (blue) and the box (yellow).
 //
@@ -17,6 +18,7 @@
 //   IoU seg.    the segmentation (inside the box, as the filter sees it), every scored frame
 //   pre. used   the share of scored frames whose learning mask was the projection
 //   IoU pre.    the projection where it was the learning mask (clipped to the box as learnt)
+//   pre. all    the same frames' whole projection, not clipped to the box (the authors' mask)
 //   seg. same   the segmentation over exactly those frames
 //   IoU learnt  the mask actually learnt from (the projection where used, else the segmentation)
 //   S VS, S 3D  success (PTB: overlap >= 0.5, both absent = 1; frames 1..n-1) of OTR-VS and
@@ -35,6 +37,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "OtrTracker.h"
+#include "preimage/ModelProjection.h"
 #include "SequenceFrames.h"
 #include "ThreadCpuTime.h"
 #include "harness/dataset/FrameLoader.h"
@@ -67,26 +70,27 @@ using rgbdbench::tools::ThreadCpuMs;
 struct Sums {
     int frames = 0, used = 0, updates = 0, scored = 0;
     double update_ms = 0;
-    double segmentation = 0, preimage = 0, segmentation_used = 0, learnt = 0;
+    double segmentation = 0, preimage = 0, preimage_alone = 0, segmentation_used = 0, learnt = 0;
     double success_vs = 0, success_3d = 0, overlap_vs = 0, overlap_3d = 0;
     void Add(const Sums& o) {
         frames += o.frames, used += o.used, updates += o.updates, scored += o.scored;
         update_ms += o.update_ms;
-        segmentation += o.segmentation, preimage += o.preimage;
+        segmentation += o.segmentation, preimage += o.preimage, preimage_alone += o.preimage_alone;
         segmentation_used += o.segmentation_used, learnt += o.learnt;
         success_vs += o.success_vs, success_3d += o.success_3d;
         overlap_vs += o.overlap_vs, overlap_3d += o.overlap_3d;
     }
     static void Header() {
-        std::printf("%-20s %6s %8s %9s %8s %9s %10s %6s %6s %6s %6s %7s\n", "sequence", "frames",
-                    "IoU seg.", "pre. used", "IoU pre.", "seg. same", "IoU learnt", "S VS",
-                    "S 3D", "AO VS", "AO 3D", "CPU ms");
+        std::printf("%-20s %6s %8s %9s %8s %9s %9s %10s %6s %6s %6s %6s %7s\n", "sequence",
+                    "frames", "IoU seg.", "pre. used", "IoU pre.", "pre. all", "seg. same",
+                    "IoU learnt", "S VS", "S 3D", "AO VS", "AO 3D", "CPU ms");
     }
     void Print(const std::string& name) const {
         auto ratio = [](double a, int n) { return n > 0 ? a / n : 0.0; };
-        std::printf("%-20s %6d %8.3f %9.2f %8.3f %9.3f %10.3f %6.3f %6.3f %6.3f %6.3f %7.1f\n",
+        std::printf("%-20s %6d %8.3f %9.2f %8.3f %9.3f %9.3f %10.3f %6.3f %6.3f %6.3f %6.3f %7.1f\n",
                     name.c_str(), frames, ratio(segmentation, frames), ratio(used, frames),
-                    ratio(preimage, used), ratio(segmentation_used, used), ratio(learnt, frames),
+                    ratio(preimage, used), ratio(preimage_alone, used),
+                    ratio(segmentation_used, used), ratio(learnt, frames),
                     ratio(success_vs, scored), ratio(success_3d, scored), ratio(overlap_vs, scored),
                     ratio(overlap_3d, scored), ratio(update_ms, updates));
     }
@@ -168,16 +172,35 @@ int main(int argc, char** argv) {
                 }
                 ++sums.frames;
                 sums.segmentation += seg;
-                if (std::getenv("PREIMAGE_MASK_IOU_TRACE"))
-                    std::fprintf(stderr, "%s %d err %.3g rms %.4f inliers %.0f passed %.0f\n",
+                if (std::getenv("PREIMAGE_MASK_IOU_TRACE")) {
+                    // The projection's own quality signal, recomputed at the model's pose.
+                    float agreement = -1;
+                    if (const preimage::Preimage* pre = tracker.GetPreimage(); pre && !frame.depth.empty()) {
+                        const auto& k = seq.intrinsics;
+                        const preimage::PinholeCamera camera{
+                            static_cast<float>(k.fx), static_cast<float>(k.fy),
+                            static_cast<float>(k.cx), static_cast<float>(k.cy)};
+                        agreement = preimage::ProjectModel(pre->Model(), pre->Model().camera_from_object,
+                                                           camera, truth.size(), pre->Options().projection,
+                                                           frame.depth)
+                                        .depth_agreement;
+                    }
+                    std::fprintf(stderr,
+                                 "%s %d err %.3g rms %.4f inliers %.0f passed %.0f used %d "
+                                 "agreement %.3f iou_pre %.3f iou_seg %.3f\n",
                                  seq.name.c_str(), i, Diagnostic(r, "icp_error"),
                                  Diagnostic(r, "icp_rms_m"), Diagnostic(r, "icp_inliers"),
-                                 Diagnostic(r, "preimage_passed"));
+                                 Diagnostic(r, "preimage_passed"), masks.used_preimage ? 1 : 0,
+                                 agreement,
+                                 masks.preimage.empty() ? 0.0 : MaskIou(masks.preimage & box, truth),
+                                 seg);
+                }
                 if (masks.used_preimage) {
                     // As OtrTracker::LearningMask learns it: the projection inside the box.
                     const double pre = MaskIou(masks.preimage & box, truth);
                     ++sums.used;
                     sums.preimage += pre;
+                    sums.preimage_alone += MaskIou(masks.preimage, truth);
                     sums.segmentation_used += seg;
                     sums.learnt += pre;
                 } else {

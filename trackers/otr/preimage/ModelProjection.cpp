@@ -7,11 +7,15 @@
 namespace rgbdbench::preimage {
 
 ProjectedMask ProjectModel(const SurfelModel& model, const Eigen::Isometry3f& pose,
-                           const PinholeCamera& cam, cv::Size size, const ProjectionOptions& o) {
+                           const PinholeCamera& cam, cv::Size size, const ProjectionOptions& o,
+                           const cv::Mat& depth_mm) {
     ProjectedMask out;
     out.mask = cv::Mat::zeros(size, CV_8U);
     const Eigen::Matrix3f R = pose.linear();
     const Eigen::Vector3f t = pose.translation();
+    const bool test_depth = o.depth_tolerance_m > 0 && !depth_mm.empty() &&
+                            depth_mm.type() == CV_16UC1 && depth_mm.size() == size;
+    const float tol_mm = o.depth_tolerance_m * 1000.0f;
     // Mark surfel centres; the dilation closes the gaps between them.
     std::vector<cv::Point> points;
     points.reserve(model.surfels.size());
@@ -22,9 +26,22 @@ ProjectedMask ProjectModel(const SurfelModel& model, const Eigen::Isometry3f& po
         const int u = NearestPixel(cam.fx * p.x() / p.z() + cam.cx);
         const int v = NearestPixel(cam.fy * p.y() / p.z() + cam.cy);
         if (u < 0 || v < 0 || u >= size.width || v >= size.height) continue;
+        if (test_depth) {
+            const uint16_t d = depth_mm.at<uint16_t>(v, u);
+            if (d > 0) {
+                if (std::abs(static_cast<float>(d) - p.z() * 1000.0f) > tol_mm) {
+                    ++out.contradicted;
+                    continue;
+                }
+                ++out.agreeing;
+            }
+        }
         out.mask.at<uint8_t>(v, u) = 255;
         points.emplace_back(u, v);
     }
+    if (out.agreeing + out.contradicted > 0)
+        out.depth_agreement =
+            static_cast<float>(out.agreeing) / static_cast<float>(out.agreeing + out.contradicted);
     if (points.empty()) return out;
     // Morphology and components on the points' box only (plus the dilation margin).
     const int margin = o.dilation_px;

@@ -13,6 +13,10 @@ namespace rgbdbench::preimage {
 struct ProjectionOptions {
     float min_confidence = 3.0f;  // only stable surfels
     int dilation_px = 7;          // side of the elliptic structuring element
+    // With the frame's depth: a surfel whose pixel measures a surface farther than this from it
+    // (the model hangs over the background, or something covers it) is left out of the mask;
+    // 0 = every surfel is drawn (ours; Co-Fusion draws every one).
+    float depth_tolerance_m = 0.03f;
 };
 
 struct ProjectedMask {
@@ -20,10 +24,15 @@ struct ProjectedMask {
     int area_px = 0;
     cv::Rect box;         // of the mask
     float aspect = 0;     // box width / height (0 without a mask)
+    // The per-frame quality signal (no ground truth needed): of the drawn surfels whose pixel
+    // has a depth measurement, the share that the measurement agrees with (1 without depth).
+    int agreeing = 0, contradicted = 0;
+    float depth_agreement = 1;
 };
 
+// depth_mm: the frame's CV_16UC1 depth (0 = missing) for the depth test; empty = no test.
 ProjectedMask ProjectModel(const SurfelModel& model, const Eigen::Isometry3f& camera_from_object,
                            const PinholeCamera& camera, cv::Size image_size,
-                           const ProjectionOptions& options);
+                           const ProjectionOptions& options, const cv::Mat& depth_mm = cv::Mat());
 
 }  // namespace rgbdbench::preimage

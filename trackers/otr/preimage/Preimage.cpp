@@ -202,15 +202,19 @@ PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
     step.icp = AlignModel(frame, model_, predicted, options_.icp);
     step.ms.icp = Lap(t);
     step.fitted = step.icp.passed;
-    model_.camera_from_object = step.icp.camera_from_object;  // the prediction when it failed
+    model_.camera_from_object =  // the prediction when it failed, unless keep_failed_icp_pose
+        !step.icp.passed && options_.keep_failed_icp_pose && step.icp.aligned.matrix().allFinite()
+            ? step.icp.aligned
+            : step.icp.camera_from_object;
     if (step.fitted) {
         step.fusion = FuseFrame(frame, camera, depth_mm.size(), frame_index, options_.fusion, model_);
         Prune(depth_mm, layer, cv::boundingRect(mask), camera, step.pruning);
     }
     step.ms.fusion = Lap(t);
     step.projection = ProjectModel(model_, model_.camera_from_object, camera, depth_mm.size(),
-                                   options_.projection);
-    step.mask_usable = step.fitted && step.projection.area_px > options_.min_mask_area_px;
+                                   options_.projection, depth_mm);
+    step.mask_usable = step.fitted && step.projection.area_px > options_.min_mask_area_px &&
+                       step.projection.depth_agreement >= options_.min_depth_agreement;
     if (step.mask_usable) aspect_ = step.projection.aspect;
     step.ms.projection = Lap(t);
     failures_ = step.fitted ? 0 : failures_ + 1;

@@ -22,7 +22,13 @@ struct PreimageOptions {
     FusionOptions fusion;
     PruningOptions pruning;
     ProjectionOptions projection;
+    // When the fit fails, the model keeps the pose ICP ended at (Co-Fusion's, as OTR's code
+    // runs it) instead of the prediction (ours); either way nothing is fused.
+    bool keep_failed_icp_pose = false;
     int min_mask_area_px = 500;  // a smaller projected mask is not used for learning
+    // The projection is used for learning only when at least this share of its surfels with a
+    // depth measurement agree with it (ProjectedMask::depth_agreement); 0 = no such test.
+    float min_depth_agreement = 0.0f;
     int crop_margin_px = 16;     // the frame is processed in the model's predicted box + this
     float max_depth_from_median_m = 0.5f;  // masked pixels farther from their median depth
                                            // are background, not target

@@ -141,6 +141,7 @@ IcpResult Result(const Accumulated& acc, bool finite, const Eigen::Isometry3f& i
     result.icp_error = n > 0 ? std::sqrt(acc.geometric_sq) / n : INFINITY;
     result.rms_m = n > 0 ? std::sqrt(acc.geometric_sq / n) : INFINITY;
     result.camera_from_object = inc.inverse() * predicted;
+    result.aligned = result.camera_from_object;
     result.passed = finite && n >= o.min_inliers && result.inlier_ratio >= o.min_inlier_ratio &&
                     result.icp_error < o.error_threshold;
     if (!result.passed) result.camera_from_object = predicted;
@@ -152,7 +153,7 @@ IcpResult Result(const Accumulated& acc, bool finite, const Eigen::Isometry3f& i
 IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model,
                              const Eigen::Isometry3f& predicted, const IcpOptions& o) {
     IcpResult result;
-    result.camera_from_object = predicted;
+    result.camera_from_object = result.aligned = predicted;
     if (frame.levels.empty() || model.Empty()) return result;
     const RenderOptions render{o.min_confidence, o.max_splat_px};
 
@@ -209,7 +210,11 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
 IcpResult ScoreAlignment(const FramePyramid& frame, const SurfelModel& model,
                          const Eigen::Isometry3f& predicted, const Eigen::Isometry3f& inc,
                          bool finite, const IcpOptions& o) {
-    if (frame.levels.empty() || model.Empty()) return IcpResult{predicted};
+    if (frame.levels.empty() || model.Empty()) {
+        IcpResult none;
+        none.camera_from_object = none.aligned = predicted;
+        return none;
+    }
     const FrameLevel& f = frame.levels[0];
     const ModelView view = RenderModel(model, predicted, f.camera, f.vertices.size(),
                                        RenderOptions{o.min_confidence, o.max_splat_px});

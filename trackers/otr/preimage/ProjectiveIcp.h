@@ -53,6 +53,9 @@ struct IcpResult {
     int inliers = 0;
     float inlier_ratio = 0;    // inliers / associated frame points
     bool passed = false;       // icp_error < threshold, enough inliers, a finite solve
+    // Where the alignment ended, passed or not (camera_from_object is the prediction when it
+    // failed).
+    Eigen::Isometry3f aligned = Eigen::Isometry3f::Identity();
 };
 
 // Aligns model (its surfels in object coordinates) to frame starting at predicted
