@@ -2,15 +2,26 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/cli/Commands.h"
+#include "harness/plugin/PluginMarkdown.h"
 #include "harness/plugin/PluginRegistry.h"
 
 namespace rgbdbench::cli {
 
 Action AddPluginsCommand(CLI::App& app, const PluginOptions& plugins) {
     auto json_output = std::make_shared<bool>(false);
+    auto markdown = std::make_shared<std::string>();
     app.add_flag("--json", *json_output, "Print the list as JSON");
-    return [&plugins, json_output] {
+    app.add_option("--markdown", *markdown,
+                   "Print the parameter tables of one plugin (or \"all\") as Markdown, as in "
+                   "docs/ (scripts/update-docs.sh)")
+        ->excludes("--json");
+    return [&plugins, json_output, markdown] {
         const harness::PluginRegistry registry(PluginFolders(plugins));
+        if (!markdown->empty()) {
+            const std::string plugin = *markdown == "all" ? "" : *markdown;
+            std::cout << harness::PluginsMarkdown(registry.Plugins(), plugin);
+            return registry.LoadErrors().empty() ? 0 : 1;
+        }
         if (*json_output) {
             nlohmann::ordered_json list = nlohmann::ordered_json::array();
             for (const auto& plugin : registry.Plugins()) {

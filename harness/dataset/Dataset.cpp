@@ -8,8 +8,10 @@
 
 #include "harness/common/Error.h"
 #include "harness/common/JsonFile.h"
+#include "harness/dataset/ImageHeader.h"
 #include "harness/dataset/PtbDataset.h"
 #include "harness/dataset/StcDataset.h"
+#include "harness/dataset/VotDataset.h"
 
 namespace rgbdbench::harness {
 
@@ -20,6 +22,7 @@ const char* DatasetLayoutName(DatasetLayout layout) {
         case DatasetLayout::kAuto: return "auto";
         case DatasetLayout::kPtb: return "ptb";
         case DatasetLayout::kStc: return "stc";
+        case DatasetLayout::kVot: return "vot";
     }
     return "?";
 }
@@ -29,12 +32,26 @@ namespace {
 DatasetLayout LayoutOf(const fs::path& folder) {
     if (IsPtbSequence(folder)) return DatasetLayout::kPtb;
     if (IsStcSequence(folder)) return DatasetLayout::kStc;
+    if (IsVotSequence(folder)) return DatasetLayout::kVot;
     return DatasetLayout::kAuto;
 }
 
+// Why a folder is not a sequence of any layout, naming what it lacks.
+std::string WhyNotASequence(const fs::path& folder) {
+    auto has = [&](const char* sub) { return fs::is_directory(folder / sub); };
+    if (has("RGB") && !has("Depth")) return "has RGB/ but no Depth/";
+    if (has("Depth") && !has("RGB")) return "has Depth/ but no RGB/";
+    for (const char* sub : {"rgb", "depth", "corrected_depth"})
+        if (has(sub)) return "has " + std::string(sub) + "/ but no frames.json";
+    return "neither frames.json (PTB) nor RGB/ and Depth/ (STC)";
+}
+
 Sequence LoadSequence(const fs::path& folder, DatasetLayout layout, const DatasetOptions& options) {
-    return layout == DatasetLayout::kPtb ? LoadPtbSequence(folder, options)
-                                         : LoadStcSequence(folder, options);
+    Sequence sequence = layout == DatasetLayout::kPtb   ? LoadPtbSequence(folder, options)
+                        : layout == DatasetLayout::kStc ? LoadStcSequence(folder, options)
+                                                        : LoadVotSequence(folder, options);
+    if (!sequence.image_size.Known()) sequence.image_size = ReadImageSize(sequence.frames.front().rgb);
+    return sequence;
 }
 
 std::map<std::string, std::vector<std::string>> ReadCategories(const fs::path& file) {
@@ -57,7 +74,19 @@ std::map<std::string, std::vector<std::string>> ReadCategories(const fs::path& f
 
 }  // namespace
 
-std::vector<Sequence> LoadDataset(const DatasetOptions& options) {
+std::string DescribeSkippedFolders(const std::string& dataset,
+                                   const std::vector<SkippedFolder>& skipped) {
+    std::string text = dataset + ": skipped " + std::to_string(skipped.size()) + " folder" +
+                       (skipped.size() == 1 ? "" : "s") + " that " +
+                       (skipped.size() == 1 ? "is" : "are") + " no sequence:";
+    for (size_t i = 0; i < skipped.size(); ++i)
+        text += (i ? ", " : " ") + skipped[i].folder.filename().string() + " (" +
+                skipped[i].reason + ")";
+    return text;
+}
+
+std::vector<Sequence> LoadDataset(const DatasetOptions& options,
+                                  std::vector<SkippedFolder>* skipped) {
     const fs::path& root = options.path;
     if (!fs::is_directory(root)) throw Error(root.string() + ": dataset folder does not exist");
 
@@ -66,18 +95,35 @@ std::vector<Sequence> LoadDataset(const DatasetOptions& options) {
     const DatasetLayout own = LayoutOf(root);
     if (own != DatasetLayout::kAuto) {
         folders.emplace_back(root, own);
+    } else if (const auto listed = ReadVotSequenceList(root)) {
+        // A VOT dataset: list.txt names its sequences, other folders are not part of it.
+        for (const std::string& name : *listed) {
+            if (!IsVotSequence(root / name))
+                throw Error((root / "list.txt").string() + ": '" + name +
+                            "' is not a VOT sequence folder (no `sequence` file, no color/ with "
+                            "groundtruth.txt)");
+            folders.emplace_back(root / name, DatasetLayout::kVot);
+        }
+        std::sort(folders.begin(), folders.end());
     } else {
+        std::vector<SkippedFolder> not_sequences;
         for (const auto& entry : fs::directory_iterator(root)) {
             if (!entry.is_directory()) continue;
             const DatasetLayout layout = LayoutOf(entry.path());
             if (layout != DatasetLayout::kAuto) folders.emplace_back(entry.path(), layout);
+            else if (entry.path().filename().string().rfind('.', 0) != 0)
+                not_sequences.push_back({entry.path(), WhyNotASequence(entry.path())});
         }
         std::sort(folders.begin(), folders.end());
+        std::sort(not_sequences.begin(), not_sequences.end(),
+                  [](const SkippedFolder& a, const SkippedFolder& b) { return a.folder < b.folder; });
+        if (skipped) *skipped = std::move(not_sequences);
     }
     if (folders.empty())
         throw Error(root.string() +
-                    ": no sequences found (expected PTB folders with frames.json or STC folders "
-                    "with RGB/ and Depth/, or one such folder)");
+                    ": no sequences found (expected PTB folders with frames.json, STC folders "
+                    "with RGB/ and Depth/, VOT folders with a `sequence` file or color/ and "
+                    "groundtruth.txt, or one such folder)");
     if (options.layout != DatasetLayout::kAuto) {
         for (const auto& [folder, layout] : folders)
             if (layout != options.layout)
@@ -117,6 +163,8 @@ std::vector<Sequence> LoadDataset(const DatasetOptions& options) {
             sequence.frames.resize(static_cast<size_t>(options.max_frames));
             if (sequence.HasGroundTruth())
                 sequence.ground_truth.resize(static_cast<size_t>(options.max_frames));
+            for (auto& [tag, flags] : sequence.frame_tags)
+                flags.resize(static_cast<size_t>(options.max_frames));
         }
         sequences.push_back(std::move(sequence));
     }

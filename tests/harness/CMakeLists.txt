@@ -28,6 +28,12 @@ add_executable(harness_tests
   SharedResultsFolderTest.cpp
   PublishedResultsTest.cpp
   ShippedConfigsTest.cpp
+  PluginMarkdownTest.cpp
+  TrackingVideoTest.cpp
+  VotDatasetTest.cpp
+  VotLayoutTest.cpp
+  VotRegionTest.cpp
+  HostileInputTest.cpp
 )
 target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harness_tests PRIVATE rgbdbench_harness GTest::gtest_main)
@@ -35,6 +41,7 @@ target_compile_definitions(harness_tests PRIVATE
   RGBDBENCH_DATA_DIR="${RGBDBENCH_DATA_DIR}"
   RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}"
   RGBDBENCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs"
+  RGBDBENCH_PROJECT_VERSION="${PROJECT_VERSION}"
   RGBDBENCH_CLI="$<TARGET_FILE:rgbdbench>"
   RGBDBENCH_PLUGIN_DIR="${RGBDBENCH_PLUGIN_OUTPUT_DIR}"
   RGBDBENCH_WRONG_ABI_PLUGIN="$<TARGET_FILE:fixture_WrongAbiPlugin>"
@@ -65,7 +72,7 @@ target_compile_definitions(synth_tests PRIVATE
   RGBDBENCH_DATA_DIR="${RGBDBENCH_DATA_DIR}"
   RGBDBENCH_SHARED_DATA_DIR="${RGBDBENCH_SHARED_DATA_DIR}"
   RGBDBENCH_CLI="$<TARGET_FILE:rgbdbench>")
-add_dependencies(synth_tests rgbdbench)
+add_dependencies(synth_tests rgbdbench rgbdbench_opencv)
 # The smoke suite is rendered once per ctest run (a fixture) and shared by every test process;
 # run on its own, synth_tests renders it into a temporary folder.
 set(synth_fixture_dir ${CMAKE_CURRENT_BINARY_DIR}/synth_fixture)

@@ -1,8 +1,10 @@
 #include "TestData.h"
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdio>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -29,6 +31,21 @@ TemporaryFolder::~TemporaryFolder() {
 void WriteText(const fs::path& path, const std::string& text) {
     fs::create_directories(path.parent_path());
     std::ofstream(path, std::ios::binary) << text;
+}
+
+CliOutput RunCliCommand(const std::string& arguments, bool merge_stderr, const fs::path& folder) {
+    const std::string command = (folder.empty() ? "" : "cd '" + folder.string() + "' && ") +
+                                std::string(RGBDBENCH_CLI) + " " + arguments +
+                                (merge_stderr ? " 2>&1" : " 2>/dev/null");
+    CliOutput out;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return out;
+    char buffer[4096];
+    size_t n;
+    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) out.text.append(buffer, n);
+    const int status = pclose(pipe);
+    out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return out;
 }
 
 void SquareBox(const SyntheticSequenceSpec& spec, int frame, double box[4]) {
@@ -128,6 +145,52 @@ fs::path WriteStcSequence(const fs::path& parent, const SyntheticSequenceSpec& s
         gt += BoxLine(spec, i);
     }
     if (spec.write_ground_truth) WriteText(folder / (spec.name + ".txt"), gt);
+    return folder;
+}
+
+fs::path WriteVotSequence(const fs::path& parent, const SyntheticSequenceSpec& spec, VotShape shape) {
+    const fs::path folder = parent / spec.name;
+    fs::create_directories(folder / "color");
+    fs::create_directories(folder / "depth");
+    std::string gt, hidden_tag, never_tag;
+    const int hidden = spec.frames - 2;
+    for (int i = 0; i < spec.frames; ++i) {
+        cv::Mat bgr, depth;
+        RenderFrame(spec, i, bgr, depth);
+        char name[32];
+        std::snprintf(name, sizeof name, "%08d", i + 1);
+        cv::imwrite((folder / "color" / (std::string(name) + ".jpg")).string(), bgr,
+                    {cv::IMWRITE_JPEG_QUALITY, 95});
+        cv::imwrite((folder / "depth" / (std::string(name) + ".png")).string(), depth);
+        double b[4];
+        SquareBox(spec, i, b);
+        std::ostringstream row;
+        if (i == hidden) {
+            row << "nan,nan,nan,nan\n";
+        } else if (shape == VotShape::kCdtb && i == 2) {
+            row << b[0] << "," << b[1] << "," << b[0] + b[2] << "," << b[1] << "," << b[0] + b[2]
+                << "," << b[1] + b[3] << "," << b[0] << "," << b[1] + b[3] << "\n";
+        } else if (shape == VotShape::kDepthTrack && i == 3) {
+            // A mask over the square's pixels: offset (x, y), size w x h, one run of ones.
+            const int w = static_cast<int>(b[2]), h = static_cast<int>(b[3]);
+            row << "m" << b[0] << "," << b[1] << "," << w << "," << h << ",0," << w * h << "\n";
+        } else {
+            row << b[0] << "," << b[1] << "," << b[2] << "," << b[3] << "\n";
+        }
+        gt += row.str();
+        hidden_tag += i == hidden ? "1\n" : "0\n";
+        never_tag += "0\n";
+    }
+    WriteText(folder / "groundtruth.txt", gt);
+    if (shape == VotShape::kCdtb) {
+        WriteText(folder / "sequence",
+                  "channels.color=color/%08d.jpg\nchannels.depth=depth/%08d.png\nfps=30\n"
+                  "format=default\nname=" + spec.name + "\n");
+        WriteText(folder / "full-occlusion.tag", hidden_tag);
+        WriteText(folder / "camera-motion.tag", never_tag);
+    } else {
+        WriteText(folder / "occlusion.label", hidden_tag);
+    }
     return folder;
 }
 

@@ -6,9 +6,12 @@
 #include "OtrTracker.h"
 
 RGBDBENCH_PLUGIN_BEGIN("otr", "0.1.0")
-RGBDBENCH_TRACKER_TYPE("otr",
-                       "OTR (Kart et al., CVPR 2019): CSR-DCF + colour/depth segmentation + "
-                       "presence test + 3D pre-image + view-specific snapshots; "
-                       "preimage/view_specific false give OTR-VS and OTR-3D-VS",
-                       rgbdbench::otr::OtrDefaultParametersJson(), rgbdbench::otr::OtrTracker)
+RGBDBENCH_TRACKER_TYPE_WITH_SCHEMA("otr",
+                                   "OTR (Kart et al., CVPR 2019): CSR-DCF + colour/depth "
+                                   "segmentation + presence test + 3D pre-image + view-specific "
+                                   "snapshots; preimage/view_specific false give OTR-VS and "
+                                   "OTR-3D-VS",
+                                   rgbdbench::otr::OtrDefaultParametersJson(),
+                                   rgbdbench::otr::OtrParameterSchemaJson(),
+                                   rgbdbench::otr::OtrTracker)
 RGBDBENCH_PLUGIN_END()

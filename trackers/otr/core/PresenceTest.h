@@ -3,7 +3,7 @@
 // segmentation mask's area to the box area. The response cue fires when q_t < ratio_threshold,
 // the area cue when the area ratio < area_ratio_threshold.
 //
-// A tracked target (Decide): with lost_needs_both_cues (the default, ALGORITHM.md's rule and
+// A tracked target (Decide): with lost_needs_both_cues (the default, docs/otr.md's rule and
 // the reference implementation's) it is lost only when both cues fire; without it, when either
 // fires (the paper's wording: present only if it "passes both tests").
 // A lost target (DecideRecovery): it is found again only when the response cue passes (the
@@ -32,6 +32,11 @@ struct PresenceDecision {
     bool area_cue = false;      // area ratio < area_ratio_threshold
 };
 
+// The rule above on measured cues: whether the target is present, for a tracked target
+// (was_lost false) or a lost one.
+bool TargetPresent(const PresenceDecision& cues, bool was_lost, bool hidden,
+                   const PresenceOptions& options);
+
 class PresenceTest {
 public:
     explicit PresenceTest(PresenceOptions options = {}) : options_(options) {}
@@ -45,12 +50,14 @@ public:
     PresenceDecision Decide(float peak, float area_ratio, bool hidden = false);
     // The same for a lost target, with the recovery rule above.
     PresenceDecision DecideRecovery(float peak, float area_ratio, bool hidden = false);
+    // The two cues alone (q and which fired; present is not decided), without remembering.
+    PresenceDecision Measure(float peak, float area_ratio) const;
+    // Adds peak to the history (a frame the target was judged present in).
+    void Remember(float peak);
     float HistoryMean() const;
     std::size_t HistorySize() const { return history_.size(); }
 
 private:
-    PresenceDecision Cues(float peak, float area_ratio) const;
-    void Remember(float peak);
 
     PresenceOptions options_;
     std::deque<float> history_;

@@ -1,4 +1,4 @@
-// OTR's view-specific DCFs (Kart et al., CVPR 2019, section 3.3; ALGORITHM.md section 5): a set
+// OTR's view-specific DCFs (Kart et al., CVPR 2019, section 3.3; docs/otr.md): a set
 // of frozen copies ("snapshots") of the current filter, each stored when the target's aspect
 // ratio rho = w/h (of the box fitted on the projected pre-image) has moved more than tau_rho
 // away from the aspect of the last snapshot. Every N_R frames all snapshots and the current
@@ -22,8 +22,10 @@ struct ViewSnapshotOptions {
     int evaluation_interval_frames = 5;  // N_R: frames between evaluations of all snapshots
     // Ours, not the paper's: at most this many snapshots (0: unbounded). A full set replaces
     // the snapshot whose aspect is nearest the newcomer's: the view it most nearly repeats.
-    // It bounds the cost of evaluation and re-detection, both linear in the set size.
-    int max_count = 0;
+    // It bounds the cost of evaluation and re-detection, both linear in the set size; the
+    // paper reports ~4 per sequence on PTB, and every adopted snapshot also returns the filter
+    // it replaced to the set.
+    int max_count = 10;
 };
 
 struct ViewSnapshot {
