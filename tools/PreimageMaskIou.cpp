@@ -8,7 +8,8 @@
 //   build/tools/preimage_mask_iou SUITE_DIR [PARAMETERS_JSON] [DUMP_DIR]
 //
 // PREIMAGE_MASK_IOU_TRACE=1 prints every scored frame's ICP diagnostics, the projection's depth
-// agreement (its quality signal) and both masks' IoU to stderr. With DUMP_DIR, every
+// agreement and its agreement with the segmentation (the quality signals the learning-mask
+// rule uses, preimage/Preimage.h) and both masks' IoU to stderr. With DUMP_DIR, every
 // 10th frame is written as DUMP_DIR/<seq>-<frame>.png: the colour image with the true mask's
 // outline (green), the segmentation (red), the projection (blue) and the box (yellow).
 //
@@ -187,11 +188,12 @@ int main(int argc, char** argv) {
                     }
                     std::fprintf(stderr,
                                  "%s %d err %.3g rms %.4f inliers %.0f passed %.0f used %d "
-                                 "agreement %.3f iou_pre %.3f iou_seg %.3f\n",
+                                 "agreement %.3f seg_agreement %.3f iou_pre %.3f iou_seg %.3f\n",
                                  seq.name.c_str(), i, Diagnostic(r, "icp_error"),
                                  Diagnostic(r, "icp_rms_m"), Diagnostic(r, "icp_inliers"),
                                  Diagnostic(r, "preimage_passed"), masks.used_preimage ? 1 : 0,
                                  agreement,
+                                 preimage::SegmentationAgreement(masks.preimage, masks.segmentation),
                                  masks.preimage.empty() ? 0.0 : MaskIou(masks.preimage & box, truth),
                                  seg);
                 }

@@ -47,6 +47,10 @@ ParameterTable<P> BuildTable() {
     using preimage::FusionOptions;
     using preimage::IcpOptions;
     using preimage::ProjectionOptions;
+    using preimage::PruningOptions;
+    auto pruning = [](auto member) {
+        return MemberPath<P>(&P::preimage_options, &PreimageOptions::pruning, member);
+    };
 
     return ParameterTable<P>("otr/otr", {
         {"preimage", &P::preimage, "3D pre-image (OTR-VS); false: OTR-3D-VS"},
@@ -168,6 +172,23 @@ ParameterTable<P> BuildTable() {
          "crop margin around the model's predicted box, px", non_negative},
         {"preimage_max_depth_from_median_m", pre(&PreimageOptions::max_depth_from_median_m),
          "masked pixels farther from the median depth are background, m", positive},
+        {"preimage_normals", &P::preimage_normals,
+         "depth normals: ours (central differences) or PCL's integral-image estimation",
+         Range::OneOf({"central_differences", "pcl_integral_image"})},
+        {"preimage_pcl_normal_smoothing_px",
+         depth(&DepthPreprocessingOptions::pcl_normal_smoothing_px),
+         "PCL normals: smoothing window at the finest level, px", Range::Above(2)},
+        {"preimage_pcl_max_depth_change_factor",
+         depth(&DepthPreprocessingOptions::pcl_max_depth_change_factor),
+         "PCL normals: none across a depth jump above this * depth", positive},
+        {"icp_backend", &P::icp_backend,
+         "registration: ours (projective, point-to-plane) or PCL's (k-d tree ICP with "
+         "normals, GICP); every one judged by the same fit test",
+         Range::OneOf({"projective", "pcl_point_to_plane", "pcl_gicp"})},
+        {"icp_pcl_max_points", icp(&IcpOptions::pcl_max_points),
+         "PCL backends: points per cloud at most", Range::AtLeast(6)},
+        {"icp_pcl_max_iterations", icp(&IcpOptions::pcl_max_iterations),
+         "PCL backends: iteration limit", Range::AtLeast(1)},
         {"icp_pyramid_levels", depth(&DepthPreprocessingOptions::pyramid_levels),
          "ICP pyramid levels", Range::Closed(1, 3)},
         {"icp_iterations_coarse", icp_iterations(2), "ICP iterations, coarsest level",
@@ -202,6 +223,8 @@ ParameterTable<P> BuildTable() {
          "weak 6x6 directions keep the prediction; 0: plain LDLT", Range::RightOpen(0, 1)},
         {"surfel_max_splat_px", icp(&IcpOptions::max_splat_px),
          "largest rendered surfel radius (ICP and fusion), px", Range::Closed(0, 8)},
+        {"preimage_keep_failed_icp_pose", pre(&PreimageOptions::keep_failed_icp_pose),
+         "a failed fit keeps ICP's pose (Co-Fusion's); false: the prediction (ours)"},
         {"preimage_restart_after_failures", pre(&PreimageOptions::restart_after_failures),
          "failed fits in a row before an outgrown model restarts (0: never)", non_negative},
         {"preimage_restart_min_pixels_per_surfel",
@@ -219,6 +242,14 @@ ParameterTable<P> BuildTable() {
          "radius |n_z| floor", Range::LeftOpen(0, 1)},
         {"fusion_growth_radius_px", fusion(&FusionOptions::growth_radius_px),
          "new surfels only this near the model, px", non_negative},
+        {"fusion_skip_occupied", fusion(&FusionOptions::skip_occupied),
+         "a pixel over a depth-matching surfel with another normal adds none (ours)"},
+        {"pruning_remove_after_misses", pruning(&PruningOptions::remove_after_misses),
+         "contradicted fitted frames in a row that remove a surfel (0: never)", non_negative},
+        {"pruning_miss_depth_tolerance_m", pruning(&PruningOptions::miss_depth_tolerance_m),
+         "a measured surface this far behind a surfel contradicts it, m", positive},
+        {"pruning_max_surfels", pruning(&PruningOptions::max_surfels),
+         "the model's surfel budget (0: unlimited)", non_negative},
         {"surfel_stable_confidence", fusion(&FusionOptions::stable_confidence),
          "confidence of stable surfels (fusion, ICP, projection)", positive},
         {"surfel_clean_after_frames", fusion(&FusionOptions::clean_after_frames),
@@ -227,6 +258,14 @@ ParameterTable<P> BuildTable() {
          "projected mask dilation, px", Range::AtLeast(1)},
         {"projection_min_area_px", pre(&PreimageOptions::min_mask_area_px),
          "smaller projected masks are not learnt from, px", non_negative},
+        {"projection_depth_tolerance_m", projection(&ProjectionOptions::depth_tolerance_m),
+         "surfels whose pixel measures a surface this far away are not drawn, m; 0: all",
+         non_negative},
+        {"projection_min_depth_agreement", pre(&PreimageOptions::min_depth_agreement),
+         "learn from the projection only if this share of its measured surfels agree", rate},
+        {"projection_min_segmentation_agreement",
+         pre(&PreimageOptions::min_segmentation_agreement),
+         "... and only if its IoU with the segmentation (in its box) is at least this", rate},
         {"export_model_path", &P::export_model_path, "PLY of the model at the end; empty: none"},
     });
 }
@@ -261,6 +300,13 @@ OtrParameters WithSharedValues(OtrParameters p) {
     p.preimage_options.icp.min_confidence = p.preimage_options.fusion.stable_confidence;
     p.preimage_options.projection.min_confidence = p.preimage_options.fusion.stable_confidence;
     p.preimage_options.fusion.max_splat_px = p.preimage_options.icp.max_splat_px;
+    p.preimage_options.icp.backend = p.icp_backend == "pcl_point_to_plane"
+                                         ? preimage::IcpBackend::kPclPointToPlane
+                                     : p.icp_backend == "pcl_gicp" ? preimage::IcpBackend::kPclGicp
+                                                                   : preimage::IcpBackend::kProjective;
+    p.preimage_options.depth.normal_backend =
+        p.preimage_normals == "pcl_integral_image" ? preimage::NormalBackend::kPclIntegralImage
+                                                   : preimage::NormalBackend::kCentralDifferences;
     return p;
 }
 

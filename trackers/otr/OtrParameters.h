@@ -11,7 +11,9 @@
 //   surfel_stable_confidence (fusion.stable_confidence) -> ICP's and projection's
 //                                                    min_confidence;
 //   surfel_max_splat_px (icp.max_splat_px)         -> fusion.max_splat_px;
-//   view_specific                                   -> re-detection's region (unbounded).
+//   view_specific                                   -> re-detection's region (unbounded);
+//   icp_backend, preimage_normals (names)          -> preimage_options.icp.backend,
+//                                                    preimage_options.depth.normal_backend.
 #pragma once
 
 #include <string>
@@ -73,6 +75,11 @@ struct OtrParameters {
     ViewSnapshotOptions snapshots;      // view_specific only
     RedetectionOptions redetection;     // while lost
     preimage::PreimageOptions preimage_options;  // preimage only
+    // The pre-image's registration and normals by name (preimage/ProjectiveIcp.h,
+    // DepthPreprocessing.h): "projective" (ours), "pcl_point_to_plane", "pcl_gicp";
+    // "central_differences" (ours), "pcl_integral_image".
+    std::string icp_backend = "projective";
+    std::string preimage_normals = "central_differences";
 
     // Where to write the reconstructed target as PLY when the tracker ends (empty: nowhere).
     std::string export_model_path;

@@ -37,6 +37,11 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_FLOAT_EQ(p.preimage_options.icp.error_threshold, 5e-4f);
     EXPECT_EQ(p.preimage_options.projection.dilation_px, 7);
     EXPECT_EQ(p.preimage_options.min_mask_area_px, 500);
+    EXPECT_FLOAT_EQ(p.preimage_options.projection.depth_tolerance_m, 0.03f);
+    EXPECT_TRUE(p.preimage_options.fusion.skip_occupied);
+    EXPECT_FLOAT_EQ(p.preimage_options.min_segmentation_agreement, 0.6f);  // docs/preimage.md
+    EXPECT_FLOAT_EQ(p.preimage_options.min_depth_agreement, 0.0f);
+    EXPECT_EQ(p.preimage_options.pruning.max_surfels, 150000);
     EXPECT_TRUE(p.export_model_path.empty());
     EXPECT_FLOAT_EQ(p.padding, 3.0f);
     EXPECT_EQ(p.template_size_px, 200);
@@ -55,7 +60,7 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_EQ(p.snapshots.max_count, 10);  // ours
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
-    EXPECT_EQ(defaults.size(), 100u);
+    EXPECT_EQ(defaults.size(), 114u);
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 
@@ -71,6 +76,26 @@ TEST(OtrParameters, ASharedKeyReachesEveryComponentThatReadsIt) {
     EXPECT_FLOAT_EQ(p.preimage_options.projection.min_confidence, 4.0f);
     EXPECT_EQ(p.preimage_options.icp.max_splat_px, 3);
     EXPECT_EQ(p.preimage_options.fusion.max_splat_px, 3);
+}
+
+// The pre-image's backends are chosen by name; a wrong name is refused with the choices.
+TEST(OtrParameters, BackendNamesReachThePreimage) {
+    const OtrParameters ours = WithSharedValues(ParseOtrParameters("{}"));
+    EXPECT_EQ(ours.preimage_options.icp.backend, preimage::IcpBackend::kProjective);
+    EXPECT_EQ(ours.preimage_options.depth.normal_backend,
+              preimage::NormalBackend::kCentralDifferences);
+    const OtrParameters pcl = WithSharedValues(ParseOtrParameters(
+        R"({"icp_backend": "pcl_gicp", "preimage_normals": "pcl_integral_image"})"));
+    EXPECT_EQ(pcl.preimage_options.icp.backend, preimage::IcpBackend::kPclGicp);
+    EXPECT_EQ(pcl.preimage_options.depth.normal_backend,
+              preimage::NormalBackend::kPclIntegralImage);
+    EXPECT_EQ(WithSharedValues(ParseOtrParameters(R"({"icp_backend": "pcl_point_to_plane"})"))
+                  .preimage_options.icp.backend,
+              preimage::IcpBackend::kPclPointToPlane);
+    EXPECT_EQ(nlohmann::json::parse(ToJson(pcl))["icp_backend"], "pcl_gicp");
+    const std::string error = ErrorOf(R"({"icp_backend": "gicp"})");
+    EXPECT_NE(error.find("'icp_backend'"), std::string::npos) << error;
+    EXPECT_NE(error.find("pcl_gicp"), std::string::npos) << error;
 }
 
 // A nested key lands in its component's struct and nowhere else.

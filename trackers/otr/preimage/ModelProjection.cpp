@@ -71,4 +71,14 @@ ProjectedMask ProjectModel(const SurfelModel& model, const Eigen::Isometry3f& po
     return out;
 }
 
+float SegmentationAgreement(const cv::Mat& projection, const cv::Mat& segmentation) {
+    if (projection.empty() || segmentation.empty() || projection.size() != segmentation.size())
+        return 0;
+    const cv::Rect support = cv::boundingRect(segmentation);
+    if (support.area() == 0) return 0;
+    const cv::Mat p = projection(support) != 0, s = segmentation(support) != 0;
+    const int both = cv::countNonZero(p & s), either = cv::countNonZero(p | s);
+    return either > 0 ? static_cast<float>(both) / static_cast<float>(either) : 0.0f;
+}
+
 }  // namespace rgbdbench::preimage

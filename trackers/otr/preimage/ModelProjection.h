@@ -35,4 +35,10 @@ ProjectedMask ProjectModel(const SurfelModel& model, const Eigen::Isometry3f& ca
                            const PinholeCamera& camera, cv::Size image_size,
                            const ProjectionOptions& options, const cv::Mat& depth_mm = cv::Mat());
 
+// The projection's agreement with the 2D segmentation (both CV_8U, image size, non-zero =
+// target), a quality signal needing no ground truth: their IoU inside the segmentation's
+// bounding box (the segmentation is decided only inside the tracker's box; the projection's
+// part outside it is not learnt from). 0 when either is empty.
+float SegmentationAgreement(const cv::Mat& projection, const cv::Mat& segmentation);
+
 }  // namespace rgbdbench::preimage

@@ -213,8 +213,10 @@ PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
     step.ms.fusion = Lap(t);
     step.projection = ProjectModel(model_, model_.camera_from_object, camera, depth_mm.size(),
                                    options_.projection, depth_mm);
+    step.segmentation_agreement = SegmentationAgreement(step.projection.mask, mask);
     step.mask_usable = step.fitted && step.projection.area_px > options_.min_mask_area_px &&
-                       step.projection.depth_agreement >= options_.min_depth_agreement;
+                       step.projection.depth_agreement >= options_.min_depth_agreement &&
+                       step.segmentation_agreement >= options_.min_segmentation_agreement;
     if (step.mask_usable) aspect_ = step.projection.aspect;
     step.ms.projection = Lap(t);
     failures_ = step.fitted ? 0 : failures_ + 1;

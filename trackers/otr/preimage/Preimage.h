@@ -29,6 +29,11 @@ struct PreimageOptions {
     // The projection is used for learning only when at least this share of its surfels with a
     // depth measurement agree with it (ProjectedMask::depth_agreement); 0 = no such test.
     float min_depth_agreement = 0.0f;
+    // ... and only when its SegmentationAgreement (IoU with the segmentation inside the
+    // segmentation's box) is at least this; below it the segmentation is learnt from (and the
+    // frame's aspect ratio is not the projection's). 0 = no such test; 0.6 measured on the
+    // rendered suite (docs/preimage.md).
+    float min_segmentation_agreement = 0.6f;
     int crop_margin_px = 16;     // the frame is processed in the model's predicted box + this
     float max_depth_from_median_m = 0.5f;  // masked pixels farther from their median depth
                                            // are background, not target
@@ -51,7 +56,10 @@ struct PreimageStep {
     IcpResult icp;
     bool fitted = false;     // ICP passed: the model was fused and its pose is this frame's
     bool restarted = false;  // the model was started again from this frame (not fitted)
-    bool mask_usable = false;  // fitted and the projected mask has more than min_mask_area_px
+    // fitted, the projected mask has more than min_mask_area_px and passes the quality tests
+    // (min_depth_agreement, min_segmentation_agreement)
+    bool mask_usable = false;
+    float segmentation_agreement = 0;  // SegmentationAgreement(projection.mask, the mask)
     ProjectedMask projection;  // at the model's pose after the step (image coordinates)
     FusionStats fusion;
     PruningStats pruning;

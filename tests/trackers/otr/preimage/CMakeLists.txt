@@ -10,6 +10,7 @@ add_executable(preimage_tests
   ModelPruningTest.cpp
   PlyExportTest.cpp
   PreimageTest.cpp
+  ModelProjectionTest.cpp
   OtrTrackerPreimageTest.cpp
   OtrTrackerSnapshotsTest.cpp)
 target_include_directories(preimage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

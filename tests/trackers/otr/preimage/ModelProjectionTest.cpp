@@ -1,0 +1,104 @@
+// The model as a learning mask: drawn where the frame's depth agrees with it, and the two
+// quality signals (depth agreement, agreement with the segmentation) that decide whether the
+// tracker learns from it, computed without ground truth.
+#include "preimage/ModelProjection.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "RenderedObject.h"
+#include "preimage/Preimage.h"
+
+namespace rgbdbench::preimage {
+namespace {
+
+using namespace testing;
+
+// Every surfel drawn, whatever its confidence (a model straight from Init).
+ProjectionOptions AllSurfels(float depth_tolerance_m) {
+    ProjectionOptions o;
+    o.min_confidence = 0;
+    o.depth_tolerance_m = depth_tolerance_m;
+    return o;
+}
+
+class ModelProjectionTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        pose_ = PoseAt(0, 0, 1.0f, 30, 20);
+        view_ = Render(TexturedBox(), pose_);
+        ASSERT_TRUE(preimage_.Init(view_.rgb, view_.depth_mm, Camera(), view_.mask, 0));
+    }
+    ProjectedMask Project(const cv::Mat& depth_mm, float tolerance_m) const {
+        const SurfelModel& model = preimage_.Model();
+        return ProjectModel(model, model.camera_from_object, Camera(), ImageSize(),
+                            AllSurfels(tolerance_m), depth_mm);
+    }
+
+    Eigen::Isometry3f pose_;
+    RenderedView view_;
+    Preimage preimage_;
+};
+
+TEST_F(ModelProjectionTest, AtTheTruePoseEverySurfelAgreesWithTheDepth) {
+    const ProjectedMask m = Project(view_.depth_mm, 0.03f);
+    EXPECT_GT(m.depth_agreement, 0.98f);
+    EXPECT_EQ(m.agreeing + m.contradicted, static_cast<int>(preimage_.Model().surfels.size()));
+    EXPECT_GT(MaskIou(m.mask, view_.mask), 0.85);
+}
+
+// The object moved 10 cm back while the model stayed: its surfels hang in front of the
+// measured surface, and none of them is drawn; without the test all of them are.
+TEST_F(ModelProjectionTest, SurfelsTheDepthContradictsAreLeftOut) {
+    const RenderedView moved = Render(TexturedBox(), PoseAt(0, 0, 1.1f, 30, 20));
+    const ProjectedMask carved = Project(moved.depth_mm, 0.03f);
+    EXPECT_LT(carved.depth_agreement, 0.05f);
+    EXPECT_LT(carved.area_px, cv::countNonZero(view_.mask) / 10);
+    const ProjectedMask all = Project(moved.depth_mm, 0.0f);
+    EXPECT_EQ(all.agreeing + all.contradicted, 0);
+    EXPECT_FLOAT_EQ(all.depth_agreement, 1.0f);
+    EXPECT_GT(MaskIou(all.mask, view_.mask), 0.85);
+    // No depth: nothing to test against.
+    EXPECT_GT(MaskIou(Project(cv::Mat(), 0.03f).mask, view_.mask), 0.85);
+}
+
+TEST(SegmentationAgreement, IsTheIouInsideTheSegmentationsBox) {
+    cv::Mat seg = cv::Mat::zeros(100, 100, CV_8U), proj = cv::Mat::zeros(100, 100, CV_8U);
+    seg(cv::Rect(10, 10, 20, 20)).setTo(255);
+    proj(cv::Rect(20, 10, 20, 20)).setTo(255);  // half inside the segmentation's box
+    EXPECT_FLOAT_EQ(SegmentationAgreement(proj, seg), 200.0f / 400.0f);
+    proj(cv::Rect(60, 60, 30, 30)).setTo(1);  // outside the box: not learnt from, not counted
+    EXPECT_FLOAT_EQ(SegmentationAgreement(proj, seg), 0.5f);
+    EXPECT_FLOAT_EQ(SegmentationAgreement(seg, seg), 1.0f);
+    EXPECT_FLOAT_EQ(SegmentationAgreement(proj, cv::Mat::zeros(100, 100, CV_8U)), 0.0f);
+    EXPECT_FLOAT_EQ(SegmentationAgreement(cv::Mat(), seg), 0.0f);
+}
+
+// The tracker learns from the projection only when it agrees with the segmentation enough.
+TEST(Preimage, TheSegmentationAgreementThresholdDecidesWhetherTheMaskIsUsable) {
+    const RenderedView first = Render(TexturedBox(), PoseAt(0, 0, 1.0f, 30, 20));
+    const RenderedView next = Render(TexturedBox(), PoseAt(0.01f, 0, 1.0f, 32, 20));
+    const cv::Moments m = cv::moments(next.mask, true);
+    const cv::Point2f centre(static_cast<float>(m.m10 / m.m00), static_cast<float>(m.m01 / m.m00));
+    float agreement = 0;
+    for (const float threshold : {0.0f, 0.5f, 0.999f}) {
+        PreimageOptions options;
+        options.min_segmentation_agreement = threshold;
+        Preimage preimage(options);
+        ASSERT_TRUE(preimage.Init(first.rgb, first.depth_mm, Camera(), first.mask, 0));
+        const PreimageStep step = preimage.Track(next.rgb, next.depth_mm, Camera(), next.mask,
+                                                 centre, 1);
+        ASSERT_TRUE(step.fitted);
+        EXPECT_FLOAT_EQ(step.segmentation_agreement,
+                        SegmentationAgreement(step.projection.mask, next.mask));
+        agreement = step.segmentation_agreement;
+        EXPECT_EQ(step.mask_usable, agreement >= threshold) << threshold;
+    }
+    // The dilated projection of a well-fitted model: close to the true mask, not equal.
+    EXPECT_GT(agreement, 0.6f);
+    EXPECT_LT(agreement, 0.999f);
+}
+
+}  // namespace
+}  // namespace rgbdbench::preimage
