@@ -14,6 +14,7 @@ packages=(
   libtbb-dev                            # parallel loops (trackers)
   libgtest-dev libgmock-dev             # tests
   libbenchmark-dev                      # bench/
+  libpcl-dev                            # the pre-image's PCL registration and normals backends
   python3 python3-opencv                # TraX trackers in Python: the example and its test
 )
 

@@ -10,7 +10,9 @@
 //   depth_min_mm (segmentation.depth_min_mm)       -> occluder, pre-image depth (in metres);
 //   surfel_stable_confidence (fusion.stable_confidence) -> ICP's and projection's
 //                                                    min_confidence;
-//   surfel_max_splat_px (icp.max_splat_px)         -> fusion.max_splat_px.
+//   surfel_max_splat_px (icp.max_splat_px)         -> fusion.max_splat_px;
+//   icp_backend, preimage_normals (names)          -> preimage_options.icp.backend,
+//                                                    preimage_options.depth.normal_backend.
 #pragma once
 
 #include <string>
@@ -87,6 +89,11 @@ struct OtrParameters {
     //   kBoxFromModel: the projection's box itself.
     enum BoxSource { kBoxFromFilter = 0, kBoxSizeFromModel = 1, kBoxFromModel = 2 };
     int box_from_model = kBoxFromFilter;
+    // The pre-image's registration and normals by name (preimage/ProjectiveIcp.h,
+    // DepthPreprocessing.h): "projective" (ours), "pcl_point_to_plane", "pcl_gicp";
+    // "central_differences" (ours), "pcl_integral_image".
+    std::string icp_backend = "projective";
+    std::string preimage_normals = "central_differences";
 
     // Where to write the reconstructed target as PLY when the tracker ends (empty: nowhere).
     std::string export_model_path;

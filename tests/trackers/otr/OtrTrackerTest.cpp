@@ -159,11 +159,13 @@ TEST(OtrTracker, AnUnboundedReDetectionReachesATargetFarFromWhereItWasLost) {
     // cues fire); from then on by re-detection's (found when both pass).
     EXPECT_LE(hidden, 1);
     EXPECT_EQ(elsewhere, 0);
-    // Without snapshots too; and the default region (at most twice the template) cannot.
+    // Without snapshots too; and a region bounded at twice the template cannot.
     EXPECT_GE(FramesToReacquireFarAway(WithKey(unbounded, "\"view_specific\": false"), &hidden,
                                        &elsewhere),
               0);
-    EXPECT_EQ(FramesToReacquireFarAway(ParametersWithTable(), &hidden, &elsewhere), -1);
+    EXPECT_EQ(FramesToReacquireFarAway(WithKey(ParametersWithTable(), "\"redetection_max_factor\": 2"),
+                                       &hidden, &elsewhere),
+              -1);
 }
 
 // A twin of the target (same colours, its own print, same size) at 700 mm passes in front of

@@ -23,12 +23,14 @@ namespace rgbdbench::otr {
 
 struct RedetectionOptions {
     float growth = 1.07f;     // alpha_s: region side factor per lost frame
-    // Ours: the largest region, in template sides (FuCoLoT and the authors' code: none, the
-    // region grows until it covers the image; a large value gives that).
-    float max_factor = 2.0f;
+    // The largest region, in template sides. The default 100 is FuCoLoT's and the authors'
+    // rule (no bound: the region grows until it covers the image); a small value (e.g. 2)
+    // bounds the cost while lost. Measured on suite seed 1, full OTR: 2 gave success 0.681,
+    // 100 (with depth_ratio_scale) 0.702 (docs/results.md).
+    float max_factor = 100.0f;
     // FuCoLoT's scale of the re-detected target, s = D_0 / D_t (see below); false: the scale
     // at which it was lost.
-    bool depth_ratio_scale = false;
+    bool depth_ratio_scale = true;
 };
 
 // Where re-detection looks: a region of the image (centre and size in image pixels) and the

@@ -1,5 +1,7 @@
 #include "Preimage.h"
 
+#include "PclBackends.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -89,6 +91,13 @@ cv::Rect Grown(const cv::Rect& r, int margin) {
 }
 
 }  // namespace
+
+IcpResult AlignModel(const FramePyramid& frame, const SurfelModel& model,
+                     const Eigen::Isometry3f& predicted, const IcpOptions& options) {
+    return options.backend == IcpBackend::kProjective
+               ? AlignProjectiveIcp(frame, model, predicted, options)
+               : AlignWithPcl(frame, model, predicted, options);
+}
 
 Preimage::Preimage(PreimageOptions options) : options_(std::move(options)) {}
 
@@ -190,18 +199,24 @@ PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
     step.ms.prediction = Lap(t);
     const FramePyramid frame = PreprocessDepth(depth_mm, rgb, layer, camera, roi, options_.depth);
     step.ms.preprocessing = Lap(t);
-    step.icp = AlignProjectiveIcp(frame, model_, predicted, options_.icp);
+    step.icp = AlignModel(frame, model_, predicted, options_.icp);
     step.ms.icp = Lap(t);
     step.fitted = step.icp.passed;
-    model_.camera_from_object = step.icp.camera_from_object;  // the prediction when it failed
+    model_.camera_from_object =  // the prediction when it failed, unless keep_failed_icp_pose
+        !step.icp.passed && options_.keep_failed_icp_pose && step.icp.aligned.matrix().allFinite()
+            ? step.icp.aligned
+            : step.icp.camera_from_object;
     if (step.fitted) {
         step.fusion = FuseFrame(frame, camera, depth_mm.size(), frame_index, options_.fusion, model_);
         Prune(depth_mm, layer, cv::boundingRect(mask), camera, step.pruning);
     }
     step.ms.fusion = Lap(t);
     step.projection = ProjectModel(model_, model_.camera_from_object, camera, depth_mm.size(),
-                                   options_.projection);
-    step.mask_usable = step.fitted && step.projection.area_px > options_.min_mask_area_px;
+                                   options_.projection, depth_mm);
+    step.segmentation_agreement = SegmentationAgreement(step.projection.mask, mask);
+    step.mask_usable = step.fitted && step.projection.area_px > options_.min_mask_area_px &&
+                       step.projection.depth_agreement >= options_.min_depth_agreement &&
+                       step.segmentation_agreement >= options_.min_segmentation_agreement;
     if (step.mask_usable) aspect_ = step.projection.aspect;
     step.ms.projection = Lap(t);
     failures_ = step.fitted ? 0 : failures_ + 1;
