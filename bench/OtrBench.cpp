@@ -28,14 +28,14 @@
 #include "OtrTracker.h"
 #include "SequenceFrames.h"
 #include "ThreadCpuTime.h"
-#include "harness/dataset/FrameLoader.h"
-#include "preimage/Preimage.h"
 #include "core/ColorNames.h"
 #include "core/CorrelationFilter.h"
 #include "core/Features.h"
 #include "core/Fhog.h"
 #include "core/ScaleEstimator.h"
 #include "core/Segmentation.h"
+#include "harness/dataset/FrameLoader.h"
+#include "preimage/Preimage.h"
 
 namespace {
 
@@ -118,8 +118,8 @@ BENCHMARK(BM_Learning)->Unit(benchmark::kMicrosecond);
 
 void BM_Localisation(benchmark::State& state) {
     const auto spectra = Spectra(5);
-    const auto h = LearnConstrainedFilter(spectra, Fft(GaussianLabel(cv::Size(50, 50), 1.0)),
-                                          Mask());
+    const auto h =
+        LearnConstrainedFilter(spectra, Fft(GaussianLabel(cv::Size(50, 50), 1.0)), Mask());
     const auto w = ChannelReliability(spectra, h);
     const cv::Mat patch = Noise(kTemplate, CV_8UC3, 6, 2.0);
     const FeatureExtractor features(FeatureOptions{}, ColorNamesTable::Embedded());
@@ -166,7 +166,8 @@ struct RecordedSequence {
 };
 
 const RecordedSequence* Bag1() {
-    static const std::unique_ptr<RecordedSequence> recorded = []() -> std::unique_ptr<RecordedSequence> {
+    static const std::unique_ptr<RecordedSequence> recorded =
+        []() -> std::unique_ptr<RecordedSequence> {
         const std::filesystem::path folder = std::string(RGBDBENCH_SHARED_DATA_DIR) + "/ptb/bag1";
         if (!std::filesystem::exists(folder)) return nullptr;
         auto r = std::make_unique<RecordedSequence>();
@@ -207,10 +208,9 @@ void BM_PreimageStep(benchmark::State& state) {
         return;
     }
     const auto& k = seq->sequence.intrinsics;
-    const rgbdbench::preimage::PinholeCamera camera{static_cast<float>(k.fx),
-                                                    static_cast<float>(k.fy),
-                                                    static_cast<float>(k.cx),
-                                                    static_cast<float>(k.cy)};
+    const rgbdbench::preimage::PinholeCamera camera{
+        static_cast<float>(k.fx), static_cast<float>(k.fy), static_cast<float>(k.cx),
+        static_cast<float>(k.cy)};
     std::vector<double> ms;
     std::vector<double> stages[5];
     int passed = 0;

@@ -20,7 +20,7 @@ double ComputeAverageRank(const std::vector<int>& ranks);
 
 struct AverageRankTable {
     std::map<std::string, std::map<std::string, int>> rank;  // [category][tracker]
-    std::map<std::string, double> average_rank;               // [tracker]
+    std::map<std::string, double> average_rank;              // [tracker]
 };
 
 // Ranks the trackers in every category of score[category][tracker] and averages each

@@ -20,8 +20,8 @@ namespace {
 struct SequenceFrames {
     std::vector<double> overlaps;
     std::vector<double> center_errors_px;
-    int visible_count = 0, missed_count = 0;       // type I: visible, tracker reports absent
-    int absent_count = 0, false_alarm_count = 0;   // type II: absent, tracker reports a box
+    int visible_count = 0, missed_count = 0;      // type I: visible, tracker reports absent
+    int absent_count = 0, false_alarm_count = 0;  // type II: absent, tracker reports a box
     std::vector<LongTermFrame> long_term;
     VotToolkitSequence vot_toolkit;  // only under LongTermMethod::kVotToolkit
 
@@ -108,11 +108,10 @@ Scores ScoreFrames(const MetricProfile& profile, const SequenceFrames& frames) {
     scores.auc = ComputeAreaUnderCurve(scores.success_curve);
     scores.success_rate = ComputeSuccessCurve(frames.overlaps, {profile.success_rate_threshold},
                                               profile.success_rate_strict)[0];
-    scores.average_overlap =
-        frames.overlaps.empty()
-            ? 0.0
-            : std::accumulate(frames.overlaps.begin(), frames.overlaps.end(), 0.0) /
-                  frames.overlaps.size();
+    scores.average_overlap = frames.overlaps.empty() ? 0.0
+                                                     : std::accumulate(frames.overlaps.begin(),
+                                                                       frames.overlaps.end(), 0.0) /
+                                                           frames.overlaps.size();
     scores.precision_curve =
         ComputePrecisionCurve(frames.center_errors_px, profile.precision_thresholds_px);
     scores.precision =

@@ -61,7 +61,8 @@ std::vector<LongTermFrame> MakeLongTermFrames(const TrackedSequence& sequence,
         frame.target_visible = IsPresent(sequence.ground_truth[i]);
         frame.target_reported = IsPresent(sequence.prediction[i]);
         if (frame.target_visible && frame.target_reported) {
-            frame.overlap = ComputeIoU(*sequence.ground_truth[i], *sequence.prediction[i], convention);
+            frame.overlap =
+                ComputeIoU(*sequence.ground_truth[i], *sequence.prediction[i], convention);
         }
         frame.confidence = sequence.confidence.empty() ? (frame.target_reported ? 1.0 : 0.0)
                                                        : sequence.confidence[i];
@@ -80,7 +81,8 @@ LongTermCurve ComputeLongTermCurve(const std::vector<std::vector<LongTermFrame>>
     std::vector<SequenceCurve> curves;
     if (averaging == Averaging::kFramesPooled) {
         std::vector<LongTermFrame> pooled;
-        for (const auto& frames : sequences) pooled.insert(pooled.end(), frames.begin(), frames.end());
+        for (const auto& frames : sequences)
+            pooled.insert(pooled.end(), frames.begin(), frames.end());
         curves.emplace_back(pooled);
     } else {
         for (const auto& frames : sequences) curves.emplace_back(frames);

@@ -13,8 +13,7 @@ double InclusivePixel(PixelConvention convention) {
 }
 
 // Length of the overlap of [a0, a0 + a_len) and [b0, b0 + b_len) in `convention`'s pixels.
-double OverlapLength(double a0, double a_len, double b0, double b_len,
-                     PixelConvention convention) {
+double OverlapLength(double a0, double a_len, double b0, double b_len, PixelConvention convention) {
     const double one = InclusivePixel(convention);
     const double a1 = a0 + a_len - one;
     const double b1 = b0 + b_len - one;

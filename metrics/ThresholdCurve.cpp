@@ -12,8 +12,8 @@ std::vector<double> FractionPassing(const std::vector<double>& values,
     std::vector<double> curve;
     curve.reserve(thresholds.size());
     for (double t : thresholds) {
-        const auto count = std::count_if(values.begin(), values.end(),
-                                         [&](double v) { return passes(v, t); });
+        const auto count =
+            std::count_if(values.begin(), values.end(), [&](double v) { return passes(v, t); });
         curve.push_back(values.empty() ? 0.0 : static_cast<double>(count) / values.size());
     }
     return curve;

@@ -54,7 +54,8 @@ std::vector<double> DetermineVotToolkitThresholds(const std::vector<VotToolkitSe
         // np.linspace(delta, n - delta, inner): start + i * step, the last one exactly stop.
         const double step = (n - 2 * delta) / static_cast<double>(inner - 1);
         for (size_t i = 0; i < inner; ++i) {
-            const double position = i + 1 == inner ? n - delta : static_cast<double>(i) * step + delta;
+            const double position =
+                i + 1 == inner ? n - delta : static_cast<double>(i) * step + delta;
             thresholds.push_back(scores[static_cast<size_t>(std::nearbyint(position))]);
         }
     } else {

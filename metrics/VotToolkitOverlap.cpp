@@ -17,7 +17,8 @@ struct Bounds {
 // defined.
 std::int64_t RoundLikeNumpy(double value) {
     const double clamped = std::clamp(value, -1e9, 1e9);
-    return static_cast<std::int64_t>(std::nearbyint(static_cast<double>(static_cast<float>(clamped))));
+    return static_cast<std::int64_t>(
+        std::nearbyint(static_cast<double>(static_cast<float>(clamped))));
 }
 
 // A rectangle after the toolkit's rounding: x, y, w, h in whole pixels.
@@ -76,8 +77,9 @@ double ComputeVotToolkitOverlap(const MaybeBox& a, const MaybeBox& b, ImageSize 
         if (w > 0 && h > 0) intersection = w * h;
     }
     const std::int64_t united_pixels = PixelCount(pa) + PixelCount(pb) - intersection;
-    return united_pixels > 0 ? static_cast<double>(intersection) / static_cast<double>(united_pixels)
-                             : 0.0;
+    return united_pixels > 0
+               ? static_cast<double>(intersection) / static_cast<double>(united_pixels)
+               : 0.0;
 }
 
 }  // namespace rgbdbench::metrics

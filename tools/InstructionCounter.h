@@ -3,12 +3,12 @@
 // is false where the kernel refuses the counter (perf_event_paranoid, containers); Read() is then 0.
 #pragma once
 
-#include <cstdint>
-#include <cstring>
 #include <linux/perf_event.h>
 #include <sys/ioctl.h>
 #include <sys/syscall.h>
 #include <unistd.h>
+#include <cstdint>
+#include <cstring>
 
 namespace rgbdbench::tools {
 
@@ -35,7 +35,8 @@ public:
     // Instructions since the counter was made.
     uint64_t Read() const {
         uint64_t count = 0;
-        if (fd_ < 0 || read(fd_, &count, sizeof(count)) != static_cast<ssize_t>(sizeof(count))) return 0;
+        if (fd_ < 0 || read(fd_, &count, sizeof(count)) != static_cast<ssize_t>(sizeof(count)))
+            return 0;
         return count;
     }
 

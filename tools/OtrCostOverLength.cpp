@@ -74,7 +74,8 @@ int main(int argc, char** argv) {
     cv::setNumThreads(0);
     try {
         nlohmann::json params = nlohmann::json::object();
-        if (argc >= 3 && std::string(argv[2]).size() > 0) params.update(nlohmann::json::parse(argv[2]));
+        if (argc >= 3 && std::string(argv[2]).size() > 0)
+            params.update(nlohmann::json::parse(argv[2]));
         harness::DatasetOptions options;
         options.path = argv[1];
         if (argc >= 4 && std::string(argv[3]).size() > 0) {
@@ -103,12 +104,12 @@ int main(int argc, char** argv) {
                 f.surfels = Diagnostic(r, "surfel_count");
                 if (seq.HasGroundTruth()) {
                     const metrics::MaybeBox prediction =
-                        r.present ? metrics::MaybeBox(metrics::Box{r.box.x, r.box.y, r.box.w, r.box.h})
-                                  : std::nullopt;
-                    f.overlap = metrics::ComputePascalOverlap(seq.ground_truth[static_cast<size_t>(i)],
-                                                              prediction,
-                                                              metrics::PixelConvention::kContinuous,
-                                                              true)
+                        r.present
+                            ? metrics::MaybeBox(metrics::Box{r.box.x, r.box.y, r.box.w, r.box.h})
+                            : std::nullopt;
+                    f.overlap = metrics::ComputePascalOverlap(
+                                    seq.ground_truth[static_cast<size_t>(i)], prediction,
+                                    metrics::PixelConvention::kContinuous, true)
                                     .value_or(-1);
                 }
                 frames.push_back(f);
@@ -117,9 +118,10 @@ int main(int argc, char** argv) {
                         frames.size(), "frames", "CPU ms", "M instr.", "surfels", "overlap");
             for (size_t a = 0; a < frames.size(); a += static_cast<size_t>(block)) {
                 const size_t e = std::min(frames.size(), a + static_cast<size_t>(block));
-                std::printf("%5zu-%-6zu %10.1f %10.0f %10.0f %10.3f\n", a + 1, e,
-                            Mean(frames, a, e, &Frame::cpu_ms), Mean(frames, a, e, &Frame::minstructions),
-                            Max(frames, a, e, &Frame::surfels), Mean(frames, a, e, &Frame::overlap));
+                std::printf(
+                    "%5zu-%-6zu %10.1f %10.0f %10.0f %10.3f\n", a + 1, e,
+                    Mean(frames, a, e, &Frame::cpu_ms), Mean(frames, a, e, &Frame::minstructions),
+                    Max(frames, a, e, &Frame::surfels), Mean(frames, a, e, &Frame::overlap));
             }
             const size_t third = frames.size() / 3;
             if (third == 0) continue;
@@ -130,12 +132,13 @@ int main(int argc, char** argv) {
             const double t2 = Mean(frames, n - third, n, &Frame::cpu_ms);
             const double i0 = Mean(frames, 0, third, &Frame::minstructions);
             const double i2 = Mean(frames, n - third, n, &Frame::minstructions);
-            std::printf("all: CPU %.1f ms/frame, %.0f M instructions/frame, overlap %.3f\n"
-                        "last third / first third: largest surfel count %.0f / %.0f = %.2f, CPU per "
-                        "frame %.1f / %.1f = %.2f, instructions per frame %.0f / %.0f M = %.2f\n",
-                        Mean(frames, 0, n, &Frame::cpu_ms), Mean(frames, 0, n, &Frame::minstructions),
-                        Mean(frames, 0, n, &Frame::overlap), s2, s0, s0 > 0 ? s2 / s0 : 0.0, t2, t0,
-                        t0 > 0 ? t2 / t0 : 0.0, i2, i0, i0 > 0 ? i2 / i0 : 0.0);
+            std::printf(
+                "all: CPU %.1f ms/frame, %.0f M instructions/frame, overlap %.3f\n"
+                "last third / first third: largest surfel count %.0f / %.0f = %.2f, CPU per "
+                "frame %.1f / %.1f = %.2f, instructions per frame %.0f / %.0f M = %.2f\n",
+                Mean(frames, 0, n, &Frame::cpu_ms), Mean(frames, 0, n, &Frame::minstructions),
+                Mean(frames, 0, n, &Frame::overlap), s2, s0, s0 > 0 ? s2 / s0 : 0.0, t2, t0,
+                t0 > 0 ? t2 / t0 : 0.0, i2, i0, i0 > 0 ? i2 / i0 : 0.0);
         }
     } catch (const std::exception& e) {
         std::cerr << "otr_cost_over_length: " << e.what() << "\n";

@@ -38,11 +38,11 @@
 #include <opencv2/imgproc.hpp>
 
 #include "OtrTracker.h"
-#include "preimage/ModelProjection.h"
 #include "SequenceFrames.h"
 #include "ThreadCpuTime.h"
 #include "harness/dataset/FrameLoader.h"
 #include "metrics/Overlap.h"
+#include "preimage/ModelProjection.h"
 
 namespace {
 
@@ -88,12 +88,12 @@ struct Sums {
     }
     void Print(const std::string& name) const {
         auto ratio = [](double a, int n) { return n > 0 ? a / n : 0.0; };
-        std::printf("%-20s %6d %8.3f %9.2f %8.3f %9.3f %9.3f %10.3f %6.3f %6.3f %6.3f %6.3f %7.1f\n",
-                    name.c_str(), frames, ratio(segmentation, frames), ratio(used, frames),
-                    ratio(preimage, used), ratio(preimage_alone, used),
-                    ratio(segmentation_used, used), ratio(learnt, frames),
-                    ratio(success_vs, scored), ratio(success_3d, scored), ratio(overlap_vs, scored),
-                    ratio(overlap_3d, scored), ratio(update_ms, updates));
+        std::printf(
+            "%-20s %6d %8.3f %9.2f %8.3f %9.3f %9.3f %10.3f %6.3f %6.3f %6.3f %6.3f %7.1f\n",
+            name.c_str(), frames, ratio(segmentation, frames), ratio(used, frames),
+            ratio(preimage, used), ratio(preimage_alone, used), ratio(segmentation_used, used),
+            ratio(learnt, frames), ratio(success_vs, scored), ratio(success_3d, scored),
+            ratio(overlap_vs, scored), ratio(overlap_3d, scored), ratio(update_ms, updates));
     }
 };
 
@@ -101,7 +101,8 @@ struct Sums {
 double Overlap(const harness::Sequence& seq, int i, const TrackResult& r) {
     if (!seq.HasGroundTruth()) return 0;
     const metrics::MaybeBox prediction =
-        r.present ? metrics::MaybeBox(metrics::Box{r.box.x, r.box.y, r.box.w, r.box.h}) : std::nullopt;
+        r.present ? metrics::MaybeBox(metrics::Box{r.box.x, r.box.y, r.box.w, r.box.h})
+                  : std::nullopt;
     return metrics::ComputePascalOverlap(seq.ground_truth[static_cast<size_t>(i)], prediction,
                                          metrics::PixelConvention::kContinuous, true)
         .value_or(0.0);
@@ -110,10 +111,11 @@ double Overlap(const harness::Sequence& seq, int i, const TrackResult& r) {
 // The box's pixels (image size, 255 inside).
 cv::Mat BoxMask(cv::Size size, const RgbdbenchBox& b) {
     cv::Mat m = cv::Mat::zeros(size, CV_8U);
-    const cv::Rect r = cv::Rect(cv::Point(static_cast<int>(std::floor(b.x)), static_cast<int>(std::floor(b.y))),
-                                cv::Point(static_cast<int>(std::ceil(b.x + b.w)),
-                                          static_cast<int>(std::ceil(b.y + b.h)))) &
-                       cv::Rect(0, 0, size.width, size.height);
+    const cv::Rect r =
+        cv::Rect(cv::Point(static_cast<int>(std::floor(b.x)), static_cast<int>(std::floor(b.y))),
+                 cv::Point(static_cast<int>(std::ceil(b.x + b.w)),
+                           static_cast<int>(std::ceil(b.y + b.h)))) &
+        cv::Rect(0, 0, size.width, size.height);
     m(r).setTo(255);
     return m;
 }
@@ -130,8 +132,10 @@ int main(int argc, char** argv) {
         const std::string dump = argc == 4 ? argv[3] : "";
         if (!dump.empty()) std::filesystem::create_directories(dump);
         // OTR-VS (colour names from the built-in table); PARAMETERS_JSON's keys override.
-        nlohmann::json merged = nlohmann::json::parse(tools::OtrVariantParameters(true, std::string()));
-        if (argc >= 3 && std::string(argv[2]).size() > 0) merged.update(nlohmann::json::parse(argv[2]));
+        nlohmann::json merged =
+            nlohmann::json::parse(tools::OtrVariantParameters(true, std::string()));
+        if (argc >= 3 && std::string(argv[2]).size() > 0)
+            merged.update(nlohmann::json::parse(argv[2]));
         const std::string params = merged.dump();
         nlohmann::json merged_3d = merged;
         merged_3d["preimage"] = false;
@@ -176,26 +180,26 @@ int main(int argc, char** argv) {
                 if (std::getenv("PREIMAGE_MASK_IOU_TRACE")) {
                     // The projection's own quality signal, recomputed at the model's pose.
                     float agreement = -1;
-                    if (const preimage::Preimage* pre = tracker.GetPreimage(); pre && !frame.depth.empty()) {
+                    if (const preimage::Preimage* pre = tracker.GetPreimage();
+                        pre && !frame.depth.empty()) {
                         const auto& k = seq.intrinsics;
                         const preimage::PinholeCamera camera{
                             static_cast<float>(k.fx), static_cast<float>(k.fy),
                             static_cast<float>(k.cx), static_cast<float>(k.cy)};
-                        agreement = preimage::ProjectModel(pre->Model(), pre->Model().camera_from_object,
-                                                           camera, truth.size(), pre->Options().projection,
-                                                           frame.depth)
+                        agreement = preimage::ProjectModel(
+                                        pre->Model(), pre->Model().camera_from_object, camera,
+                                        truth.size(), pre->Options().projection, frame.depth)
                                         .depth_agreement;
                     }
-                    std::fprintf(stderr,
-                                 "%s %d err %.3g rms %.4f inliers %.0f passed %.0f used %d "
-                                 "agreement %.3f seg_agreement %.3f iou_pre %.3f iou_seg %.3f\n",
-                                 seq.name.c_str(), i, Diagnostic(r, "icp_error"),
-                                 Diagnostic(r, "icp_rms_m"), Diagnostic(r, "icp_inliers"),
-                                 Diagnostic(r, "preimage_passed"), masks.used_preimage ? 1 : 0,
-                                 agreement,
-                                 preimage::SegmentationAgreement(masks.preimage, masks.segmentation),
-                                 masks.preimage.empty() ? 0.0 : MaskIou(masks.preimage & box, truth),
-                                 seg);
+                    std::fprintf(
+                        stderr,
+                        "%s %d err %.3g rms %.4f inliers %.0f passed %.0f used %d "
+                        "agreement %.3f seg_agreement %.3f iou_pre %.3f iou_seg %.3f\n",
+                        seq.name.c_str(), i, Diagnostic(r, "icp_error"), Diagnostic(r, "icp_rms_m"),
+                        Diagnostic(r, "icp_inliers"), Diagnostic(r, "preimage_passed"),
+                        masks.used_preimage ? 1 : 0, agreement,
+                        preimage::SegmentationAgreement(masks.preimage, masks.segmentation),
+                        masks.preimage.empty() ? 0.0 : MaskIou(masks.preimage & box, truth), seg);
                 }
                 if (masks.used_preimage) {
                     // As OtrTracker::LearningMask learns it: the projection inside the box.

@@ -3,9 +3,9 @@
 // model's vertical axis, side by side in one PNG.
 //
 //   build/tools/render_surfel_ply MODEL.ply OUT.png [YAW_STEP_DEG]
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <Eigen/Geometry>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -42,8 +42,8 @@ std::vector<Point> ReadSurfelPly(const std::string& path) {
         std::istringstream row(line);
         Point q;
         float confidence = 0;
-        row >> q.p.x() >> q.p.y() >> q.p.z() >> q.n.x() >> q.n.y() >> q.n.z() >> q.c.x() >> q.c.y() >>
-            q.c.z() >> q.radius >> confidence;
+        row >> q.p.x() >> q.p.y() >> q.p.z() >> q.n.x() >> q.n.y() >> q.n.z() >> q.c.x() >>
+            q.c.y() >> q.c.z() >> q.radius >> confidence;
         if (!row) throw std::runtime_error(path + ": bad vertex line " + std::to_string(i + 1));
         points.push_back(q);
     }
@@ -101,7 +101,8 @@ int main(int argc, char** argv) {
         const float step = argc == 4 ? std::stof(argv[3]) : 45.0f;
         // Robust centre and extent: the median position, the 95th percentile distance from it.
         std::vector<float> xs, ys, zs;
-        for (const Point& q : points) xs.push_back(q.p.x()), ys.push_back(q.p.y()), zs.push_back(q.p.z());
+        for (const Point& q : points)
+            xs.push_back(q.p.x()), ys.push_back(q.p.y()), zs.push_back(q.p.z());
         auto median = [](std::vector<float> v) {
             std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
             return v[v.size() / 2];
@@ -112,12 +113,14 @@ int main(int argc, char** argv) {
         std::nth_element(d.begin(), d.begin() + d.size() * 95 / 100, d.end());
         const float extent = std::max(1e-3f, d[d.size() * 95 / 100]);
         std::vector<cv::Mat> views;
-        for (float yaw : {-step, 0.0f, step}) views.push_back(Render(points, centre, extent, yaw, {400, 400}));
+        for (float yaw : {-step, 0.0f, step})
+            views.push_back(Render(points, centre, extent, yaw, {400, 400}));
         cv::Mat out;
         cv::hconcat(views, out);
         cv::putText(out, std::to_string(points.size()) + " surfels", {out.cols - 150, 22},
                     cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
-        if (!cv::imwrite(argv[2], out)) throw std::runtime_error(std::string("cannot write ") + argv[2]);
+        if (!cv::imwrite(argv[2], out))
+            throw std::runtime_error(std::string("cannot write ") + argv[2]);
     } catch (const std::exception& e) {
         std::cerr << "render_surfel_ply: " << e.what() << "\n";
         return 1;

@@ -3,8 +3,8 @@
 // what a plugin would see.
 #pragma once
 
-#include <filesystem>
 #include <rgbdbench/plugin_abi.h>
+#include <filesystem>
 #include <string>
 #include <vector>
 

@@ -27,9 +27,12 @@ Action AddConvertCommand(CLI::App& app) {
     auto o = std::make_shared<ConvertCommandOptions>();
     app.add_option("source", o->source, "A dataset folder (PTB, STC or VOT layout) or one sequence")
         ->required();
-    app.add_option("--out", o->out, "New folder to write the dataset into (must not exist or be empty)")
+    app.add_option("--out", o->out,
+                   "New folder to write the dataset into (must not exist or be empty)")
         ->required();
-    app.add_option("--to", o->to, "Layout to write")->check(CLI::IsMember({"vot"}))->capture_default_str();
+    app.add_option("--to", o->to, "Layout to write")
+        ->check(CLI::IsMember({"vot"}))
+        ->capture_default_str();
     app.add_option("--depth", o->depth,
                    "PTB depth to read: auto (corrected_depth/ when present), raw or corrected")
         ->check(CLI::IsMember({"auto", "raw", "corrected"}))

@@ -37,17 +37,20 @@ Action AddEvalCommand(CLI::App& app) {
     app.add_option("--profile", o->profiles,
                    "Metric profile(s): ptb, stc, stc_per_sequence, otb, vot_lt, vot_lt_toolkit "
                    "(default: the run's own profiles; required with --gt)");
-    CLI::Option* result_format = app.add_option("--result-format", o->result_format,
-                   "Box format of tracker files with --gt: xywh or x1y1x2y2 (default: x1y1x2y2 "
-                   "for the ptb profile, else xywh)")
-        ->check(CLI::IsMember({"xywh", "x1y1x2y2"}));
-    CLI::Option* gt_format = app.add_option("--gt-format", o->gt_format,
-                   "Box format of the --gt files: xywh (default) or x1y1x2y2 (e.g. a reference "
-                   "tracker's PTB-format output used as ground truth)")
-        ->check(CLI::IsMember({"xywh", "x1y1x2y2"}));
-    CLI::Option* gt_note = app.add_option("--gt-note", o->gt_note,
-                   "Say under every table what the --gt boxes are when they are not annotations "
-                   "(e.g. \"DAL's published boxes\")");
+    CLI::Option* result_format =
+        app.add_option("--result-format", o->result_format,
+                       "Box format of tracker files with --gt: xywh or x1y1x2y2 (default: x1y1x2y2 "
+                       "for the ptb profile, else xywh)")
+            ->check(CLI::IsMember({"xywh", "x1y1x2y2"}));
+    CLI::Option* gt_format =
+        app.add_option("--gt-format", o->gt_format,
+                       "Box format of the --gt files: xywh (default) or x1y1x2y2 (e.g. a reference "
+                       "tracker's PTB-format output used as ground truth)")
+            ->check(CLI::IsMember({"xywh", "x1y1x2y2"}));
+    CLI::Option* gt_note = app.add_option(
+        "--gt-note", o->gt_note,
+        "Say under every table what the --gt boxes are when they are not annotations "
+        "(e.g. \"DAL's published boxes\")");
     app.add_option("--vot-experiment", o->vot_experiment,
                    "VOT result folders with --gt: the experiment folder to read when a tracker "
                    "has several (e.g. longterm, rgbd-unsupervised, baseline)");
@@ -62,9 +65,10 @@ Action AddEvalCommand(CLI::App& app) {
             // these options would change nothing, and ignoring them silently misleads.
             for (const CLI::Option* option : {result_format, gt_format, gt_note})
                 if (option->count() > 0)
-                    throw harness::Error(option->get_name() +
-                                         " applies to result folders scored with --gt only; a "
-                                         "run folder is scored against the ground truth it recorded");
+                    throw harness::Error(
+                        option->get_name() +
+                        " applies to result folders scored with --gt only; a "
+                        "run folder is scored against the ground truth it recorded");
             evaluation = harness::EvaluateRunFolder(o->results, o->profiles);
         } else {
             if (o->profiles.empty())

@@ -32,8 +32,9 @@ Action AddPluginsCommand(CLI::App& app, const PluginOptions& plugins) {
                     entry["description"] = type.description;
                     entry["defaults"] = nlohmann::ordered_json::parse(type.default_parameters);
                     // null when the plugin publishes no schema
-                    entry["parameters"] = type.has_schema ? harness::ParameterSchemaJson(type.schema)
-                                                          : nlohmann::ordered_json();
+                    entry["parameters"] = type.has_schema
+                                              ? harness::ParameterSchemaJson(type.schema)
+                                              : nlohmann::ordered_json();
                     types.push_back(std::move(entry));
                 }
                 nlohmann::ordered_json entry;
@@ -55,13 +56,14 @@ Action AddPluginsCommand(CLI::App& app, const PluginOptions& plugins) {
             std::cout << "\n";
         }
         for (const auto& plugin : registry.Plugins()) {
-            std::cout << plugin->Name() << " " << plugin->Version() << "  (" << plugin->Path().string()
-                      << ")\n";
+            std::cout << plugin->Name() << " " << plugin->Version() << "  ("
+                      << plugin->Path().string() << ")\n";
             for (const auto& type : plugin->TrackerTypes()) {
                 std::cout << "  " << type.name << ": " << type.description << "\n";
                 if (!type.has_schema) {
                     std::cout << "    defaults: "
-                              << nlohmann::ordered_json::parse(type.default_parameters).dump() << "\n";
+                              << nlohmann::ordered_json::parse(type.default_parameters).dump()
+                              << "\n";
                     continue;
                 }
                 if (type.schema.empty()) std::cout << "    (no parameters)\n";
@@ -70,7 +72,8 @@ Action AddPluginsCommand(CLI::App& app, const PluginOptions& plugins) {
                               << harness::DescribeRange(spec) << ")  " << spec.description << "\n";
             }
         }
-        for (const auto& error : registry.LoadErrors()) std::cerr << "not loaded: " << error << "\n";
+        for (const auto& error : registry.LoadErrors())
+            std::cerr << "not loaded: " << error << "\n";
         return registry.LoadErrors().empty() ? 0 : 1;
     };
 }

@@ -28,9 +28,11 @@ void RefuseForeignReportFolder(const std::filesystem::path& out) {
     namespace fs = std::filesystem;
     std::error_code ec;
     if (!fs::is_directory(out, ec) || fs::is_empty(out, ec)) return;
-    if (fs::is_directory(out / "ptb_submission", ec) || fs::is_regular_file(out / "evaluation.json", ec))
+    if (fs::is_directory(out / "ptb_submission", ec) ||
+        fs::is_regular_file(out / "evaluation.json", ec))
         return;
-    throw harness::Error(out.string() + ": is not empty and holds no earlier report (no "
+    throw harness::Error(out.string() +
+                         ": is not empty and holds no earlier report (no "
                          "ptb_submission/ or evaluation.json); a report would overwrite its "
                          "files: give --out a new or empty folder");
 }

@@ -32,9 +32,11 @@ struct RunCommandOptions {
 // threads, so that it plans exactly the parent's job list (RunJobCommand.cpp).
 std::vector<std::string> ChildCommand(const RunCommandOptions& o, const PluginOptions& plugins) {
     std::vector<std::string> command = {"rgbdbench"};
-    for (const auto& folder : plugins.folders) command.insert(command.end(), {"--plugin-dir", folder.string()});
+    for (const auto& folder : plugins.folders)
+        command.insert(command.end(), {"--plugin-dir", folder.string()});
     command.insert(command.end(), {"run-job", o.config.string()});
-    for (const auto& dataset : o.datasets) command.insert(command.end(), {"--dataset", dataset.string()});
+    for (const auto& dataset : o.datasets)
+        command.insert(command.end(), {"--dataset", dataset.string()});
     if (!o.out.empty()) command.insert(command.end(), {"--out", o.out.string()});
     if (o.opencv_threads > 0)
         command.insert(command.end(), {"--opencv-threads", std::to_string(o.opencv_threads)});
@@ -58,8 +60,8 @@ Action AddRunCommand(CLI::App& app, const PluginOptions& plugins) {
                    "stable across re-runs): one slice per Slurm array task");
     app.add_option("--opencv-threads", o->opencv_threads,
                    "Threads of OpenCV's parallel loops inside the trackers (process-wide; 1 "
-                   "measures single-core speed; at most " + std::to_string(kMaxOpenCvThreads) +
-                   "; default: OpenCV's own choice)")
+                   "measures single-core speed; at most " +
+                       std::to_string(kMaxOpenCvThreads) + "; default: OpenCV's own choice)")
         ->check(CLI::Range(1, kMaxOpenCvThreads));
     CLI::Option* isolate = app.add_flag(
         "--isolate,!--no-isolate", o->isolate,
@@ -95,7 +97,8 @@ Action AddRunCommand(CLI::App& app, const PluginOptions& plugins) {
             options.isolation->frame_timeout_s =
                 frame_timeout->count() > 0 ? o->frame_timeout_s : config.frame_timeout_s;
         }
-        const harness::RunSummary summary = harness::RunExperiment(config, registry, options, std::cerr);
+        const harness::RunSummary summary =
+            harness::RunExperiment(config, registry, options, std::cerr);
         for (const auto& failure : summary.failures) std::cerr << "failed: " << failure << "\n";
         std::cerr << summary.jobs_run << " jobs run (" << summary.jobs_failed << " failed), "
                   << summary.jobs_skipped << " skipped as already done\n";

@@ -80,13 +80,16 @@ Action AddRunJobCommand(CLI::App& app, const PluginOptions& plugins) {
         for (const auto& candidate : plan->jobs)
             if (candidate.position == o->position) planned = &candidate;
         if (!planned)
-            throw harness::Error("no job at position " + std::to_string(o->position) + ": the config plans " +
-                                 std::to_string(plan->total_jobs) + " jobs");
+            throw harness::Error("no job at position " + std::to_string(o->position) +
+                                 ": the config plans " + std::to_string(plan->total_jobs) +
+                                 " jobs");
         const harness::Job& job = planned->job;
         if (job.key != o->key)
-            throw harness::Error("job " + std::to_string(o->position) + " (" + job.variant->name + " on " +
-                                 job.dataset + "/" + job.sequence->name + ") is not the job the run "
-                                 "planned (key " + job.key + ", planned " + o->key +
+            throw harness::Error("job " + std::to_string(o->position) + " (" + job.variant->name +
+                                 " on " + job.dataset + "/" + job.sequence->name +
+                                 ") is not the job the run "
+                                 "planned (key " +
+                                 job.key + ", planned " + o->key +
                                  "): the config, a plugin or the data changed during the run");
         progress.Ready();
         int frame = 0;

@@ -39,10 +39,12 @@ void PrintSuiteTable(const std::string& suite, uint32_t seed) {
 Action AddSynthCommand(CLI::App& app) {
     auto o = std::make_shared<SynthCommandOptions>();
     std::string suites;
-    for (const std::string& name : synth::SuiteNames()) suites += (suites.empty() ? "" : ", ") + name;
+    for (const std::string& name : synth::SuiteNames())
+        suites += (suites.empty() ? "" : ", ") + name;
     app.add_option("--suite", o->suite, "Suite to render: " + suites)->capture_default_str();
     app.add_option("--out", o->out, "Output folder (one PTB-layout sequence per subfolder)");
-    app.add_option("--seed", o->seed, "Random seed (textures, layout, sensor noise)")->capture_default_str();
+    app.add_option("--seed", o->seed, "Random seed (textures, layout, sensor noise)")
+        ->capture_default_str();
     app.add_option("-j,--jobs", o->jobs, "Sequences rendered in parallel (default: all cores)")
         ->check(PositiveInteger());
     app.add_flag("--force", o->force, "Render even when the folder holds this suite already");

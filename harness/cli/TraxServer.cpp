@@ -69,8 +69,8 @@ private:
         hello.Set("trax.version", std::to_string(trax::kTraxVersion));
         hello.Set("trax.name", options_.plugin->Name() + "/" + options_.tracker_type);
         hello.Set("trax.identifier", options_.plugin->Name() + " " + options_.plugin->Version() +
-                                         " (" + options_.plugin->BinaryHash() +
-                                         "), rgbdbench " + std::string(kVersion));
+                                         " (" + options_.plugin->BinaryHash() + "), rgbdbench " +
+                                         std::string(kVersion));
         hello.Set("trax.image", "path;memory;buffer;");
         hello.Set("trax.region", "rectangle;polygon;");
         hello.Set("trax.channels", trax::FormatTraxChannels(options_.channels));
@@ -83,7 +83,9 @@ private:
         for (size_t sent = 0; sent < text.size();) {
             const ssize_t n = write(options_.output_fd, text.data() + sent, text.size() - sent);
             if (n < 0 && errno == EINTR) continue;
-            if (n <= 0) throw std::runtime_error(std::string("cannot write to the client: ") + std::strerror(errno));
+            if (n <= 0)
+                throw std::runtime_error(std::string("cannot write to the client: ") +
+                                         std::strerror(errno));
             sent += static_cast<size_t>(n);
         }
     }
@@ -97,7 +99,9 @@ private:
             char buffer[65536];
             const ssize_t n = read(options_.input_fd, buffer, sizeof buffer);
             if (n < 0 && errno == EINTR) continue;
-            if (n < 0) throw std::runtime_error(std::string("cannot read from the client: ") + std::strerror(errno));
+            if (n < 0)
+                throw std::runtime_error(std::string("cannot read from the client: ") +
+                                         std::strerror(errno));
             if (n == 0) {
                 const std::string rest = input_.TakeRest();
                 if (std::optional<TraxMessage> message = trax::ParseTraxLine(rest)) return message;
@@ -129,15 +133,17 @@ private:
                     Start(images, message.arguments.back());
                     return;
                 }
-                throw TraxProtocolError("initialize with " + std::to_string(message.arguments.size()) +
+                throw TraxProtocolError("initialize with " +
+                                        std::to_string(message.arguments.size()) +
                                         " arguments; expected 1 (the region; version 4) or " +
                                         std::to_string(channels + 1) + " (" +
                                         std::to_string(channels) + " images and the region)");
             case TraxMessageType::kFrame:
                 if (message.arguments.size() != channels)
-                    throw TraxProtocolError("frame with " + std::to_string(message.arguments.size()) +
-                                            " images; the hello asked for " + std::to_string(channels) +
-                                            " (" + trax::FormatTraxChannels(options_.channels) + ")");
+                    throw TraxProtocolError(
+                        "frame with " + std::to_string(message.arguments.size()) +
+                        " images; the hello asked for " + std::to_string(channels) + " (" +
+                        trax::FormatTraxChannels(options_.channels) + ")");
                 if (pending_region_) {
                     const std::string region = *pending_region_;
                     pending_region_.reset();
@@ -166,8 +172,9 @@ private:
             } catch (const TraxProtocolError&) {
                 throw;
             } catch (const std::exception& e) {
-                throw TrackerError(std::string(trax::TraxChannelName(channel)) + " image of frame " +
-                                   std::to_string(frame_index_ + 1) + ": " + e.what());
+                throw TrackerError(std::string(trax::TraxChannelName(channel)) +
+                                   " image of frame " + std::to_string(frame_index_ + 1) + ": " +
+                                   e.what());
             }
             // A path image names its file: the plugin may use it (a TraX client plugin would).
             std::filesystem::path file;
@@ -185,8 +192,9 @@ private:
             throw TrackerError("the session has no colour channel; trackers need colour");
         if (!frame.depth.empty() && frame.depth.size() != frame.rgb.size())
             throw TrackerError("frame " + std::to_string(frame_index_ + 1) + ": depth is " +
-                               std::to_string(frame.depth.cols) + "x" + std::to_string(frame.depth.rows) +
-                               " but colour is " + std::to_string(frame.rgb.cols) + "x" +
+                               std::to_string(frame.depth.cols) + "x" +
+                               std::to_string(frame.depth.rows) + " but colour is " +
+                               std::to_string(frame.rgb.cols) + "x" +
                                std::to_string(frame.rgb.rows));
         return frame;
     }
@@ -224,7 +232,8 @@ private:
             tracker_.reset();
             throw TrackerError(e.what());
         }
-        TraxMessage state{TraxMessageType::kState, {trax::FormatTraxRegion(trax::RectangleRegion(box))}, {}};
+        TraxMessage state{
+            TraxMessageType::kState, {trax::FormatTraxRegion(trax::RectangleRegion(box))}, {}};
         state.Set("confidence", "1");
         Send(state);
         ++frame_index_;
@@ -238,15 +247,20 @@ private:
         } catch (const std::exception& e) {
             throw TrackerError(e.what());
         }
-        const trax::TraxBox box = output.box ? trax::TraxBox{output.box->x, output.box->y, output.box->w, output.box->h}
-                                             : trax::TraxBox{0, 0, 0, 0};  // no area: absent
-        TraxMessage state{TraxMessageType::kState, {trax::FormatTraxRegion(trax::RectangleRegion(box))}, {}};
+        const trax::TraxBox box =
+            output.box ? trax::TraxBox{output.box->x, output.box->y, output.box->w, output.box->h}
+                       : trax::TraxBox{0, 0, 0, 0};  // no area: absent
+        TraxMessage state{
+            TraxMessageType::kState, {trax::FormatTraxRegion(trax::RectangleRegion(box))}, {}};
         state.Set("confidence", trax::ExactNumber(output.confidence));
         for (const auto& [name, value] : output.diagnostics) {
             std::string key;
-            for (char c : name) key += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_') ? c : '_';
+            for (char c : name)
+                key +=
+                    (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_') ? c : '_';
             if (key.size() > 64) key.resize(64);
-            if (!trax::IsValidTraxKey(key) || key == "confidence" || key.rfind("trax.", 0) == 0) continue;
+            if (!trax::IsValidTraxKey(key) || key == "confidence" || key.rfind("trax.", 0) == 0)
+                continue;
             state.Set(key, trax::ExactNumber(value));
         }
         Send(state);
@@ -254,7 +268,8 @@ private:
     }
 
     inline static const std::vector<trax::TraxImageFormat> kFormats = {
-        trax::TraxImageFormat::kPath, trax::TraxImageFormat::kMemory, trax::TraxImageFormat::kBuffer};
+        trax::TraxImageFormat::kPath, trax::TraxImageFormat::kMemory,
+        trax::TraxImageFormat::kBuffer};
 
     const TraxServerOptions& options_;
     std::ostream& log_;
@@ -269,7 +284,8 @@ private:
 
 Intrinsics DefaultTraxIntrinsics(int width, int height) {
     const double scale = width / 640.0;  // the same field of view at another resolution
-    return {kDefaultIntrinsics.fx * scale, kDefaultIntrinsics.fy * scale, width / 2.0, height / 2.0};
+    return {kDefaultIntrinsics.fx * scale, kDefaultIntrinsics.fy * scale, width / 2.0,
+            height / 2.0};
 }
 
 int ServeTraxSession(const TraxServerOptions& options, std::ostream& log) {

@@ -27,14 +27,15 @@ struct TraxServerOptions {
     std::string parameters_json = "{}";
     // nullopt: the Kinect defaults (kDefaultIntrinsics), scaled to the image width.
     std::optional<Intrinsics> intrinsics;
-    std::vector<trax::TraxChannel> channels = {trax::TraxChannel::kColor, trax::TraxChannel::kDepth};
+    std::vector<trax::TraxChannel> channels = {trax::TraxChannel::kColor,
+                                               trax::TraxChannel::kDepth};
     int input_fd = 0;
     int output_fd = 1;
 };
 
 // Exit codes of a session.
-constexpr int kTraxSessionDone = 0;         // the client quit (or closed the input)
-constexpr int kTraxSessionTrackerError = 1;  // the tracker or an image failed
+constexpr int kTraxSessionDone = 0;           // the client quit (or closed the input)
+constexpr int kTraxSessionTrackerError = 1;   // the tracker or an image failed
 constexpr int kTraxSessionProtocolError = 2;  // the client broke the protocol
 
 // Serves one session; log gets one line per problem. Never throws for what the client sends.

@@ -8,10 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/cli/Commands.h"
+#include "harness/cli/TraxServer.h"
 #include "harness/common/Error.h"
 #include "harness/plugin/PluginRegistry.h"
 #include "harness/plugin/TrackerInstance.h"
-#include "harness/cli/TraxServer.h"
 
 namespace rgbdbench::cli {
 
@@ -32,12 +32,14 @@ harness::Intrinsics ParseIntrinsics(const std::string& text) {
             values.push_back(std::stod(item, &used));
             if (used != item.size()) throw std::invalid_argument(item);
         } catch (const std::exception&) {
-            throw harness::Error("--intrinsics: '" + item + "' is not a number (give fx,fy,cx,cy in pixels)");
+            throw harness::Error("--intrinsics: '" + item +
+                                 "' is not a number (give fx,fy,cx,cy in pixels)");
         }
         start = comma + 1;
     }
     if (values.size() != 4)
-        throw harness::Error("--intrinsics: expected 4 numbers fx,fy,cx,cy, got " + std::to_string(values.size()));
+        throw harness::Error("--intrinsics: expected 4 numbers fx,fy,cx,cy, got " +
+                             std::to_string(values.size()));
     if (!(values[0] > 0) || !(values[1] > 0))
         throw harness::Error("--intrinsics: the focal lengths fx and fy must be positive");
     return {values[0], values[1], values[2], values[3]};
@@ -47,12 +49,17 @@ harness::Intrinsics ParseIntrinsics(const std::string& text) {
 
 Action AddTraxServerCommand(CLI::App& app, const PluginOptions& plugins) {
     auto o = std::make_shared<TraxServerCliOptions>();
-    app.add_option("--plugin", o->plugin, "Plugin name (as `rgbdbench plugins` lists it) or library path")->required();
+    app.add_option("--plugin", o->plugin,
+                   "Plugin name (as `rgbdbench plugins` lists it) or library path")
+        ->required();
     app.add_option("--type", o->type, "Tracker type of the plugin")->required();
-    app.add_option("--parameters", o->parameters, "The tracker's parameters as a JSON object (defaults for omitted keys)");
-    app.add_option("--intrinsics", o->intrinsics,
-                   "Camera intrinsics fx,fy,cx,cy in pixels (default: Kinect's, scaled to the image width)");
-    app.add_option("--channels", o->channels, "Channels the hello asks for: color,depth (default) or color");
+    app.add_option("--parameters", o->parameters,
+                   "The tracker's parameters as a JSON object (defaults for omitted keys)");
+    app.add_option(
+        "--intrinsics", o->intrinsics,
+        "Camera intrinsics fx,fy,cx,cy in pixels (default: Kinect's, scaled to the image width)");
+    app.add_option("--channels", o->channels,
+                   "Channels the hello asks for: color,depth (default) or color");
     return [o, &plugins] {
         const nlohmann::json parameters = nlohmann::json::parse(o->parameters, nullptr, false);
         if (parameters.is_discarded() || !parameters.is_object())

@@ -1,8 +1,8 @@
 // rgbdbench: run RGB-D tracker plugins on PTB/STC-layout data, evaluate and report.
+#include <rgbdbench/version.h>
 #include <cmath>
 #include <iostream>
 #include <map>
-#include <rgbdbench/version.h>
 #include <optional>
 #include <string>
 
@@ -120,10 +120,12 @@ int main(int argc, char** argv) {
         [&](CLI::App& c) { return cli::AddPluginsCommand(c, plugin_options); });
     add("synth", "Render a suite of RGB-D sequences with exact ground truth (PTB layout)",
         [&](CLI::App& c) { return cli::AddSynthCommand(c); });
-    add("show", "Write a contact sheet PNG (or an MP4 with --video) of a sequence: RGB beside "
-               "depth, ground truth and tracker boxes",
+    add("show",
+        "Write a contact sheet PNG (or an MP4 with --video) of a sequence: RGB beside "
+        "depth, ground truth and tracker boxes",
         [&](CLI::App& c) { return cli::AddShowCommand(c); });
-    add("trax-server", "Serve a tracker plugin over TraX on stdin/stdout (for the VOT toolkit or any TraX client)",
+    add("trax-server",
+        "Serve a tracker plugin over TraX on stdin/stdout (for the VOT toolkit or any TraX client)",
         [&](CLI::App& c) { return cli::AddTraxServerCommand(c, plugin_options); });
     add("convert", "Write a dataset (PTB, STC, rendered, VOT) in the VOT toolkit's layout",
         [&](CLI::App& c) { return cli::AddConvertCommand(c); });

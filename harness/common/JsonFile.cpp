@@ -27,9 +27,7 @@ public:
                 open_.push_back(Level{event == json::parse_event_t::object_start, {}, {}, -1});
                 break;
             case json::parse_event_t::object_end:
-            case json::parse_event_t::array_end:
-                open_.pop_back();
-                break;
+            case json::parse_event_t::array_end: open_.pop_back(); break;
             case json::parse_event_t::key: {
                 Level& object = open_.back();
                 const std::string key = parsed.get<std::string>();
@@ -40,9 +38,7 @@ public:
                 object.key = key;
                 break;
             }
-            case json::parse_event_t::value:
-                NextElement();
-                break;
+            case json::parse_event_t::value: NextElement(); break;
         }
         return true;
     }

@@ -67,7 +67,8 @@ void JsonObjectReader::Finish() const {
 template <>
 std::string JsonObjectReader::Convert<std::string>(const nlohmann::json& v,
                                                    const std::string& key) const {
-    if (!v.is_string()) throw Error(ErrorPrefix(key) + "expected a string, found " + JsonTypeName(v));
+    if (!v.is_string())
+        throw Error(ErrorPrefix(key) + "expected a string, found " + JsonTypeName(v));
     return v.get<std::string>();
 }
 
@@ -80,7 +81,8 @@ bool JsonObjectReader::Convert<bool>(const nlohmann::json& v, const std::string&
 
 template <>
 double JsonObjectReader::Convert<double>(const nlohmann::json& v, const std::string& key) const {
-    if (!v.is_number()) throw Error(ErrorPrefix(key) + "expected a number, found " + JsonTypeName(v));
+    if (!v.is_number())
+        throw Error(ErrorPrefix(key) + "expected a number, found " + JsonTypeName(v));
     const double value = v.get<double>();
     if (!std::isfinite(value)) throw Error(ErrorPrefix(key) + "must be finite");
     return value;

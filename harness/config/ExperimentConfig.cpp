@@ -22,7 +22,8 @@ fs::path Resolve(const fs::path& base, const std::string& value) {
     return path.is_absolute() ? path : (base / path).lexically_normal();
 }
 
-void CheckNameLength(const JsonObjectReader& reader, const std::string& key, const std::string& name) {
+void CheckNameLength(const JsonObjectReader& reader, const std::string& key,
+                     const std::string& name) {
     if (name.size() > kMaxNameLength)
         throw Error(reader.ErrorPrefix(key) + "is " + std::to_string(name.size()) +
                     " characters long; names become file names and may have at most " +
@@ -32,7 +33,8 @@ void CheckNameLength(const JsonObjectReader& reader, const std::string& key, con
 // Names that become file or folder names (the experiment's run folder, a dataset's and a
 // tracker variant's folders under jobs/) must be one path component that stays inside its
 // parent and fits a file system's name limit, whatever characters display names may hold.
-void CheckFileName(const JsonObjectReader& reader, const std::string& key, const std::string& name) {
+void CheckFileName(const JsonObjectReader& reader, const std::string& key,
+                   const std::string& name) {
     if (name.empty()) throw Error(reader.ErrorPrefix(key) + "must not be empty");
     CheckNameLength(reader, key, name);
     if (name == "." || name == ".." || name.find('/') != std::string::npos ||
@@ -64,7 +66,8 @@ Intrinsics ReadIntrinsics(JsonObjectReader reader) {
     k.cx = reader.Required<double>("cx");
     k.cy = reader.Required<double>("cy");
     reader.Finish();
-    if (!(k.fx > 0) || !(k.fy > 0)) throw Error(reader.ErrorPrefix("fx") + "focal lengths must be > 0");
+    if (!(k.fx > 0) || !(k.fy > 0))
+        throw Error(reader.ErrorPrefix("fx") + "focal lengths must be > 0");
     return k;
 }
 
@@ -78,10 +81,13 @@ DatasetConfig ReadDataset(JsonObjectReader reader, const fs::path& base, const s
     CheckFileName(reader, "name", config.name);
     config.hint = reader.Optional<std::string>("hint", "");
     o.layout = ReadChoice(reader, "layout", DatasetLayout::kAuto,
-                          {{"auto", DatasetLayout::kAuto}, {"ptb", DatasetLayout::kPtb},
-                           {"stc", DatasetLayout::kStc}, {"vot", DatasetLayout::kVot}});
+                          {{"auto", DatasetLayout::kAuto},
+                           {"ptb", DatasetLayout::kPtb},
+                           {"stc", DatasetLayout::kStc},
+                           {"vot", DatasetLayout::kVot}});
     o.depth = ReadChoice(reader, "depth", DepthSource::kAuto,
-                         {{"auto", DepthSource::kAuto}, {"raw", DepthSource::kRaw},
+                         {{"auto", DepthSource::kAuto},
+                          {"raw", DepthSource::kRaw},
                           {"corrected", DepthSource::kCorrected}});
     o.sequences = reader.Optional<std::vector<std::string>>("sequences", {});
     o.max_frames = reader.Optional<int>("max_frames", 0);
@@ -89,9 +95,9 @@ DatasetConfig ReadDataset(JsonObjectReader reader, const fs::path& base, const s
     if (reader.Has("ground_truth")) {
         JsonObjectReader gt = reader.Object("ground_truth");
         o.ground_truth_dir = Resolve(base, gt.Required<std::string>("dir"));
-        o.ground_truth_format = ReadChoice(gt, "format", BoxFormat::kXYWH,
-                                           {{"xywh", BoxFormat::kXYWH},
-                                            {"x1y1x2y2", BoxFormat::kX1Y1X2Y2}});
+        o.ground_truth_format =
+            ReadChoice(gt, "format", BoxFormat::kXYWH,
+                       {{"xywh", BoxFormat::kXYWH}, {"x1y1x2y2", BoxFormat::kX1Y1X2Y2}});
         o.ground_truth_note = gt.Optional<std::string>("note", "");
         gt.Finish();
     } else {
@@ -210,7 +216,8 @@ TrackerConfig ReadTracker(JsonObjectReader reader, const std::string& path, cons
 std::size_t VariantCount(const TrackerConfig& tracker) {
     if (!tracker.points.empty()) return tracker.points.size();
     std::size_t count = 1;
-    for (const auto& [key, values] : tracker.sweep) count = std::min(count * values.size(), kMaxVariants + 1);
+    for (const auto& [key, values] : tracker.sweep)
+        count = std::min(count * values.size(), kMaxVariants + 1);
     return count;
 }
 
@@ -303,7 +310,8 @@ void CheckDatasetFolders(const DatasetConfig& dataset) {
         throw Error(dataset.where + ".ground_truth.dir: " + o.ground_truth_dir.string() +
                     " does not exist" + (dataset.hint.empty() ? "" : " (" + dataset.hint + ")"));
     if (!o.categories_file.empty() && !fs::is_regular_file(o.categories_file))
-        throw Error(dataset.where + ".categories: " + o.categories_file.string() + " does not exist");
+        throw Error(dataset.where + ".categories: " + o.categories_file.string() +
+                    " does not exist");
 }
 
 ExperimentConfig ReadExperimentConfig(const fs::path& file) {

@@ -36,15 +36,15 @@ struct DatasetConfig {
     std::string name;  // label in results paths and tables; default: the folder name
     DatasetOptions options;
     std::optional<SynthesisConfig> synthesize;  // render into options.path before loading
-    std::string hint;  // appended to the error when the folder is missing (where to get it)
-    std::string where; // "<file>: datasets[i]", for messages about this entry
+    std::string hint;   // appended to the error when the folder is missing (where to get it)
+    std::string where;  // "<file>: datasets[i]", for messages about this entry
 };
 
 // One explicit point of a list sweep: a named parameter set, e.g. an ablation variant.
 struct SweepPoint {
     std::string name;  // variant display name; empty: "<tracker name>[k1=v1,...]"
     nlohmann::json parameters = nlohmann::json::object();  // on top of the entry's parameters
-    std::string json_path;  // e.g. "trackers[2].sweep[1]"
+    std::string json_path;                                 // e.g. "trackers[2].sweep[1]"
 };
 
 struct TrackerConfig {

@@ -44,8 +44,7 @@ std::vector<std::string> SplitFields(const std::string& raw) {
 }
 
 double ParseNumber(const std::string& field, const std::string& where, int column) {
-    if (field.empty())
-        throw Error(where + ": column " + std::to_string(column) + " is empty");
+    if (field.empty()) throw Error(where + ": column " + std::to_string(column) + " is empty");
     const char* begin = field.c_str();
     char* end = nullptr;
     errno = 0;
@@ -75,7 +74,8 @@ metrics::MaybeBox ParseBoxLine(const std::string& line, const BoxFileOptions& op
         else if (!std::isfinite(v[i]))
             throw Error(where + ": column " + std::to_string(i + 1) + " is infinite");
         else if (std::fabs(v[i]) > metrics::kMaxBoxCoordinate)
-            throw Error(where + ": column " + std::to_string(i + 1) + " is " + fields[static_cast<size_t>(i)] +
+            throw Error(where + ": column " + std::to_string(i + 1) + " is " +
+                        fields[static_cast<size_t>(i)] +
                         ", beyond the range of a box coordinate (+-1e9 px)");
     }
     if (nan_count == 4) return std::nullopt;
@@ -108,9 +108,10 @@ std::vector<metrics::MaybeBox> ReadBoxText(const std::string& text, const BoxFil
             continue;
         }
         if (blank_run_start != 0)
-            throw Error(where + ":" + std::to_string(blank_run_start) +
-                        ": empty line inside the file (every frame needs a line; use NaN,NaN,NaN,NaN "
-                        "for an absent target)");
+            throw Error(
+                where + ":" + std::to_string(blank_run_start) +
+                ": empty line inside the file (every frame needs a line; use NaN,NaN,NaN,NaN "
+                "for an absent target)");
         boxes.push_back(ParseBoxLine(line, options, where + ":" + std::to_string(line_number)));
     }
     if (boxes.empty()) throw Error(where + ": no boxes in file");

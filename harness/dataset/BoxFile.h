@@ -12,8 +12,8 @@
 namespace rgbdbench::harness {
 
 enum class BoxFormat {
-    kXYWH,    // x, y, w, h (top-left and size): PTB/STC ground truth, STC results, OTB
-    kX1Y1X2Y2 // x1, y1, x2, y2 (top-left, bottom-right): PTB submissions
+    kXYWH,     // x, y, w, h (top-left and size): PTB/STC ground truth, STC results, OTB
+    kX1Y1X2Y2  // x1, y1, x2, y2 (top-left, bottom-right): PTB submissions
 };
 
 struct BoxFileOptions {

@@ -50,7 +50,8 @@ Sequence LoadSequence(const fs::path& folder, DatasetLayout layout, const Datase
     Sequence sequence = layout == DatasetLayout::kPtb   ? LoadPtbSequence(folder, options)
                         : layout == DatasetLayout::kStc ? LoadStcSequence(folder, options)
                                                         : LoadVotSequence(folder, options);
-    if (!sequence.image_size.Known()) sequence.image_size = ReadImageSize(sequence.frames.front().rgb);
+    if (!sequence.image_size.Known())
+        sequence.image_size = ReadImageSize(sequence.frames.front().rgb);
     return sequence;
 }
 
@@ -115,8 +116,9 @@ std::vector<Sequence> LoadDataset(const DatasetOptions& options,
                 not_sequences.push_back({entry.path(), WhyNotASequence(entry.path())});
         }
         std::sort(folders.begin(), folders.end());
-        std::sort(not_sequences.begin(), not_sequences.end(),
-                  [](const SkippedFolder& a, const SkippedFolder& b) { return a.folder < b.folder; });
+        std::sort(
+            not_sequences.begin(), not_sequences.end(),
+            [](const SkippedFolder& a, const SkippedFolder& b) { return a.folder < b.folder; });
         if (skipped) *skipped = std::move(not_sequences);
     }
     if (folders.empty())

@@ -28,8 +28,9 @@ cv::Mat ReadImage(const std::filesystem::path& path, int flags) {
         throw Error(path.string() + ": cannot decode image: " + e.what());
     }
     if (image.empty())
-        throw Error(path.string() + (std::filesystem::exists(path) ? ": cannot decode image (corrupt or not a PNG)"
-                                                                   : ": missing"));
+        throw Error(path.string() + (std::filesystem::exists(path)
+                                         ? ": cannot decode image (corrupt or not a PNG)"
+                                         : ": missing"));
     return image;
 }
 

@@ -44,8 +44,7 @@ void FramePrefetcher::Run() {
 
 Frame FramePrefetcher::Next() {
     std::unique_lock<std::mutex> lock(mutex_);
-    if (delivered_ >= frame_count_)
-        throw Error(sequence_.name + ": read past the last frame");
+    if (delivered_ >= frame_count_) throw Error(sequence_.name + ": read past the last frame");
     changed_.wait(lock, [&] { return !ready_.empty() || error_; });
     if (ready_.empty()) std::rethrow_exception(error_);
     Frame frame = std::move(ready_.front());

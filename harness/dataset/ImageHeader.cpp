@@ -50,8 +50,8 @@ std::optional<metrics::ImageSize> JpegSize(std::ifstream& in) {
         if (!in.read(reinterpret_cast<char*>(length_bytes), 2)) return std::nullopt;
         const std::uint32_t length = BigEndian(length_bytes, 2);
         if (length < 2) return std::nullopt;
-        const bool frame_header = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 &&
-                                  marker != 0xC8 && marker != 0xCC;
+        const bool frame_header =
+            marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
         if (frame_header) {
             unsigned char sof[5];
             if (length < 7 || !in.read(reinterpret_cast<char*>(sof), 5)) return std::nullopt;

@@ -1,8 +1,8 @@
 #include "harness/dataset/PtbDataset.h"
 
 #include <fstream>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "harness/common/Error.h"
 #include "harness/common/JsonFile.h"
@@ -34,8 +34,7 @@ std::vector<long long> ReadIntegerArray(const json& doc, const char* key, const 
     values.reserve(needed);
     for (size_t i = 0; i < needed; ++i) {
         if (!array[i].is_number_integer())
-            throw Error(file + ": " + key + "[" + std::to_string(i) +
-                        "] is not an integer");
+            throw Error(file + ": " + key + "[" + std::to_string(i) + "] is not an integer");
         values.push_back(array[i].get<long long>());
     }
     return values;

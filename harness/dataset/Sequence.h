@@ -13,8 +13,8 @@
 namespace rgbdbench::harness {
 
 enum class DepthEncoding {
-    kMillimetres,     // plain 16-bit mm, 0 = missing (STC, PTB corrected_depth/)
-    kPtbBitRotated,   // raw PTB: mm = (v >> 3) | ((v & 7) << 13)
+    kMillimetres,    // plain 16-bit mm, 0 = missing (STC, PTB corrected_depth/)
+    kPtbBitRotated,  // raw PTB: mm = (v >> 3) | ((v & 7) << 13)
 };
 
 struct Intrinsics {

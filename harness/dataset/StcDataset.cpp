@@ -23,7 +23,8 @@ std::vector<long> NumberedPngs(const fs::path& folder) {
     for (const auto& entry : fs::directory_iterator(folder)) {
         const std::string name = entry.path().filename().string();
         if (name.size() != 12 || name.substr(8) != ".png") continue;
-        if (!std::all_of(name.begin(), name.begin() + 8, [](unsigned char c) { return std::isdigit(c); }))
+        if (!std::all_of(name.begin(), name.begin() + 8,
+                         [](unsigned char c) { return std::isdigit(c); }))
             continue;
         indices.push_back(std::stol(name.substr(0, 8)));
     }
@@ -67,9 +68,10 @@ Sequence LoadStcSequence(const fs::path& folder, const DatasetOptions& options) 
                        folder / ("GT_" + sequence.name + ".txt")},
                       options);
     if (!sequence.HasGroundTruth())
-        throw Error(folder.string() + ": no ground truth (STC takes the initial box from its first "
-                                      "row; looked for groundtruth.txt, " + sequence.name +
-                    ".txt, GT_" + sequence.name + ".txt and ground_truth_dir)");
+        throw Error(folder.string() +
+                    ": no ground truth (STC takes the initial box from its first "
+                    "row; looked for groundtruth.txt, " +
+                    sequence.name + ".txt, GT_" + sequence.name + ".txt and ground_truth_dir)");
     if (!sequence.ground_truth.front())
         throw Error(sequence.ground_truth_file.string() + ":1: the first row (initial box) is NaN");
     sequence.init_box = *sequence.ground_truth.front();

@@ -54,7 +54,8 @@ Properties ReadProperties(const fs::path& file) {
         const std::string where = file.string() + ":" + std::to_string(i + 1);
         if (line.empty() || line[0] == '#') continue;
         const size_t equals = line.find('=');
-        const std::string key = TrimWhitespace(line.substr(0, equals == std::string::npos ? 0 : equals));
+        const std::string key =
+            TrimWhitespace(line.substr(0, equals == std::string::npos ? 0 : equals));
         const bool valid_key =
             !key.empty() && std::all_of(key.begin(), key.end(), [](unsigned char c) {
                 return std::isalnum(c) || c == '_' || c == '-' || c == '.';
@@ -82,7 +83,9 @@ struct Channel {
     std::string pattern;
     std::string where;  // for messages: the key's file:line, or the sequence folder
 
-    fs::path Frame(long number) const { return folder / ExpandFramePattern(pattern, number, where); }
+    fs::path Frame(long number) const {
+        return folder / ExpandFramePattern(pattern, number, where);
+    }
 };
 
 Channel ChannelFromKey(const Properties& properties, const fs::path& sequence_folder,
@@ -152,8 +155,8 @@ void AttachVotGroundTruth(Sequence& sequence, const fs::path& file) {
     while (count > 0 && TrimWhitespace(lines[count - 1]).empty()) --count;  // trailing blank lines
     const size_t frames = sequence.frames.size();
     if (count > frames)
-        throw Error(file.string() + ": " + std::to_string(count) + " regions but the sequence has " +
-                    std::to_string(frames) + " frames");
+        throw Error(file.string() + ": " + std::to_string(count) +
+                    " regions but the sequence has " + std::to_string(frames) + " frames");
     for (size_t i = 0; i < count; ++i)
         sequence.ground_truth.push_back(
             ParseVotRegion(lines[i], file.string() + ":" + std::to_string(i + 1)).box);
@@ -167,7 +170,8 @@ void AttachVotGroundTruth(Sequence& sequence, const fs::path& file) {
     }
     sequence.ground_truth_file = file;
     if (sequence.ground_truth.empty() || !sequence.ground_truth.front())
-        throw Error(file.string() + ":1: the first region (the initialisation) is empty or missing");
+        throw Error(file.string() +
+                    ":1: the first region (the initialisation) is empty or missing");
     sequence.init_box = *sequence.ground_truth.front();
 }
 
@@ -193,7 +197,8 @@ void AttachTags(Sequence& sequence, const fs::path& folder) {
             if (i < frames) flags[i] = value == "1";  // longer files: the toolkit drops the rest
         }
         if (sequence.frame_tags.count(name))
-            throw Error(file.string() + ": tag '" + name + "' is given by both a .tag and a .label file");
+            throw Error(file.string() + ": tag '" + name +
+                        "' is given by both a .tag and a .label file");
         if (std::find(flags.begin(), flags.end(), true) != flags.end()) categories.insert(name);
         sequence.frame_tags[name] = std::move(flags);
     }
@@ -253,8 +258,9 @@ std::string ExpandFramePattern(const std::string& pattern, long frame, const std
         i = j;
     }
     if (conversions != 1)
-        throw Error(where + ": frame pattern '" + pattern + "' must hold exactly one %d-style "
-                                                            "number, found " +
+        throw Error(where + ": frame pattern '" + pattern +
+                    "' must hold exactly one %d-style "
+                    "number, found " +
                     std::to_string(conversions));
     return out;
 }
@@ -268,7 +274,8 @@ Sequence LoadVotSequence(const fs::path& folder, const DatasetOptions& options) 
     sequence.depth_encoding = DepthEncoding::kMillimetres;
 
     if (!fs::is_regular_file(folder / "sequence") && !fs::is_directory(folder / "color"))
-        throw Error(folder.string() + ": not a VOT sequence (no `sequence` file, no color/ folder)");
+        throw Error(folder.string() +
+                    ": not a VOT sequence (no `sequence` file, no color/ folder)");
     for (const auto& entry : fs::directory_iterator(folder)) {
         const std::string file = entry.path().filename().string();
         if (file.rfind("groundtruth_", 0) == 0 && entry.path().extension() == ".txt")
@@ -279,8 +286,10 @@ Sequence LoadVotSequence(const fs::path& folder, const DatasetOptions& options) 
     const bool has_file = fs::is_regular_file(properties.file);
 
     std::optional<Channel> color, depth;
-    if (properties.Find("channels.color")) color = ChannelFromKey(properties, folder, "channels.color");
-    if (properties.Find("channels.depth")) depth = ChannelFromKey(properties, folder, "channels.depth");
+    if (properties.Find("channels.color"))
+        color = ChannelFromKey(properties, folder, "channels.color");
+    if (properties.Find("channels.depth"))
+        depth = ChannelFromKey(properties, folder, "channels.depth");
     if (!color && !depth) {  // the toolkit's default channel; DepthTrack's depth folder
         color = DefaultColorChannel(folder);
         if (!has_file && fs::is_directory(folder / "depth"))
@@ -296,7 +305,8 @@ Sequence LoadVotSequence(const fs::path& folder, const DatasetOptions& options) 
     const std::vector<fs::path> rgb = ChannelFrames(*color, length, "colour");
     std::vector<fs::path> depth_frames;
     if (depth) {
-        depth_frames = ChannelFrames(*depth, length ? length : std::optional<int>(rgb.size()), "depth");
+        depth_frames =
+            ChannelFrames(*depth, length ? length : std::optional<int>(rgb.size()), "depth");
         if (!length && fs::is_regular_file(depth->Frame(static_cast<long>(rgb.size()) + 1)))
             throw Error(depth->Frame(static_cast<long>(rgb.size()) + 1).string() +
                         ": the depth channel has more frames than the colour channel (" +
@@ -309,7 +319,7 @@ Sequence LoadVotSequence(const fs::path& folder, const DatasetOptions& options) 
     AttachVotGroundTruth(sequence, folder / (gt_name ? *gt_name : "groundtruth.txt"));
     AttachTags(sequence, folder);
 
-    sequence.intrinsics = options.intrinsics            ? *options.intrinsics
+    sequence.intrinsics = options.intrinsics              ? *options.intrinsics
                           : properties.Find("intrinsics") ? IntrinsicsFromKey(properties)
                                                           : kDefaultIntrinsics;
     if (properties.Find("width") && properties.Find("height")) {

@@ -67,8 +67,9 @@ metrics::MaybeBox MaskBounds(const std::string& text, const std::string& where) 
 
 VotRegion ParseVotRegion(const std::string& line, const std::string& where) {
     const std::string text = TrimWhitespace(line);
-    if (text.empty()) throw Error(where + ": empty line (every frame needs a region; write 0 or "
-                                          "nan,nan,nan,nan for none)");
+    if (text.empty())
+        throw Error(where + ": empty line (every frame needs a region; write 0 or "
+                            "nan,nan,nan,nan for none)");
     VotRegion region;
     if (text[0] == 'm') {
         region.kind = VotRegion::Kind::kMask;
@@ -134,7 +135,8 @@ metrics::MaybeBox VotMaskBounds(long long x0, long long y0, long long width, lon
     }
     if (bottom < 0) return std::nullopt;
     return metrics::Box{static_cast<double>(x0 + left), static_cast<double>(y0 + top),
-                        static_cast<double>(right - left + 1), static_cast<double>(bottom - top + 1)};
+                        static_cast<double>(right - left + 1),
+                        static_cast<double>(bottom - top + 1)};
 }
 
 metrics::MaybeBox VotPolygonBounds(const std::vector<double>& v) {

@@ -17,8 +17,8 @@ namespace rgbdbench::harness {
 struct VotRegion {
     enum class Kind { kSpecial, kRectangle, kPolygon, kMask };
     Kind kind = Kind::kSpecial;
-    int code = 0;            // kSpecial only
-    metrics::MaybeBox box;   // axis-aligned bounds; nullopt when there is no region
+    int code = 0;           // kSpecial only
+    metrics::MaybeBox box;  // axis-aligned bounds; nullopt when there is no region
 };
 
 // Parses one line (CR/LF and surrounding spaces ignored). Values are separated by commas (or,

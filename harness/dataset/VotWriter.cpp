@@ -64,7 +64,8 @@ void CheckWritable(const Sequence& sequence) {
                     "ground-truth region and has no other place for the initial box");
     const metrics::MaybeBox& first = sequence.ground_truth.front();
     const metrics::Box& init = sequence.init_box;
-    if (!first || first->x != init.x || first->y != init.y || first->w != init.w || first->h != init.h)
+    if (!first || first->x != init.x || first->y != init.y || first->w != init.w ||
+        first->h != init.h)
         throw Error(sequence.root.string() + ": the initial box of '" + sequence.name +
                     "' is not its first ground-truth box; in the VOT layout it would be");
     for (const std::string& category : sequence.categories)
@@ -100,7 +101,8 @@ void WriteSequence(const Sequence& sequence, const fs::path& folder) {
     }
 
     std::string groundtruth;
-    for (const metrics::MaybeBox& box : sequence.ground_truth) groundtruth += FormatVotRectangle(box) + "\n";
+    for (const metrics::MaybeBox& box : sequence.ground_truth)
+        groundtruth += FormatVotRectangle(box) + "\n";
     WriteFileAtomically(folder / "groundtruth.txt", groundtruth);
 
     std::map<std::string, std::vector<bool>> tags = sequence.frame_tags;
@@ -114,7 +116,8 @@ void WriteSequence(const Sequence& sequence, const fs::path& folder) {
 
     const Intrinsics& k = sequence.intrinsics;
     std::string properties = "channels.color=color/%08d" +
-                             (color_extension.empty() ? std::string(".png") : color_extension) + "\n";
+                             (color_extension.empty() ? std::string(".png") : color_extension) +
+                             "\n";
     if (has_depth) properties += "channels.depth=depth/%08d.png\n";
     properties += "format=default\nfps=30\nname=" + sequence.name +
                   "\nlength=" + std::to_string(sequence.frames.size()) + "\n";
@@ -129,7 +132,8 @@ void WriteSequence(const Sequence& sequence, const fs::path& folder) {
 
 }  // namespace
 
-void WriteVotDataset(const std::vector<Sequence>& sequences, const fs::path& out, std::ostream& log) {
+void WriteVotDataset(const std::vector<Sequence>& sequences, const fs::path& out,
+                     std::ostream& log) {
     if (sequences.empty()) throw Error(out.string() + ": no sequences to write");
     if (fs::exists(out) && !(fs::is_directory(out) && fs::is_empty(out)))
         throw Error(out.string() + ": exists and is not empty (the VOT dataset is written into a "
@@ -140,8 +144,8 @@ void WriteVotDataset(const std::vector<Sequence>& sequences, const fs::path& out
         if (!names.insert(sequence.name).second)
             throw Error(out.string() + ": two sequences are named '" + sequence.name + "'");
     }
-    const fs::path partial = out.parent_path() / (out.filename().string() + ".partial-" +
-                                                  std::to_string(getpid()));
+    const fs::path partial =
+        out.parent_path() / (out.filename().string() + ".partial-" + std::to_string(getpid()));
     fs::remove_all(partial);  // ours: named with this process's id
     fs::create_directories(partial);
     try {

@@ -50,8 +50,10 @@ std::string BoxFormatHint(const std::string& tracker, const std::vector<ReadBoxe
     char numbers[96];
     std::snprintf(numbers, sizeof numbers, "mean overlap %.3f as %s, %.3f as %s", as_read,
                   FormatName(format), other, FormatName(flipped));
-    return tracker + ": its boxes were read as " + FormatName(format) + " but fit the ground truth "
-           "far better as " + FormatName(flipped) + " (" + numbers + "): if the files hold " +
+    return tracker + ": its boxes were read as " + FormatName(format) +
+           " but fit the ground truth "
+           "far better as " +
+           FormatName(flipped) + " (" + numbers + "): if the files hold " +
            (flipped == BoxFormat::kXYWH ? "x,y,w,h" : "x1,y1,x2,y2") + ", give --result-format " +
            FormatName(flipped);
 }

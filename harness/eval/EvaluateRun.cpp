@@ -19,8 +19,8 @@ namespace fs = std::filesystem;
 
 std::vector<std::string> OrderCategories(const std::vector<std::vector<std::string>>& per_sequence) {
     static const std::vector<std::string> kPtbOrder = {
-        "human", "animal", "rigid", "large", "small", "slow", "fast",
-        "occlusion", "no_occlusion", "passive", "active"};
+        "human", "animal",    "rigid",        "large",   "small", "slow",
+        "fast",  "occlusion", "no_occlusion", "passive", "active"};
     std::set<std::string> all;
     for (const auto& list : per_sequence) all.insert(list.begin(), list.end());
     std::vector<std::string> ordered;
@@ -101,8 +101,8 @@ ExperimentEvaluation EvaluateRunFolder(const fs::path& run_folder,
                     "\"ground_truth\" key)");
     std::string description;
     for (const auto& d : datasets) description += (description.empty() ? "" : ", ") + d;
-    evaluation.dataset_description =
-        description + " (" + Plural(scored.size(), "sequence") + ", " + Plural(frames, "frame") + ")";
+    evaluation.dataset_description = description + " (" + Plural(scored.size(), "sequence") + ", " +
+                                     Plural(frames, "frame") + ")";
     for (const auto& note : notes)
         evaluation.ground_truth_note += (evaluation.ground_truth_note.empty() ? "" : "; ") + note;
     if (!without_gt.empty()) {
@@ -166,11 +166,13 @@ struct GroundTruthSequence {
 // subfolders that are no sequence are described in *skipped_note).
 std::vector<GroundTruthSequence> ReadGroundTruth(const fs::path& folder, BoxFormat format,
                                                  std::string* skipped_note) {
-    if (!fs::is_directory(folder)) throw Error(folder.string() + ": ground-truth folder does not exist");
+    if (!fs::is_directory(folder))
+        throw Error(folder.string() + ": ground-truth folder does not exist");
     std::vector<GroundTruthSequence> sequences;
     std::vector<fs::path> files;
     for (const auto& entry : fs::directory_iterator(folder))
-        if (entry.is_regular_file() && entry.path().extension() == ".txt") files.push_back(entry.path());
+        if (entry.is_regular_file() && entry.path().extension() == ".txt")
+            files.push_back(entry.path());
     // A VOT dataset's root holds list.txt: it is a dataset folder, not a folder of box files.
     if (!files.empty() && !fs::is_regular_file(folder / "list.txt")) {
         std::sort(files.begin(), files.end());
@@ -187,7 +189,8 @@ std::vector<GroundTruthSequence> ReadGroundTruth(const fs::path& folder, BoxForm
     options.path = folder;
     std::vector<SkippedFolder> skipped;
     const std::vector<Sequence> loaded = LoadDataset(options, &skipped);
-    if (!skipped.empty()) *skipped_note = DescribeSkippedFolders("ground truth " + folder.string(), skipped);
+    if (!skipped.empty())
+        *skipped_note = DescribeSkippedFolders("ground truth " + folder.string(), skipped);
     for (const Sequence& s : loaded) {
         if (!s.HasGroundTruth()) throw Error(s.root.string() + ": sequence has no ground truth");
         sequences.push_back({s.name, s.ground_truth, s.categories, s.image_size});
@@ -200,13 +203,10 @@ std::vector<GroundTruthSequence> ReadGroundTruth(const fs::path& folder, BoxForm
 // `repetitions` is set to the number of VOT repetitions found (1 for other formats).
 // format_note says how the box files are read and how to read them otherwise, for messages.
 // *from_box_file: the boxes came from a text file (not our .json or VOT's), in `format`.
-std::vector<metrics::MaybeBox> ReadTrackerFile(const fs::path& tracker_folder,
-                                               const std::string& tracker,
-                                               const GroundTruthSequence& truth, BoxFormat format,
-                                               const std::string& format_note,
-                                               const std::string& vot_experiment,
-                                               std::vector<double>* confidence, int* repetitions,
-                                               bool* from_box_file) {
+std::vector<metrics::MaybeBox> ReadTrackerFile(
+    const fs::path& tracker_folder, const std::string& tracker, const GroundTruthSequence& truth,
+    BoxFormat format, const std::string& format_note, const std::string& vot_experiment,
+    std::vector<double>* confidence, int* repetitions, bool* from_box_file) {
     const std::string& sequence = truth.name;
     *repetitions = 1;
     *from_box_file = false;
@@ -218,23 +218,27 @@ std::vector<metrics::MaybeBox> ReadTrackerFile(const fs::path& tracker_folder,
         if (fs::is_regular_file(candidate)) found.push_back(candidate);
     if (found.size() > 1) {
         std::string names;
-        for (const fs::path& file : found) names += (names.empty() ? "" : " and ") + file.filename().string();
+        for (const fs::path& file : found)
+            names += (names.empty() ? "" : " and ") + file.filename().string();
         throw Error(tracker_folder.string() + ": holds " + names + " for sequence '" + sequence +
                     "'; which one is the result is not clear: keep one");
     }
     if (found.empty()) {
         if (const auto vot = FindVotTrajectory(tracker_folder, sequence, vot_experiment)) {
             if (truth.boxes.empty() || !truth.boxes.front())
-                throw Error(vot->string() + ": a VOT trajectory starts at the initialisation, but the "
-                                            "ground truth of '" + sequence + "' has no first box");
+                throw Error(vot->string() +
+                            ": a VOT trajectory starts at the initialisation, but the "
+                            "ground truth of '" +
+                            sequence + "' has no first box");
             VotTrajectory trajectory = ReadVotTrajectory(*vot, *truth.boxes.front());
             *confidence = std::move(trajectory.confidence);
             *repetitions = trajectory.repetitions;
             return std::move(trajectory.boxes);
         }
-        throw Error(tracker_folder.string() + ": no result for sequence '" + sequence + "' (looked for " +
-                    tracker + "_" + sequence + ".txt, " + sequence + ".txt, " + sequence + ".json, " +
-                    "and VOT's [<experiment>/]" + sequence + "/" + sequence + "_001.{txt,bin})");
+        throw Error(tracker_folder.string() + ": no result for sequence '" + sequence +
+                    "' (looked for " + tracker + "_" + sequence + ".txt, " + sequence + ".txt, " +
+                    sequence + ".json, " + "and VOT's [<experiment>/]" + sequence + "/" + sequence +
+                    "_001.{txt,bin})");
     }
     const fs::path& file = found.front();
     if (file.extension() == ".json") {
@@ -268,7 +272,8 @@ ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
         if (entry.is_directory()) trackers.push_back(entry.path());
     std::sort(trackers.begin(), trackers.end());
     if (trackers.empty())
-        throw Error(options.results.string() + ": no tracker subfolders (expected one per tracker)");
+        throw Error(options.results.string() +
+                    ": no tracker subfolders (expected one per tracker)");
 
     ExperimentEvaluation evaluation;
     evaluation.name = options.results.filename().string();
@@ -289,9 +294,10 @@ ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
     std::set<std::string> repeated;   // tracker/sequence with VOT repetitions beyond the first
     // Formats may differ per profile (ptb defaults to x1,y1,x2,y2), so read per profile.
     for (const auto& profile : profiles) {
-        const BoxFormat format = options.result_format
-                                     ? *options.result_format
-                                     : (profile.name == "ptb" ? BoxFormat::kX1Y1X2Y2 : BoxFormat::kXYWH);
+        const BoxFormat format =
+            options.result_format
+                ? *options.result_format
+                : (profile.name == "ptb" ? BoxFormat::kX1Y1X2Y2 : BoxFormat::kXYWH);
         const std::string format_note =
             std::string("read as ") + (format == BoxFormat::kXYWH ? "x,y,w,h" : "x1,y1,x2,y2") +
             (options.result_format ? ", as --result-format says"
@@ -334,10 +340,11 @@ ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
             }
             if (all_box_files) {
                 std::vector<ReadBoxes> read;
-                for (const auto& sequence : sequences) read.push_back({&sequence.ground_truth, &sequence.prediction});
+                for (const auto& sequence : sequences)
+                    read.push_back({&sequence.ground_truth, &sequence.prediction});
                 const std::string hint = BoxFormatHint(variant.variant, read, format);
-                if (!hint.empty() &&
-                    std::find(evaluation.notes.begin(), evaluation.notes.end(), hint) == evaluation.notes.end())
+                if (!hint.empty() && std::find(evaluation.notes.begin(), evaluation.notes.end(),
+                                               hint) == evaluation.notes.end())
                     evaluation.notes.push_back(hint);
             }
             variants.push_back(std::move(variant));
@@ -348,13 +355,15 @@ ExperimentEvaluation EvaluateResultFolders(const ResultFolderOptions& options) {
     if (!truncated.empty()) {
         std::string list;
         for (const auto& t : truncated) list += (list.empty() ? "" : ", ") + t;
-        evaluation.notes.push_back("result rows past the last ground-truth frame were ignored in: " + list);
+        evaluation.notes.push_back(
+            "result rows past the last ground-truth frame were ignored in: " + list);
     }
     if (!repeated.empty()) {
         std::string list;
         for (const auto& r : repeated) list += (list.empty() ? "" : ", ") + r;
         evaluation.notes.push_back("only the first VOT repetition (_001) is scored; repetitions "
-                                   "found: " + list);
+                                   "found: " +
+                                   list);
     }
     return evaluation;
 }

@@ -22,7 +22,7 @@ struct ResultFolderOptions {
     std::filesystem::path ground_truth;  // folder of GT_<seq>.txt / <seq>.txt, or a dataset folder
     BoxFormat ground_truth_format = BoxFormat::kXYWH;  // of a folder of box files
     std::string ground_truth_note;  // e.g. when the "ground truth" is a reference tracker's output
-    std::filesystem::path results;       // one subfolder per tracker
+    std::filesystem::path results;  // one subfolder per tracker
     std::vector<std::string> profiles;
     // Format of the tracker files; default: x1,y1,x2,y2 for the ptb profile (PTB submissions),
     // x,y,w,h otherwise.

@@ -24,7 +24,7 @@ struct VariantEvaluation {
     double fps = 0;            // frames / sum of update() times (init excluded)
     double init_time_s = 0;    // mean init() time per sequence
     int jobs_done = 0;
-    int jobs_failed = 0;       // failed jobs are listed, never scored as zeros
+    int jobs_failed = 0;                        // failed jobs are listed, never scored as zeros
     std::vector<std::string> failed_sequences;  // labels of the sequences whose job failed
     // Why, one per failed_sequences entry (may be empty when unknown). Reports print each
     // distinct reason once, with the sequences it holds for.
@@ -39,8 +39,8 @@ struct ProfileEvaluation {
 };
 
 struct ExperimentEvaluation {
-    std::string name;                    // experiment name (from the config)
-    std::string dataset_description;     // e.g. "PTB bag1 (1 sequence, 273 frames)"
+    std::string name;                 // experiment name (from the config)
+    std::string dataset_description;  // e.g. "PTB bag1 (1 sequence, 273 frames)"
     // Set when the "ground truth" is another tracker's output used as a reference (e.g. DAL on
     // bag1): every table then says so.
     std::string ground_truth_note;

@@ -27,7 +27,8 @@ PublishedScore ParseScore(const std::string& text, const JsonObjectReader& reade
 }
 
 double CheckedScore(const json& value, const std::string& where) {
-    if (!value.is_number()) throw Error(where + ": expected a number or null, found " + JsonTypeName(value));
+    if (!value.is_number())
+        throw Error(where + ": expected a number or null, found " + JsonTypeName(value));
     const double v = value.get<double>();
     if (!(v >= 0 && v <= 1)) throw Error(where + ": " + value.dump() + " is not a score in [0, 1]");
     return v;
@@ -75,7 +76,8 @@ PublishedRow ReadRow(JsonObjectReader reader, const std::vector<std::string>& ca
     return row;
 }
 
-PublishedTable ReadTable(JsonObjectReader reader, const std::string& source, const std::string& path) {
+PublishedTable ReadTable(JsonObjectReader reader, const std::string& source,
+                         const std::string& path) {
     PublishedTable table;
     table.source = source;
     table.id = reader.Required<std::string>("id");
@@ -95,8 +97,8 @@ PublishedTable ReadTable(JsonObjectReader reader, const std::string& source, con
     std::set<std::string> trackers;
     for (size_t i = 0; i < rows.size(); ++i) {
         const std::string row_path = path + ".rows[" + std::to_string(i) + "]";
-        table.rows.push_back(
-            ReadRow(JsonObjectReader(rows[i], reader.Where(), row_path), table.categories, row_path));
+        table.rows.push_back(ReadRow(JsonObjectReader(rows[i], reader.Where(), row_path),
+                                     table.categories, row_path));
         if (!trackers.insert(table.rows.back().tracker).second)
             throw Error(reader.Where() + ": " + row_path + ".tracker: '" +
                         table.rows.back().tracker + "' appears twice in table '" + table.id + "'");
@@ -154,14 +156,15 @@ PublishedTable ReadPublishedTable(const PublishedReference& reference) {
         if (table.id == reference.table) return std::move(table);
         known += (known.empty() ? "" : ", ") + table.id;
     }
-    throw Error(reference.file.string() + ": no table '" + reference.table + "' (tables: " + known + ")");
+    throw Error(reference.file.string() + ": no table '" + reference.table + "' (tables: " + known +
+                ")");
 }
 
 void AddPublishedTable(ExperimentEvaluation& experiment, const PublishedTable& table) {
     const std::string what = "'" + table.id + "' (" + table.source + ", " + table.caption + ")";
-    const auto profile = std::find_if(
-        experiment.profiles.begin(), experiment.profiles.end(),
-        [&](const ProfileEvaluation& p) { return p.profile.name == table.profile; });
+    const auto profile =
+        std::find_if(experiment.profiles.begin(), experiment.profiles.end(),
+                     [&](const ProfileEvaluation& p) { return p.profile.name == table.profile; });
     if (profile == experiment.profiles.end()) {
         experiment.notes.push_back("Published table " + what + " is for profile '" + table.profile +
                                    "', which this report does not compute: left out.");
@@ -177,8 +180,9 @@ void AddPublishedTable(ExperimentEvaluation& experiment, const PublishedTable& t
         profile->variants.push_back(std::move(variant));
     }
     if (experiment.categories.empty()) experiment.categories = table.categories;
-    experiment.notes.push_back(std::string("Rows marked ") + kPublishedMarker + " in the '" + table.profile +
-                               "' tables: published table " + what + ", computed on " + table.data +
+    experiment.notes.push_back(std::string("Rows marked ") + kPublishedMarker + " in the '" +
+                               table.profile + "' tables: published table " + what +
+                               ", computed on " + table.data +
                                ". Their ranks are recomputed over the rows shown.");
 }
 

@@ -17,22 +17,22 @@ namespace rgbdbench::harness {
 enum class PublishedScore { kSuccessRate, kAverageOverlap, kAuc, kPrecision };
 
 struct PublishedRow {
-    std::string tracker;            // as the paper names it, e.g. "ca3dms+toh"
-    std::optional<double> overall;  // the overall score; nullopt when the paper gives none
-    std::optional<double> average_rank;        // as printed (PTB); for checking only
-    std::map<std::string, double> per_category;  // category / attribute -> score
+    std::string tracker;                 // as the paper names it, e.g. "ca3dms+toh"
+    std::optional<double> overall;       // the overall score; nullopt when the paper gives none
+    std::optional<double> average_rank;  // as printed (PTB); for checking only
+    std::map<std::string, double> per_category;    // category / attribute -> score
     std::map<std::string, int> per_category_rank;  // as printed; for checking only
 };
 
 // Invariant (checked by the reader): every row's per_category keys are in `categories`, and every
 // score is in [0, 1].
 struct PublishedTable {
-    std::string id;          // e.g. "ptb_table1"
-    std::string source;      // the paper, from the file
-    std::string caption;     // e.g. "Table 1: PTB evaluation set, PTB protocol"
-    std::string profile;     // the metric profile its numbers correspond to, e.g. "ptb"
+    std::string id;       // e.g. "ptb_table1"
+    std::string source;   // the paper, from the file
+    std::string caption;  // e.g. "Table 1: PTB evaluation set, PTB protocol"
+    std::string profile;  // the metric profile its numbers correspond to, e.g. "ptb"
     PublishedScore score = PublishedScore::kSuccessRate;
-    std::string data;        // what the numbers were computed on
+    std::string data;                     // what the numbers were computed on
     std::vector<std::string> categories;  // column order
     std::vector<PublishedRow> rows;
 };

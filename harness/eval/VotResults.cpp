@@ -38,7 +38,8 @@ std::optional<fs::path> TrajectoryIn(const fs::path& folder, const std::string& 
 // 4 point (2 float32).
 class BinaryReader {
 public:
-    BinaryReader(std::string bytes, std::string file) : bytes_(std::move(bytes)), file_(std::move(file)) {}
+    BinaryReader(std::string bytes, std::string file)
+        : bytes_(std::move(bytes)), file_(std::move(file)) {}
 
     template <typename T>
     T Read() {
@@ -60,7 +61,8 @@ private:
 std::vector<VotRegion> ReadBinaryTrajectory(const fs::path& file) {
     static_assert(sizeof(float) == 4, "float32 expected");
     BinaryReader in(ReadAll(file), file.string());
-    if (in.Read<std::int16_t>() != 1) throw Error(file.string() + ": not a VOT binary trajectory (version 1)");
+    if (in.Read<std::int16_t>() != 1)
+        throw Error(file.string() + ": not a VOT binary trajectory (version 1)");
     const std::uint32_t length = in.Read<std::uint32_t>();
     std::vector<VotRegion> regions;
     for (std::uint32_t i = 0; i < length; ++i) {
@@ -75,9 +77,10 @@ std::vector<VotRegion> ReadBinaryTrajectory(const fs::path& file) {
                 region.kind = VotRegion::Kind::kRectangle;
                 double v[4];
                 for (double& x : v) x = in.Read<float>();
-                const bool finite = std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) &&
-                                    std::isfinite(v[3]);
-                if (finite && v[2] > 0 && v[3] > 0) region.box = metrics::Box{v[0], v[1], v[2], v[3]};
+                const bool finite = std::isfinite(v[0]) && std::isfinite(v[1]) &&
+                                    std::isfinite(v[2]) && std::isfinite(v[3]);
+                if (finite && v[2] > 0 && v[3] > 0)
+                    region.box = metrics::Box{v[0], v[1], v[2], v[3]};
                 break;
             }
             case 2: {
@@ -101,7 +104,9 @@ std::vector<VotRegion> ReadBinaryTrajectory(const fs::path& file) {
         }
         regions.push_back(region);
     }
-    if (!in.AtEnd()) throw Error(in.Where() + ": bytes after the last of " + std::to_string(length) + " regions");
+    if (!in.AtEnd())
+        throw Error(in.Where() + ": bytes after the last of " + std::to_string(length) +
+                    " regions");
     return regions;
 }
 
@@ -110,7 +115,8 @@ std::vector<VotRegion> ReadTextTrajectory(const fs::path& file) {
     std::vector<std::string> lines;
     std::string line;
     while (std::getline(in, line)) lines.push_back(line);
-    while (!lines.empty() && lines.back().find_first_not_of(" \t\r") == std::string::npos) lines.pop_back();
+    while (!lines.empty() && lines.back().find_first_not_of(" \t\r") == std::string::npos)
+        lines.pop_back();
     std::vector<VotRegion> regions;
     for (size_t i = 0; i < lines.size(); ++i)
         regions.push_back(ParseVotRegion(lines[i], file.string() + ":" + std::to_string(i + 1)));
@@ -136,7 +142,8 @@ std::vector<double> ReadConfidence(const fs::path& file, size_t frames) {
         char* end = nullptr;
         const double value = std::strtod(text.c_str(), &end);
         if (*end != '\0' || errno == ERANGE)
-            throw Error(file.string() + ":" + std::to_string(number) + ": not a number: '" + text + "'");
+            throw Error(file.string() + ":" + std::to_string(number) + ": not a number: '" + text +
+                        "'");
         values.push_back(value);
     }
     // write_trajectory writes one line per frame, the last one ending in a newline.
@@ -148,7 +155,8 @@ std::vector<double> ReadConfidence(const fs::path& file, size_t frames) {
 
 }  // namespace
 
-std::optional<fs::path> FindVotTrajectory(const fs::path& tracker_folder, const std::string& sequence,
+std::optional<fs::path> FindVotTrajectory(const fs::path& tracker_folder,
+                                          const std::string& sequence,
                                           const std::string& experiment) {
     if (!experiment.empty()) return TrajectoryIn(tracker_folder / experiment, sequence);
     if (auto direct = TrajectoryIn(tracker_folder, sequence)) return direct;
@@ -162,7 +170,8 @@ std::optional<fs::path> FindVotTrajectory(const fs::path& tracker_folder, const 
         for (const auto& f : found)
             list += (list.empty() ? "" : ", ") + f.parent_path().parent_path().filename().string();
         throw Error(tracker_folder.string() + ": results for '" + sequence +
-                    "' in several VOT experiments (" + list + "): choose one with --vot-experiment");
+                    "' in several VOT experiments (" + list +
+                    "): choose one with --vot-experiment");
     }
     if (found.empty()) return std::nullopt;
     return found.front();

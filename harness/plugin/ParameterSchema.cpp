@@ -12,9 +12,8 @@ using nlohmann::json;
 namespace {
 
 const std::set<std::string> kTypes{"boolean", "integer", "number", "string", "array", "object"};
-const std::set<std::string> kFields{"key",     "type",          "default",       "description",
-                                    "min",     "max",           "exclusive_min", "exclusive_max",
-                                    "choices"};
+const std::set<std::string> kFields{"key", "type",          "default",       "description", "min",
+                                    "max", "exclusive_min", "exclusive_max", "choices"};
 
 bool OfType(const json& value, const std::string& type) {
     if (type == "number") return value.is_number();
@@ -84,7 +83,8 @@ std::string ParameterProblem(const ParameterSpec& spec, const json& value) {
 std::vector<ParameterSpec> ParseParameterSchema(const std::string& text, const json& defaults) {
     const json doc = json::parse(text, nullptr, false);
     if (doc.is_discarded()) throw Error("parameter schema is not valid JSON");
-    if (!doc.is_array()) throw Error("parameter schema must be a JSON array, got " + std::string(doc.type_name()));
+    if (!doc.is_array())
+        throw Error("parameter schema must be a JSON array, got " + std::string(doc.type_name()));
     std::vector<ParameterSpec> schema;
     std::set<std::string> keys;
     for (size_t i = 0; i < doc.size(); ++i) {
@@ -124,7 +124,8 @@ std::vector<ParameterSpec> ParseParameterSchema(const std::string& text, const j
                 throw Error(where + ": 'choices' must be a non-empty array");
             for (const json& choice : choices)
                 if (!OfType(choice, spec.type))
-                    throw Error(where + ": choice " + choice.dump() + " is not of type " + spec.type);
+                    throw Error(where + ": choice " + choice.dump() + " is not of type " +
+                                spec.type);
             spec.choices = choices;
         }
         if (!defaults.contains(spec.key))
@@ -132,7 +133,8 @@ std::vector<ParameterSpec> ParseParameterSchema(const std::string& text, const j
         if (defaults.at(spec.key) != spec.default_value)
             throw Error(where + ": default " + spec.default_value.dump() +
                         " differs from the default parameters' " + defaults.at(spec.key).dump());
-        if (const std::string problem = ParameterProblem(spec, spec.default_value); !problem.empty())
+        if (const std::string problem = ParameterProblem(spec, spec.default_value);
+            !problem.empty())
             throw Error(where + ": the default " + problem.substr(0, problem.find(", got")));
         schema.push_back(std::move(spec));
     }

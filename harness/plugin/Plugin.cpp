@@ -59,7 +59,8 @@ std::shared_ptr<const Plugin> Plugin::Load(const std::filesystem::path& path) {
         info.name = type.name;
         info.description = type.description ? type.description : "";
         info.default_parameters = type.default_parameters ? type.default_parameters : "{}";
-        const nlohmann::json defaults = nlohmann::json::parse(info.default_parameters, nullptr, false);
+        const nlohmann::json defaults =
+            nlohmann::json::parse(info.default_parameters, nullptr, false);
         if (defaults.is_discarded() || !defaults.is_object())
             throw Error(where + ": default parameters of tracker type '" + info.name +
                         "' are not a JSON object");

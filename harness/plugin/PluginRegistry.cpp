@@ -37,7 +37,8 @@ PluginRegistry::PluginRegistry(const std::vector<fs::path>& folders) : folders_(
 
 std::shared_ptr<const Plugin> PluginRegistry::Find(const std::string& name_or_path,
                                                    const fs::path& relative_to) const {
-    if (name_or_path.find('/') != std::string::npos || fs::path(name_or_path).extension() == ".so") {
+    if (name_or_path.find('/') != std::string::npos ||
+        fs::path(name_or_path).extension() == ".so") {
         const fs::path path(name_or_path);
         return Plugin::Load(path.is_absolute() || relative_to.empty()
                                 ? path

@@ -28,9 +28,8 @@ nlohmann::json ScoresToJson(const VariantEvaluation& variant, const metrics::Sco
         json["lt_precision"] = reported(scores.lt_precision);
         json["lt_recall"] = reported(scores.lt_recall);
         json["lt_f"] = reported(scores.lt_f);
-        json["lt_threshold"] = std::isfinite(scores.lt_threshold)
-                                   ? reported(scores.lt_threshold)
-                                   : nlohmann::json();
+        json["lt_threshold"] =
+            std::isfinite(scores.lt_threshold) ? reported(scores.lt_threshold) : nlohmann::json();
     }
     return json;
 }
@@ -41,7 +40,8 @@ nlohmann::json ProfileToJson(const ProfileEvaluation& profile) {
     nlohmann::json trackers = nlohmann::json::object();
     for (const VariantEvaluation& variant : profile.variants) {
         // A paper's row may carry the name of one of ours (OTR beside our OTR).
-        const std::string key = variant.published ? variant.variant + " (published)" : variant.variant;
+        const std::string key =
+            variant.published ? variant.variant + " (published)" : variant.variant;
         if (trackers.contains(key)) {
             throw std::invalid_argument("profile '" + profile.profile.name +
                                         "': two variants are named '" + key + "'");

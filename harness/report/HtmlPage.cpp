@@ -55,7 +55,8 @@ std::string RenderTables(const std::vector<Table>& tables) {
 }
 
 std::string Collapsed(const std::string& summary, const std::string& content) {
-    return "<details>\n<summary>" + EscapeMarkup(summary) + "</summary>\n" + content + "</details>\n";
+    return "<details>\n<summary>" + EscapeMarkup(summary) + "</summary>\n" + content +
+           "</details>\n";
 }
 
 }  // namespace
@@ -64,20 +65,19 @@ std::string RenderHtmlPage(const ExperimentEvaluation& experiment,
                            const std::vector<HtmlSection>& sections,
                            const std::vector<std::string>& files) {
     const std::string title = experiment.name.empty() ? "rgbdbench report" : experiment.name;
-    std::string out =
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-        "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-        "<title>" +
-        EscapeMarkup(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
+    std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+                      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+                      "<title>" +
+                      EscapeMarkup(title) + "</title>\n<style>" + kStyle +
+                      "</style>\n</head>\n<body>\n";
     out += "<h1>" + EscapeMarkup(title) + "</h1>\n";
     if (!experiment.dataset_description.empty()) {
         out += "<p class=\"meta\">" + EscapeMarkup(experiment.dataset_description) + "</p>\n";
     }
     if (!experiment.ground_truth_note.empty()) {
-        out +=
-            "<div class=\"warning\"><strong>Ground truth is a reference tracker's output, not "
-            "annotation:</strong> " +
-            EscapeMarkup(experiment.ground_truth_note) + "</div>\n";
+        out += "<div class=\"warning\"><strong>Ground truth is a reference tracker's output, not "
+               "annotation:</strong> " +
+               EscapeMarkup(experiment.ground_truth_note) + "</div>\n";
     }
     if (sections.size() > 1) {
         out += "<nav>Profiles: ";

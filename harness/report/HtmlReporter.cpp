@@ -3,7 +3,6 @@
 
 namespace rgbdbench::harness {
 
-
 std::string HtmlReporter::Render(const Table& table) const {
     CheckTable(table);
     auto cell_class = [&](size_t c) { return table.columns[c].numeric ? " class=\"num\"" : ""; };

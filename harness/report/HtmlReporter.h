@@ -14,5 +14,4 @@ public:
     std::string Render(const Table& table) const override;
 };
 
-
 }  // namespace rgbdbench::harness

@@ -45,9 +45,7 @@ nlohmann::json JsonReporter::ToJson(const Table& table) {
             {"notes", table.notes}};
 }
 
-std::string JsonReporter::Render(const Table& table) const {
-    return ToJson(table).dump(2) + "\n";
-}
+std::string JsonReporter::Render(const Table& table) const { return ToJson(table).dump(2) + "\n"; }
 
 std::string JsonReporter::RenderDocument(const std::vector<Table>& tables) const {
     nlohmann::json document = {{"schema_version", kTablesSchemaVersion},

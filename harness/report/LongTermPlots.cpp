@@ -9,7 +9,8 @@
 namespace rgbdbench::harness {
 
 std::vector<Plot> BuildLongTermPlots(const ExperimentEvaluation& experiment,
-                                     const ProfileEvaluation& profile, const std::string& category) {
+                                     const ProfileEvaluation& profile,
+                                     const std::string& category) {
     struct Entry {
         double f;
         PlotCurve precision_recall, f_score;

@@ -117,7 +117,6 @@ CurveSource PrecisionSource(const ProfileEvaluation& profile) {
         [](const metrics::Scores& s) { return s.precision; }};
 }
 
-
 std::string CategoryStem(const std::string& category) {
     return FileSafe(category.empty() ? "overall" : category);
 }
@@ -150,11 +149,13 @@ std::vector<Plot> BuildProfilePlots(const ExperimentEvaluation& experiment,
     std::vector<Plot> plots;
     for (const std::string& group : groups) {
         std::string stem = CategoryStem(group);
-        for (int n = 2; !stems.insert(stem).second; ++n) stem = CategoryStem(group) + "-" + std::to_string(n);
+        for (int n = 2; !stems.insert(stem).second; ++n)
+            stem = CategoryStem(group) + "-" + std::to_string(n);
         if (auto plot = BuildCurvePlot(experiment, profile, group, stem, SuccessSource(profile))) {
             plots.push_back(std::move(*plot));
         }
-        if (auto plot = BuildCurvePlot(experiment, profile, group, stem, PrecisionSource(profile))) {
+        if (auto plot =
+                BuildCurvePlot(experiment, profile, group, stem, PrecisionSource(profile))) {
             plots.push_back(std::move(*plot));
         }
         if (metrics::ReportsLongTermScores(profile.profile)) {

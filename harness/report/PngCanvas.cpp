@@ -17,9 +17,7 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 constexpr double kCapHeightPerEm = 0.72;
 constexpr double kHersheyCapHeight = 22.0;
 
-cv::Scalar Bgr(Color color) {
-    return cv::Scalar(color.b, color.g, color.r);
-}
+cv::Scalar Bgr(Color color) { return cv::Scalar(color.b, color.g, color.r); }
 
 std::string Ascii(const std::string& text) {
     std::string ascii;

@@ -39,7 +39,6 @@ std::string StrokeAttributes(const Stroke& stroke) {
 
 }  // namespace
 
-
 double SvgCanvas::TextWidth(const std::string& text, double size_px) const {
     // Advance widths of DejaVu Sans (the widest of the listed fonts), in em, by character class.
     double em = 0;

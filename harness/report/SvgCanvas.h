@@ -29,5 +29,4 @@ private:
     std::string body_;
 };
 
-
 }  // namespace rgbdbench::harness

@@ -10,9 +10,7 @@ namespace rgbdbench::harness {
 namespace {
 
 // True when a beats b in the given direction (as displayed).
-bool Beats(double a, double b, Better better) {
-    return better == Better::kHigher ? a > b : a < b;
-}
+bool Beats(double a, double b, Better better) { return better == Better::kHigher ? a > b : a < b; }
 
 }  // namespace
 

@@ -87,9 +87,10 @@ std::string FailureGroups(const VariantEvaluation& variant) {
     }
     std::string text;
     for (const auto& [reason, sequences] : groups) {
-        text += (text.empty() ? ": " : "; ") + (reason.empty() ? std::string("no reason given") : reason) +
-                " (" + (sequences.size() == 1 ? std::string()
-                                               : std::to_string(sequences.size()) + " sequences: ") +
+        text += (text.empty() ? ": " : "; ") +
+                (reason.empty() ? std::string("no reason given") : reason) + " (" +
+                (sequences.size() == 1 ? std::string()
+                                       : std::to_string(sequences.size()) + " sequences: ") +
                 JoinNames(sequences) + ")";
     }
     return text;

@@ -39,11 +39,11 @@ std::vector<metrics::MaybeBox> BoxesFromJson(const json& array, const std::strin
 }
 
 int IntegerFromJson(const json& value, const std::string& where, int minimum, int maximum) {
-    if (!value.is_number_integer())
-        throw Error(where + ": expected an integer");
-    const bool in_range = value.is_number_unsigned()
-                              ? value.get<std::uint64_t>() <= static_cast<std::uint64_t>(maximum)
-                              : value.get<std::int64_t>() >= minimum && value.get<std::int64_t>() <= maximum;
+    if (!value.is_number_integer()) throw Error(where + ": expected an integer");
+    const bool in_range =
+        value.is_number_unsigned()
+            ? value.get<std::uint64_t>() <= static_cast<std::uint64_t>(maximum)
+            : value.get<std::int64_t>() >= minimum && value.get<std::int64_t>() <= maximum;
     if (!in_range)
         throw Error(where + ": " + value.dump() + " is outside [" + std::to_string(minimum) + ", " +
                     std::to_string(maximum) + "]");

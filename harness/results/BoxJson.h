@@ -15,6 +15,7 @@ std::vector<metrics::MaybeBox> BoxesFromJson(const nlohmann::json& array, const 
 
 // An integer field in [minimum, maximum]; Error naming `where` otherwise (a float, a string or
 // an out-of-range number never reaches a conversion to int).
-int IntegerFromJson(const nlohmann::json& value, const std::string& where, int minimum, int maximum);
+int IntegerFromJson(const nlohmann::json& value, const std::string& where, int minimum,
+                    int maximum);
 
 }  // namespace rgbdbench::harness

@@ -27,7 +27,8 @@ std::string SequenceFingerprint(const Sequence& sequence) {
 }
 
 std::string ComputeJobKey(const std::string& plugin_hash, const std::string& tracker_type,
-                          const nlohmann::json& parameters, const std::string& sequence_fingerprint) {
+                          const nlohmann::json& parameters,
+                          const std::string& sequence_fingerprint) {
     Hasher hasher;
     hasher.Add("rgbdbench-job").Add(static_cast<std::uint64_t>(kJobResultFormatVersion));
     hasher.Add(plugin_hash).Add("\n").Add(tracker_type).Add("\n").Add(parameters.dump()).Add("\n");

@@ -16,6 +16,7 @@ std::string SequenceFingerprint(const Sequence& sequence);
 
 // Hash of plugin hash, tracker type, parameters (canonical: sorted keys) and sequence fingerprint.
 std::string ComputeJobKey(const std::string& plugin_hash, const std::string& tracker_type,
-                          const nlohmann::json& parameters, const std::string& sequence_fingerprint);
+                          const nlohmann::json& parameters,
+                          const std::string& sequence_fingerprint);
 
 }  // namespace rgbdbench::harness

@@ -52,8 +52,11 @@ json ToJson(const JobResult& r) {
         {"job_key", r.job_key},
         {"experiment", r.experiment},
         {"variant", r.variant},
-        {"plugin", {{"name", r.plugin}, {"version", r.plugin_version}, {"file", r.plugin_file},
-                    {"hash", r.plugin_hash}}},
+        {"plugin",
+         {{"name", r.plugin},
+          {"version", r.plugin_version},
+          {"file", r.plugin_file},
+          {"hash", r.plugin_hash}}},
         {"tracker_type", r.tracker_type},
         {"parameters", r.parameters},
         {"dataset", r.dataset},
@@ -62,8 +65,11 @@ json ToJson(const JobResult& r) {
         {"created_utc", r.created_utc},
         {"status", r.ok ? "ok" : "failed"},
         {"error", r.error},
-        {"frames", {{"box", BoxesToJson(r.boxes)}, {"confidence", confidence}, {"time_s", time},
-                    {"diagnostics", diagnostics}}},
+        {"frames",
+         {{"box", BoxesToJson(r.boxes)},
+          {"confidence", confidence},
+          {"time_s", time},
+          {"diagnostics", diagnostics}}},
     };
 }
 
@@ -71,8 +77,8 @@ JobResult JobResultFromJson(const json& document, const std::string& where) {
     try {
         if (!document.is_object() || document.value("format", "") != "rgbdbench-job-result")
             throw Error(where + ": not an rgbdbench job result");
-        const int version = IntegerFromJson(document.at("format_version"), where + ": format_version",
-                                            0, 1 << 30);
+        const int version =
+            IntegerFromJson(document.at("format_version"), where + ": format_version", 0, 1 << 30);
         if (version != kJobResultFormatVersion)
             throw Error(where + ": job result format version " + std::to_string(version) +
                         ", expected " + std::to_string(kJobResultFormatVersion));

@@ -17,8 +17,7 @@ std::string FormatPtbSubmission(const std::vector<metrics::MaybeBox>& boxes) {
         if (box)
             std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%.6f\n", box->x, box->y,
                           box->x + box->w, box->y + box->h);
-        else
-            std::snprintf(line, sizeof line, "NaN,NaN,NaN,NaN\n");
+        else std::snprintf(line, sizeof line, "NaN,NaN,NaN,NaN\n");
         text += line;
     }
     return text;
@@ -34,7 +33,8 @@ int WritePtbSubmissions(const std::filesystem::path& run_folder,
         for (const auto& sequence : manifest.sequences) {
             const auto job = store.ReadSlot(manifest, variant, sequence);
             if (!job || !job->ok) continue;
-            const fs::path file = folder / variant.id / (SequenceLabel(sequence, manifest) + ".txt");
+            const fs::path file =
+                folder / variant.id / (SequenceLabel(sequence, manifest) + ".txt");
             WriteFileAtomically(file, FormatPtbSubmission(job->boxes));
             written.insert(file.lexically_normal());
         }

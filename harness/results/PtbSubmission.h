@@ -16,6 +16,7 @@ std::string FormatPtbSubmission(const std::vector<metrics::MaybeBox>& boxes);
 // left out, never written as NaN; <seq> is dataset/name where two datasets share a name) and
 // removes any other .txt file under folder, left from an earlier report; returns the number
 // of files written.
-int WritePtbSubmissions(const std::filesystem::path& run_folder, const std::filesystem::path& folder);
+int WritePtbSubmissions(const std::filesystem::path& run_folder,
+                        const std::filesystem::path& folder);
 
 }  // namespace rgbdbench::harness

@@ -33,12 +33,13 @@ namespace {
 // The manifest records a variant's parameters before "{variant}", "{dataset}" and "{sequence}"
 // are filled in per job: a string holding a placeholder matches any string.
 bool SameParameters(const json& stored, const json& declared) {
-    if (!stored.is_object() || !declared.is_object() || stored.size() != declared.size()) return false;
+    if (!stored.is_object() || !declared.is_object() || stored.size() != declared.size())
+        return false;
     for (const auto& [key, value] : declared.items()) {
         const auto found = stored.find(key);
         if (found == stored.end()) return false;
-        const bool placeholder = value.is_string() &&
-                                 value.get<std::string>().find('{') != std::string::npos;
+        const bool placeholder =
+            value.is_string() && value.get<std::string>().find('{') != std::string::npos;
         if (placeholder ? !found->is_string() : *found != value) return false;
     }
     return true;
@@ -96,8 +97,9 @@ bool ResultStore::HasManifest() const { return fs::is_regular_file(root_ / "mani
 RunManifest ResultStore::ReadManifest() const {
     const fs::path path = root_ / "manifest.json";
     if (!fs::exists(path))
-        throw Error(root_.string() + ": not a run folder (no manifest.json; run `rgbdbench run` first, "
-                                     "or pass --gt to evaluate a folder of result files)");
+        throw Error(root_.string() +
+                    ": not a run folder (no manifest.json; run `rgbdbench run` first, "
+                    "or pass --gt to evaluate a folder of result files)");
     return RunManifestFromJson(ReadJsonFile(path), path.string());
 }
 
@@ -115,7 +117,8 @@ void ResultStore::RefuseForeignFolder() const {
     }
     if (count == 0) return;
     if (count > 3) foreign += " and " + std::to_string(count - 3) + " more";
-    throw Error(root_.string() + ": is not a run folder (no manifest.json) and not empty (" + foreign +
+    throw Error(root_.string() + ": is not a run folder (no manifest.json) and not empty (" +
+                foreign +
                 "): a run writes its results and report/ there and would overwrite what is not "
                 "its own; give it a new or empty folder (--out or \"output\")");
 }
@@ -126,7 +129,8 @@ void ResultStore::WriteManifest(const RunManifest& manifest) const {
     std::ifstream in(path, std::ios::binary);
     if (!in) RefuseForeignFolder();
     if (in) {
-        const std::string stored{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        const std::string stored{std::istreambuf_iterator<char>(in),
+                                 std::istreambuf_iterator<char>()};
         // A sibling shard of the same sweep wrote it: leave it, so that the N shards of a job
         // array do not rewrite one file under each other's readers.
         if (stored == text) return;

@@ -17,13 +17,18 @@ std::string SequenceLabel(const ManifestSequence& sequence, const RunManifest& m
 json ToJson(const RunManifest& m) {
     json variants = json::array();
     for (const auto& v : m.variants)
-        variants.push_back({{"name", v.name}, {"id", v.id}, {"plugin", v.plugin},
-                            {"plugin_version", v.plugin_version}, {"tracker_type", v.tracker_type},
+        variants.push_back({{"name", v.name},
+                            {"id", v.id},
+                            {"plugin", v.plugin},
+                            {"plugin_version", v.plugin_version},
+                            {"tracker_type", v.tracker_type},
                             {"parameters", v.parameters}});
     json sequences = json::array();
     for (const auto& s : m.sequences) {
-        sequences.push_back({{"dataset", s.dataset}, {"name", s.name},
-                             {"fingerprint", s.fingerprint}, {"frames", s.frames},
+        sequences.push_back({{"dataset", s.dataset},
+                             {"name", s.name},
+                             {"fingerprint", s.fingerprint},
+                             {"frames", s.frames},
                              {"ground_truth", BoxesToJson(s.ground_truth)},
                              {"ground_truth_file", s.ground_truth_file},
                              {"ground_truth_note", s.ground_truth_note},
@@ -31,10 +36,11 @@ json ToJson(const RunManifest& m) {
         if (s.image_size.Known())
             sequences.back()["image_size"] = {s.image_size.width, s.image_size.height};
     }
-    return {{"format", "rgbdbench-run"}, {"format_version", 1},
-            {"experiment", m.experiment}, {"description", m.description},
+    return {{"format", "rgbdbench-run"},    {"format_version", 1},
+            {"experiment", m.experiment},   {"description", m.description},
             {"config_file", m.config_file}, {"profiles", m.profiles},
-            {"published", m.published}, {"variants", variants}, {"sequences", sequences}};
+            {"published", m.published},     {"variants", variants},
+            {"sequences", sequences}};
 }
 
 RunManifest RunManifestFromJson(const json& d, const std::string& where) {
@@ -49,7 +55,8 @@ RunManifest RunManifestFromJson(const json& d, const std::string& where) {
         m.description = d.at("description").get<std::string>();
         m.config_file = d.at("config_file").get<std::string>();
         m.profiles = d.at("profiles").get<std::vector<std::string>>();
-        if (d.contains("published")) m.published = d.at("published").get<std::vector<std::string>>();
+        if (d.contains("published"))
+            m.published = d.at("published").get<std::vector<std::string>>();
         for (const json& v : d.at("variants"))
             m.variants.push_back({v.at("name").get<std::string>(), v.at("id").get<std::string>(),
                                   v.at("plugin").get<std::string>(),
@@ -61,10 +68,12 @@ RunManifest RunManifestFromJson(const json& d, const std::string& where) {
             seq.dataset = s.at("dataset").get<std::string>();
             seq.name = s.at("name").get<std::string>();
             seq.fingerprint = s.at("fingerprint").get<std::string>();
-            seq.frames = IntegerFromJson(s.at("frames"), where + ": sequences[" + std::to_string(i) +
-                                         "].frames", 1, 1 << 30);
-            seq.ground_truth = BoxesFromJson(s.at("ground_truth"),
-                                             where + ": sequences[" + std::to_string(i) + "].ground_truth");
+            seq.frames = IntegerFromJson(s.at("frames"),
+                                         where + ": sequences[" + std::to_string(i) + "].frames", 1,
+                                         1 << 30);
+            seq.ground_truth =
+                BoxesFromJson(s.at("ground_truth"),
+                              where + ": sequences[" + std::to_string(i) + "].ground_truth");
             seq.ground_truth_file = s.at("ground_truth_file").get<std::string>();
             seq.ground_truth_note = s.at("ground_truth_note").get<std::string>();
             seq.categories = s.at("categories").get<std::vector<std::string>>();

@@ -42,7 +42,8 @@ std::string DescribeChildFailure(const ChildEnd& end) {
             return "did not start within " + Seconds(end.time_limit_s) +
                    " s (loading the plugins and the data)";
         if (end.frame_count > 0 && end.frames_done >= end.frame_count)
-            return "did not store its result within " + Seconds(end.time_limit_s) + " s of its last frame";
+            return "did not store its result within " + Seconds(end.time_limit_s) +
+                   " s of its last frame";
         return "frame " + std::to_string(end.frames_done + 1) +
                " exceeded the per-frame time limit of " + Seconds(end.time_limit_s) + " s";
     }
@@ -50,13 +51,15 @@ std::string DescribeChildFailure(const ChildEnd& end) {
     if (WIFSIGNALED(status)) {
         const int signal = WTERMSIG(status);
         if (signal == SIGABRT)
-            return WithLastLine("aborted " + Stage(end) + " (signal " + std::to_string(signal) + ")", end);
+            return WithLastLine(
+                "aborted " + Stage(end) + " (signal " + std::to_string(signal) + ")", end);
         return WithLastLine("crashed " + Stage(end) + ": signal " + std::to_string(signal) + " (" +
                                 SignalName(signal) + ")",
                             end);
     }
     if (WIFEXITED(status) && WEXITSTATUS(status) != 0)
-        return WithLastLine("exited with status " + std::to_string(WEXITSTATUS(status)) + " " + Stage(end), end);
+        return WithLastLine(
+            "exited with status " + std::to_string(WEXITSTATUS(status)) + " " + Stage(end), end);
     if (WIFEXITED(status)) return "";
     return "ended with wait status " + std::to_string(status);
 }

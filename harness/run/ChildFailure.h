@@ -8,13 +8,13 @@ namespace rgbdbench::harness {
 
 // How a job's child process ended.
 struct ChildEnd {
-    int wait_status = 0;            // from waitpid()
-    bool killed_for_time = false;   // the parent killed it: no progress within the time limit
-    double time_limit_s = 0;        // the limit it was killed at
-    bool started = false;           // it had set the job up (plugins and data loaded)
-    int frames_done = 0;            // frames it reported finished; frame frames_done + 1 was running
-    int frame_count = 0;            // frames of the sequence
-    std::string last_error_line;    // its last non-empty stderr line, "" if none
+    int wait_status = 0;           // from waitpid()
+    bool killed_for_time = false;  // the parent killed it: no progress within the time limit
+    double time_limit_s = 0;       // the limit it was killed at
+    bool started = false;          // it had set the job up (plugins and data loaded)
+    int frames_done = 0;           // frames it reported finished; frame frames_done + 1 was running
+    int frame_count = 0;           // frames of the sequence
+    std::string last_error_line;   // its last non-empty stderr line, "" if none
 };
 
 // "" when the child exited with status 0 (its stored result tells the outcome); otherwise one

@@ -67,7 +67,8 @@ std::vector<LoadedDataset> LoadDatasets(const std::vector<DatasetConfig>& config
 
 // Results inside a dataset folder would sit among its sequences (a loader sees a folder that is
 // no sequence; re-rendering a synthesized suite refuses to delete them): refused.
-void RefuseOutputInsideDatasets(const fs::path& output, const std::vector<DatasetConfig>& datasets) {
+void RefuseOutputInsideDatasets(const fs::path& output,
+                                const std::vector<DatasetConfig>& datasets) {
     std::error_code ec;
     const fs::path out = fs::weakly_canonical(fs::absolute(output), ec);
     if (ec) return;
@@ -96,10 +97,9 @@ RunManifest MakeManifest(const ExperimentConfig& config, const std::vector<Varia
             {v.name, v.id, v.plugin->Name(), v.plugin->Version(), v.tracker_type, v.parameters});
     for (const LoadedDataset& dataset : datasets)
         for (const Sequence& s : dataset.sequences)
-            manifest.sequences.push_back({dataset.name, s.name, SequenceFingerprint(s),
-                                          s.FrameCount(), s.ground_truth,
-                                          s.ground_truth_file.string(), s.ground_truth_note,
-                                          s.categories, s.image_size});
+            manifest.sequences.push_back(
+                {dataset.name, s.name, SequenceFingerprint(s), s.FrameCount(), s.ground_truth,
+                 s.ground_truth_file.string(), s.ground_truth_note, s.categories, s.image_size});
     return manifest;
 }
 
@@ -111,7 +111,8 @@ std::unique_ptr<ExperimentPlan> PlanExperiment(const ExperimentConfig& config,
     auto plan = std::make_unique<ExperimentPlan>();
     plan->output = options.output ? *options.output : config.output;
     plan->variants = ExpandVariants(config, plugins);
-    const std::vector<DatasetConfig> datasets = EffectiveDatasets(config, options.dataset_overrides);
+    const std::vector<DatasetConfig> datasets =
+        EffectiveDatasets(config, options.dataset_overrides);
     RefuseOutputInsideDatasets(plan->output, datasets);
     plan->datasets = LoadDatasets(datasets, log, !options.only_position);
     const ResultStore store(plan->output);
@@ -133,7 +134,8 @@ std::unique_ptr<ExperimentPlan> PlanExperiment(const ExperimentConfig& config,
                 const int here = position++;
                 if (here % shard.count != shard.index) continue;
                 if (options.only_position && here != *options.only_position) continue;
-                if (!fingerprints.count(&sequence)) fingerprints[&sequence] = SequenceFingerprint(sequence);
+                if (!fingerprints.count(&sequence))
+                    fingerprints[&sequence] = SequenceFingerprint(sequence);
                 PlannedJob planned;
                 planned.position = here;
                 Job& job = planned.job;
@@ -170,8 +172,8 @@ void PrintPlan(const ExperimentPlan& plan, std::ostream& out) {
     long frames = 0;
     for (const PlannedJob& planned : plan.jobs)
         if (!planned.done) frames += planned.job.sequence->FrameCount();
-    out << plan.jobs.size() << " of " << plan.total_jobs << " jobs in this slice (" << plan.variants.size()
-        << " tracker variants), " << plan.DoneCount() << " done, "
+    out << plan.jobs.size() << " of " << plan.total_jobs << " jobs in this slice ("
+        << plan.variants.size() << " tracker variants), " << plan.DoneCount() << " done, "
         << plan.jobs.size() - static_cast<size_t>(plan.DoneCount()) << " pending (" << frames
         << " frames) -> " << plan.output.string() << "\n";
 }
@@ -186,8 +188,11 @@ nlohmann::json PlanToJson(const ExperimentPlan& plan) {
                         {"frames", planned.job.sequence->FrameCount()},
                         {"key", planned.job.key},
                         {"done", planned.done}});
-    return {{"output", plan.output.string()}, {"total_jobs", plan.total_jobs},
-            {"slice_jobs", plan.jobs.size()}, {"done", plan.DoneCount()}, {"jobs", jobs}};
+    return {{"output", plan.output.string()},
+            {"total_jobs", plan.total_jobs},
+            {"slice_jobs", plan.jobs.size()},
+            {"done", plan.DoneCount()},
+            {"jobs", jobs}};
 }
 
 }  // namespace rgbdbench::harness

@@ -46,8 +46,8 @@ struct LoadedDataset {
 
 struct PlannedJob {
     Job job;
-    int position = 0;    // in the full (unsharded) job list
-    bool done = false;   // a current result is stored (and not --force)
+    int position = 0;            // in the full (unsharded) job list
+    bool done = false;           // a current result is stored (and not --force)
     std::string stored_problem;  // a stored file that could not be read (it is recomputed)
 };
 
@@ -57,8 +57,8 @@ struct ExperimentPlan {
     std::filesystem::path output;
     std::vector<Variant> variants;
     std::vector<LoadedDataset> datasets;
-    int total_jobs = 0;             // before sharding
-    std::vector<PlannedJob> jobs;   // this shard's jobs
+    int total_jobs = 0;            // before sharding
+    std::vector<PlannedJob> jobs;  // this shard's jobs
     RunManifest manifest;
 
     int DoneCount() const;

@@ -31,7 +31,8 @@ RunSummary RunExperiment(const ExperimentConfig& config, const PluginRegistry& p
     std::vector<const PlannedJob*> pending;
     std::int64_t pending_frames = 0;
     for (const PlannedJob& planned : plan->jobs) {
-        if (!planned.stored_problem.empty()) log << "warning: recomputing " << planned.stored_problem << "\n";
+        if (!planned.stored_problem.empty())
+            log << "warning: recomputing " << planned.stored_problem << "\n";
         if (planned.done) {
             ++summary.jobs_skipped;
             continue;

@@ -16,12 +16,12 @@
 namespace rgbdbench::harness {
 
 struct RunOptions {
-    std::optional<int> jobs;                              // overrides the config's "jobs"
-    bool force = false;                                   // recompute every job
-    std::vector<std::filesystem::path> dataset_overrides; // replace the config's datasets
-    std::optional<std::filesystem::path> output;          // overrides the config's "output"
-    std::optional<Shard> shard;                           // run only slice K of N
-    bool interactive_progress = false;                    // redraw a progress line (terminal)
+    std::optional<int> jobs;                               // overrides the config's "jobs"
+    bool force = false;                                    // recompute every job
+    std::vector<std::filesystem::path> dataset_overrides;  // replace the config's datasets
+    std::optional<std::filesystem::path> output;           // overrides the config's "output"
+    std::optional<Shard> shard;                            // run only slice K of N
+    bool interactive_progress = false;                     // redraw a progress line (terminal)
     // Run each job in its own process (IsolatedJob.h): a crash, an abort or a hang fails that
     // job only. Each worker thread drives one child at a time.
     std::optional<IsolationOptions> isolation;

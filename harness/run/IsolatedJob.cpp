@@ -81,16 +81,16 @@ pid_t SpawnChild(const IsolationOptions& options, const std::vector<std::string>
     posix_spawnattr_setsigdefault(&attributes, &defaults);
     // Its own process group (id = its pid), so that what the tracker starts can be ended with it.
     posix_spawnattr_setpgroup(&attributes, 0);
-    posix_spawnattr_setflags(&attributes,
-                             POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setflags(
+        &attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETPGROUP);
     pid_t pid = -1;
     const int failed =
         posix_spawn(&pid, options.executable.c_str(), &actions, &attributes, argv.data(), environ);
     posix_spawnattr_destroy(&attributes);
     posix_spawn_file_actions_destroy(&actions);
     if (failed != 0)
-        throw Error("could not start the job's process (" + options.executable.string() + "): " +
-                    ErrnoText(failed));
+        throw Error("could not start the job's process (" + options.executable.string() +
+                    "): " + ErrnoText(failed));
     return pid;
 }
 
@@ -118,8 +118,9 @@ IsolatedJobOutcome RunJobIsolated(const Job& job, int position, const IsolationO
         return outcome;
     };
     std::vector<std::string> arguments = options.command;
-    for (const std::string& a : {std::string("--position"), std::to_string(position), std::string("--key"),
-                                 job.key, std::string("--parent"), std::to_string(getpid())})
+    for (const std::string& a :
+         {std::string("--position"), std::to_string(position), std::string("--key"), job.key,
+          std::string("--parent"), std::to_string(getpid())})
         arguments.push_back(a);
 
     pid_t pid = -1;
@@ -146,7 +147,8 @@ IsolatedJobOutcome RunJobIsolated(const Job& job, int position, const IsolationO
     };
     auto overdue = [&] {
         const double allowed = limit();
-        return allowed > 0 && std::chrono::duration<double>(Clock::now() - last_news).count() >= allowed;
+        return allowed > 0 &&
+               std::chrono::duration<double>(Clock::now() - last_news).count() >= allowed;
     };
     LineSplitter progress_lines, error_lines;
     auto on_progress = [&](const std::string& line) {
@@ -245,8 +247,8 @@ IsolatedJobOutcome RunJobIsolated(const Job& job, int position, const IsolationO
         return fail("the job's process said it stored its result, but " +
                     (problem.empty() ? job.result_path.string() + " is missing" : problem));
     if (result->job_key != job.key)
-        return fail(job.result_path.string() + " holds job " + result->job_key + ", not " + job.key +
-                    " (the job's process and this run planned the job differently)");
+        return fail(job.result_path.string() + " holds job " + result->job_key + ", not " +
+                    job.key + " (the job's process and this run planned the job differently)");
     outcome.result = std::move(*result);
     outcome.stored_by_child = true;
     return outcome;
@@ -256,7 +258,8 @@ ChildProgress::ChildProgress() {
     struct stat info {};
     if (fstat(kChildProgressFd, &info) != 0 || !S_ISFIFO(info.st_mode))
         throw Error("run-job is the child process of `rgbdbench run --isolate` and reports on "
-                    "descriptor " + std::to_string(kChildProgressFd) +
+                    "descriptor " +
+                    std::to_string(kChildProgressFd) +
                     ", which is not a pipe here: use `rgbdbench run --isolate`");
     // Anything the tracker starts must not hold the parent's pipe open.
     fcntl(kChildProgressFd, F_SETFD, FD_CLOEXEC);

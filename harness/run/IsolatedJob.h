@@ -28,7 +28,8 @@ struct IsolationOptions {
     // The child's command line up to the job's own arguments, e.g. {"rgbdbench", "--plugin-dir",
     // "p", "run-job", "exp.json", "--out", "o"}; RunJobIsolated appends --position, --key and
     // --parent. element 0 is only the name the child shows in `ps`: the program is `executable`.
-    std::filesystem::path executable = "/proc/self/exe";  // the running binary, even if replaced on disk
+    std::filesystem::path executable =
+        "/proc/self/exe";  // the running binary, even if replaced on disk
     std::vector<std::string> command;
     // A frame (the first counts the tracker's creation) that takes longer is killed; 0: no limit.
     // `run` sets it from --frame-timeout or the config's "frame_timeout_s" (default 300).

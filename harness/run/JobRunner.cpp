@@ -1,9 +1,9 @@
 #include "harness/run/JobRunner.h"
 
+#include <rgbdbench/version.h>
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <rgbdbench/version.h>
 
 #include "harness/common/Error.h"
 #include "harness/dataset/FramePrefetcher.h"
@@ -91,7 +91,8 @@ JobResult RunJob(const Job& job, int read_ahead_frames, const std::function<void
             }
             if (on_frame) on_frame();
         }
-        for (auto& [name, values] : result.diagnostics) values.resize(static_cast<size_t>(n), std::nan(""));
+        for (auto& [name, values] : result.diagnostics)
+            values.resize(static_cast<size_t>(n), std::nan(""));
         result.ok = true;
     } catch (const std::exception& e) {
         result.ok = false;

@@ -14,8 +14,8 @@ using nlohmann::json;
 std::string SafeFileName(const std::string& name) {
     std::string safe;
     for (char c : name) {
-        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                        c == '-' || c == '_' || c == '.';
+        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                        (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.';
         safe += ok ? c : (c == '=' ? '-' : '_');
     }
     if (safe.empty() || safe[0] == '.') safe = "_" + safe;
@@ -51,8 +51,9 @@ void CheckParameter(const std::string& where, const json& defaults, const std::s
                               : value.get<std::int64_t>() >= -2147483648LL &&
                                     value.get<std::int64_t>() <= 2147483647LL;
         if (!fits)
-            throw Error(where + ": " + value.dump() +
-                        " is outside the range of an integer parameter (-2147483648 to 2147483647)");
+            throw Error(
+                where + ": " + value.dump() +
+                " is outside the range of an integer parameter (-2147483648 to 2147483647)");
     }
 }
 
@@ -69,12 +70,14 @@ std::string SubstitutePlaceholders(const std::string& text, const std::string& k
             continue;
         }
         const size_t close = text.find('}', i);
-        const std::string name = close == std::string::npos ? "" : text.substr(i + 1, close - i - 1);
+        const std::string name =
+            close == std::string::npos ? "" : text.substr(i + 1, close - i - 1);
         const auto found = values.find(name);
         if (found == values.end())
-            throw Error("parameter '" + key + "': \"" + text + "\" holds '" +
-                        text.substr(i, close == std::string::npos ? std::string::npos : close - i + 1) +
-                        "'; the placeholders are {variant}, {dataset} and {sequence}");
+            throw Error(
+                "parameter '" + key + "': \"" + text + "\" holds '" +
+                text.substr(i, close == std::string::npos ? std::string::npos : close - i + 1) +
+                "'; the placeholders are {variant}, {dataset} and {sequence}");
         out += found->second;
         i = close + 1;
     }
@@ -83,13 +86,16 @@ std::string SubstitutePlaceholders(const std::string& text, const std::string& k
 
 }  // namespace
 
-json JobParameters(const Variant& variant, const std::string& dataset, const std::string& sequence) {
+json JobParameters(const Variant& variant, const std::string& dataset,
+                   const std::string& sequence) {
     const std::map<std::string, std::string> values{
         {"variant", variant.id}, {"dataset", dataset}, {"sequence", sequence}};
     json parameters = variant.parameters;
     for (auto& item : parameters.items())
-        if (item.value().is_string() && item.value().get<std::string>().find('{') != std::string::npos)
-            item.value() = SubstitutePlaceholders(item.value().get<std::string>(), item.key(), values);
+        if (item.value().is_string() &&
+            item.value().get<std::string>().find('{') != std::string::npos)
+            item.value() =
+                SubstitutePlaceholders(item.value().get<std::string>(), item.key(), values);
     return parameters;
 }
 
@@ -170,8 +176,9 @@ std::vector<Variant> ExpandVariants(const ExperimentConfig& config, const Plugin
                 variant.overrides[item.key()] = item.value();
                 suffix += (suffix.empty() ? "" : ",") + item.key() + "=" + ValueText(item.value());
             }
-            variant.name = !point.name.empty() ? point.name
-                                               : tracker.name + (suffix.empty() ? "" : "[" + suffix + "]");
+            variant.name = !point.name.empty()
+                               ? point.name
+                               : tracker.name + (suffix.empty() ? "" : "[" + suffix + "]");
             add(std::move(variant));
         }
         if (!tracker.points.empty()) continue;

@@ -32,9 +32,9 @@ cv::Mat ApplyKinectDepthModel(const cv::Mat& depth_m, const KinectDepthParams& p
         missing = up | down;
         if (params.edge_band_px > 0)
             cv::dilate(missing, missing,
-                       cv::getStructuringElement(cv::MORPH_ELLIPSE,
-                                                 cv::Size(2 * params.edge_band_px + 1,
-                                                          2 * params.edge_band_px + 1)));
+                       cv::getStructuringElement(
+                           cv::MORPH_ELLIPSE,
+                           cv::Size(2 * params.edge_band_px + 1, 2 * params.edge_band_px + 1)));
     }
     // OpenCV's generator seeded from ours: the draws do not depend on the scene content.
     cv::RNG cv_rng((static_cast<uint64_t>(rng()) << 32) | rng());

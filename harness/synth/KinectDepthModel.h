@@ -9,14 +9,14 @@
 namespace rgbdbench::synth {
 
 struct KinectDepthParams {
-    double noise_a_m = 0.0012;       // axial noise sigma at z0; 0 with noise_b_m = 0: no noise
-    double noise_b_m = 0.0019;       // growth of sigma with (z - z0)^2, per m^2
+    double noise_a_m = 0.0012;  // axial noise sigma at z0; 0 with noise_b_m = 0: no noise
+    double noise_b_m = 0.0019;  // growth of sigma with (z - z0)^2, per m^2
     double noise_z0_m = 0.4;
-    double min_range_m = 0.5;        // nearer than this: missing (0)
-    double max_range_m = 4.5;        // farther than this: missing (0)
-    double edge_jump_m = 0.06;       // a pixel whose 4-neighbour is this much farther...
-    int edge_band_px = 1;            // ...is missing, together with this many pixels around it
-    double dropout_fraction = 0.004; // isolated pixels missing at random
+    double min_range_m = 0.5;         // nearer than this: missing (0)
+    double max_range_m = 4.5;         // farther than this: missing (0)
+    double edge_jump_m = 0.06;        // a pixel whose 4-neighbour is this much farther...
+    int edge_band_px = 1;             // ...is missing, together with this many pixels around it
+    double dropout_fraction = 0.004;  // isolated pixels missing at random
 };
 
 // No noise, no edge loss, no dropouts, no range limit: depth = round(z in mm), 0 = nothing.

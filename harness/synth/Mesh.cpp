@@ -46,8 +46,8 @@ void AppendMesh(Mesh& into, const Mesh& part, const Eigen::Isometry3f& into_from
     const int vertex_offset = static_cast<int>(into.positions.size());
     const int material_offset = static_cast<int>(into.materials.size());
     for (size_t i = 0; i < part.positions.size(); ++i)
-        into.AddVertex(into_from_part * part.positions[i], into_from_part.linear() * part.normals[i],
-                       part.uvs[i], part.colors[i]);
+        into.AddVertex(into_from_part * part.positions[i],
+                       into_from_part.linear() * part.normals[i], part.uvs[i], part.colors[i]);
     for (Triangle t : part.triangles) {
         for (int& v : t.vertices) v += vertex_offset;
         t.material += material_offset;

@@ -13,8 +13,8 @@ namespace {
 
 struct Property {
     std::string name;
-    std::string type;            // scalar type, or the item type of a list
-    std::string list_count_type; // non-empty for list properties
+    std::string type;             // scalar type, or the item type of a list
+    std::string list_count_type;  // non-empty for list properties
 };
 
 struct Element {
@@ -25,8 +25,8 @@ struct Element {
 
 int TypeSize(const std::string& type, const std::string& where) {
     static const std::map<std::string, int> sizes = {
-        {"char", 1}, {"uchar", 1}, {"int8", 1}, {"uint8", 1}, {"short", 2}, {"ushort", 2},
-        {"int16", 2}, {"uint16", 2}, {"int", 4}, {"uint", 4}, {"int32", 4}, {"uint32", 4},
+        {"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
+        {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
         {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
     const auto it = sizes.find(type);
     if (it == sizes.end()) throw harness::Error(where + ": unknown PLY type '" + type + "'");
@@ -80,10 +80,12 @@ Mesh ReadPlyMesh(const std::filesystem::path& file) {
             words >> format;
             if (format == "binary_little_endian") binary = true;
             else if (format != "ascii")
-                throw harness::Error(at + ": PLY format '" + format + "' not supported (ascii, binary_little_endian)");
+                throw harness::Error(at + ": PLY format '" + format +
+                                     "' not supported (ascii, binary_little_endian)");
         } else if (keyword == "element") {
             Element e;
-            if (!(words >> e.name >> e.count) || e.count < 0) throw harness::Error(at + ": bad element line");
+            if (!(words >> e.name >> e.count) || e.count < 0)
+                throw harness::Error(at + ": bad element line");
             elements.push_back(e);
         } else if (keyword == "property") {
             if (elements.empty()) throw harness::Error(at + ": property before any element");
@@ -128,7 +130,8 @@ Mesh ReadPlyMesh(const std::filesystem::path& file) {
             for (const Property& p : e.properties) {
                 if (!p.list_count_type.empty()) {
                     const int n = static_cast<int>(read_value(p.list_count_type));
-                    for (int k = 0; k < n; ++k) indices.push_back(static_cast<int>(read_value(p.type)));
+                    for (int k = 0; k < n; ++k)
+                        indices.push_back(static_cast<int>(read_value(p.type)));
                 } else {
                     scalars[p.name] = read_value(p.type);
                 }
@@ -149,7 +152,9 @@ Mesh ReadPlyMesh(const std::filesystem::path& file) {
                 mesh.AddVertex(Eigen::Vector3f(scalars["x"], scalars["y"], scalars["z"]), n,
                                Eigen::Vector2f::Zero(), c);
             } else if (e.name == "face") {
-                if (indices.size() < 3) throw harness::Error(where + ": face " + std::to_string(i) + " has fewer than 3 vertices");
+                if (indices.size() < 3)
+                    throw harness::Error(where + ": face " + std::to_string(i) +
+                                         " has fewer than 3 vertices");
                 for (size_t k = 1; k + 1 < indices.size(); ++k)
                     mesh.triangles.push_back({{indices[0], indices[k], indices[k + 1]}, 0});
             }

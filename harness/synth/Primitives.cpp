@@ -10,8 +10,8 @@ constexpr float kPi = 3.14159265358979f;
 
 // A grid of quads spanning origin + s*u_axis + t*v_axis for s, t in [0, 1].
 void AddGrid(Mesh& mesh, const Eigen::Vector3f& origin, const Eigen::Vector3f& u_axis,
-             const Eigen::Vector3f& v_axis, const Eigen::Vector3f& normal, int material,
-             int cells, float repeats) {
+             const Eigen::Vector3f& v_axis, const Eigen::Vector3f& normal, int material, int cells,
+             float repeats) {
     const int first = static_cast<int>(mesh.positions.size());
     for (int j = 0; j <= cells; ++j)
         for (int i = 0; i <= cells; ++i) {

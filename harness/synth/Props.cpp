@@ -24,12 +24,17 @@ Eigen::Isometry3f Place(float x, float y, float z, float roll_deg = 0) {
     return pose;
 }
 
-Mesh SolidBox(const Eigen::Vector3f& size_m, const Material& m) { return MakeBox(size_m, {m, m, m, m, m, m}); }
+Mesh SolidBox(const Eigen::Vector3f& size_m, const Material& m) {
+    return MakeBox(size_m, {m, m, m, m, m, m});
+}
 
 // A "C" of three bars on the +x side of an object, from x0 outwards: a handle.
-void AddHandle(Mesh& mesh, float x0, float height_m, float reach_m, float bar_m, const Material& m) {
-    AppendMesh(mesh, SolidBox({reach_m, bar_m, bar_m}, m), Place(x0 + reach_m / 2, -height_m / 2, 0));
-    AppendMesh(mesh, SolidBox({reach_m, bar_m, bar_m}, m), Place(x0 + reach_m / 2, height_m / 2, 0));
+void AddHandle(Mesh& mesh, float x0, float height_m, float reach_m, float bar_m,
+               const Material& m) {
+    AppendMesh(mesh, SolidBox({reach_m, bar_m, bar_m}, m),
+               Place(x0 + reach_m / 2, -height_m / 2, 0));
+    AppendMesh(mesh, SolidBox({reach_m, bar_m, bar_m}, m),
+               Place(x0 + reach_m / 2, height_m / 2, 0));
     AppendMesh(mesh, SolidBox({bar_m, height_m + bar_m, bar_m}, m), Place(x0 + reach_m, 0, 0));
 }
 
@@ -51,7 +56,8 @@ cv::Mat FrontPrintedSide(Rng& rng, const cv::Vec3b& color, const cv::Mat& print,
 
 double Rad(double deg) { return deg * kPi / 180.0; }
 
-Eigen::Isometry3d Pose(const Eigen::Vector3d& t, double yaw_deg, double pitch_deg, double roll_deg) {
+Eigen::Isometry3d Pose(const Eigen::Vector3d& t, double yaw_deg, double pitch_deg,
+                       double roll_deg) {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translate(t);
     pose.rotate(Eigen::AngleAxisd(Rad(yaw_deg), Eigen::Vector3d::UnitY()) *
@@ -109,24 +115,26 @@ cv::Vec3b RandomHue(Rng& rng, int lo, int hi) {
 MeshPtr Share(Mesh mesh) { return std::make_shared<const Mesh>(std::move(mesh)); }
 
 MeshPtr MakeBook(Rng& rng, const cv::Vec3b& cover, const Eigen::Vector3f& size_m) {
-    const cv::Vec3b back_cover(static_cast<uchar>(cover[0] * 0.8), static_cast<uchar>(cover[1] * 0.8),
+    const cv::Vec3b back_cover(static_cast<uchar>(cover[0] * 0.8),
+                               static_cast<uchar>(cover[1] * 0.8),
                                static_cast<uchar>(cover[2] * 0.8));
-    return Share(MakeBox(size_m,
-                         {Textured(MakePageEdgeTexture(64, 256, rng)),       // +x: page edges
-                          Textured(MakeSpineTexture(48, 320, cover, rng)),   // -x: spine
-                          Textured(MakePageEdgeTexture(256, 64, rng)),       // +y: bottom edges
-                          Textured(MakePageEdgeTexture(256, 64, rng)),       // -y: top edges
-                          Textured(MakeBookCoverTexture(240, 320, back_cover, rng)),  // +z: back
-                          Textured(MakeBookCoverTexture(240, 320, cover, rng))}));    // -z: front
+    return Share(
+        MakeBox(size_m, {Textured(MakePageEdgeTexture(64, 256, rng)),      // +x: page edges
+                         Textured(MakeSpineTexture(48, 320, cover, rng)),  // -x: spine
+                         Textured(MakePageEdgeTexture(256, 64, rng)),      // +y: bottom edges
+                         Textured(MakePageEdgeTexture(256, 64, rng)),      // -y: top edges
+                         Textured(MakeBookCoverTexture(240, 320, back_cover, rng)),  // +z: back
+                         Textured(MakeBookCoverTexture(240, 320, cover, rng))}));    // -z: front
 }
 
 MeshPtr MakeCarton(Rng& rng, const cv::Vec3b& color, const Eigen::Vector3f& size_m) {
     const Material side = Textured(MakeStripeTexture(128, 32, 0, color, RandomHue(rng)));
     const Material top = Textured(MakeNoiseTexture(64, 16, color, 15, rng));
-    return Share(MakeBox(size_m, {side, side, top, top,
-                                  Textured(MakeCartonTexture(200, 280, RandomHue(rng), rng)),
-                                  Textured(MakeCartonTexture(200, 280, color, rng))},
-                         2));
+    return Share(
+        MakeBox(size_m,
+                {side, side, top, top, Textured(MakeCartonTexture(200, 280, RandomHue(rng), rng)),
+                 Textured(MakeCartonTexture(200, 280, color, rng))},
+                2));
 }
 
 MeshPtr MakeCup(Rng& rng, const cv::Vec3b& color, float radius_m, float height_m) {
@@ -165,7 +173,8 @@ MeshPtr MakeBottle(Rng& rng, const cv::Vec3b& color, float radius_m, float body_
     AppendMesh(bottle, MakeCylinder(0.36f * radius_m, neck, glass, glass),
                Place(0, half - body_m - shoulder - neck / 2, 0));
     const Material cap_color = Textured(MakeNoiseTexture(32, 8, RandomHue(rng, 20, 240), 10, rng));
-    AppendMesh(bottle, MakeCylinder(0.42f * radius_m, cap, cap_color, cap_color), Place(0, -half + cap / 2, 0));
+    AppendMesh(bottle, MakeCylinder(0.42f * radius_m, cap, cap_color, cap_color),
+               Place(0, -half + cap / 2, 0));
     return Share(std::move(bottle));
 }
 
@@ -185,14 +194,17 @@ MeshPtr MakeToy(Rng& rng) {
     Mesh toy;
     AppendMesh(toy, MakeBox({0.12f, 0.13f, 0.08f}, {skin, skin, skin, skin, back, chest}, 2),
                Place(0, top + 0.075f + 0.065f, 0));
-    AppendMesh(toy, MakeBox({0.085f, 0.075f, 0.075f}, {skin, skin, skin, skin, skin, Textured(face)}),
+    AppendMesh(toy,
+               MakeBox({0.085f, 0.075f, 0.075f}, {skin, skin, skin, skin, skin, Textured(face)}),
                Place(0.005f, top + 0.0375f, 0));
     AppendMesh(toy, SolidBox({0.034f, 0.12f, 0.034f}, limb), Place(0.085f, top + 0.07f, 0, -12));
     AppendMesh(toy, SolidBox({0.034f, 0.09f, 0.034f}, limb), Place(-0.079f, top + 0.135f, 0, 8));
     AppendMesh(toy, SolidBox({0.045f, 0.08f, 0.05f}, limb), Place(-0.032f, -top - 0.04f, 0));
     AppendMesh(toy, SolidBox({0.045f, 0.08f, 0.05f}, limb), Place(0.032f, -top - 0.04f, 0));
-    AppendMesh(toy, SolidBox({0.08f, 0.085f, 0.045f}, Textured(MakeCheckerTexture(64, 4, limb_tone, tone))),
-               Place(0, top + 0.14f, 0.0625f));
+    AppendMesh(
+        toy,
+        SolidBox({0.08f, 0.085f, 0.045f}, Textured(MakeCheckerTexture(64, 4, limb_tone, tone))),
+        Place(0, top + 0.14f, 0.0625f));
     return Share(std::move(toy));
 }
 
@@ -203,11 +215,15 @@ MeshPtr MakeKettle(Rng& rng, const cv::Vec3b& color) {
     const Material dark = Plain(0.12, 0.11, 0.1);
     Mesh kettle;
     AppendMesh(kettle,
-               MakeCylinder(radius, height, Textured(FrontPrintedSide(rng, color, print, 0.42, 0.1, 0.9)), metal),
+               MakeCylinder(radius, height,
+                            Textured(FrontPrintedSide(rng, color, print, 0.42, 0.1, 0.9)), metal),
                Place(0, 0.02f, 0));
-    AppendMesh(kettle, MakeCylinder(0.05f, 0.02f, metal, metal), Place(0, 0.02f - height / 2 - 0.01f, 0));
-    AppendMesh(kettle, MakeCylinder(0.012f, 0.02f, dark, dark), Place(0, 0.02f - height / 2 - 0.03f, 0));
-    AppendMesh(kettle, SolidBox({0.1f, 0.026f, 0.026f}, metal), Place(radius + 0.03f, 0.0f, 0, -38));
+    AppendMesh(kettle, MakeCylinder(0.05f, 0.02f, metal, metal),
+               Place(0, 0.02f - height / 2 - 0.01f, 0));
+    AppendMesh(kettle, MakeCylinder(0.012f, 0.02f, dark, dark),
+               Place(0, 0.02f - height / 2 - 0.03f, 0));
+    AppendMesh(kettle, SolidBox({0.1f, 0.026f, 0.026f}, metal),
+               Place(radius + 0.03f, 0.0f, 0, -38));
     Mesh handle;
     AddHandle(handle, 0.0f, 0.1f, 0.045f, 0.016f, dark);
     Eigen::Isometry3f flip = Place(-radius + 0.004f, 0.01f, 0);
@@ -229,23 +245,28 @@ std::vector<SceneObject> MakeRoom(Rng& rng) {
     // Floor (y = 1.1, the camera is 1.1 m above it), back wall at z = 3.8, side walls.
     add(MakeRectangle({6.0f, 5.0f}, Textured(MakeWoodTexture(512, 8, {150, 110, 70}, rng)), 12, 3),
         Pose({0, 1.1, 2.3}, 0, 90));
-    add(MakeRectangle({6.0f, 2.8f}, Textured(MakeNoiseTexture(256, 40, {200, 196, 180}, 18, rng)), 12, 3),
+    add(MakeRectangle({6.0f, 2.8f}, Textured(MakeNoiseTexture(256, 40, {200, 196, 180}, 18, rng)),
+                      12, 3),
         Pose({0, -0.3, 3.8}));
-    add(MakeRectangle({5.0f, 2.8f}, Textured(MakeStripeTexture(256, 48, 0, {170, 185, 200}, {150, 165, 185})), 12, 3),
+    add(MakeRectangle({5.0f, 2.8f},
+                      Textured(MakeStripeTexture(256, 48, 0, {170, 185, 200}, {150, 165, 185})), 12,
+                      3),
         Pose({-2.4, -0.3, 1.3}, 90));
-    add(MakeRectangle({5.0f, 2.8f}, Textured(MakeNoiseTexture(256, 30, {185, 175, 160}, 14, rng)), 12, 3),
+    add(MakeRectangle({5.0f, 2.8f}, Textured(MakeNoiseTexture(256, 30, {185, 175, 160}, 14, rng)),
+                      12, 3),
         Pose({2.4, -0.3, 1.3}, -90));
     // A framed poster on the back wall and a shelf with boxes.
     add(MakeRectangle({0.9f, 0.6f}, Textured(MakeCartonTexture(300, 200, {60, 90, 140}, rng)), 2),
         Pose({-0.9, -0.35, 3.79}));
     const cv::Vec3b shelf_tone(120, 95, 70);
-    add(MakeBox({1.2f, 0.9f, 0.35f}, {Textured(MakeWoodTexture(128, 4, shelf_tone, rng)),
-                                      Textured(MakeWoodTexture(128, 4, shelf_tone, rng)),
-                                      Textured(MakeWoodTexture(128, 4, shelf_tone, rng)),
-                                      Textured(MakeWoodTexture(128, 4, shelf_tone, rng)),
-                                      Textured(MakeWoodTexture(128, 4, shelf_tone, rng)),
-                                      Textured(MakeWoodTexture(256, 3, shelf_tone, rng))},
-                  2),
+    add(MakeBox({1.2f, 0.9f, 0.35f},
+                {Textured(MakeWoodTexture(128, 4, shelf_tone, rng)),
+                 Textured(MakeWoodTexture(128, 4, shelf_tone, rng)),
+                 Textured(MakeWoodTexture(128, 4, shelf_tone, rng)),
+                 Textured(MakeWoodTexture(128, 4, shelf_tone, rng)),
+                 Textured(MakeWoodTexture(128, 4, shelf_tone, rng)),
+                 Textured(MakeWoodTexture(256, 3, shelf_tone, rng))},
+                2),
         Pose({1.3, 0.65, 3.6}));
     for (int i = 0; i < 3; ++i) {
         const float h = 0.15f + 0.07f * i;
@@ -255,13 +276,14 @@ std::vector<SceneObject> MakeRoom(Rng& rng) {
     }
     // Table: top at y = 0.35 (0.75 m high), z from 1.3 to 2.5.
     const cv::Vec3b table_tone(170, 130, 90);
-    add(MakeBox({1.8f, 0.75f, 1.2f}, {Textured(MakeWoodTexture(128, 3, table_tone, rng)),
-                                      Textured(MakeWoodTexture(128, 3, table_tone, rng)),
-                                      Textured(MakeWoodTexture(128, 3, table_tone, rng)),
-                                      Textured(MakeWoodTexture(256, 6, table_tone, rng)),
-                                      Textured(MakeWoodTexture(128, 3, table_tone, rng)),
-                                      Textured(MakeWoodTexture(256, 4, {130, 100, 75}, rng))},
-                  6),
+    add(MakeBox({1.8f, 0.75f, 1.2f},
+                {Textured(MakeWoodTexture(128, 3, table_tone, rng)),
+                 Textured(MakeWoodTexture(128, 3, table_tone, rng)),
+                 Textured(MakeWoodTexture(128, 3, table_tone, rng)),
+                 Textured(MakeWoodTexture(256, 6, table_tone, rng)),
+                 Textured(MakeWoodTexture(128, 3, table_tone, rng)),
+                 Textured(MakeWoodTexture(256, 4, {130, 100, 75}, rng))},
+                6),
         Pose({0, 0.725, 1.9}));
     return room;
 }
@@ -275,18 +297,21 @@ std::vector<SceneObject> MakeRoomAllAround(Rng& rng) {
     // facing +z; a door, a picture and a cabinet on it.
     add(MakeRectangle({6.0f, 1.0f}, Textured(MakeWoodTexture(256, 4, {140, 104, 68}, rng)), 12, 1),
         Pose({0, 1.1, -0.7}, 0, 90));
-    add(MakeRectangle({4.8f, 2.8f}, Textured(MakeNoiseTexture(256, 36, {190, 200, 185}, 16, rng)), 12, 3),
+    add(MakeRectangle({4.8f, 2.8f}, Textured(MakeNoiseTexture(256, 36, {190, 200, 185}, 16, rng)),
+                      12, 3),
         Pose({0, -0.3, -1.2}, 180));
     add(MakeRectangle({0.9f, 2.0f}, Textured(MakeWoodTexture(128, 5, {120, 80, 50}, rng)), 4),
         Pose({-1.0, 0.1, -1.19}, 180));
-    add(MakeRectangle({0.7f, 0.5f}, Textured(MakeBookCoverTexture(280, 200, RandomHue(rng), rng)), 2),
+    add(MakeRectangle({0.7f, 0.5f}, Textured(MakeBookCoverTexture(280, 200, RandomHue(rng), rng)),
+                      2),
         Pose({0.6, -0.45, -1.19}, 180));
     const cv::Vec3b cabinet_tone = RandomHue(rng, 90, 200);
     const Material cabinet_side = Textured(MakeNoiseTexture(128, 20, cabinet_tone, 10, rng));
-    add(MakeBox({1.0f, 0.8f, 0.4f}, {cabinet_side, cabinet_side, cabinet_side, cabinet_side,
-                                     Textured(MakeStripeTexture(256, 128, 0, cabinet_tone, RandomHue(rng))),
-                                     cabinet_side},
-                2),
+    add(MakeBox(
+            {1.0f, 0.8f, 0.4f},
+            {cabinet_side, cabinet_side, cabinet_side, cabinet_side,
+             Textured(MakeStripeTexture(256, 128, 0, cabinet_tone, RandomHue(rng))), cabinet_side},
+            2),
         Pose({1.4, 0.7, -0.98}));
     return room;
 }

@@ -66,20 +66,25 @@ template <class Shade>
 void RasterizeTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
                        const Projector& project, int width, int height, Shade&& shade) {
     const Eigen::Vector2f pa = project(a.p), pb = project(b.p), pc = project(c.p);
-    const float area = (pb.x() - pa.x()) * (pc.y() - pa.y()) - (pb.y() - pa.y()) * (pc.x() - pa.x());
+    const float area =
+        (pb.x() - pa.x()) * (pc.y() - pa.y()) - (pb.y() - pa.y()) * (pc.x() - pa.x());
     if (std::abs(area) < 1e-9f) return;
     const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({pa.x(), pb.x(), pc.x()}))));
-    const int x1 = std::min(width - 1, static_cast<int>(std::floor(std::max({pa.x(), pb.x(), pc.x()}))));
+    const int x1 =
+        std::min(width - 1, static_cast<int>(std::floor(std::max({pa.x(), pb.x(), pc.x()}))));
     const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({pa.y(), pb.y(), pc.y()}))));
-    const int y1 = std::min(height - 1, static_cast<int>(std::floor(std::max({pa.y(), pb.y(), pc.y()}))));
+    const int y1 =
+        std::min(height - 1, static_cast<int>(std::floor(std::max({pa.y(), pb.y(), pc.y()}))));
     if (x0 > x1 || y0 > y1) return;
     const float inv_area = 1.0f / area;
     const float iza = 1.0f / a.p.z(), izb = 1.0f / b.p.z(), izc = 1.0f / c.p.z();
     for (int y = y0; y <= y1; ++y) {
         for (int x = x0; x <= x1; ++x) {
             const float px = static_cast<float>(x), py = static_cast<float>(y);
-            const float w0 = ((pb.x() - px) * (pc.y() - py) - (pb.y() - py) * (pc.x() - px)) * inv_area;
-            const float w1 = ((pc.x() - px) * (pa.y() - py) - (pc.y() - py) * (pa.x() - px)) * inv_area;
+            const float w0 =
+                ((pb.x() - px) * (pc.y() - py) - (pb.y() - py) * (pc.x() - px)) * inv_area;
+            const float w1 =
+                ((pc.x() - px) * (pa.y() - py) - (pc.y() - py) * (pa.x() - px)) * inv_area;
             const float w2 = 1.0f - w0 - w1;
             if (w0 < 0 || w1 < 0 || w2 < 0) continue;
             const float iz = w0 * iza + w1 * izb + w2 * izc;
@@ -148,28 +153,29 @@ RenderedFrame RenderScene(const FrameScene& scene) {
         const Eigen::Isometry3f camera_from_object =
             (camera.camera_from_world * object.world_from_object).cast<float>();
         int last_serial = -1, current = -1;
-        RasterizeMesh(mesh, camera_from_object, project, w, h,
-                      [&](const Triangle& t, const ClipVertex& a, const ClipVertex& b,
-                          const ClipVertex& c, int serial, int x, int y, float z, float b0,
-                          float b1, float) {
-                          float& depth = zbuffer.at<float>(y, x);
-                          if (z >= depth) return;
-                          depth = z;
-                          if (serial != last_serial) {
-                              fragments.push_back({a, b, c, &mesh.materials[t.material], object.id});
-                              current = static_cast<int>(fragments.size()) - 1;
-                              last_serial = serial;
-                          }
-                          fragment_of.at<int>(y, x) = current;
-                          weights.at<cv::Vec2f>(y, x) = cv::Vec2f(b0, b1);
-                      });
+        RasterizeMesh(
+            mesh, camera_from_object, project, w, h,
+            [&](const Triangle& t, const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
+                int serial, int x, int y, float z, float b0, float b1, float) {
+                float& depth = zbuffer.at<float>(y, x);
+                if (z >= depth) return;
+                depth = z;
+                if (serial != last_serial) {
+                    fragments.push_back({a, b, c, &mesh.materials[t.material], object.id});
+                    current = static_cast<int>(fragments.size()) - 1;
+                    last_serial = serial;
+                }
+                fragment_of.at<int>(y, x) = current;
+                weights.at<cv::Vec2f>(y, x) = cv::Vec2f(b0, b1);
+            });
     }
 
     const Lighting& light = scene.lighting;
     const Eigen::Vector3f to_light =
         (camera.camera_from_world.rotation() * light.direction_to_light.normalized()).cast<float>();
     const Eigen::Vector3f light_color = light.color.cast<float>();
-    const float ambient = static_cast<float>(light.ambient), diffuse = static_cast<float>(light.diffuse);
+    const float ambient = static_cast<float>(light.ambient),
+                diffuse = static_cast<float>(light.diffuse);
     for (int y = 0; y < h; ++y) {
         const int* fragment_row = fragment_of.ptr<int>(y);
         const cv::Vec2f* weight_row = weights.ptr<cv::Vec2f>(y);
@@ -186,16 +192,16 @@ RenderedFrame RenderScene(const FrameScene& scene) {
             if (!material.texture.empty())
                 albedo = albedo.cwiseProduct(
                     SampleBilinear(material.texture, b0 * f.a.uv + b1 * f.b.uv + b2 * f.c.uv));
-            else
-                albedo = albedo.cwiseProduct(b0 * f.a.color + b1 * f.b.color + b2 * f.c.color);
+            else albedo = albedo.cwiseProduct(b0 * f.a.color + b1 * f.b.color + b2 * f.c.color);
             Eigen::Vector3f n = b0 * f.a.n + b1 * f.b.n + b2 * f.c.n;
             const Eigen::Vector3f p = b0 * f.a.p + b1 * f.b.p + b2 * f.c.p;
             if (n.dot(p) > 0) n = -n;  // two-sided: the side facing the camera
             const float lambert = std::max(0.0f, n.normalized().dot(to_light));
             const Eigen::Vector3f rgb =
                 255.0f * albedo.cwiseProduct(light_color) * (ambient + diffuse * lambert);
-            rgb_row[x] = cv::Vec3b(cv::saturate_cast<uchar>(rgb.x()), cv::saturate_cast<uchar>(rgb.y()),
-                                   cv::saturate_cast<uchar>(rgb.z()));
+            rgb_row[x] =
+                cv::Vec3b(cv::saturate_cast<uchar>(rgb.x()), cv::saturate_cast<uchar>(rgb.y()),
+                          cv::saturate_cast<uchar>(rgb.z()));
             depth_row[x] = z_row[x];
             id_row[x] = f.id;
         }
@@ -212,8 +218,8 @@ cv::Mat RenderSilhouette(const Mesh& mesh, const Eigen::Isometry3d& camera_from_
                             static_cast<float>(camera.cx + margin_px),
                             static_cast<float>(camera.cy + margin_px)};
     RasterizeMesh(mesh, camera_from_object.cast<float>(), project, w, h,
-                  [&](const Triangle&, const ClipVertex&, const ClipVertex&, const ClipVertex&,
-                      int, int x, int y, float, float, float, float) { mask.at<uint8_t>(y, x) = 255; });
+                  [&](const Triangle&, const ClipVertex&, const ClipVertex&, const ClipVertex&, int,
+                      int x, int y, float, float, float, float) { mask.at<uint8_t>(y, x) = 255; });
     return mask;
 }
 

@@ -12,9 +12,9 @@
 #include <fstream>
 #include <iomanip>
 #include <mutex>
-#include <set>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -133,16 +133,18 @@ void WriteSyntheticSequence(const SequenceScript& script, const fs::path& folder
         depth_id.push_back(i + 1);
         cv::Mat bgr;
         cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-        WritePng(folder / "rgb" / ("r-" + std::to_string(ts) + "-" + std::to_string(i + 1) + ".png"), bgr);
-        WritePng(folder / "depth" / ("d-" + std::to_string(ts + 4000) + "-" + std::to_string(i + 1) + ".png"),
+        WritePng(
+            folder / "rgb" / ("r-" + std::to_string(ts) + "-" + std::to_string(i + 1) + ".png"),
+            bgr);
+        WritePng(folder / "depth" /
+                     ("d-" + std::to_string(ts + 4000) + "-" + std::to_string(i + 1) + ".png"),
                  depth_mm);
         WritePng(folder / "mask" / ("m-" + std::to_string(i + 1) + ".png"), truth.mask);
 
         if (truth.visible)
             gt << truth.box.x << "," << truth.box.y << "," << truth.box.width << ","
                << truth.box.height << "\n";
-        else
-            gt << "NaN,NaN,NaN,NaN\n";
+        else gt << "NaN,NaN,NaN,NaN\n";
         if (i == 0) {
             std::ostringstream init;
             init << truth.box.x << "," << truth.box.y << "," << truth.box.width << ","
@@ -174,10 +176,11 @@ double SynthesizeSuite(const std::string& suite, const fs::path& out_dir, const 
     const std::vector<SequenceScript> scripts = MakeSuite(suite, params.seed);
     fs::create_directories(out_dir);
     fs::remove(out_dir / kStampFile);
-    const int threads = std::max(
-        1, std::min<int>(static_cast<int>(scripts.size()),
-                         params.threads > 0 ? params.threads
-                                            : static_cast<int>(std::thread::hardware_concurrency())));
+    const int threads =
+        std::max(1, std::min<int>(static_cast<int>(scripts.size()),
+                                  params.threads > 0
+                                      ? params.threads
+                                      : static_cast<int>(std::thread::hardware_concurrency())));
     std::atomic<size_t> next{0};
     std::mutex mutex;
     std::string first_error;
@@ -186,7 +189,8 @@ double SynthesizeSuite(const std::string& suite, const fs::path& out_dir, const 
             try {
                 WriteSyntheticSequence(scripts[i], out_dir / scripts[i].name, params);
                 std::lock_guard<std::mutex> lock(mutex);
-                log << "synth: " << scripts[i].name << " (" << scripts[i].frame_count << " frames)\n";
+                log << "synth: " << scripts[i].name << " (" << scripts[i].frame_count
+                    << " frames)\n";
             } catch (const std::exception& e) {
                 std::lock_guard<std::mutex> lock(mutex);
                 if (first_error.empty()) first_error = e.what();
@@ -202,7 +206,9 @@ double SynthesizeSuite(const std::string& suite, const fs::path& out_dir, const 
     json categories = json::object(), sequences = json::array();
     for (const SequenceScript& s : scripts) {
         categories[s.name] = s.categories;
-        sequences.push_back({{"name", s.name}, {"frames", s.frame_count}, {"tests", s.tests},
+        sequences.push_back({{"name", s.name},
+                             {"frames", s.frame_count},
+                             {"tests", s.tests},
                              {"categories", s.categories}});
     }
     harness::WriteFileAtomically(out_dir / "categories.json", categories.dump(1) + "\n");
@@ -293,7 +299,8 @@ std::vector<fs::path> ForeignEntries(const fs::path& out_dir) {
     try {
         std::ifstream in(out_dir / kStampFile);
         const json stamp = json::parse(in);
-        for (const json& s : stamp.at("sequences")) sequences.insert(s.at("name").get<std::string>());
+        for (const json& s : stamp.at("sequences"))
+            sequences.insert(s.at("name").get<std::string>());
     } catch (const json::exception&) {
         // An unreadable stamp lists no sequence: every sequence folder counts as foreign.
     }
@@ -321,7 +328,8 @@ std::vector<fs::path> ForeignEntries(const fs::path& out_dir) {
             continue;
         }
         if (!entry.is_directory()) {
-            if (!ours_or_temporary(file, {kStampFile, "categories.json"})) foreign.push_back(entry.path());
+            if (!ours_or_temporary(file, {kStampFile, "categories.json"}))
+                foreign.push_back(entry.path());
             continue;
         }
         if (!sequences.count(file)) {
@@ -341,7 +349,8 @@ std::vector<fs::path> ForeignEntries(const fs::path& out_dir) {
                 foreign.push_back(inner.path());
             } else {
                 for (const auto& image : fs::directory_iterator(inner.path()))
-                    if (image.is_symlink() || image.is_directory() || !is_image(image.path().filename().string(), prefix))
+                    if (image.is_symlink() || image.is_directory() ||
+                        !is_image(image.path().filename().string(), prefix))
                         foreign.push_back(image.path());
             }
         }
@@ -360,9 +369,11 @@ void RefuseForeignEntries(const fs::path& out_dir) {
     for (size_t i = 0; i < foreign.size() && i < kNamed; ++i)
         names += (i ? ", " : "") + foreign[i].lexically_relative(out_dir).string() +
                  (fs::is_directory(foreign[i]) ? "/" : "");
-    if (foreign.size() > kNamed) names += " and " + std::to_string(foreign.size() - kNamed) + " more";
+    if (foreign.size() > kNamed)
+        names += " and " + std::to_string(foreign.size() - kNamed) + " more";
     throw harness::Error(out_dir.string() + ": holds files that rgbdbench synth did not write (" +
-                         names + "); rendering the suite again would delete them: move them out, "
+                         names +
+                         "); rendering the suite again would delete them: move them out, "
                          "or render into another folder");
 }
 
@@ -378,12 +389,14 @@ bool EnsureSynthesizedSuite(const fs::path& out_dir, const std::string& suite,
     // Another process may have rendered it while this one waited for the lock.
     if (!force && IsSuiteCurrent(out_dir, suite, params)) return false;
     if (fs::exists(out_dir) && !fs::is_empty(out_dir) && !fs::exists(out_dir / kStampFile))
-        throw harness::Error(out_dir.string() + ": exists and was not rendered by rgbdbench synth "
-                             "(no " + std::string(kStampFile) + "); refusing to replace it");
+        throw harness::Error(out_dir.string() +
+                             ": exists and was not rendered by rgbdbench synth "
+                             "(no " +
+                             std::string(kStampFile) + "); refusing to replace it");
     RefuseForeignEntries(out_dir);
     if (lock.Held()) RemoveStalePartials(parent, out_dir.filename().string(), log);
-    const fs::path partial = parent / (PartialPrefix(out_dir.filename().string()) +
-                                       std::to_string(getpid()));
+    const fs::path partial =
+        parent / (PartialPrefix(out_dir.filename().string()) + std::to_string(getpid()));
     log << "synth: rendering suite '" << suite << "' (seed " << params.seed << ") into "
         << out_dir.string() << "\n";
     fs::remove_all(partial);

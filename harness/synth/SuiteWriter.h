@@ -27,11 +27,11 @@ constexpr int kSynthGeneratorVersion = 2;
 
 struct SynthParams {
     uint32_t seed = 1;
-    KinectDepthParams depth;              // ExactDepthParams() for metric-exact depth
-    double rgb_noise_sigma = 2.0;         // sensor noise on the colour image, grey levels
-    double visibility_threshold = 0.1;    // visible fraction below this: ground truth NaN
-    int min_visible_px = 20;              // fewer visible pixels than this: ground truth NaN
-    int threads = 0;                      // sequences rendered in parallel; 0 = all cores
+    KinectDepthParams depth;            // ExactDepthParams() for metric-exact depth
+    double rgb_noise_sigma = 2.0;       // sensor noise on the colour image, grey levels
+    double visibility_threshold = 0.1;  // visible fraction below this: ground truth NaN
+    int min_visible_px = 20;            // fewer visible pixels than this: ground truth NaN
+    int threads = 0;                    // sequences rendered in parallel; 0 = all cores
 };
 
 // The stamp's content: generator, version, suite, seed and every parameter.

@@ -38,7 +38,8 @@ cv::Mat MakeCheckerTexture(int size_px, int cells, const cv::Vec3b& a, const cv:
     cv::Mat t(size_px, size_px, CV_8UC3);
     const int cell = std::max(1, size_px / cells);
     for (int y = 0; y < size_px; ++y)
-        for (int x = 0; x < size_px; ++x) t.at<cv::Vec3b>(y, x) = ((x / cell + y / cell) % 2) ? a : b;
+        for (int x = 0; x < size_px; ++x)
+            t.at<cv::Vec3b>(y, x) = ((x / cell + y / cell) % 2) ? a : b;
     return t;
 }
 
@@ -85,7 +86,8 @@ cv::Mat MakeWoodTexture(int size_px, int planks, const cv::Vec3b& base, Rng& rng
         const double f = tone(rng), ph = phase(rng);
         for (int y = p * plank; y < std::min(size_px, (p + 1) * plank); ++y)
             for (int x = 0; x < size_px; ++x) {
-                const double grain = 1.0 + 0.06 * std::sin(x * 0.02 + ph + 2.5 * std::sin(y * 0.15 + ph));
+                const double grain =
+                    1.0 + 0.06 * std::sin(x * 0.02 + ph + 2.5 * std::sin(y * 0.15 + ph));
                 cv::Vec3b& px = t.at<cv::Vec3b>(y, x);
                 for (int c = 0; c < 3; ++c) px[c] = cv::saturate_cast<uchar>(px[c] * f * grain);
             }
@@ -95,10 +97,12 @@ cv::Mat MakeWoodTexture(int size_px, int planks, const cv::Vec3b& base, Rng& rng
 }
 
 cv::Mat MakeBookCoverTexture(int width_px, int height_px, const cv::Vec3b& background, Rng& rng) {
-    cv::Mat t = MakeNoiseTexture(std::max(width_px, height_px), 24, background, 6, rng)
-                    (cv::Rect(0, 0, width_px, height_px)).clone();
+    cv::Mat t = MakeNoiseTexture(std::max(width_px, height_px), 24, background, 6,
+                                 rng)(cv::Rect(0, 0, width_px, height_px))
+                    .clone();
     const int m = width_px / 12;
-    cv::rectangle(t, cv::Rect(m / 2, m / 2, width_px - m, height_px - m), Shade(background, 0.6), 2);
+    cv::rectangle(t, cv::Rect(m / 2, m / 2, width_px - m, height_px - m), Shade(background, 0.6),
+                  2);
     // Title block and author line.
     const cv::Scalar title_ink = Shade(background, 0.25);
     cv::rectangle(t, cv::Rect(m, m, width_px - 2 * m, height_px / 7), Shade(background, 1.35),
@@ -112,10 +116,10 @@ cv::Mat MakeBookCoverTexture(int width_px, int height_px, const cv::Vec3b& backg
         const cv::Point c(picture.x + Uniform(rng, 0, picture.width),
                           picture.y + Uniform(rng, 0, picture.height));
         const int r = Uniform(rng, picture.width / 12, picture.width / 4);
-        if (i % 2 == 0)
-            cv::circle(t, c, r, RandomColor(rng), cv::FILLED, cv::LINE_AA);
+        if (i % 2 == 0) cv::circle(t, c, r, RandomColor(rng), cv::FILLED, cv::LINE_AA);
         else
-            cv::rectangle(t, cv::Rect(c.x - r, c.y - r / 2, 2 * r, r), RandomColor(rng), cv::FILLED);
+            cv::rectangle(t, cv::Rect(c.x - r, c.y - r / 2, 2 * r, r), RandomColor(rng),
+                          cv::FILLED);
     }
     cv::Mat panel = t(picture);
     cv::rectangle(panel, cv::Rect(0, 0, picture.width, picture.height), Shade(background, 0.3), 3);
@@ -136,21 +140,23 @@ cv::Mat MakePageEdgeTexture(int width_px, int height_px, Rng& rng) {
 }
 
 cv::Mat MakeSpineTexture(int width_px, int height_px, const cv::Vec3b& background, Rng& rng) {
-    cv::Mat t = MakeNoiseTexture(std::max(width_px, height_px), 16, background, 6, rng)
-                    (cv::Rect(0, 0, width_px, height_px)).clone();
+    cv::Mat t = MakeNoiseTexture(std::max(width_px, height_px), 16, background, 6,
+                                 rng)(cv::Rect(0, 0, width_px, height_px))
+                    .clone();
     const int strip = std::max(4, width_px / 3);
     cv::rectangle(t, cv::Rect((width_px - strip) / 2, height_px / 8, strip, height_px / 2),
                   Shade(background, 1.5), cv::FILLED);
     for (int y = height_px / 8 + 6; y < height_px * 5 / 8 - 6; y += Uniform(rng, 10, 22))
         cv::rectangle(t, cv::Rect((width_px - strip) / 2 + 3, y, strip - 6, 6),
                       Shade(background, 0.3), cv::FILLED);
-    cv::rectangle(t, cv::Rect(0, height_px * 7 / 8, width_px, height_px / 16), Shade(background, 0.5),
-                  cv::FILLED);
+    cv::rectangle(t, cv::Rect(0, height_px * 7 / 8, width_px, height_px / 16),
+                  Shade(background, 0.5), cv::FILLED);
     return t;
 }
 
 cv::Mat MakeCartonTexture(int width_px, int height_px, const cv::Vec3b& background, Rng& rng) {
-    cv::Mat t(height_px, width_px, CV_8UC3, cv::Scalar(background[0], background[1], background[2]));
+    cv::Mat t(height_px, width_px, CV_8UC3,
+              cv::Scalar(background[0], background[1], background[2]));
     const int bands = Uniform(rng, 2, 4);
     for (int b = 0; b < bands; ++b) {
         const int y = Uniform(rng, 0, height_px - height_px / 8);
@@ -161,9 +167,9 @@ cv::Mat MakeCartonTexture(int width_px, int height_px, const cv::Vec3b& backgrou
                RandomColor(rng), cv::FILLED, cv::LINE_AA);
     cv::circle(t, {width_px / 2, height_px * 2 / 5}, std::min(width_px, height_px) / 4,
                cv::Scalar(250, 250, 250), 4, cv::LINE_AA);
-    DrawTextLines(t, cv::Rect(width_px / 8, height_px / 2 + height_px / 8, width_px * 3 / 4,
-                              height_px / 4),
-                  std::max(4, height_px / 45), Shade(background, 0.3), rng);
+    DrawTextLines(
+        t, cv::Rect(width_px / 8, height_px / 2 + height_px / 8, width_px * 3 / 4, height_px / 4),
+        std::max(4, height_px / 45), Shade(background, 0.3), rng);
     DrawTextLines(t, cv::Rect(width_px / 6, height_px / 14, width_px * 2 / 3, height_px / 10),
                   std::max(6, height_px / 22), cv::Scalar(250, 250, 250), rng);
     return t;

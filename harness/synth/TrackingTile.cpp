@@ -8,7 +8,7 @@ namespace rgbdbench::synth {
 
 namespace {
 
-const cv::Scalar kTrackerColors[] = {{40, 40, 240},  {240, 160, 40}, {220, 60, 220},
+const cv::Scalar kTrackerColors[] = {{40, 40, 240},  {240, 160, 40},  {220, 60, 220},
                                      {40, 220, 240}, {200, 200, 200}, {120, 80, 255}};
 
 void DrawBox(cv::Mat& image, const metrics::MaybeBox& box, double scale, const cv::Scalar& color,
@@ -28,12 +28,13 @@ cv::Scalar GroundTruthColor() { return {60, 220, 60}; }
 
 cv::Scalar TrackerColor(size_t t) { return kTrackerColors[t % std::size(kTrackerColors)]; }
 
-void DrawOutlinedText(cv::Mat& image, const std::string& text, cv::Point at, const cv::Scalar& color,
-                      double font_scale) {
+void DrawOutlinedText(cv::Mat& image, const std::string& text, cv::Point at,
+                      const cv::Scalar& color, double font_scale) {
     const int thickness = std::max(1, static_cast<int>(std::lround(font_scale * 2)));
     cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, font_scale, cv::Scalar(0, 0, 0),
                 thickness + 2, cv::LINE_AA);
-    cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, font_scale, color, thickness, cv::LINE_AA);
+    cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, font_scale, color, thickness,
+                cv::LINE_AA);
 }
 
 cv::Mat MakeTrackingTile(const harness::Sequence& sequence, const harness::Frame& frame,
@@ -62,7 +63,8 @@ cv::Mat MakeTrackingTile(const harness::Sequence& sequence, const harness::Frame
                         TrackerColor(t), style.tracker_thickness);
     }
     std::string label = "#" + std::to_string(index + 1);
-    if (sequence.HasGroundTruth() && !metrics::IsPresent(sequence.ground_truth[static_cast<size_t>(index)]))
+    if (sequence.HasGroundTruth() &&
+        !metrics::IsPresent(sequence.ground_truth[static_cast<size_t>(index)]))
         label += " target not visible";
     const int line = static_cast<int>(std::lround(40 * style.font_scale));
     DrawOutlinedText(rgb_small, label, {6, line}, cv::Scalar(255, 255, 255), style.font_scale);

@@ -18,10 +18,10 @@ struct TrackerBoxes {
 };
 
 struct TileStyle {
-    double scale = 0.5;        // of each image
-    double max_depth_m = 4.5;  // depth colour map range: 0 .. max (missing depth is black)
-    int tracker_thickness = 1; // px; the ground truth is one px thicker
-    double font_scale = 0.45;  // of the frame label (Hershey simplex)
+    double scale = 0.5;         // of each image
+    double max_depth_m = 4.5;   // depth colour map range: 0 .. max (missing depth is black)
+    int tracker_thickness = 1;  // px; the ground truth is one px thicker
+    double font_scale = 0.45;   // of the frame label (Hershey simplex)
 };
 
 // The colour (BGR) of the ground truth, and of tracker t (a fixed palette, repeating).
@@ -29,8 +29,8 @@ cv::Scalar GroundTruthColor();
 cv::Scalar TrackerColor(size_t t);
 
 // Text with a dark outline, readable on any background; `at` is the baseline's left end.
-void DrawOutlinedText(cv::Mat& image, const std::string& text, cv::Point at, const cv::Scalar& color,
-                      double font_scale);
+void DrawOutlinedText(cv::Mat& image, const std::string& text, cv::Point at,
+                      const cv::Scalar& color, double font_scale);
 
 // The BGR tile of `frame` (frame.index into the sequence's ground truth and the boxes).
 cv::Mat MakeTrackingTile(const harness::Sequence& sequence, const harness::Frame& frame,

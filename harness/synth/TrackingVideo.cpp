@@ -34,7 +34,8 @@ int LayoutLegend(const std::vector<LegendEntry>& entries, int width, double font
     int x = pad, row = 0;
     for (const LegendEntry& entry : entries) {
         int baseline = 0;
-        const cv::Size text = cv::getTextSize(entry.text, kFont, font_scale, thickness + 2, &baseline);
+        const cv::Size text =
+            cv::getTextSize(entry.text, kFont, font_scale, thickness + 2, &baseline);
         const int entry_width = (entry.sample ? sample + 6 : 0) + text.width + 2 * pad;
         if (x > pad && x + entry_width > width) {
             ++row;
@@ -77,10 +78,12 @@ cv::Mat MakeTrackingVideoFrame(const harness::Sequence& sequence, const harness:
                        cv::Scalar(255, 255, 255), false});
     if (sequence.HasGroundTruth()) {
         const bool visible = metrics::IsPresent(sequence.ground_truth[index]);
-        entries.push_back({visible ? "ground truth" : "ground truth: absent", GroundTruthColor(), true});
+        entries.push_back(
+            {visible ? "ground truth" : "ground truth: absent", GroundTruthColor(), true});
     }
     for (size_t t = 0; t < trackers.size(); ++t) {
-        const bool reported = index < trackers[t].boxes.size() && metrics::IsPresent(trackers[t].boxes[index]);
+        const bool reported =
+            index < trackers[t].boxes.size() && metrics::IsPresent(trackers[t].boxes[index]);
         entries.push_back({trackers[t].name + (reported ? "" : ": absent"), TrackerColor(t), true});
     }
     const int legend_height = LayoutLegend(entries, tile.cols, params.font_scale, nullptr);
@@ -90,12 +93,15 @@ cv::Mat MakeTrackingVideoFrame(const harness::Sequence& sequence, const harness:
     return out;
 }
 
-void WriteTrackingVideo(const harness::Sequence& sequence, const std::vector<TrackerBoxes>& trackers,
+void WriteTrackingVideo(const harness::Sequence& sequence,
+                        const std::vector<TrackerBoxes>& trackers,
                         const TrackingVideoParams& params, const fs::path& out) {
     const std::string extension = out.extension().string();
     if (extension != ".mp4" && extension != ".avi")
-        throw harness::Error(out.string() + ": the video must be .mp4 (MPEG-4) or .avi (Motion JPEG)");
-    if (!(params.fps > 0) || !(params.scale > 0) || !(params.max_depth_m > 0) || !(params.font_scale > 0))
+        throw harness::Error(out.string() +
+                             ": the video must be .mp4 (MPEG-4) or .avi (Motion JPEG)");
+    if (!(params.fps > 0) || !(params.scale > 0) || !(params.max_depth_m > 0) ||
+        !(params.font_scale > 0))
         throw harness::Error("video: fps, scale, max depth and font scale must be positive");
     if (out.has_parent_path()) fs::create_directories(out.parent_path());
     const fs::path partial = out.parent_path() / (out.stem().string() + ".partial-" +
@@ -109,8 +115,10 @@ void WriteTrackingVideo(const harness::Sequence& sequence, const std::vector<Tra
             const cv::Mat image = MakeTrackingVideoFrame(sequence, frames.Next(), trackers, params);
             if (!writer.isOpened() &&
                 !writer.open(partial.string(), cv::CAP_FFMPEG, fourcc, params.fps, image.size()))
-                throw harness::Error(out.string() + ": OpenCV cannot open a video writer (FFmpeg "
-                                                    "backend, codec " + extension + ")");
+                throw harness::Error(out.string() +
+                                     ": OpenCV cannot open a video writer (FFmpeg "
+                                     "backend, codec " +
+                                     extension + ")");
             writer.write(image);
         }
         writer.release();
@@ -122,7 +130,9 @@ void WriteTrackingVideo(const harness::Sequence& sequence, const std::vector<Tra
     }
     std::error_code error;
     fs::rename(partial, out, error);
-    if (error) throw harness::Error(out.string() + ": cannot move the video into place: " + error.message());
+    if (error)
+        throw harness::Error(out.string() +
+                             ": cannot move the video into place: " + error.message());
 }
 
 }  // namespace rgbdbench::synth

@@ -14,9 +14,9 @@ namespace rgbdbench::synth {
 
 struct TrackingVideoParams {
     double fps = 15;
-    double scale = 1.0;        // of each image
+    double scale = 1.0;  // of each image
     double max_depth_m = 4.5;
-    double font_scale = 0.6;   // legend and frame label
+    double font_scale = 0.6;  // legend and frame label
 };
 
 // The video's frame `index` (BGR, even width and height, the legend above the tile).
@@ -27,7 +27,8 @@ cv::Mat MakeTrackingVideoFrame(const harness::Sequence& sequence, const harness:
 // Writes every frame to `out` (.mp4 or .avi) through a temporary file renamed at the end, so an
 // interrupted run leaves no half video. Throws harness::Error for another extension, params out
 // of range, a frame that cannot be loaded, or a writer that cannot be opened (naming the file).
-void WriteTrackingVideo(const harness::Sequence& sequence, const std::vector<TrackerBoxes>& trackers,
+void WriteTrackingVideo(const harness::Sequence& sequence,
+                        const std::vector<TrackerBoxes>& trackers,
                         const TrackingVideoParams& params, const std::filesystem::path& out);
 
 }  // namespace rgbdbench::synth

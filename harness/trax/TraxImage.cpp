@@ -52,23 +52,26 @@ cv::Mat ToColor(const cv::Mat& decoded_bgr_or_gray, const std::string& what) {
     cv::Mat rgb;
     if (decoded_bgr_or_gray.depth() != CV_8U)
         throw std::runtime_error(what + ": the colour channel must be 8-bit");
-    if (decoded_bgr_or_gray.channels() == 3) cv::cvtColor(decoded_bgr_or_gray, rgb, cv::COLOR_BGR2RGB);
-    else if (decoded_bgr_or_gray.channels() == 1) cv::cvtColor(decoded_bgr_or_gray, rgb, cv::COLOR_GRAY2RGB);
+    if (decoded_bgr_or_gray.channels() == 3)
+        cv::cvtColor(decoded_bgr_or_gray, rgb, cv::COLOR_BGR2RGB);
+    else if (decoded_bgr_or_gray.channels() == 1)
+        cv::cvtColor(decoded_bgr_or_gray, rgb, cv::COLOR_GRAY2RGB);
     else throw std::runtime_error(what + ": the colour channel must have 1 or 3 channels");
     return rgb;
 }
 
 cv::Mat ToDepth(const cv::Mat& decoded, const std::string& what) {
     if (decoded.type() != CV_16UC1)
-        throw std::runtime_error(what + ": depth must be a 16-bit single-channel image (millimetres)");
+        throw std::runtime_error(what +
+                                 ": depth must be a 16-bit single-channel image (millimetres)");
     return decoded;
 }
 
 cv::Mat DecodeFile(const std::string& path, TraxChannel channel) {
     cv::Mat image;
     try {
-        image = cv::imread(path, channel == TraxChannel::kDepth ? cv::IMREAD_UNCHANGED
-                                                                : cv::IMREAD_COLOR);
+        image = cv::imread(
+            path, channel == TraxChannel::kDepth ? cv::IMREAD_UNCHANGED : cv::IMREAD_COLOR);
     } catch (const cv::Exception& e) {
         throw std::runtime_error(path + ": cannot decode image: " + e.what());
     }
@@ -96,11 +99,13 @@ cv::Mat DecodeMemory(const std::string& text) {
         height = std::stoi(std::string(body.substr(a + 1, b - a - 1)), &used);
         if (used != b - a - 1) throw std::invalid_argument("h");
     } catch (const std::exception&) {
-        throw TraxProtocolError("memory image '" + Shorten(text) + "': width and height must be integers");
+        throw TraxProtocolError("memory image '" + Shorten(text) +
+                                "': width and height must be integers");
     }
     if (width < 1 || height < 1 || static_cast<long long>(width) * height > (1LL << 28))
-        throw TraxProtocolError("memory image '" + Shorten(text) + "': size " + std::to_string(width) +
-                                "x" + std::to_string(height) + " out of range");
+        throw TraxProtocolError("memory image '" + Shorten(text) + "': size " +
+                                std::to_string(width) + "x" + std::to_string(height) +
+                                " out of range");
     const std::string format(body.substr(b + 1, c - b - 1));
     int type;
     if (format == "rgb") type = CV_8UC3;
@@ -110,14 +115,17 @@ cv::Mat DecodeMemory(const std::string& text) {
         throw TraxProtocolError("memory image: unknown pixel format '" + format +
                                 "' (rgb, gray8, gray16)");
     const std::optional<std::string> bytes = Base64Decode(body.substr(c + 1));
-    if (!bytes) throw TraxProtocolError("memory image " + std::to_string(width) + "x" +
-                                        std::to_string(height) + " " + format + ": the data is not valid base64");
+    if (!bytes)
+        throw TraxProtocolError("memory image " + std::to_string(width) + "x" +
+                                std::to_string(height) + " " + format +
+                                ": the data is not valid base64");
     cv::Mat image(height, width, type);
     const size_t expected = image.total() * image.elemSize();
     if (bytes->size() != expected)
-        throw TraxProtocolError("memory image " + std::to_string(width) + "x" + std::to_string(height) +
-                                " " + format + ": " + std::to_string(bytes->size()) +
-                                " bytes of data, expected " + std::to_string(expected));
+        throw TraxProtocolError("memory image " + std::to_string(width) + "x" +
+                                std::to_string(height) + " " + format + ": " +
+                                std::to_string(bytes->size()) + " bytes of data, expected " +
+                                std::to_string(expected));
     std::memcpy(image.data, bytes->data(), expected);
     if (type == CV_16UC1 && !LittleEndianHost())
         for (auto it = image.begin<uint16_t>(); it != image.end<uint16_t>(); ++it)
@@ -137,13 +145,14 @@ cv::Mat DecodeBuffer(const std::string& text, TraxChannel channel) {
     for (std::string_view marker : {"base64,", "base64;"})
         if (data.substr(0, marker.size()) == marker) data.remove_prefix(marker.size());
     const std::optional<std::string> bytes = Base64Decode(data);
-    if (!bytes) throw TraxProtocolError("buffer image (" + mime + "): the data is not valid base64");
+    if (!bytes)
+        throw TraxProtocolError("buffer image (" + mime + "): the data is not valid base64");
     const cv::Mat encoded(1, static_cast<int>(bytes->size()), CV_8UC1,
                           const_cast<char*>(bytes->data()));
     cv::Mat image;
     try {
-        image = cv::imdecode(encoded, channel == TraxChannel::kDepth ? cv::IMREAD_UNCHANGED
-                                                                     : cv::IMREAD_COLOR);
+        image = cv::imdecode(
+            encoded, channel == TraxChannel::kDepth ? cv::IMREAD_UNCHANGED : cv::IMREAD_COLOR);
     } catch (const cv::Exception& e) {
         throw TraxProtocolError("buffer image (" + mime + "): cannot decode: " + e.what());
     }
@@ -220,11 +229,12 @@ std::string PathImage(const std::filesystem::path& file) {
 }
 
 std::string MemoryImage(const cv::Mat& image) {
-    const char* format = image.type() == CV_8UC3   ? "rgb"
-                         : image.type() == CV_8UC1 ? "gray8"
+    const char* format = image.type() == CV_8UC3    ? "rgb"
+                         : image.type() == CV_8UC1  ? "gray8"
                          : image.type() == CV_16UC1 ? "gray16"
                                                     : nullptr;
-    if (format == nullptr) throw std::invalid_argument("MemoryImage: not an 8-bit RGB, 8-bit or 16-bit grey image");
+    if (format == nullptr)
+        throw std::invalid_argument("MemoryImage: not an 8-bit RGB, 8-bit or 16-bit grey image");
     std::string rows;
     const size_t row_bytes = static_cast<size_t>(image.cols) * image.elemSize();
     rows.resize(row_bytes * static_cast<size_t>(image.rows));
@@ -238,7 +248,8 @@ std::string MemoryImage(const cv::Mat& image) {
 
 std::string BufferImage(const cv::Mat& image) {
     cv::Mat writable;  // a new buffer: the image is the caller's, never to be touched
-    if (image.type() == CV_8UC3) cv::cvtColor(image, writable, cv::COLOR_RGB2BGR);  // imencode wants B,G,R
+    if (image.type() == CV_8UC3)
+        cv::cvtColor(image, writable, cv::COLOR_RGB2BGR);  // imencode wants B,G,R
     else writable = image;
     std::vector<uchar> png;
     // Fastest zlib level: the point is to cross a pipe, not to store.

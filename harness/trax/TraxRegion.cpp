@@ -63,9 +63,7 @@ std::optional<TraxBox> TraxRegion::Bounds() const {
     switch (kind) {
         case TraxRegionKind::kEmpty:
         case TraxRegionKind::kSpecial: return std::nullopt;
-        case TraxRegionKind::kRectangle:
-            box = {values[0], values[1], values[2], values[3]};
-            break;
+        case TraxRegionKind::kRectangle: box = {values[0], values[1], values[2], values[3]}; break;
         case TraxRegionKind::kPolygon: {
             double x0 = values[0], x1 = values[0], y0 = values[1], y1 = values[1];
             for (size_t i = 0; i + 1 < values.size(); i += 2) {
@@ -134,20 +132,25 @@ TraxRegion ParseTraxRegion(const std::string& text) {
     region.kind = kind;
     switch (kind) {
         case TraxRegionKind::kSpecial:
-            if (n != 1) throw TraxProtocolError("region " + Quote(text) + ": a special region is one number");
+            if (n != 1)
+                throw TraxProtocolError("region " + Quote(text) +
+                                        ": a special region is one number");
             region.special_code = WholeNumber(numbers[0], "a special code", text);
             break;
         case TraxRegionKind::kRectangle:
-            if (n != 4) throw TraxProtocolError("region " + Quote(text) + ": a rectangle is 4 numbers");
+            if (n != 4)
+                throw TraxProtocolError("region " + Quote(text) + ": a rectangle is 4 numbers");
             region.values = numbers;
             break;
         case TraxRegionKind::kPolygon:
             if (n < 6 || n % 2 != 0)
-                throw TraxProtocolError("region " + Quote(text) + ": a polygon is an even count of at least 6 numbers");
+                throw TraxProtocolError("region " + Quote(text) +
+                                        ": a polygon is an even count of at least 6 numbers");
             region.values = numbers;
             break;
         case TraxRegionKind::kMask: {
-            if (n < 4) throw TraxProtocolError("region " + Quote(text) + ": a mask starts with x,y,w,h");
+            if (n < 4)
+                throw TraxProtocolError("region " + Quote(text) + ": a mask starts with x,y,w,h");
             region.mask_x = WholeNumber(numbers[0], "the mask's x", text);
             region.mask_y = WholeNumber(numbers[1], "the mask's y", text);
             region.mask_width = WholeNumber(numbers[2], "the mask's width", text);
@@ -186,7 +189,8 @@ std::string FormatTraxRegion(const TraxRegion& region) {
             return out;
         case TraxRegionKind::kMask: {
             out = "mask:" + std::to_string(region.mask_x) + "," + std::to_string(region.mask_y) +
-                  "," + std::to_string(region.mask_width) + "," + std::to_string(region.mask_height);
+                  "," + std::to_string(region.mask_width) + "," +
+                  std::to_string(region.mask_height);
             uint8_t value = 0;
             size_t run = 0;
             for (uint8_t pixel : region.mask) {

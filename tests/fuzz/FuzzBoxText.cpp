@@ -11,7 +11,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                     BoxFileOptions options{format, true, zero_absent};
                     const auto boxes = ReadBoxText(text, options, "fuzz.txt");
                     for (const auto& box : boxes)
-                        if (box && (!(box->w >= 0) || !(box->h >= 0))) __builtin_trap();  // invariant
+                        if (box && (!(box->w >= 0) || !(box->h >= 0)))
+                            __builtin_trap();  // invariant
                 } catch (const Error&) {
                 }
             }

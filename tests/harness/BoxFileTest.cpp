@@ -23,7 +23,8 @@ std::string ErrorOf(const std::string& text, BoxFileOptions options = {}) {
 
 TEST(BoxFile, ReadsCommaTabSpaceCrlfAndNan) {
     TemporaryFolder dir("boxfile");
-    WriteText(dir.Path() / "gt.txt", "1,2,3,4\r\n5\t6\t7\t8\n9 10 11 12\nNaN,NaN,NaN,NaN\n1.5, 2.5, 3, 4,\n");
+    WriteText(dir.Path() / "gt.txt",
+              "1,2,3,4\r\n5\t6\t7\t8\n9 10 11 12\nNaN,NaN,NaN,NaN\n1.5, 2.5, 3, 4,\n");
     const auto boxes = ReadBoxFile(dir.Path() / "gt.txt");
     ASSERT_EQ(boxes.size(), 5u);
     EXPECT_DOUBLE_EQ(boxes[0]->x, 1);
@@ -62,8 +63,9 @@ TEST(BoxFile, MalformedLinesNameFileAndLine) {
     EXPECT_NE(ErrorOf("1,2,3,4\n\n1,2,3,4\n").find("gt.txt:2: empty line"), std::string::npos);
     EXPECT_NE(ErrorOf("1,NaN,3,4\n").find("some but not all"), std::string::npos);
     EXPECT_NE(ErrorOf("").find("no boxes"), std::string::npos);
-    EXPECT_NE(ErrorOf("1,2,3,4,5\n", BoxFileOptions{BoxFormat::kXYWH, false, false}).find("found 5"),
-              std::string::npos);
+    EXPECT_NE(
+        ErrorOf("1,2,3,4,5\n", BoxFileOptions{BoxFormat::kXYWH, false, false}).find("found 5"),
+        std::string::npos);
     EXPECT_NE(ErrorOf("1,,3,4\n").find("column 2 is empty"), std::string::npos);
 }
 
@@ -73,9 +75,7 @@ TEST(BoxFile, TrailingBlankLinesAreFine) {
     EXPECT_EQ(ReadBoxFile(dir.Path() / "gt.txt").size(), 1u);
 }
 
-TEST(BoxFile, MissingFileIsAnError) {
-    EXPECT_THROW(ReadBoxFile("/nonexistent/gt.txt"), Error);
-}
+TEST(BoxFile, MissingFileIsAnError) { EXPECT_THROW(ReadBoxFile("/nonexistent/gt.txt"), Error); }
 
 }  // namespace
 }  // namespace rgbdbench::harness

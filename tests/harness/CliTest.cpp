@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "TestData.h"
 
@@ -21,14 +21,14 @@ Output Cli(const std::string& arguments, bool merge_stderr = true) {
 // The OTR paper's STC table (AUC) and the folder names of the released results.
 TEST(Cli, EvalReproducesThePapersStcAucColumn) {
     const fs::path data = testing::RepositoryDataDir();
-    const Output out = Cli("eval --profile stc --gt " + (data / "stc" / "gt").string() + " --results " +
-                               (data / "stc" / "results").string() + " --json",
+    const Output out = Cli("eval --profile stc --gt " + (data / "stc" / "gt").string() +
+                               " --results " + (data / "stc" / "results").string() + " --json",
                            false);
     ASSERT_EQ(out.exit_code, 0) << out.text;
     const auto json = nlohmann::json::parse(out.text);
     EXPECT_EQ(json.at("profile"), "stc");
     const std::vector<std::pair<std::string, double>> paper = {
-        {"OTR", 0.49},    {"CSR_DCF", 0.45}, {"CADMS", 0.43}, {"STC", 0.40},
+        {"OTR", 0.49},    {"CSR_DCF", 0.45}, {"CADMS", 0.43},  {"STC", 0.40},
         {"DSKCF2", 0.39}, {"PT", 0.35},      {"DSKCF1", 0.34}, {"OAPF", 0.26}};
     for (const auto& [tracker, auc] : paper) {
         const double ours = json.at("trackers").at(tracker).at("auc").get<double>();
@@ -41,8 +41,8 @@ TEST(Cli, EvalReproducesThePapersStcAucColumn) {
 
 TEST(Cli, PrintsTheTableForHumans) {
     const fs::path data = testing::RepositoryDataDir();
-    const Output out = Cli("eval --profile stc --gt " + (data / "stc" / "gt").string() + " --results " +
-                           (data / "stc" / "results").string());
+    const Output out = Cli("eval --profile stc --gt " + (data / "stc" / "gt").string() +
+                           " --results " + (data / "stc" / "results").string());
     ASSERT_EQ(out.exit_code, 0) << out.text;
     EXPECT_NE(out.text.find("OTR"), std::string::npos);
     EXPECT_NE(out.text.find("0.494"), std::string::npos) << out.text;
@@ -53,10 +53,11 @@ TEST(Cli, EvalWithAReferenceTrackerAsGroundTruth) {
     const fs::path data = testing::SharedDataDir();
     if (data.empty() || !fs::is_directory(data / "ptb" / "results" / "DAL"))
         GTEST_SKIP() << "../shared/data/ptb/results not present";
-    const Output out = Cli("eval --profile ptb --gt " + (data / "ptb" / "results" / "DAL").string() +
-                               " --gt-format x1y1x2y2 --gt-note reference --results " +
-                               (data / "ptb" / "results").string() + " --json",
-                           false);
+    const Output out =
+        Cli("eval --profile ptb --gt " + (data / "ptb" / "results" / "DAL").string() +
+                " --gt-format x1y1x2y2 --gt-note reference --results " +
+                (data / "ptb" / "results").string() + " --json",
+            false);
     ASSERT_EQ(out.exit_code, 0) << out.text;
     const auto json = nlohmann::json::parse(out.text);
     EXPECT_NEAR(json.at("trackers").at("DIMP").at("average_overlap").get<double>(), 0.92, 0.005);
@@ -72,8 +73,9 @@ TEST(Cli, VersionIsTheProjectVersion) {
 
 TEST(Cli, BadConfigIsOneClearLine) {
     testing::TemporaryFolder dir("cli");
-    testing::WriteText(dir.Path() / "c.json",
-                       R"({"name": "x", "datasets": [{"path": "."}], "trackers": [{"plugin": "opencv", "type": "csrt", "parameters": {"paddin": 2}}]})");
+    testing::WriteText(
+        dir.Path() / "c.json",
+        R"({"name": "x", "datasets": [{"path": "."}], "trackers": [{"plugin": "opencv", "type": "csrt", "parameters": {"paddin": 2}}]})");
     const Output out = Cli("run " + (dir.Path() / "c.json").string());
     EXPECT_EQ(out.exit_code, 2);
     EXPECT_NE(out.text.find("rgbdbench: error: " + (dir.Path() / "c.json").string() +
@@ -85,8 +87,9 @@ TEST(Cli, BadConfigIsOneClearLine) {
 
 TEST(Cli, MissingDatasetSaysWhatItNeeds) {
     testing::TemporaryFolder dir("cli");
-    testing::WriteText(dir.Path() / "c.json",
-                       R"({"name": "x", "datasets": [{"path": "nowhere", "hint": "put PTB there"}], "trackers": [{"plugin": "opencv", "type": "kcf"}]})");
+    testing::WriteText(
+        dir.Path() / "c.json",
+        R"({"name": "x", "datasets": [{"path": "nowhere", "hint": "put PTB there"}], "trackers": [{"plugin": "opencv", "type": "kcf"}]})");
     const Output out = Cli("run " + (dir.Path() / "c.json").string());
     EXPECT_EQ(out.exit_code, 2);
     EXPECT_NE(out.text.find("does not exist (put PTB there)"), std::string::npos) << out.text;
@@ -97,14 +100,13 @@ TEST(Cli, PluginsListsTrackerTypesAndDefaults) {
     ASSERT_EQ(out.exit_code, 0) << out.text;
     const auto json = nlohmann::json::parse(out.text);
     std::set<std::string> names;
-    for (const auto& plugin : json.at("plugins")) names.insert(plugin.at("plugin").get<std::string>());
+    for (const auto& plugin : json.at("plugins"))
+        names.insert(plugin.at("plugin").get<std::string>());
     EXPECT_TRUE(names.count("opencv"));
     EXPECT_TRUE(names.count("example"));
 }
 
-TEST(Cli, UnknownSubcommandFails) {
-    EXPECT_NE(Cli("frobnicate").exit_code, 0);
-}
+TEST(Cli, UnknownSubcommandFails) { EXPECT_NE(Cli("frobnicate").exit_code, 0); }
 
 }  // namespace
 }  // namespace rgbdbench::harness

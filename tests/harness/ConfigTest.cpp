@@ -42,7 +42,7 @@ TEST(ExperimentConfig, FullDatasetEntry) {
                       "intrinsics": {"fx": 500, "fy": 501, "cx": 320, "cy": 240}}],
         "trackers": [{"name": "A", "plugin": "p", "type": "t", "parameters": {"k": 1},
                       "sweep": {"s": [1, 2]}}]})"),
-                                                       "/cfg/x.json");
+                                                     "/cfg/x.json");
     const DatasetOptions& o = c.datasets[0].options;
     EXPECT_EQ(c.output, "/out");
     EXPECT_EQ(o.layout, DatasetLayout::kPtb);
@@ -56,61 +56,87 @@ TEST(ExperimentConfig, FullDatasetEntry) {
 }
 
 TEST(ExperimentConfig, PathParametersAreRelativeToTheConfigFile) {
-    const ExperimentConfig c = ParseExperimentConfig(json::parse(R"({"name": "t", "datasets": [{"path": "d"}],
+    const ExperimentConfig c =
+        ParseExperimentConfig(json::parse(R"({"name": "t", "datasets": [{"path": "d"}],
         "trackers": [{"plugin": "p", "type": "t",
                       "parameters": {"color_names_path": "../data/w2crs.txt", "model_path": "",
                                      "padding_path_px": 3, "other": "../x"},
                       "sweep": {"table_path": ["/abs/t.txt", "rel/t.txt"]}}]})"),
-                                                       "/cfg/sub/x.json");
+                              "/cfg/sub/x.json");
     const auto& p = c.trackers[0].parameters;
     EXPECT_EQ(p.at("color_names_path"), "/cfg/data/w2crs.txt");
-    EXPECT_EQ(p.at("model_path"), "");         // empty: no file
-    EXPECT_EQ(p.at("padding_path_px"), 3);     // not a *_path key
-    EXPECT_EQ(p.at("other"), "../x");          // untouched
+    EXPECT_EQ(p.at("model_path"), "");      // empty: no file
+    EXPECT_EQ(p.at("padding_path_px"), 3);  // not a *_path key
+    EXPECT_EQ(p.at("other"), "../x");       // untouched
     EXPECT_EQ(c.trackers[0].sweep.at("table_path")[0], "/abs/t.txt");
     EXPECT_EQ(c.trackers[0].sweep.at("table_path")[1], "/cfg/sub/rel/t.txt");
 }
 
 TEST(ExperimentConfig, ErrorsNameTheJsonPath) {
-    EXPECT_NE(ParseError(R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t"}], "colour": 1})")
-                  .find("/cfg/x.json: colour: unknown key"),
-              std::string::npos);
-    EXPECT_NE(ParseError(R"({"name": "t", "datasets": [{"path": "d", "maxframes": 3}], "trackers": [{"plugin": "p", "type": "t"}]})")
-                  .find("datasets[0].maxframes: unknown key"),
-              std::string::npos);
-    EXPECT_NE(ParseError(R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": 3}]})")
-                  .find("trackers[0].type: expected a string, found integer"),
-              std::string::npos);
-    EXPECT_NE(ParseError(R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p"}]})")
-                  .find("trackers[0]: missing required key 'type'"),
-              std::string::npos);
-    EXPECT_NE(ParseError(R"({"name": "t", "datasets": [{"path": "d", "depth": "fancy"}], "trackers": [{"plugin": "p", "type": "t"}]})")
-                  .find("datasets[0].depth: 'fancy' is not one of: auto, raw, corrected"),
-              std::string::npos);
-    EXPECT_NE(ParseError(R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t"}], "profiles": ["nope"]})")
-                  .find("profiles[0]"),
-              std::string::npos);
-    EXPECT_NE(ParseError(R"({"name": "t", "datasets": [], "trackers": [{"plugin": "p", "type": "t"}]})")
-                  .find("datasets: expected a non-empty array"),
-              std::string::npos);
-    EXPECT_NE(ParseError(R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t", "sweep": {"a": []}}]})")
-                  .find("trackers[0].sweep: a: expected a non-empty array"),
-              std::string::npos);
-    EXPECT_NE(ParseError(R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t", "sweep": [{"nme": "x"}]}]})")
-                  .find("trackers[0].sweep[0].nme: unknown key"),
-              std::string::npos);
-    EXPECT_NE(ParseError(R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t", "parameters": {"a": 1}, "sweep": [{"parameters": {"a": 2}}]}]})")
-                  .find("trackers[0].sweep[0].parameters: a: is both set in the entry's parameters and in a sweep point"),
-              std::string::npos);
-    EXPECT_NE(ParseError(R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t", "sweep": 3}]})")
-                  .find("trackers[0].sweep: expected an object"),
-              std::string::npos);
-    EXPECT_NE(ParseError(R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t", "sweep": []}]})")
-                  .find("trackers[0].sweep: expected a non-empty array"),
-              std::string::npos);
-    EXPECT_NE(ParseError(R"({"name": "t", "jobs": 0, "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t"}]})")
-                  .find("jobs: must be >= 1"),
-              std::string::npos);
+    EXPECT_NE(
+        ParseError(
+            R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t"}], "colour": 1})")
+            .find("/cfg/x.json: colour: unknown key"),
+        std::string::npos);
+    EXPECT_NE(
+        ParseError(
+            R"({"name": "t", "datasets": [{"path": "d", "maxframes": 3}], "trackers": [{"plugin": "p", "type": "t"}]})")
+            .find("datasets[0].maxframes: unknown key"),
+        std::string::npos);
+    EXPECT_NE(
+        ParseError(
+            R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": 3}]})")
+            .find("trackers[0].type: expected a string, found integer"),
+        std::string::npos);
+    EXPECT_NE(
+        ParseError(R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p"}]})")
+            .find("trackers[0]: missing required key 'type'"),
+        std::string::npos);
+    EXPECT_NE(
+        ParseError(
+            R"({"name": "t", "datasets": [{"path": "d", "depth": "fancy"}], "trackers": [{"plugin": "p", "type": "t"}]})")
+            .find("datasets[0].depth: 'fancy' is not one of: auto, raw, corrected"),
+        std::string::npos);
+    EXPECT_NE(
+        ParseError(
+            R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t"}], "profiles": ["nope"]})")
+            .find("profiles[0]"),
+        std::string::npos);
+    EXPECT_NE(
+        ParseError(R"({"name": "t", "datasets": [], "trackers": [{"plugin": "p", "type": "t"}]})")
+            .find("datasets: expected a non-empty array"),
+        std::string::npos);
+    EXPECT_NE(
+        ParseError(
+            R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t", "sweep": {"a": []}}]})")
+            .find("trackers[0].sweep: a: expected a non-empty array"),
+        std::string::npos);
+    EXPECT_NE(
+        ParseError(
+            R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t", "sweep": [{"nme": "x"}]}]})")
+            .find("trackers[0].sweep[0].nme: unknown key"),
+        std::string::npos);
+    EXPECT_NE(
+        ParseError(
+            R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t", "parameters": {"a": 1}, "sweep": [{"parameters": {"a": 2}}]}]})")
+            .find("trackers[0].sweep[0].parameters: a: is both set in the entry's parameters and "
+                  "in a sweep point"),
+        std::string::npos);
+    EXPECT_NE(
+        ParseError(
+            R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t", "sweep": 3}]})")
+            .find("trackers[0].sweep: expected an object"),
+        std::string::npos);
+    EXPECT_NE(
+        ParseError(
+            R"({"name": "t", "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t", "sweep": []}]})")
+            .find("trackers[0].sweep: expected a non-empty array"),
+        std::string::npos);
+    EXPECT_NE(
+        ParseError(
+            R"({"name": "t", "jobs": 0, "datasets": [{"path": "d"}], "trackers": [{"plugin": "p", "type": "t"}]})")
+            .find("jobs: must be >= 1"),
+        std::string::npos);
     EXPECT_NE(ParseError(R"([1, 2])").find("expected an object, found array"), std::string::npos);
 }
 
@@ -123,7 +149,8 @@ TEST(ExperimentConfig, MissingDatasetFolderIsReportedWithItsHint) {
         CheckDatasetFolders(c.datasets[0]);
         FAIL() << "no error";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("datasets[0].path: dataset folder /no/such does not exist (get it from X)"),
+        EXPECT_NE(std::string(e.what()).find(
+                      "datasets[0].path: dataset folder /no/such does not exist (get it from X)"),
                   std::string::npos)
             << e.what();
     }

@@ -81,7 +81,8 @@ TEST(PtbDataset, FramesJsonProblemsAreNamed) {
     TemporaryFolder dir("ptb");
     const fs::path folder = testing::WritePtbSequence(dir.Path(), {});
     WriteText(folder / "frames.json", "{\"length\": 12, \"K\": [[1,0,0],[0,1,0],[0,0,1]]}");
-    EXPECT_NE(LoadError(folder).find("frames.json: missing key 'imageTimestamp'"), std::string::npos);
+    EXPECT_NE(LoadError(folder).find("frames.json: missing key 'imageTimestamp'"),
+              std::string::npos);
     WriteText(folder / "frames.json", "{\"length\": 12, ");
     EXPECT_NE(LoadError(folder).find("frames.json: not valid JSON"), std::string::npos);
     // Found by FuzzFramesJson: a number too large for a double is an out_of_range, not a
@@ -101,7 +102,8 @@ TEST(PtbDataset, EmptySequenceIsRefused) {
     WriteText(folder / "frames.json",
               "{\"length\": 0, \"K\": [[1,0,0],[0,1,0],[0,0,1]], \"imageTimestamp\": [], "
               "\"imageFrameID\": [], \"depthTimestamp\": [], \"depthFrameID\": []}");
-    EXPECT_NE(LoadError(folder).find("frames.json: 'length' must be a positive integer"), std::string::npos);
+    EXPECT_NE(LoadError(folder).find("frames.json: 'length' must be a positive integer"),
+              std::string::npos);
 }
 
 TEST(StcDataset, EmptySequenceIsRefused) {
@@ -137,7 +139,8 @@ TEST(Dataset, FolderOfSequencesWithCategoriesAndSelection) {
     b.name = "beta";
     testing::WritePtbSequence(dir.Path(), a);
     testing::WritePtbSequence(dir.Path(), b);
-    WriteText(dir.Path() / "categories.json", "{\"alpha\": [\"rigid\", \"small\"], \"beta\": [\"human\"]}");
+    WriteText(dir.Path() / "categories.json",
+              "{\"alpha\": [\"rigid\", \"small\"], \"beta\": [\"human\"]}");
     DatasetOptions options;
     options.path = dir.Path();
     auto sequences = LoadDataset(options);
@@ -153,7 +156,8 @@ TEST(Dataset, FolderOfSequencesWithCategoriesAndSelection) {
     options.sequences = {"gamma"};
     EXPECT_THROW(LoadDataset(options), Error);
     WriteText(dir.Path() / "categories.json", "{\"alpha\": \"rigid\"}");
-    EXPECT_NE(LoadError(dir.Path()).find("categories.json: /alpha must be an array"), std::string::npos);
+    EXPECT_NE(LoadError(dir.Path()).find("categories.json: /alpha must be an array"),
+              std::string::npos);
 }
 
 TEST(Dataset, EmptyOrUnknownFolder) {
@@ -184,7 +188,8 @@ TEST(Dataset, ReferenceGroundTruthFromAnotherFolder) {
 TEST(PtbDataset, RealBag1) {
     const fs::path data = testing::SharedDataDir();
     if (data.empty() || !fs::is_directory(data / "ptb" / "bag1"))
-        GTEST_SKIP() << "../shared/data/ptb/bag1 not present; this test reads the real PTB sequence";
+        GTEST_SKIP()
+            << "../shared/data/ptb/bag1 not present; this test reads the real PTB sequence";
     const Sequence s = LoadPtbSequence(data / "ptb" / "bag1", {});
     EXPECT_EQ(s.FrameCount(), 273);
     EXPECT_EQ(s.depth_encoding, DepthEncoding::kMillimetres);  // corrected_depth/

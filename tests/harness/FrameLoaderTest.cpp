@@ -50,7 +50,8 @@ TEST(FrameLoader, RawPtbDepthRoundTripsThroughBitRotation) {
     const Sequence s = WriteAndLoad(dir, spec);
     const Frame f = FrameLoader(s).Load(2);
     EXPECT_EQ(f.depth.at<uint16_t>(spec.start_y + spec.shift_y_px * 2 + 1,
-                                   spec.start_x + spec.shift_x_px * 2 + 1), 1200);
+                                   spec.start_x + spec.shift_x_px * 2 + 1),
+              1200);
     EXPECT_EQ(f.depth.at<uint16_t>(0, 0), 3000);
     cv::Mat one(1, 1, CV_16UC1, cv::Scalar((1234 << 3) | (1234 >> 13)));
     DecodePtbBitRotatedDepth(one);

@@ -24,7 +24,8 @@ protected:
     RunSummary Run(const std::string& trackers) {
         testing::WriteText(dir_.Path() / "exp.json",
                            R"({"name": "e", "output": "out", "jobs": 1, "profiles": ["ptb"],
-                               "datasets": [{"path": "data"}], "trackers": [)" + trackers + "]}");
+                               "datasets": [{"path": "data"}], "trackers": [)" +
+                               trackers + "]}");
         std::ostringstream log;
         return RunExperiment(ReadExperimentConfig(dir_.Path() / "exp.json"), registry_, {}, log);
     }
@@ -41,10 +42,9 @@ TEST_F(FrameSourceTest, EachFrameCarriesItsFilesAndTheirDepthEncoding) {
     testing::WritePtbSequence(dir_.Path() / "data", raw);
     testing::WritePtbSequence(dir_.Path() / "data", corrected);
     const fs::path log = dir_.Path() / "paths.txt";
-    const RunSummary summary = Run(R"({"name": "P", "plugin": ")" +
-                                   std::string(RGBDBENCH_MISBEHAVING_PLUGIN) +
-                                   R"(", "type": "path_recorder", "parameters": {"log": ")" +
-                                   log.string() + R"("}})");
+    const RunSummary summary =
+        Run(R"({"name": "P", "plugin": ")" + std::string(RGBDBENCH_MISBEHAVING_PLUGIN) +
+            R"(", "type": "path_recorder", "parameters": {"log": ")" + log.string() + R"("}})");
     ASSERT_EQ(summary.jobs_failed, 0);
 
     DatasetOptions options;

@@ -108,9 +108,11 @@ TEST_F(HostileInput, AResultInAnotherVariantsSlotIsFailedNotScored) {
     json edited = ReadJsonFile(store.JobPath("TM", "data", "beta"));
     edited["parameters"]["search_radius_px"] = 3;
     testing::WriteText(store.JobPath("TM", "data", "beta"), edited.dump());
-    const VariantEvaluation tm = EvaluateRunFolder(dir_.Path() / "out", {}).profiles.at(0).variants.at(0);
+    const VariantEvaluation tm =
+        EvaluateRunFolder(dir_.Path() / "out", {}).profiles.at(0).variants.at(0);
     ASSERT_EQ(tm.jobs_failed, 2);
-    EXPECT_TRUE(Contains(tm.failure_reasons.at(0), "sequence 'data/beta', this slot's is 'data/alpha'"))
+    EXPECT_TRUE(
+        Contains(tm.failure_reasons.at(0), "sequence 'data/beta', this slot's is 'data/alpha'"))
         << tm.failure_reasons.at(0);
     EXPECT_TRUE(Contains(tm.failure_reasons.at(1), "other parameters")) << tm.failure_reasons.at(1);
 }
@@ -133,7 +135,8 @@ TEST_F(HostileInput, TheDatasetsGroundTruthOverrideWinsOverTheSequencesOwnFile) 
     EXPECT_EQ(sequences[0].ground_truth[3]->x, 13);
     // A sequence the override has no file for is an error, not a silent fallback.
     fs::remove(dir_.Path() / "reference" / "beta.txt");
-    EXPECT_TRUE(Contains(ErrorOf([&] { LoadDataset(options); }), "no ground truth file for sequence 'beta'"));
+    EXPECT_TRUE(Contains(ErrorOf([&] { LoadDataset(options); }),
+                         "no ground truth file for sequence 'beta'"));
 }
 
 // Case 4: a folder without frames.json (PTB) or Depth/ (STC) was dropped silently.
@@ -143,8 +146,9 @@ TEST_F(HostileInput, FoldersThatAreNoSequenceAreNamedWithTheReason) {
     fs::create_directories(dir_.Path() / "data" / ".hidden");
     const Output out = Cli("plan " + DefaultConfig().string());
     EXPECT_EQ(out.exit_code, 0) << out.text;
-    EXPECT_TRUE(Contains(out.text, "datasets[0]: skipped 2 folders that are no sequence: delta (has "
-                                   "RGB/ but no Depth/), gamma (has rgb/ but no frames.json)"))
+    EXPECT_TRUE(Contains(out.text,
+                         "datasets[0]: skipped 2 folders that are no sequence: delta (has "
+                         "RGB/ but no Depth/), gamma (has rgb/ but no frames.json)"))
         << out.text;
     EXPECT_TRUE(Contains(out.text, "4 of 4 jobs")) << out.text;
 }
@@ -166,14 +170,17 @@ TEST_F(HostileInput, ARelativePluginPathIsResolvedAgainstTheConfigsFolder) {
 // Case 7: "name": ".." wrote the run into the current folder, "." into results/ itself.
 TEST_F(HostileInput, AnExperimentNameMustBeOneSafeFolderName) {
     for (const std::string name : {"..", ".", "a/b", ""}) {
-        const fs::path config = WriteConfig(R"("name": ")" + name + R"(", "datasets": [{"path": "data"}],
+        const fs::path config =
+            WriteConfig(R"("name": ")" + name + R"(", "datasets": [{"path": "data"}],
             "trackers": [{"plugin": "example", "type": "template_matcher"}])");
         const std::string error = ErrorOf([&] { ReadExperimentConfig(config); });
         EXPECT_TRUE(Contains(error, config.string() + ": name: ")) << name << ": " << error;
     }
-    const fs::path dataset = WriteConfig(R"("name": "e", "datasets": [{"path": "data", "name": ".."}],
+    const fs::path dataset =
+        WriteConfig(R"("name": "e", "datasets": [{"path": "data", "name": ".."}],
         "trackers": [{"plugin": "example", "type": "template_matcher"}])");
-    EXPECT_TRUE(Contains(ErrorOf([&] { ReadExperimentConfig(dataset); }), "datasets[0].name: '..' is not"));
+    EXPECT_TRUE(
+        Contains(ErrorOf([&] { ReadExperimentConfig(dataset); }), "datasets[0].name: '..' is not"));
 }
 
 // Case 8: --opencv-threads 100000 segfaulted inside TBB at exit (139) after writing everything.
@@ -189,12 +196,15 @@ TEST_F(HostileInput, AnAbsurdOpenCvThreadCountIsRefusedWithItsRange) {
 TEST_F(HostileInput, NamesTooLongForAFileNameAreRefusedWhenTheConfigIsRead) {
     const std::string long_name(300, 'v');
     const fs::path config = WriteConfig(R"("name": "e", "datasets": [{"path": "data"}],
-        "trackers": [{"name": ")" + long_name + R"(", "plugin": "example", "type": "template_matcher"}])");
+        "trackers": [{"name": ")" + long_name +
+                                        R"(", "plugin": "example", "type": "template_matcher"}])");
     EXPECT_TRUE(Contains(ErrorOf([&] { ReadExperimentConfig(config); }),
                          "trackers[0].name: is 300 characters long"));
     // A grid's generated names are checked before any job runs.
-    const fs::path grid = WriteConfig(R"("name": "e", "output": "out", "datasets": [{"path": "data"}],
-        "trackers": [{"name": ")" + std::string(190, 'g') + R"(", "plugin": "example",
+    const fs::path grid =
+        WriteConfig(R"("name": "e", "output": "out", "datasets": [{"path": "data"}],
+        "trackers": [{"name": ")" +
+                    std::string(190, 'g') + R"(", "plugin": "example",
                       "type": "template_matcher", "sweep": {"search_radius_px": [4, 8]}}])");
     const Output out = Cli("run " + grid.string());
     EXPECT_EQ(out.exit_code, 2) << out.text;
@@ -205,19 +215,29 @@ TEST_F(HostileInput, NamesTooLongForAFileNameAreRefusedWhenTheConfigIsRead) {
 
 // Case 10: coordinates of 1.7e308 gave NaN overlaps: average overlap n/a, vot_lt F 0 starred.
 TEST_F(HostileInput, BoxesBeyondTheCoordinateRangeAreRefusedWhereverTheyComeFrom) {
-    EXPECT_TRUE(Contains(ErrorOf([] { ReadBoxText("1,2,3,4\n1.7e308,0,1.7e308,10\n", {}, "gt.txt"); }),
-                         "gt.txt:2: column 1 is 1.7e308, beyond the range of a box coordinate"));
+    EXPECT_TRUE(
+        Contains(ErrorOf([] { ReadBoxText("1,2,3,4\n1.7e308,0,1.7e308,10\n", {}, "gt.txt"); }),
+                 "gt.txt:2: column 1 is 1.7e308, beyond the range of a box coordinate"));
     BoxFileOptions corners;
     corners.format = BoxFormat::kX1Y1X2Y2;
     EXPECT_THROW(ReadBoxText("-1e300,0,1e300,10\n", corners, "r.txt"), Error);
-    EXPECT_TRUE(Contains(ErrorOf([] { BoxesFromJson(json::parse("[[1,2,3,4],[1.7e308,0,1.7e308,1]]"), "r.json: frames.box"); }),
+    EXPECT_TRUE(Contains(ErrorOf([] {
+                             BoxesFromJson(json::parse("[[1,2,3,4],[1.7e308,0,1.7e308,1]]"),
+                                           "r.json: frames.box");
+                         }),
                          "r.json: frames.box[1]: "));
     // The metrics check their input too, whatever built it.
-    metrics::TrackedSequence sequence{"s", {metrics::Box{0, 0, 10, 10}, metrics::Box{1.7e308, 0, 1.7e308, 10}},
-                                      {metrics::Box{0, 0, 10, 10}, metrics::Box{1.7e308, 0, 1.7e308, 10}}, {}, {}, {}};
+    metrics::TrackedSequence sequence{
+        "s",
+        {metrics::Box{0, 0, 10, 10}, metrics::Box{1.7e308, 0, 1.7e308, 10}},
+        {metrics::Box{0, 0, 10, 10}, metrics::Box{1.7e308, 0, 1.7e308, 10}},
+        {},
+        {},
+        {}};
     for (const char* profile : {"ptb", "vot_lt"}) {
         EXPECT_TRUE(Contains(ErrorOf([&] {
-                                 metrics::EvaluateTracker(metrics::GetMetricProfile(profile), {sequence});
+                                 metrics::EvaluateTracker(metrics::GetMetricProfile(profile),
+                                                          {sequence});
                              }),
                              "sequence 's', frame 2: the ground-truth box has a coordinate beyond"))
             << profile;
@@ -257,34 +277,41 @@ TEST_F(HostileInput, DuplicateJsonKeysAreRefusedWithTheirPath) {
               config.string() + ": trackers[1].parameters.lambda: the key is given twice in one "
                                 "object (JSON readers disagree on which one counts; keep one)");
     const fs::path top = WriteConfig(R"("name": "e", "name": "f")");
-    EXPECT_TRUE(Contains(ErrorOf([&] { ReadExperimentConfig(top); }), top.string() + ": name: the key is given twice"));
+    EXPECT_TRUE(Contains(ErrorOf([&] { ReadExperimentConfig(top); }),
+                         top.string() + ": name: the key is given twice"));
     // Keys repeated in different objects are fine.
-    EXPECT_NO_THROW(ParseJsonText(R"({"a": {"x": 1}, "b": {"x": 1}, "c": [{"x": 1}, {"x": 2}]})", "t"));
-    EXPECT_TRUE(Contains(ErrorOf([] { ParseJsonText(R"({"c": [{"x": 1}, {"x": 2, "x": 3}]})", "t"); }),
-                         "t: c[1].x: the key is given twice"));
+    EXPECT_NO_THROW(
+        ParseJsonText(R"({"a": {"x": 1}, "b": {"x": 1}, "c": [{"x": 1}, {"x": 2}]})", "t"));
+    EXPECT_TRUE(
+        Contains(ErrorOf([] { ParseJsonText(R"({"c": [{"x": 1}, {"x": 2, "x": 3}]})", "t"); }),
+                 "t: c[1].x: the key is given twice"));
 }
 
 TEST_F(HostileInput, AConfigPathThatIsAFolderSaysSo) {
     const Output out = Cli("run " + dir_.Path().string());
     EXPECT_EQ(out.exit_code, 2) << out.text;
-    EXPECT_TRUE(Contains(out.text, "rgbdbench: error: " + dir_.Path().string() + ": is a folder, not a config"))
+    EXPECT_TRUE(Contains(
+        out.text, "rgbdbench: error: " + dir_.Path().string() + ": is a folder, not a config"))
         << out.text;
 }
 
 TEST_F(HostileInput, AnIntegerParameterBeyond32BitsIsRefusedBeforeAnyJob) {
-    const fs::path config = WriteConfig(R"("name": "e", "output": "out", "datasets": [{"path": "data"}],
+    const fs::path config =
+        WriteConfig(R"("name": "e", "output": "out", "datasets": [{"path": "data"}],
         "trackers": [{"plugin": "example", "type": "template_matcher",
                       "parameters": {"search_radius_px": 2147483648}}])");
     const Output out = Cli("run " + config.string());
     EXPECT_EQ(out.exit_code, 2) << out.text;
-    EXPECT_TRUE(Contains(out.text, "trackers[0].parameters.search_radius_px: 2147483648 is outside the "
-                                   "range of an integer parameter"))
+    EXPECT_TRUE(Contains(out.text,
+                         "trackers[0].parameters.search_radius_px: 2147483648 is outside the "
+                         "range of an integer parameter"))
         << out.text;
     EXPECT_FALSE(fs::exists(dir_.Path() / "out" / "jobs"));
 }
 
 TEST_F(HostileInput, TheOutputFolderMayNotBeInsideADataset) {
-    const Output out = Cli("run " + DefaultConfig().string() + " --out " + (dir_.Path() / "data" / "alpha" / "r").string());
+    const Output out = Cli("run " + DefaultConfig().string() + " --out " +
+                           (dir_.Path() / "data" / "alpha" / "r").string());
     EXPECT_EQ(out.exit_code, 2) << out.text;
     EXPECT_TRUE(Contains(out.text, "is inside the dataset folder")) << out.text;
     EXPECT_FALSE(fs::exists(dir_.Path() / "data" / "alpha" / "r"));
@@ -292,9 +319,11 @@ TEST_F(HostileInput, TheOutputFolderMayNotBeInsideADataset) {
 
 TEST_F(HostileInput, AFolderThatIsNoRunFolderIsNotWrittenInto) {
     testing::WriteText(dir_.Path() / "mine" / "report" / "index.html", "my page");
-    const Output out = Cli("run " + DefaultConfig().string() + " --out " + (dir_.Path() / "mine").string());
+    const Output out =
+        Cli("run " + DefaultConfig().string() + " --out " + (dir_.Path() / "mine").string());
     EXPECT_EQ(out.exit_code, 2) << out.text;
-    EXPECT_TRUE(Contains(out.text, "is not a run folder (no manifest.json) and not empty (report)")) << out.text;
+    EXPECT_TRUE(Contains(out.text, "is not a run folder (no manifest.json) and not empty (report)"))
+        << out.text;
     EXPECT_EQ(ReadText(dir_.Path() / "mine" / "report" / "index.html"), "my page");
     EXPECT_FALSE(fs::exists(dir_.Path() / "mine" / "jobs"));
     // `report --out` into a folder that holds no report either.
@@ -309,7 +338,8 @@ TEST_F(HostileInput, AFolderThatIsNoRunFolderIsNotWrittenInto) {
 
 TEST_F(HostileInput, FrameTimeoutMustBeAFiniteNumber) {
     for (const char* value : {"nan", "inf", "-1", "3x"}) {
-        const Output out = Cli("run " + DefaultConfig().string() + " --isolate --frame-timeout " + value);
+        const Output out =
+            Cli("run " + DefaultConfig().string() + " --isolate --frame-timeout " + value);
         EXPECT_EQ(out.exit_code, 2) << value << ": " << out.text;
         EXPECT_TRUE(Contains(out.text, "expected a finite number >= 0")) << out.text;
     }
@@ -317,10 +347,12 @@ TEST_F(HostileInput, FrameTimeoutMustBeAFiniteNumber) {
 
 TEST_F(HostileInput, EvalOptionsForResultFoldersAreRefusedWithoutGt) {
     ASSERT_EQ(Run(DefaultConfig()).jobs_failed, 0);
-    for (const std::string option : {"--gt-note reference", "--result-format xywh", "--gt-format x1y1x2y2"}) {
+    for (const std::string option :
+         {"--gt-note reference", "--result-format xywh", "--gt-format x1y1x2y2"}) {
         const Output out = Cli("eval --results " + (dir_.Path() / "out").string() + " " + option);
         EXPECT_EQ(out.exit_code, 2) << option << ": " << out.text;
-        EXPECT_TRUE(Contains(out.text, "applies to result folders scored with --gt only")) << out.text;
+        EXPECT_TRUE(Contains(out.text, "applies to result folders scored with --gt only"))
+            << out.text;
     }
 }
 
@@ -331,8 +363,8 @@ TEST_F(HostileInput, EvalSaysWhenTheBoxFormatLooksWrong) {
     for (int i = 0; i < 10; ++i) {
         const int x = 100 + 3 * i, y = 80 + i;
         gt += std::to_string(x) + "," + std::to_string(y) + ",40,30\n";
-        corners += std::to_string(x + 1) + "," + std::to_string(y) + "," + std::to_string(x + 41) + "," +
-                   std::to_string(y + 30) + "\n";
+        corners += std::to_string(x + 1) + "," + std::to_string(y) + "," + std::to_string(x + 41) +
+                   "," + std::to_string(y + 30) + "\n";
     }
     testing::WriteText(dir_.Path() / "gt" / "s.txt", gt);
     testing::WriteText(dir_.Path() / "res" / "Corners" / "s.txt", corners);
@@ -340,8 +372,9 @@ TEST_F(HostileInput, EvalSaysWhenTheBoxFormatLooksWrong) {
                              (dir_.Path() / "res").string();
     const Output wrong = Cli(eval + " --profile stc");
     EXPECT_EQ(wrong.exit_code, 0) << wrong.text;
-    EXPECT_TRUE(Contains(wrong.text, "Corners: its boxes were read as xywh but fit the ground truth far "
-                                     "better as x1y1x2y2"))
+    EXPECT_TRUE(Contains(wrong.text,
+                         "Corners: its boxes were read as xywh but fit the ground truth far "
+                         "better as x1y1x2y2"))
         << wrong.text;
     EXPECT_TRUE(Contains(wrong.text, "give --result-format x1y1x2y2")) << wrong.text;
     const Output right = Cli(eval + " --profile stc --result-format x1y1x2y2");
@@ -361,8 +394,8 @@ TEST_F(HostileInput, TwoResultFilesForOneSequenceAreRefused) {
     testing::WriteText(dir_.Path() / "gt" / "s.txt", "1,2,3,4\n1,2,3,4\n");
     testing::WriteText(dir_.Path() / "res" / "OTR" / "s.txt", "1,2,3,4\n1,2,3,4\n");
     testing::WriteText(dir_.Path() / "res" / "OTR" / "OTR_s.txt", "9,9,3,4\n9,9,3,4\n");
-    const Output out = Cli("eval --profile stc --gt " + (dir_.Path() / "gt").string() + " --results " +
-                           (dir_.Path() / "res").string());
+    const Output out = Cli("eval --profile stc --gt " + (dir_.Path() / "gt").string() +
+                           " --results " + (dir_.Path() / "res").string());
     EXPECT_EQ(out.exit_code, 2) << out.text;
     EXPECT_TRUE(Contains(out.text, "holds OTR_s.txt and s.txt for sequence 's'")) << out.text;
 }
@@ -372,11 +405,13 @@ TEST_F(HostileInput, AHugeSweepIsRefusedBeforeItIsExpanded) {
     for (int i = 0; i < 1000; ++i) values += (i ? "," : "") + std::to_string(i + 1);
     const fs::path config = WriteConfig(R"("name": "e", "datasets": [{"path": "data"}],
         "trackers": [{"plugin": "opencv", "type": "kcf",
-                      "sweep": {"max_patch_size": [)" + values + R"(], "compressed_size": [)" + values + "]}}]");
+                      "sweep": {"max_patch_size": [)" +
+                                        values + R"(], "compressed_size": [)" + values + "]}}]");
     EXPECT_EQ(ErrorOf([&] { ReadExperimentConfig(config); }),
-              config.string() + ": trackers[0].sweep: the config declares more than 10000 tracker "
-                                "variants (1000 x 1000 in this entry's grid); that is the limit per "
-                                "config: split the sweep over several configs");
+              config.string() +
+                  ": trackers[0].sweep: the config declares more than 10000 tracker "
+                  "variants (1000 x 1000 in this entry's grid); that is the limit per "
+                  "config: split the sweep over several configs");
 }
 
 }  // namespace

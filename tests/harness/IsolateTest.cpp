@@ -7,8 +7,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <fcntl.h>
+#include <chrono>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -38,7 +38,8 @@ pid_t StartCli(const std::vector<std::string>& arguments, const fs::path& log) {
     argv.push_back(nullptr);
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
     posix_spawn_file_actions_addopen(&actions, 3, "/dev/null", O_RDONLY, 0);
     pid_t pid = -1;
@@ -137,28 +138,33 @@ TEST(Isolate, EachFaultFailsItsOwnJobWithTheReasonAndTheRestIsScored) {
                        R"({"name": "iso", "output": "out", "jobs": 2, "profiles": ["ptb"],
                            "datasets": [{"path": "data"}], "trackers": [
                            {"name": "Good", "plugin": "example", "type": "template_matcher"},)" +
-                           Tracker("Segv", "segfault_at_3") + "," + Tracker("Abort", "abort_at_3") + "," +
-                           Tracker("Exit", "exit_at_3") + "," + Tracker("Hang", "hang_at_3") + "," +
-                           Tracker("Throws", "throw_at_3") + "]}");
+                           Tracker("Segv", "segfault_at_3") + "," + Tracker("Abort", "abort_at_3") +
+                           "," + Tracker("Exit", "exit_at_3") + "," + Tracker("Hang", "hang_at_3") +
+                           "," + Tracker("Throws", "throw_at_3") + "]}");
     const std::string config = (dir.Path() / "exp.json").string();
     const auto start = std::chrono::steady_clock::now();
-    const CliRun run = RunCli({"run", config, "--isolate", "--frame-timeout", "1"}, dir.Path() / "run.log");
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const CliRun run =
+        RunCli({"run", config, "--isolate", "--frame-timeout", "1"}, dir.Path() / "run.log");
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // Failed jobs make `run` exit 1, as without --isolate; the hang (60 s) was cut at 1 s.
     EXPECT_EQ(run.exit_code, 1) << run.output;
     EXPECT_LT(seconds, 30) << run.output;
     EXPECT_NE(run.output.find("6 jobs run (5 failed)"), std::string::npos) << run.output;
     // A child's stderr reaches the run's log, labelled with its job.
-    EXPECT_NE(run.output.find("Abort on data/s0: misbehaving: abort_at_3 gives up"), std::string::npos)
+    EXPECT_NE(run.output.find("Abort on data/s0: misbehaving: abort_at_3 gives up"),
+              std::string::npos)
         << run.output;
 
     const ResultStore store(dir.Path() / "out");
     const std::vector<std::pair<std::string, std::string>> reasons = {
         {"Segv", "crashed at frame 4: signal 11 (Segmentation fault)"},
-        {"Abort", "aborted at frame 4 (signal 6): misbehaving: abort_at_3 gives up at frame index 3"},
+        {"Abort",
+         "aborted at frame 4 (signal 6): misbehaving: abort_at_3 gives up at frame index 3"},
         {"Exit", "exited with status 3 at frame 4: misbehaving: exit_at_3 quits at frame index 3"},
         {"Hang", "frame 4 exceeded the per-frame time limit of 1 s"},
-        {"Throws", "misbehaving/throw_at_3: update failed on frame 4: deliberate failure at frame index 3"}};
+        {"Throws",
+         "misbehaving/throw_at_3: update failed on frame 4: deliberate failure at frame index 3"}};
     for (const std::string sequence : {"s0"}) {
         const auto good = store.ReadJob(store.JobPath("Good", "data", sequence));
         ASSERT_TRUE(good) << sequence;
@@ -174,12 +180,14 @@ TEST(Isolate, EachFaultFailsItsOwnJobWithTheReasonAndTheRestIsScored) {
             EXPECT_EQ(failed->variant, variant);
             EXPECT_EQ(failed->sequence, sequence);
             EXPECT_FALSE(failed->job_key.empty());
-            EXPECT_NE(run.output.find("failed: " + variant + " on data/" + sequence + ": " + reason),
-                      std::string::npos)
+            EXPECT_NE(
+                run.output.find("failed: " + variant + " on data/" + sequence + ": " + reason),
+                std::string::npos)
                 << run.output;
         }
     }
-    EXPECT_TRUE(ProcessesMentioning(dir.Path().string()).empty()) << "a job's process outlived the run";
+    EXPECT_TRUE(ProcessesMentioning(dir.Path().string()).empty())
+        << "a job's process outlived the run";
 
     // eval: the good tracker scored, every other one failed with no number.
     const CliRun eval = RunCli({"eval", "--results", (dir.Path() / "out").string(), "--json"},
@@ -194,9 +202,9 @@ TEST(Isolate, EachFaultFailsItsOwnJobWithTheReasonAndTheRestIsScored) {
         EXPECT_TRUE(scores.at("success50").is_null()) << variant;
     }
     // report: each failed variant's row reads "failed", with the reason beneath the table.
-    const CliRun report = RunCli({"report", (dir.Path() / "out").string(), "--out",
-                                  (dir.Path() / "report").string()},
-                                 dir.Path() / "report.log");
+    const CliRun report =
+        RunCli({"report", (dir.Path() / "out").string(), "--out", (dir.Path() / "report").string()},
+               dir.Path() / "report.log");
     ASSERT_EQ(report.exit_code, 0) << report.output;
     const std::string markdown = ReadText(dir.Path() / "report" / "report.md");
     for (const auto& [variant, reason] : reasons) {
@@ -204,10 +212,14 @@ TEST(Isolate, EachFaultFailsItsOwnJobWithTheReasonAndTheRestIsScored) {
         ASSERT_NE(row, std::string::npos) << variant << "\n" << markdown;
         const std::string line = markdown.substr(row, markdown.find('\n', row) - row);
         EXPECT_NE(line.find("| failed |"), std::string::npos) << line;
-        EXPECT_EQ(line.find("0.0"), std::string::npos) << "a failed job scored as a number: " << line;
-        EXPECT_NE(markdown.find(variant + ": 1 of 1 jobs failed"), std::string::npos) << variant << "\n" << markdown;
+        EXPECT_EQ(line.find("0.0"), std::string::npos)
+            << "a failed job scored as a number: " << line;
+        EXPECT_NE(markdown.find(variant + ": 1 of 1 jobs failed"), std::string::npos)
+            << variant << "\n"
+            << markdown;
     }
-    EXPECT_NE(markdown.find("frame 4 exceeded the per-frame time limit of 1 s"), std::string::npos) << markdown;
+    EXPECT_NE(markdown.find("frame 4 exceeded the per-frame time limit of 1 s"), std::string::npos)
+        << markdown;
 
     // Failed jobs are retried by the next run, as without --isolate; the good ones are done.
     const CliRun plan = RunCli({"plan", config}, dir.Path() / "plan.log");
@@ -242,9 +254,9 @@ TEST(Isolate, AProcessTheTrackerStartedDoesNotKeepTheJobWaiting) {
     const std::string tag = "RGBDBENCH_TEST_TAG=" + dir.Path().string();
     setenv("RGBDBENCH_TEST_TAG", dir.Path().c_str(), 1);
     // No time limit: before, the run waited for the sleeper (37 s) to close its stderr.
-    const CliRun run = RunCli({"run", (dir.Path() / "exp.json").string(), "--isolate",
-                               "--frame-timeout", "0"},
-                              dir.Path() / "run.log");
+    const CliRun run =
+        RunCli({"run", (dir.Path() / "exp.json").string(), "--isolate", "--frame-timeout", "0"},
+               dir.Path() / "run.log");
     unsetenv("RGBDBENCH_TEST_TAG");
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -276,7 +288,8 @@ TEST(Isolate, KillDashNineOfTheRunTakesItsJobsAlongAndTheRerunResumes) {
     const std::string config = (dir.Path() / "exp.json").string();
     const ResultStore store(dir.Path() / "out");
 
-    const pid_t first = StartCli({"run", config, "--isolate", "--no-report"}, dir.Path() / "first.log");
+    const pid_t first =
+        StartCli({"run", config, "--isolate", "--no-report"}, dir.Path() / "first.log");
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
     while (CountStored(store) < 2 && std::chrono::steady_clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -292,7 +305,8 @@ TEST(Isolate, KillDashNineOfTheRunTakesItsJobsAlongAndTheRerunResumes) {
     ASSERT_GE(done_before, 2);
     ASSERT_LT(done_before, sequences);
 
-    const CliRun second = RunCli({"run", config, "--isolate", "--no-report"}, dir.Path() / "second.log");
+    const CliRun second =
+        RunCli({"run", config, "--isolate", "--no-report"}, dir.Path() / "second.log");
     EXPECT_EQ(second.exit_code, 0) << second.output;
     EXPECT_EQ(CountStored(store), sequences);
     EXPECT_NE(second.output.find(std::to_string(done_before) + " already done"), std::string::npos)
@@ -300,7 +314,8 @@ TEST(Isolate, KillDashNineOfTheRunTakesItsJobsAlongAndTheRerunResumes) {
     // A child stores the very result an in-process run would: same key, so nothing is redone.
     const CliRun third = RunCli({"run", config, "--no-report"}, dir.Path() / "third.log");
     EXPECT_EQ(third.exit_code, 0) << third.output;
-    EXPECT_NE(third.output.find(std::to_string(sequences) + " already done, 0 to run"), std::string::npos)
+    EXPECT_NE(third.output.find(std::to_string(sequences) + " already done, 0 to run"),
+              std::string::npos)
         << third.output;
 }
 
@@ -341,14 +356,17 @@ TEST(Isolate, SigtermOfTheRunEndsJobsBlockedInTheTracker) {
 TEST(Isolate, FrameTimeoutNeedsIsolateAndTheChildModeIsHidden) {
     testing::TemporaryFolder dir("isolate-cli");
     testing::WriteText(dir.Path() / "exp.json",
-                       R"({"name": "x", "datasets": [{"path": "data"}], "trackers": [)" + Tracker("Hang", "hang_at_3") + "]}");
+                       R"({"name": "x", "datasets": [{"path": "data"}], "trackers": [)" +
+                           Tracker("Hang", "hang_at_3") + "]}");
     for (const std::string no_isolate : {"", "--no-isolate"}) {
-        std::vector<std::string> arguments = {"run", (dir.Path() / "exp.json").string(), "--frame-timeout", "5"};
+        std::vector<std::string> arguments = {"run", (dir.Path() / "exp.json").string(),
+                                              "--frame-timeout", "5"};
         if (!no_isolate.empty()) arguments.push_back(no_isolate);
         const CliRun timeout = RunCli(arguments, dir.Path() / "timeout.log");
         EXPECT_EQ(timeout.exit_code, 2);
-        EXPECT_NE(timeout.output.find("rgbdbench: error: --frame-timeout applies to isolated runs only: add "
-                                      "--isolate (or \"isolate\": true in the config)"),
+        EXPECT_NE(timeout.output.find(
+                      "rgbdbench: error: --frame-timeout applies to isolated runs only: add "
+                      "--isolate (or \"isolate\": true in the config)"),
                   std::string::npos)
             << timeout.output;
     }
@@ -359,10 +377,12 @@ TEST(Isolate, FrameTimeoutNeedsIsolateAndTheChildModeIsHidden) {
     EXPECT_EQ(help.output.find("run-job"), std::string::npos) << help.output;
 
     // Started by hand (no progress pipe on descriptor 3): one clear line, before any work.
-    const CliRun by_hand = RunCli({"run-job", (dir.Path() / "exp.json").string(), "--position", "0", "--key", "k"},
-                                  dir.Path() / "by_hand.log");
+    const CliRun by_hand =
+        RunCli({"run-job", (dir.Path() / "exp.json").string(), "--position", "0", "--key", "k"},
+               dir.Path() / "by_hand.log");
     EXPECT_EQ(by_hand.exit_code, 2);
-    EXPECT_NE(by_hand.output.find("rgbdbench: error: run-job is the child process of `rgbdbench run --isolate`"),
+    EXPECT_NE(by_hand.output.find(
+                  "rgbdbench: error: run-job is the child process of `rgbdbench run --isolate`"),
               std::string::npos)
         << by_hand.output;
 }
@@ -371,25 +391,30 @@ TEST(Isolate, FrameTimeoutNeedsIsolateAndTheChildModeIsHidden) {
 TEST(Isolate, TheConfigCanAskForIsolation) {
     testing::TemporaryFolder dir("isolate-config");
     WriteSequences(dir.Path() / "data", 1, 6);
-    testing::WriteText(dir.Path() / "exp.json",
-                       R"({"name": "c", "output": "out", "profiles": ["ptb"], "datasets": [{"path": "data"}],
+    testing::WriteText(
+        dir.Path() / "exp.json",
+        R"({"name": "c", "output": "out", "profiles": ["ptb"], "datasets": [{"path": "data"}],
                            "isolate": true, "frame_timeout_s": 30, "trackers": [)" +
-                           Tracker("Hang", "hang_at_3") + "]}");
-    const CliRun run = RunCli({"run", (dir.Path() / "exp.json").string(), "--frame-timeout", "1", "--no-report"},
-                              dir.Path() / "run.log");
+            Tracker("Hang", "hang_at_3") + "]}");
+    const CliRun run =
+        RunCli({"run", (dir.Path() / "exp.json").string(), "--frame-timeout", "1", "--no-report"},
+               dir.Path() / "run.log");
     EXPECT_EQ(run.exit_code, 1) << run.output;
-    EXPECT_NE(run.output.find("failed: Hang on data/s0: frame 4 exceeded the per-frame time limit of 1 s"),
+    EXPECT_NE(run.output.find(
+                  "failed: Hang on data/s0: frame 4 exceeded the per-frame time limit of 1 s"),
               std::string::npos)
         << run.output;
 
-    testing::WriteText(dir.Path() / "bad.json",
-                       R"({"name": "c", "datasets": [{"path": "data"}], "frame_timeout_s": -1, "trackers": [)" +
-                           Tracker("Hang", "hang_at_3") + "]}");
+    testing::WriteText(
+        dir.Path() / "bad.json",
+        R"({"name": "c", "datasets": [{"path": "data"}], "frame_timeout_s": -1, "trackers": [)" +
+            Tracker("Hang", "hang_at_3") + "]}");
     try {
         ReadExperimentConfig(dir.Path() / "bad.json");
         ADD_FAILURE() << "a negative frame_timeout_s was accepted";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("bad.json: frame_timeout_s: must be >= 0"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("bad.json: frame_timeout_s: must be >= 0"),
+                  std::string::npos)
             << e.what();
     }
 }
@@ -398,10 +423,11 @@ TEST(Isolate, TheConfigCanAskForIsolation) {
 TEST(Isolate, APlanOfOneJobIsThatJobOfTheFullPlan) {
     testing::TemporaryFolder dir("isolate-plan");
     WriteSequences(dir.Path() / "data", 3, 4);
-    testing::WriteText(dir.Path() / "exp.json",
-                       R"({"name": "p", "output": "out", "profiles": ["ptb"], "datasets": [{"path": "data"}],
+    testing::WriteText(
+        dir.Path() / "exp.json",
+        R"({"name": "p", "output": "out", "profiles": ["ptb"], "datasets": [{"path": "data"}],
                            "trackers": [{"name": "TM", "plugin": "example", "type": "template_matcher"},)" +
-                           Tracker("Slow", "slow") + "]}");
+            Tracker("Slow", "slow") + "]}");
     const ExperimentConfig config = ReadExperimentConfig(dir.Path() / "exp.json");
     const PluginRegistry registry({RGBDBENCH_PLUGIN_DIR});
     std::ostringstream log;
@@ -442,8 +468,8 @@ TEST(ChildFailure, SaysHowAndWhereTheJobsProcessEnded) {
               "aborted at frame 4 (signal 6): tracker.cpp:12: Update: Assertion `ok' failed.");
     end.wait_status = W_EXITCODE(3, 0);
     end.frames_done = 10;
-    EXPECT_EQ(DescribeChildFailure(end),
-              "exited with status 3 after its last frame: tracker.cpp:12: Update: Assertion `ok' failed.");
+    EXPECT_EQ(DescribeChildFailure(end), "exited with status 3 after its last frame: "
+                                         "tracker.cpp:12: Update: Assertion `ok' failed.");
 
     end.started = false;
     end.frames_done = 0;
@@ -456,7 +482,8 @@ TEST(ChildFailure, SaysHowAndWhereTheJobsProcessEnded) {
     end.killed_for_time = true;
     end.wait_status = W_EXITCODE(0, SIGKILL);
     end.time_limit_s = 60;
-    EXPECT_EQ(DescribeChildFailure(end), "did not start within 60 s (loading the plugins and the data)");
+    EXPECT_EQ(DescribeChildFailure(end),
+              "did not start within 60 s (loading the plugins and the data)");
     end.started = true;
     end.frames_done = 16;
     end.frame_count = 20;

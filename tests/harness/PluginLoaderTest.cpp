@@ -25,15 +25,16 @@ std::string LoadError(const std::string& path) {
 TEST(Plugin, RefusesAnotherAbiVersionNamingBoth) {
     const std::string error = LoadError(RGBDBENCH_WRONG_ABI_PLUGIN);
     EXPECT_NE(error.find("plugin built against rgbdbench plugin ABI version " +
-                         std::to_string(RGBDBENCH_ABI_VERSION + 41) + ", this harness speaks version " +
-                         std::to_string(RGBDBENCH_ABI_VERSION)),
+                         std::to_string(RGBDBENCH_ABI_VERSION + 41) +
+                         ", this harness speaks version " + std::to_string(RGBDBENCH_ABI_VERSION)),
               std::string::npos)
         << error;
     EXPECT_NE(error.find("WrongAbiPlugin"), std::string::npos) << error;
 }
 
 TEST(Plugin, RefusesALibraryWithoutTheEntrySymbol) {
-    EXPECT_NE(LoadError(RGBDBENCH_NO_ENTRY_PLUGIN).find("not an rgbdbench plugin (no exported 'rgbdbench_plugin_entry'"),
+    EXPECT_NE(LoadError(RGBDBENCH_NO_ENTRY_PLUGIN)
+                  .find("not an rgbdbench plugin (no exported 'rgbdbench_plugin_entry'"),
               std::string::npos);
     EXPECT_NE(LoadError("/no/such/libx.so").find("plugin file not found"), std::string::npos);
 }
@@ -56,7 +57,8 @@ TEST(PluginRegistry, FindsTheBuiltPluginsAndExplainsMisses) {
         opencv->FindTrackerType("siamese");
         FAIL();
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("it offers: csrt, kcf, mosse"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("it offers: csrt, kcf, mosse"), std::string::npos)
+            << e.what();
     }
 }
 
@@ -74,9 +76,10 @@ TEST(Plugin, RefusesAVersion1PluginNamingBothVersions) {
 TEST(Plugin, RefusesASchemaThatContradictsTheDefaults) {
     const std::string error = LoadError(RGBDBENCH_BAD_SCHEMA_PLUGIN);
     EXPECT_NE(error.find("BadSchemaPlugin"), std::string::npos) << error;
-    EXPECT_NE(error.find("tracker type 'idle': parameter schema[0] ('radius_px'): default 5 differs "
-                         "from the default parameters' 3"),
-              std::string::npos)
+    EXPECT_NE(
+        error.find("tracker type 'idle': parameter schema[0] ('radius_px'): default 5 differs "
+                   "from the default parameters' 3"),
+        std::string::npos)
         << error;
 }
 
@@ -123,9 +126,10 @@ TEST(TrackerInstance, BadParametersAreReportedAsSuch) {
         TrackerInstance instance(misbehaving, "strict", "{\"level\":2}");
         FAIL();
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("misbehaving/strict: rejected its parameters: "
-                                             "parameter 'level' for misbehaving/strict: 2 is refused"),
-                  std::string::npos)
+        EXPECT_NE(
+            std::string(e.what()).find("misbehaving/strict: rejected its parameters: "
+                                       "parameter 'level' for misbehaving/strict: 2 is refused"),
+            std::string::npos)
             << e.what();
     }
 }
@@ -172,20 +176,26 @@ TEST(ParameterSchema, IsReadCheckedAndEnforced) {
     EXPECT_NE(parse(R"([{"key": "mode", "type": "text", "default": "a", "description": "m"}])")
                   .find("type 'text' is not one of"),
               std::string::npos);
-    EXPECT_NE(parse(R"([{"key": "mode", "type": "string", "default": "a", "min": 0, "description": "m"}])")
-                  .find("'min' is only for integer and number parameters"),
-              std::string::npos);
-    EXPECT_NE(parse(R"([{"key": "rate", "type": "number", "default": 0.5, "max": 0.25, "description": "r"},
+    EXPECT_NE(
+        parse(
+            R"([{"key": "mode", "type": "string", "default": "a", "min": 0, "description": "m"}])")
+            .find("'min' is only for integer and number parameters"),
+        std::string::npos);
+    EXPECT_NE(
+        parse(
+            R"([{"key": "rate", "type": "number", "default": 0.5, "max": 0.25, "description": "r"},
                         {"key": "mode", "type": "string", "default": "a", "description": "m"}])")
-                  .find("('rate'): the default must be <= 0.25"),
-              std::string::npos);
+            .find("('rate'): the default must be <= 0.25"),
+        std::string::npos);
     EXPECT_NE(parse(R"([{"key": "mode", "type": "string", "default": "a", "description": "m"},
                         {"key": "mode", "type": "string", "default": "a", "description": "m"}])")
                   .find("listed twice"),
               std::string::npos);
-    EXPECT_NE(parse(R"([{"key": "mode", "type": "string", "default": "a", "description": "m", "unit": "px"}])")
-                  .find("unknown field 'unit'"),
-              std::string::npos);
+    EXPECT_NE(
+        parse(
+            R"([{"key": "mode", "type": "string", "default": "a", "description": "m", "unit": "px"}])")
+            .find("unknown field 'unit'"),
+        std::string::npos);
 }
 
 ExperimentConfig ConfigWithTracker(const std::string& tracker_json) {
@@ -233,7 +243,8 @@ TEST(Variant, JobParametersFillInThePlaceholdersOfStringParameters) {
     Variant variant;
     variant.id = "OTR-VS";
     variant.parameters = {{"export_model_path", "/out/{variant}/{dataset}/{sequence}.ply"},
-                          {"note", "no braces"}, {"padding", 3}};
+                          {"note", "no braces"},
+                          {"padding", 3}};
     const nlohmann::json p = JobParameters(variant, "synth", "book_turn");
     EXPECT_EQ(p.at("export_model_path"), "/out/OTR-VS/synth/book_turn.ply");
     EXPECT_EQ(p.at("note"), "no braces");
@@ -244,7 +255,8 @@ TEST(Variant, JobParametersFillInThePlaceholdersOfStringParameters) {
         FAIL() << "a misspelt placeholder must not become a file name";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("parameter 'export_model_path'"), std::string::npos);
-        EXPECT_NE(std::string(e.what()).find("'{seqence}'; the placeholders are {variant}, {dataset} and {sequence}"),
+        EXPECT_NE(std::string(e.what()).find(
+                      "'{seqence}'; the placeholders are {variant}, {dataset} and {sequence}"),
                   std::string::npos)
             << e.what();
     }
@@ -253,16 +265,18 @@ TEST(Variant, JobParametersFillInThePlaceholdersOfStringParameters) {
 }
 
 TEST(Variant, AValueOutsideTheSchemaIsAConfigErrorWithItsJsonPath) {
-    const PluginRegistry registry({RGBDBENCH_PLUGIN_DIR, std::filesystem::path(RGBDBENCH_MISBEHAVING_PLUGIN).parent_path()});
+    const PluginRegistry registry(
+        {RGBDBENCH_PLUGIN_DIR, std::filesystem::path(RGBDBENCH_MISBEHAVING_PLUGIN).parent_path()});
     try {
         ExpandVariants(ConfigWithTracker(R"({"plugin": "misbehaving", "type": "strict",
                                              "sweep": {"level": [0, 7]}})"),
                        registry);
         FAIL();
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("/cfg/x.json: trackers[0].sweep.level[1]: must be <= 3, "
-                                             "got 7 (misbehaving/strict: how strict, no unit)"),
-                  std::string::npos)
+        EXPECT_NE(
+            std::string(e.what()).find("/cfg/x.json: trackers[0].sweep.level[1]: must be <= 3, "
+                                       "got 7 (misbehaving/strict: how strict, no unit)"),
+            std::string::npos)
             << e.what();
     }
     EXPECT_EQ(ExpandVariants(ConfigWithTracker(R"({"plugin": "misbehaving", "type": "strict",
@@ -282,28 +296,42 @@ TEST(Variant, UnknownOrMistypedParametersNameTheJsonPath) {
         }
         return std::string();
     };
-    EXPECT_NE(error_of(R"({"plugin": "example", "type": "template_matcher", "parameters": {"radius": 1}})")
-                  .find("trackers[0].parameters.radius: unknown parameter of example/template_matcher (known: "),
+    EXPECT_NE(
+        error_of(
+            R"({"plugin": "example", "type": "template_matcher", "parameters": {"radius": 1}})")
+            .find("trackers[0].parameters.radius: unknown parameter of example/template_matcher "
+                  "(known: "),
+        std::string::npos);
+    EXPECT_NE(
+        error_of(R"({"plugin": "example", "type": "template_matcher", "sweep": {"radius": [1]}})")
+            .find("trackers[0].sweep.radius[0]: unknown parameter"),
+        std::string::npos);
+    EXPECT_NE(
+        error_of(
+            R"({"plugin": "example", "type": "template_matcher", "sweep": [{"parameters": {"radius": 1}}]})")
+            .find("trackers[0].sweep[0].parameters.radius: unknown parameter"),
+        std::string::npos);
+    EXPECT_NE(
+        error_of(
+            R"({"plugin": "example", "type": "template_matcher", "sweep": [{"name": "A"}, {"name": "A"}]})")
+            .find("a second tracker variant named 'A'"),
+        std::string::npos);
+    EXPECT_NE(
+        error_of(
+            R"({"plugin": "example", "type": "template_matcher", "parameters": {"search_radius_px": "8"}})")
+            .find("trackers[0].parameters.search_radius_px: expected integer"),
+        std::string::npos);
+    EXPECT_NE(error_of(R"({"plugin": "nope", "type": "x"})")
+                  .find("trackers[0].plugin: no plugin named 'nope'"),
               std::string::npos);
-    EXPECT_NE(error_of(R"({"plugin": "example", "type": "template_matcher", "sweep": {"radius": [1]}})")
-                  .find("trackers[0].sweep.radius[0]: unknown parameter"),
-              std::string::npos);
-    EXPECT_NE(error_of(R"({"plugin": "example", "type": "template_matcher", "sweep": [{"parameters": {"radius": 1}}]})")
-                  .find("trackers[0].sweep[0].parameters.radius: unknown parameter"),
-              std::string::npos);
-    EXPECT_NE(error_of(R"({"plugin": "example", "type": "template_matcher", "sweep": [{"name": "A"}, {"name": "A"}]})")
-                  .find("a second tracker variant named 'A'"),
-              std::string::npos);
-    EXPECT_NE(error_of(R"({"plugin": "example", "type": "template_matcher", "parameters": {"search_radius_px": "8"}})")
-                  .find("trackers[0].parameters.search_radius_px: expected integer"),
-              std::string::npos);
-    EXPECT_NE(error_of(R"({"plugin": "nope", "type": "x"})").find("trackers[0].plugin: no plugin named 'nope'"),
-              std::string::npos);
-    EXPECT_NE(error_of(R"({"plugin": "example", "type": "x"})").find("trackers[0].type: plugin 'example'"),
-              std::string::npos);
-    EXPECT_NE(error_of(R"({"plugin": "example", "type": "template_matcher"}, {"plugin": "example", "type": "template_matcher"})")
-                  .find("a second tracker variant named 'example/template_matcher'"),
-              std::string::npos);
+    EXPECT_NE(
+        error_of(R"({"plugin": "example", "type": "x"})").find("trackers[0].type: plugin 'example'"),
+        std::string::npos);
+    EXPECT_NE(
+        error_of(
+            R"({"plugin": "example", "type": "template_matcher"}, {"plugin": "example", "type": "template_matcher"})")
+            .find("a second tracker variant named 'example/template_matcher'"),
+        std::string::npos);
 }
 
 TEST(Variant, AMisspeltPlaceholderIsAConfigErrorWithItsJsonPath) {

@@ -15,15 +15,14 @@ TEST(PluginMarkdown, DefaultsOnlyGiveKeyOrderAndTheJsonType) {
     type.name = "t";
     type.description = "a tracker";
     type.default_parameters = R"({"zeta": true, "alpha": 1.5, "n": 3, "path": "a|b"})";
-    EXPECT_EQ(TrackerTypeMarkdown("p", type),
-              "### `p/t`\n\n"
-              "a tracker\n\n"
-              "| parameter | default | type |\n"
-              "| --- | --- | --- |\n"
-              "| `alpha` | `1.5` | number |\n"
-              "| `n` | `3` | integer |\n"
-              "| `path` | `\"a\\|b\"` | string |\n"
-              "| `zeta` | `true` | boolean |\n");
+    EXPECT_EQ(TrackerTypeMarkdown("p", type), "### `p/t`\n\n"
+                                              "a tracker\n\n"
+                                              "| parameter | default | type |\n"
+                                              "| --- | --- | --- |\n"
+                                              "| `alpha` | `1.5` | number |\n"
+                                              "| `n` | `3` | integer |\n"
+                                              "| `path` | `\"a\\|b\"` | string |\n"
+                                              "| `zeta` | `true` | boolean |\n");
 }
 
 TEST(PluginMarkdown, SchemaGivesItsOrderRangesChoicesAndDescriptions) {

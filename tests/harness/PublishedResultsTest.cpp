@@ -73,10 +73,14 @@ TEST(PublishedResults, PaperTablesTwoAndThree) {
                                                         "SCC", "BCC", "BSC", "PO"}));
     std::map<std::string, double> auc;
     for (const PublishedRow& row : stc.rows) auc[row.tracker] = *row.overall;
-    EXPECT_EQ(auc, (std::map<std::string, double>{{"OTR", 0.49}, {"CSR-rgbd++", 0.45},
-                                                  {"ca3dms+toh", 0.43}, {"STC", 0.40},
-                                                  {"DS-KCF-Shape", 0.39}, {"PT", 0.35},
-                                                  {"DS-KCF", 0.34}, {"OAPF", 0.26}}));
+    EXPECT_EQ(auc, (std::map<std::string, double>{{"OTR", 0.49},
+                                                  {"CSR-rgbd++", 0.45},
+                                                  {"ca3dms+toh", 0.43},
+                                                  {"STC", 0.40},
+                                                  {"DS-KCF-Shape", 0.39},
+                                                  {"PT", 0.35},
+                                                  {"DS-KCF", 0.34},
+                                                  {"OAPF", 0.26}}));
     const PublishedTable ablation = ReadPublishedTable({kPaperFile, "ptb_table3_ablation"});
     ASSERT_EQ(ablation.rows.size(), 3u);
     EXPECT_EQ(ablation.rows[1].tracker, "OTR-VS");
@@ -107,9 +111,10 @@ TEST(PublishedResults, ReferencesAndBadFilesNameWhatIsWrong) {
     EXPECT_NE(ErrorOf(head + R"({"tracker": "X", "overall": 76.9}]}]})")
                   .find("tables[0].rows[0].overall: 76.9 is not a score in [0, 1]"),
               std::string::npos);
-    EXPECT_NE(ErrorOf(head + R"({"tracker": "X", "scores": [0.1]}]}]})")
-                  .find("tables[0].rows[0].scores: expected an array of 2 values, one per category"),
-              std::string::npos);
+    EXPECT_NE(
+        ErrorOf(head + R"({"tracker": "X", "scores": [0.1]}]}]})")
+            .find("tables[0].rows[0].scores: expected an array of 2 values, one per category"),
+        std::string::npos);
     EXPECT_NE(ErrorOf(head + R"({"tracker": "X", "scores": [0.1, "0.2"]}]}]})")
                   .find("tables[0].rows[0].scores[1]: expected a number or null, found string"),
               std::string::npos);
@@ -128,16 +133,19 @@ TEST(PublishedResults, ReferencesAndBadFilesNameWhatIsWrong) {
 TEST(PublishedResults, ConfigReferencesAreCheckedWhenTheConfigIsRead) {
     auto error_of = [](const std::string& reference) {
         try {
-            ParseExperimentConfig(nlohmann::json::parse(R"({"name": "t", "datasets": [{"path": "d"}],
-                "trackers": [{"plugin": "p", "type": "t"}], "published": [")" + reference + R"("]})"),
-                                  fs::path(RGBDBENCH_CONFIGS_DIR) / "x.json");
+            ParseExperimentConfig(
+                nlohmann::json::parse(R"({"name": "t", "datasets": [{"path": "d"}],
+                "trackers": [{"plugin": "p", "type": "t"}], "published": [")" +
+                                      reference + R"("]})"),
+                fs::path(RGBDBENCH_CONFIGS_DIR) / "x.json");
         } catch (const Error& e) {
             return std::string(e.what());
         }
         return std::string();
     };
     EXPECT_EQ(error_of("published/otr_cvpr2019.json#ptb_table1"), "");
-    EXPECT_NE(error_of("published/otr_cvpr2019.json#ptb_tabel1").find("published[0]: "), std::string::npos);
+    EXPECT_NE(error_of("published/otr_cvpr2019.json#ptb_tabel1").find("published[0]: "),
+              std::string::npos);
     EXPECT_NE(error_of("published/otr_cvpr2019.json#ptb_tabel1").find("no table 'ptb_tabel1'"),
               std::string::npos);
     EXPECT_NE(error_of("published/nope.json#t").find("cannot open"), std::string::npos)

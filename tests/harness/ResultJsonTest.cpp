@@ -63,7 +63,15 @@ TEST(RunManifestJson, RoundTripAndCheckedIntegers) {
     RunManifest manifest;
     manifest.experiment = "e";
     manifest.profiles = {"ptb"};
-    manifest.sequences.push_back({"data", "alpha", "ff", 2, {metrics::Box{1, 2, 3, 4}, std::nullopt}, "", "", {"rigid"}, {640, 480}});
+    manifest.sequences.push_back({"data",
+                                  "alpha",
+                                  "ff",
+                                  2,
+                                  {metrics::Box{1, 2, 3, 4}, std::nullopt},
+                                  "",
+                                  "",
+                                  {"rigid"},
+                                  {640, 480}});
     json doc = ToJson(manifest);
     const RunManifest back = RunManifestFromJson(doc, "manifest.json");
     ASSERT_EQ(back.sequences.size(), 1u);

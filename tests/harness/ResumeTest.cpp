@@ -35,7 +35,8 @@ int CountDone(const ResultStore& store, int sequences) {
     int done = 0;
     for (int i = 0; i < sequences; ++i) {
         std::string problem;
-        const auto job = store.ReadJob(store.JobPath("Slow", "data", "s" + std::to_string(i)), &problem);
+        const auto job =
+            store.ReadJob(store.JobPath("Slow", "data", "s" + std::to_string(i)), &problem);
         EXPECT_TRUE(problem.empty()) << problem;  // never a half-written file
         if (job && job->ok) ++done;
     }
@@ -56,8 +57,8 @@ TEST(Resume, KillDashNineThenRerunSkipsFinishedJobs) {
                           "datasets": [{"path": "data"}],
                           "trackers": [{"name": "Slow", "plugin": ")") +
                            RGBDBENCH_MISBEHAVING_PLUGIN + R"(", "type": "slow"}]})");
-    const std::vector<std::string> command = {RGBDBENCH_CLI, "run", (dir.Path() / "exp.json").string(),
-                                              "--no-report"};
+    const std::vector<std::string> command = {RGBDBENCH_CLI, "run",
+                                              (dir.Path() / "exp.json").string(), "--no-report"};
     const ResultStore store(dir.Path() / "out");
 
     const pid_t first = Spawn(command, dir.Path() / "first.log");
@@ -81,7 +82,8 @@ TEST(Resume, KillDashNineThenRerunSkipsFinishedJobs) {
     std::ifstream log(dir.Path() / "second.log");
     const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find(std::to_string(done_before) + " already done"), std::string::npos) << text;
-    EXPECT_NE(text.find(std::to_string(sequences - done_before) + " jobs run (0 failed)"), std::string::npos)
+    EXPECT_NE(text.find(std::to_string(sequences - done_before) + " jobs run (0 failed)"),
+              std::string::npos)
         << text;
 }
 

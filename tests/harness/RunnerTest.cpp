@@ -35,9 +35,11 @@ protected:
     }
 
     ExperimentConfig Config(const std::string& trackers) {
-        testing::WriteText(dir_.Path() / "exp.json",
-                           R"({"name": "e", "output": "out", "jobs": 2, "profiles": ["ptb", "vot_lt"],
-                               "datasets": [{"path": "data"}], "trackers": [)" + trackers + "]}");
+        testing::WriteText(
+            dir_.Path() / "exp.json",
+            R"({"name": "e", "output": "out", "jobs": 2, "profiles": ["ptb", "vot_lt"],
+                               "datasets": [{"path": "data"}], "trackers": [)" +
+                trackers + "]}");
         return ReadExperimentConfig(dir_.Path() / "exp.json");
     }
 
@@ -66,8 +68,10 @@ TEST_F(RunnerTest, RunsStoresSkipsAndRecomputes) {
     ASSERT_TRUE(job && job->ok);
     EXPECT_EQ(job->FrameCount(), 12);
     EXPECT_EQ(job->time_s.size(), 12u);
-    EXPECT_EQ(job->parameters.at("search_radius_px"), nlohmann::json::parse(
-        registry_.Find("example")->FindTrackerType("template_matcher").default_parameters).at("search_radius_px"));
+    EXPECT_EQ(job->parameters.at("search_radius_px"),
+              nlohmann::json::parse(
+                  registry_.Find("example")->FindTrackerType("template_matcher").default_parameters)
+                  .at("search_radius_px"));
 
     RunSummary second = Run(config);
     EXPECT_EQ(second.jobs_skipped, 4);
@@ -108,8 +112,10 @@ TEST_F(RunnerTest, FailingJobsAreRecordedAndTheRestGoesOn) {
     const std::string failing = RGBDBENCH_MISBEHAVING_PLUGIN;
     const ExperimentConfig config = Config(
         R"({"name": "TM", "plugin": "example", "type": "template_matcher"},
-           {"name": "Throws", "plugin": ")" + failing + R"(", "type": "throw_at_3"},
-           {"name": "NaN", "plugin": ")" + failing + R"(", "type": "nan_box"})");
+           {"name": "Throws", "plugin": ")" +
+        failing + R"(", "type": "throw_at_3"},
+           {"name": "NaN", "plugin": ")" +
+        failing + R"(", "type": "nan_box"})");
     const RunSummary summary = Run(config);
     EXPECT_EQ(summary.jobs_run, 6);
     EXPECT_EQ(summary.jobs_failed, 4);
@@ -117,7 +123,8 @@ TEST_F(RunnerTest, FailingJobsAreRecordedAndTheRestGoesOn) {
     const auto thrown = store.ReadJob(store.JobPath("Throws", "data", "alpha"));
     ASSERT_TRUE(thrown);
     EXPECT_FALSE(thrown->ok);
-    EXPECT_NE(thrown->error.find("deliberate failure at frame index 3"), std::string::npos) << thrown->error;
+    EXPECT_NE(thrown->error.find("deliberate failure at frame index 3"), std::string::npos)
+        << thrown->error;
     const auto nan = store.ReadJob(store.JobPath("NaN", "data", "alpha"));
     EXPECT_NE(nan->error.find("invalid box"), std::string::npos) << nan->error;
 
@@ -131,7 +138,8 @@ TEST_F(RunnerTest, FailingJobsAreRecordedAndTheRestGoesOn) {
 }
 
 TEST_F(RunnerTest, DatasetOverrideAndPtbSubmission) {
-    const ExperimentConfig config = Config(R"({"name": "TM", "plugin": "example", "type": "template_matcher"})");
+    const ExperimentConfig config =
+        Config(R"({"name": "TM", "plugin": "example", "type": "template_matcher"})");
     TemporaryFolder other("other");
     SyntheticSequenceSpec c;
     c.name = "gamma";
@@ -149,7 +157,8 @@ TEST_F(RunnerTest, DatasetOverrideAndPtbSubmission) {
     std::getline(in, first);
     double box[4];
     testing::SquareBox(c, 0, box);
-    EXPECT_EQ(first, FormatPtbSubmission({metrics::Box{box[0], box[1], box[2], box[3]}}).substr(0, first.size()));
+    EXPECT_EQ(first, FormatPtbSubmission({metrics::Box{box[0], box[1], box[2], box[3]}})
+                         .substr(0, first.size()));
     EXPECT_EQ(FormatPtbSubmission({std::nullopt, metrics::Box{1, 2, 3, 4}}),
               "NaN,NaN,NaN,NaN\n1.000000,2.000000,4.000000,6.000000\n");
 }
@@ -182,8 +191,8 @@ TEST_F(RunnerTest, TwoDatasetsWithTheSameSequenceNamesAreScoredAndSubmittedApart
 TEST_F(RunnerTest, ASubmissionLeavesNoFileFromAnEarlierReport) {
     Run(Config(R"({"name": "TM", "plugin": "example", "type": "template_matcher"})"));
     const fs::path sub = dir_.Path() / "sub5";
-    testing::WriteText(sub / "TM" / "gone.txt", "1,2,3,4\n");     // a sequence no longer run
-    testing::WriteText(sub / "Old" / "alpha.txt", "1,2,3,4\n");   // a variant no longer run
+    testing::WriteText(sub / "TM" / "gone.txt", "1,2,3,4\n");    // a sequence no longer run
+    testing::WriteText(sub / "Old" / "alpha.txt", "1,2,3,4\n");  // a variant no longer run
     testing::WriteText(sub / "README", "not ours\n");
     EXPECT_EQ(WritePtbSubmissions(dir_.Path() / "out", sub), 2);
     EXPECT_TRUE(fs::exists(sub / "TM" / "alpha.txt"));
@@ -207,10 +216,13 @@ TEST_F(RunnerTest, TheConfigsPublishedTablesReachTheManifestForALaterReport) {
 
 TEST_F(RunnerTest, InitialBoxOutsideTheImageFailsTheJobWithAReason) {
     testing::WriteText(dir_.Path() / "data" / "alpha" / "init.txt", "500,20,30,30\n");
-    const RunSummary summary = Run(Config(R"({"name": "TM", "plugin": "example", "type": "template_matcher"})"));
+    const RunSummary summary =
+        Run(Config(R"({"name": "TM", "plugin": "example", "type": "template_matcher"})"));
     ASSERT_EQ(summary.jobs_failed, 1);
-    EXPECT_NE(summary.failures[0].find("alpha: initial box (500"), std::string::npos) << summary.failures[0];
-    EXPECT_NE(summary.failures[0].find("outside the 160x120 image"), std::string::npos) << summary.failures[0];
+    EXPECT_NE(summary.failures[0].find("alpha: initial box (500"), std::string::npos)
+        << summary.failures[0];
+    EXPECT_NE(summary.failures[0].find("outside the 160x120 image"), std::string::npos)
+        << summary.failures[0];
 }
 
 TEST_F(RunnerTest, ShardsPartitionTheJobListAndMergeIntoTheSameResults) {
@@ -273,12 +285,14 @@ TEST_F(RunnerTest, RunWithoutGroundTruthCannotBeScored) {
     options.dataset_overrides = {other.Path()};
     options.output = dir_.Path() / "out3";
     std::ostringstream log;
-    RunExperiment(Config(R"({"plugin": "example", "type": "template_matcher"})"), registry_, options, log);
+    RunExperiment(Config(R"({"plugin": "example", "type": "template_matcher"})"), registry_,
+                  options, log);
     try {
         EvaluateRunFolder(dir_.Path() / "out3", {});
         FAIL();
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("no sequence of this run has ground truth"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("no sequence of this run has ground truth"),
+                  std::string::npos);
     }
 }
 

@@ -1,8 +1,8 @@
 // Several writers in one results folder, as the shards of a Slurm job array on a shared file
 // system: atomic files from concurrent processes, the manifest every shard writes, and real
 // `rgbdbench run --shard K/N` processes started together.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -84,7 +84,9 @@ TEST(AtomicFile, ConcurrentProcessesLeaveOneWholeVersionAndNoTemporaryFiles) {
     // The folders do not exist yet: every writer also races to create them.
     const fs::path shared = dir.Path() / "jobs" / "V" / "data" / "seq.json";
     constexpr int kWriters = 4, kRounds = 8;
-    auto content = [](int writer) { return std::string(64 * 1024, static_cast<char>('a' + writer)) + "\n"; };
+    auto content = [](int writer) {
+        return std::string(64 * 1024, static_cast<char>('a' + writer)) + "\n";
+    };
     const std::vector<int> codes = RunTogether(kWriters, [&](int k) {
         for (int round = 0; round < kRounds; ++round) {
             WriteFileAtomically(shared, content(k));
@@ -97,7 +99,8 @@ TEST(AtomicFile, ConcurrentProcessesLeaveOneWholeVersionAndNoTemporaryFiles) {
     const std::string final_text = ReadText(shared);
     bool whole = false;
     for (int k = 0; k < kWriters; ++k) whole = whole || final_text == content(k);
-    EXPECT_TRUE(whole) << "the file mixes writers or is truncated (" << final_text.size() << " bytes)";
+    EXPECT_TRUE(whole) << "the file mixes writers or is truncated (" << final_text.size()
+                       << " bytes)";
     for (int k = 0; k < kWriters; ++k)
         for (int round = 0; round < kRounds; ++round)
             EXPECT_EQ(ReadText(shared.parent_path() / ("own-" + std::to_string(k) + "-" +
@@ -121,11 +124,13 @@ TEST(AtomicFile, NeverWritesIntoATemporaryFileThatExists) {
     const size_t colon = message.find(": cannot create");
     ASSERT_NE(colon, std::string::npos) << message;
     const size_t dot = message.rfind('.', colon);
-    const unsigned last = static_cast<unsigned>(std::stoul(message.substr(dot + 1, colon - dot - 1)));
+    const unsigned last =
+        static_cast<unsigned>(std::stoul(message.substr(dot + 1, colon - dot - 1)));
     char host[64] = "host";
     gethostname(host, sizeof host - 1);
     const fs::path target = dir.Path() / "seq.json";
-    const std::string prefix = target.string() + ".tmp." + host + "." + std::to_string(getpid()) + ".";
+    const std::string prefix =
+        target.string() + ".tmp." + host + "." + std::to_string(getpid()) + ".";
     for (unsigned next = last + 1; next <= last + 2; ++next)
         testing::WriteText(prefix + std::to_string(next), "another writer's, half written");
 
@@ -142,9 +147,18 @@ RunManifest Manifest(const std::string& experiment, int variants) {
     m.profiles = {"ptb"};
     for (int v = 0; v < variants; ++v) {
         const std::string name = "T" + std::to_string(v);
-        m.variants.push_back({name, name, "example", "1", "template_matcher", nlohmann::json::object()});
+        m.variants.push_back(
+            {name, name, "example", "1", "template_matcher", nlohmann::json::object()});
     }
-    m.sequences.push_back({"data", "alpha", "f1", 2, {metrics::Box{1, 2, 3, 4}, std::nullopt}, "gt.txt", "", {"rigid"}, {}});
+    m.sequences.push_back({"data",
+                           "alpha",
+                           "f1",
+                           2,
+                           {metrics::Box{1, 2, 3, 4}, std::nullopt},
+                           "gt.txt",
+                           "",
+                           {"rigid"},
+                           {}});
     return m;
 }
 
@@ -174,7 +188,8 @@ TEST(ResultStore, KeepsASiblingShardsManifestAndRefusesAnotherExperiments) {
     } catch (const Error& e) {
         const std::string what = e.what();
         EXPECT_NE(what.find(path.string()), std::string::npos) << what;
-        EXPECT_NE(what.find("'sweep' (/configs/sweep.json), not 'other'"), std::string::npos) << what;
+        EXPECT_NE(what.find("'sweep' (/configs/sweep.json), not 'other'"), std::string::npos)
+            << what;
     }
     EXPECT_EQ(ReadText(path), before);
     // A manifest that cannot be read (not ours, or damaged) is replaced as before.
@@ -216,7 +231,8 @@ TEST(SharedResultsFolder, ShardsStartedTogetherAllSucceedAndMergeLikeALocalRun) 
     }
     auto write_config = [&](const std::string& name) {
         const fs::path path = dir.Path() / (name + ".json");
-        testing::WriteText(path, R"({"name": ")" + name + R"(", "output": "unused", "profiles": ["ptb"],
+        testing::WriteText(path,
+                           R"({"name": ")" + name + R"(", "output": "unused", "profiles": ["ptb"],
             "datasets": [{"path": "data"}],
             "trackers": [{"name": "TM", "plugin": "example", "type": "template_matcher"},
                          {"name": "KCF", "plugin": "opencv", "type": "kcf"},
@@ -228,13 +244,16 @@ TEST(SharedResultsFolder, ShardsStartedTogetherAllSucceedAndMergeLikeALocalRun) 
     constexpr int kShards = 3;
     std::vector<pid_t> shards;
     for (int k = 0; k < kShards; ++k)
-        shards.push_back(SpawnCli({"run", config, "--out", shared, "--shard",
-                                   std::to_string(k) + "/" + std::to_string(kShards), "--no-report"},
-                                  dir.Path() / ("shard" + std::to_string(k) + ".log")));
-    const pid_t local = SpawnCli({"run", config, "--out", (dir.Path() / "local").string(), "--no-report"},
-                                 dir.Path() / "local.log");
+        shards.push_back(
+            SpawnCli({"run", config, "--out", shared, "--shard",
+                      std::to_string(k) + "/" + std::to_string(kShards), "--no-report"},
+                     dir.Path() / ("shard" + std::to_string(k) + ".log")));
+    const pid_t local =
+        SpawnCli({"run", config, "--out", (dir.Path() / "local").string(), "--no-report"},
+                 dir.Path() / "local.log");
     for (int k = 0; k < kShards; ++k)
-        EXPECT_EQ(Wait(shards[k]), 0) << ReadText(dir.Path() / ("shard" + std::to_string(k) + ".log"));
+        EXPECT_EQ(Wait(shards[k]), 0)
+            << ReadText(dir.Path() / ("shard" + std::to_string(k) + ".log"));
     ASSERT_EQ(Wait(local), 0) << ReadText(dir.Path() / "local.log");
 
     const auto merged = EvaluateRunFolder(shared, {"ptb"});
@@ -248,15 +267,20 @@ TEST(SharedResultsFolder, ShardsStartedTogetherAllSucceedAndMergeLikeALocalRun) 
         EXPECT_EQ(a.jobs_done, 2) << a.variant;
         EXPECT_EQ(a.jobs_failed, 0) << a.variant;
         // Deterministic trackers: the same boxes, so exactly the same scores.
-        EXPECT_EQ(a.evaluation.overall.average_overlap, b.evaluation.overall.average_overlap) << a.variant;
-        EXPECT_EQ(a.evaluation.overall.success_rate, b.evaluation.overall.success_rate) << a.variant;
+        EXPECT_EQ(a.evaluation.overall.average_overlap, b.evaluation.overall.average_overlap)
+            << a.variant;
+        EXPECT_EQ(a.evaluation.overall.success_rate, b.evaluation.overall.success_rate)
+            << a.variant;
     }
     EXPECT_EQ(TemporaryFilesUnder(shared), std::vector<std::string>{});
 
     // Another experiment pointed at the same folder stops before running anything.
     const fs::path other_log = dir.Path() / "other.log";
-    EXPECT_EQ(Wait(SpawnCli({"run", write_config("other"), "--out", shared, "--shard", "0/2"}, other_log)), 2);
-    EXPECT_NE(ReadText(other_log).find("holds experiment 'sweep'"), std::string::npos) << ReadText(other_log);
+    EXPECT_EQ(Wait(SpawnCli({"run", write_config("other"), "--out", shared, "--shard", "0/2"},
+                            other_log)),
+              2);
+    EXPECT_NE(ReadText(other_log).find("holds experiment 'sweep'"), std::string::npos)
+        << ReadText(other_log);
     EXPECT_EQ(ResultStore(shared).ReadManifest().experiment, "sweep");
 }
 
@@ -272,10 +296,10 @@ TEST(SharedResultsFolder, ShardsFindingTheSuiteMissingRenderItOnce) {
     constexpr int kShards = 4;
     std::vector<pid_t> shards;
     for (int k = 0; k < kShards; ++k)
-        shards.push_back(SpawnCli({"run", config.string(), "--out", (dir.Path() / "out").string(),
-                                   "--shard", std::to_string(k) + "/" + std::to_string(kShards),
-                                   "--no-report"},
-                                  dir.Path() / ("shard" + std::to_string(k) + ".log")));
+        shards.push_back(
+            SpawnCli({"run", config.string(), "--out", (dir.Path() / "out").string(), "--shard",
+                      std::to_string(k) + "/" + std::to_string(kShards), "--no-report"},
+                     dir.Path() / ("shard" + std::to_string(k) + ".log")));
     int renders = 0;
     for (int k = 0; k < kShards; ++k) {
         const int code = Wait(shards[k]);

@@ -104,14 +104,18 @@ fs::path WritePtbSequence(const fs::path& parent, const SyntheticSequenceSpec& s
         const int c = spec.repeat_frames ? (i == 0 ? 0 : ((i - 1) / 2) * 2 + 1) : i;
         cv::Mat bgr, depth;
         RenderFrame(spec, c, bgr, depth);
-        const std::string rgb_name = "r-" + std::to_string(c * 1000) + "-" + std::to_string(c + 1) + ".png";
-        if (!fs::exists(folder / "rgb" / rgb_name)) cv::imwrite((folder / "rgb" / rgb_name).string(), bgr);
+        const std::string rgb_name =
+            "r-" + std::to_string(c * 1000) + "-" + std::to_string(c + 1) + ".png";
+        if (!fs::exists(folder / "rgb" / rgb_name))
+            cv::imwrite((folder / "rgb" / rgb_name).string(), bgr);
         RenderFrame(spec, i, bgr, depth);
         if (spec.raw_ptb_depth)
             for (auto it = depth.begin<uint16_t>(); it != depth.end<uint16_t>(); ++it)
                 *it = static_cast<uint16_t>((*it << 3) | (*it >> 13));
-        cv::imwrite((folder / depth_dir / ("d-" + std::to_string(i * 1000 + 7) + "-" +
-                                           std::to_string(i + 1) + ".png")).string(), depth);
+        cv::imwrite((folder / depth_dir /
+                     ("d-" + std::to_string(i * 1000 + 7) + "-" + std::to_string(i + 1) + ".png"))
+                        .string(),
+                    depth);
         const char* sep = i == 0 ? "" : ",";
         image_ts << sep << c * 1000;
         image_id << sep << c + 1;
@@ -121,9 +125,9 @@ fs::path WritePtbSequence(const fs::path& parent, const SyntheticSequenceSpec& s
     }
     std::ostringstream frames;
     frames << "{\"K\": [[575.8,0,80],[0,575.8,60],[0,0,1]], \"format\": \"OpenNI\", "
-           << "\"imageTimestamp\": [" << image_ts.str() << "], \"imageFrameID\": [" << image_id.str()
-           << "], \"depthTimestamp\": [" << depth_ts.str() << "], \"depthFrameID\": ["
-           << depth_id.str() << "], \"length\": " << spec.frames << "}";
+           << "\"imageTimestamp\": [" << image_ts.str() << "], \"imageFrameID\": ["
+           << image_id.str() << "], \"depthTimestamp\": [" << depth_ts.str()
+           << "], \"depthFrameID\": [" << depth_id.str() << "], \"length\": " << spec.frames << "}";
     WriteText(folder / "frames.json", frames.str());
     WriteText(folder / "init.txt", BoxLine(spec, 0));
     if (spec.write_ground_truth) WriteText(folder / (spec.name + ".txt"), gt);
@@ -148,7 +152,8 @@ fs::path WriteStcSequence(const fs::path& parent, const SyntheticSequenceSpec& s
     return folder;
 }
 
-fs::path WriteVotSequence(const fs::path& parent, const SyntheticSequenceSpec& spec, VotShape shape) {
+fs::path WriteVotSequence(const fs::path& parent, const SyntheticSequenceSpec& spec,
+                          VotShape shape) {
     const fs::path folder = parent / spec.name;
     fs::create_directories(folder / "color");
     fs::create_directories(folder / "depth");
@@ -185,7 +190,8 @@ fs::path WriteVotSequence(const fs::path& parent, const SyntheticSequenceSpec& s
     if (shape == VotShape::kCdtb) {
         WriteText(folder / "sequence",
                   "channels.color=color/%08d.jpg\nchannels.depth=depth/%08d.png\nfps=30\n"
-                  "format=default\nname=" + spec.name + "\n");
+                  "format=default\nname=" +
+                      spec.name + "\n");
         WriteText(folder / "full-occlusion.tag", hidden_tag);
         WriteText(folder / "camera-motion.tag", never_tag);
     } else {

@@ -83,11 +83,12 @@ TEST(TrackingVideo, WritesEveryFrameAndReadsBack) {
     // The ground-truth box's top edge (green, 2 px) survives the compression: on the RGB half,
     // halfway along the edge, green dominates.
     harness::FrameLoader loader(sequence);
-    const cv::Mat expected = MakeTrackingVideoFrame(sequence, loader.Load(0), Trackers(sequence, 2), params);
+    const cv::Mat expected =
+        MakeTrackingVideoFrame(sequence, loader.Load(0), Trackers(sequence, 2), params);
     const int legend = expected.rows - 240;
     const metrics::Box& box = *sequence.ground_truth[0];
-    const cv::Vec3b edge = first.at<cv::Vec3b>(legend + static_cast<int>(box.y),
-                                               static_cast<int>(box.x + box.w / 2));
+    const cv::Vec3b edge =
+        first.at<cv::Vec3b>(legend + static_cast<int>(box.y), static_cast<int>(box.x + box.w / 2));
     EXPECT_GT(edge[1], edge[0] + 40) << edge;
     EXPECT_GT(edge[1], edge[2] + 40) << edge;
 }

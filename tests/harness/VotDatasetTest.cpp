@@ -125,16 +125,18 @@ TEST(VotDataset, HonoursTheSequenceFileAsWritten) {
         fs::rename(root / "color" / from, root / "images" / to);
     }
     fs::rename(root / "groundtruth.txt", root / "gt.txt");
-    WriteText(root / "sequence",
-              "# a comment\nchannels.color = images\\rgb_%05d.jpg\nchannels.depth=depth\n"
-              "length=6\nwidth=320\nheight=240\ngroundtruth=gt.txt\nintrinsics=500,501,159.5,119.5\n"
-              "uid=abc\n");
+    WriteText(
+        root / "sequence",
+        "# a comment\nchannels.color = images\\rgb_%05d.jpg\nchannels.depth=depth\n"
+        "length=6\nwidth=320\nheight=240\ngroundtruth=gt.txt\nintrinsics=500,501,159.5,119.5\n"
+        "uid=abc\n");
     // A depth channel without an extension is a folder of %08d.jpg files, as in the toolkit:
     // those do not exist here.
     EXPECT_THAT(LoadError(root), HasSubstr("depth/00000001.jpg: missing (depth frame 1 of 6)"));
-    WriteText(root / "sequence",
-              "channels.color=images/rgb_%05d.jpg\nchannels.depth=depth/%08d.png\n"
-              "length=6\nwidth=320\nheight=240\ngroundtruth=gt.txt\nintrinsics=500,501,159.5,119.5\n");
+    WriteText(
+        root / "sequence",
+        "channels.color=images/rgb_%05d.jpg\nchannels.depth=depth/%08d.png\n"
+        "length=6\nwidth=320\nheight=240\ngroundtruth=gt.txt\nintrinsics=500,501,159.5,119.5\n");
     EXPECT_THAT(LoadError(root), HasSubstr("gt.txt: 8 regions but the sequence has 6 frames"));
     std::string gt;
     for (int i = 0; i < 4; ++i) gt += "40,40,30,30\n";

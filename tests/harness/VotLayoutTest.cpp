@@ -24,9 +24,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-using ::testing::ThrowsMessage;
 using testing::SyntheticSequenceSpec;
 using testing::TemporaryFolder;
+using ::testing::ThrowsMessage;
 
 const std::vector<std::string> kProfiles = {"ptb", "vot_lt", "vot_lt_toolkit"};
 
@@ -53,16 +53,17 @@ protected:
     // Runs TM and KCF on one dataset folder; returns the run folder.
     fs::path Run(const std::string& dataset) {
         const std::string name = "run_" + dataset;
-        testing::WriteText(dir_.Path() / (name + ".json"),
-                           R"({"name": "e", "output": ")" + name + R"(", "jobs": 2,
+        testing::WriteText(dir_.Path() / (name + ".json"), R"({"name": "e", "output": ")" + name +
+                                                               R"(", "jobs": 2,
                                "profiles": ["ptb", "vot_lt", "vot_lt_toolkit"],
-                               "datasets": [{"path": ")" + dataset + R"("}], "trackers": [
+                               "datasets": [{"path": ")" + dataset +
+                                                               R"("}], "trackers": [
                                {"name": "TM", "plugin": "example", "type": "template_matcher"},
                                {"name": "KCF", "plugin": "opencv", "type": "kcf"}]})");
         RunOptions options;
         std::ostringstream log;
-        const RunSummary summary =
-            RunExperiment(ReadExperimentConfig(dir_.Path() / (name + ".json")), registry_, options, log);
+        const RunSummary summary = RunExperiment(
+            ReadExperimentConfig(dir_.Path() / (name + ".json")), registry_, options, log);
         EXPECT_EQ(summary.jobs_failed, 0) << (summary.failures.empty() ? "" : summary.failures[0]);
         return dir_.Path() / name;
     }
@@ -174,7 +175,8 @@ void Put(std::string& bytes, T value) {
 
 // The binary trajectory (vot/region/io.py write_trajectory_binary): "<hI" version 1 and the
 // length, then "<BI" for a special code and "<Bffff" for a rectangle.
-void WriteVotBinaryResult(const fs::path& folder, const std::string& sequence, const JobResult& job) {
+void WriteVotBinaryResult(const fs::path& folder, const std::string& sequence,
+                          const JobResult& job) {
     std::string bytes;
     Put<std::int16_t>(bytes, 1);
     Put<std::uint32_t>(bytes, static_cast<std::uint32_t>(job.FrameCount()));
@@ -244,9 +246,10 @@ TEST_F(VotLayoutTest, EvalReadsVotResultFoldersAndScoresThemAsTheRun) {
     // A confidence file of another length, and a malformed region, name the file.
     const fs::path beta = results / "TM" / "longterm" / "beta";
     testing::WriteText(beta / "beta_001_confidence.value", "\n0.5\n");
-    EXPECT_THAT([&] { EvaluateResultFolders(options); },
-                ThrowsMessage<Error>(HasSubstr("beta_001_confidence.value: 2 confidence values for a "
-                                               "trajectory of 12 frames")));
+    EXPECT_THAT(
+        [&] { EvaluateResultFolders(options); },
+        ThrowsMessage<Error>(HasSubstr("beta_001_confidence.value: 2 confidence values for a "
+                                       "trajectory of 12 frames")));
     testing::WriteText(beta / "beta_001.txt", "1\n1,2,3\n");
     EXPECT_THAT([&] { EvaluateResultFolders(options); },
                 ThrowsMessage<Error>(HasSubstr("beta_001.txt:2: 3 values")));

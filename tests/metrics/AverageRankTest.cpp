@@ -34,12 +34,16 @@ TEST(AverageRank, FromAScoreTable) {
 }
 
 TEST(AverageRank, EveryCategoryMustScoreEveryTracker) {
-    EXPECT_THAT(([] { ComputeAverageRanks({{"human", {{"A", 0.8}, {"B", 0.7}}},
-                                           {"rigid", {{"A", 0.5}}}}); }),
-                ThrowsMessage<std::invalid_argument>(AllOf(HasSubstr("'rigid'"), HasSubstr("'B'"))));
-    EXPECT_THAT(([] { ComputeAverageRanks({{"human", {{"A", 0.8}}},
-                                           {"rigid", {{"A", 0.5}, {"C", 0.1}}}}); }),
-                ThrowsMessage<std::invalid_argument>(AllOf(HasSubstr("'human'"), HasSubstr("'C'"))));
+    EXPECT_THAT(
+        ([] {
+            ComputeAverageRanks({{"human", {{"A", 0.8}, {"B", 0.7}}}, {"rigid", {{"A", 0.5}}}});
+        }),
+        ThrowsMessage<std::invalid_argument>(AllOf(HasSubstr("'rigid'"), HasSubstr("'B'"))));
+    EXPECT_THAT(
+        ([] {
+            ComputeAverageRanks({{"human", {{"A", 0.8}}}, {"rigid", {{"A", 0.5}, {"C", 0.1}}}});
+        }),
+        ThrowsMessage<std::invalid_argument>(AllOf(HasSubstr("'human'"), HasSubstr("'C'"))));
     EXPECT_THROW(ComputeAverageRank({}), std::invalid_argument);
 }
 

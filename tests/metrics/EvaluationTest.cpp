@@ -28,7 +28,8 @@ TrackedSequence MakeSequence(std::string name, std::vector<MaybeBox> truth,
 }
 
 TEST(EvaluateTracker, PerfectTrackerUnderOtbScoresTwentyOverTwentyOne) {
-    const auto seq = MakeSequence("perfect", {kTarget, kTarget, kTarget}, {kTarget, kTarget, kTarget});
+    const auto seq =
+        MakeSequence("perfect", {kTarget, kTarget, kTarget}, {kTarget, kTarget, kTarget});
     const Scores s = EvaluateTracker(GetMetricProfile("otb"), {seq}).overall;
     EXPECT_DOUBLE_EQ(s.auc, 20.0 / 21.0);  // IoU 1 fails the strict test at t = 1
     EXPECT_EQ(s.success_curve.back(), 0.0);
@@ -73,9 +74,9 @@ TEST(EvaluateTracker, PtbErrorTypesAndBothAbsentFrames) {
     EXPECT_DOUBLE_EQ(s.type1_error_rate, 1.0 / 3.0);  // 1 missed of 3 visible
     EXPECT_DOUBLE_EQ(s.type2_error_rate, 1.0 / 2.0);  // 1 false alarm of 2 absent
     EXPECT_EQ(s.frame_count, 5);
-    EXPECT_DOUBLE_EQ(s.average_overlap, 3.0 / 5.0);   // overlaps 1, 0, 0, 1, 1
+    EXPECT_DOUBLE_EQ(s.average_overlap, 3.0 / 5.0);  // overlaps 1, 0, 0, 1, 1
     EXPECT_DOUBLE_EQ(s.success_rate, 3.0 / 5.0);
-    EXPECT_DOUBLE_EQ(s.precision, 2.0 / 3.0);         // absent target: not in precision
+    EXPECT_DOUBLE_EQ(s.precision, 2.0 / 3.0);  // absent target: not in precision
 }
 
 TEST(EvaluateTracker, BothAbsentFramesCanBeExcluded) {
@@ -125,8 +126,11 @@ TEST(EvaluateTracker, RejectsInconsistentSequencesNamingThem) {
                 ThrowsMessage<std::invalid_argument>(HasSubstr("'cup'")));
 
     const auto twice = MakeSequence("cup", {kTarget}, {kTarget});
-    EXPECT_THAT([&] { EvaluateTracker(profile, {twice, twice}); },
-                ThrowsMessage<std::invalid_argument>(HasSubstr("'cup' is given twice")));
+    EXPECT_THAT(
+        [&] {
+            EvaluateTracker(profile, {twice, twice});
+        },
+        ThrowsMessage<std::invalid_argument>(HasSubstr("'cup' is given twice")));
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ LongTermFrame Frame(bool visible, bool reported, double overlap, double confiden
 TEST(LongTermScores, HandExampleSingleSequence) {
     // 4 frames with the target visible; thresholds 0.9, 0.8, 0.7, 0.3.
     const std::vector<LongTermFrame> frames = {
-        Frame(true, true, 0.8, 0.9),   Frame(true, true, 0.6, 0.7),
+        Frame(true, true, 0.8, 0.9), Frame(true, true, 0.6, 0.7),
         Frame(true, false, 0.0, 0.1),  // reports absent: never selected
         Frame(false, true, 0.0, 0.8),  // false alarm: overlap 0 when selected
         Frame(true, true, 0.1, 0.3)};
@@ -42,8 +42,12 @@ TEST(LongTermScores, HandExampleSingleSequence) {
 // confidence 0.5, one reported absent.
 std::vector<TrackedSequence> TwoSequences() {
     TrackedSequence a{"a", {Box{0, 0, 10, 10}}, {Box{0, 0, 10, 10}}, {1.0}, {}, {}};
-    TrackedSequence b{"b", {Box{0, 0, 10, 10}, Box{0, 0, 10, 10}}, {Box{0, 0, 10, 5}, std::nullopt},
-                      {0.5, 0.0}, {}, {}};
+    TrackedSequence b{"b",
+                      {Box{0, 0, 10, 10}, Box{0, 0, 10, 10}},
+                      {Box{0, 0, 10, 5}, std::nullopt},
+                      {0.5, 0.0},
+                      {},
+                      {}};
     return {a, b};
 }
 

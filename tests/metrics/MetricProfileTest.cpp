@@ -28,8 +28,8 @@ TEST(MetricProfile, EveryListedNameResolvesToItselfWithADescription) {
 
 TEST(MetricProfile, UnknownNameListsTheValidOnes) {
     EXPECT_THAT([] { GetMetricProfile("vot2019"); },
-                ThrowsMessage<std::invalid_argument>(
-                    AllOf(HasSubstr("'vot2019'"), HasSubstr("ptb"), HasSubstr("stc_per_sequence"))));
+                ThrowsMessage<std::invalid_argument>(AllOf(HasSubstr("'vot2019'"), HasSubstr("ptb"),
+                                                           HasSubstr("stc_per_sequence"))));
 }
 
 TEST(MetricProfile, ProtocolOptions) {

@@ -20,8 +20,8 @@ TEST_P(IoUUnderEitherConvention, MatchesHandComputedValues) {
     const PixelConvention c = GetParam();
     EXPECT_DOUBLE_EQ(ComputeIoU({0, 0, 10, 10}, {0, 0, 10, 10}, c), 1.0);
     EXPECT_DOUBLE_EQ(ComputeIoU({0, 0, 10, 10}, {5, 5, 10, 10}, c), 25.0 / 175.0);
-    EXPECT_DOUBLE_EQ(ComputeIoU({0, 0, 10, 10}, {2, 2, 4, 4}, c), 0.16);   // containment
-    EXPECT_DOUBLE_EQ(ComputeIoU({0.5, 0, 2, 1}, {1, 0, 2, 1}, c), 0.6);    // sub-pixel
+    EXPECT_DOUBLE_EQ(ComputeIoU({0, 0, 10, 10}, {2, 2, 4, 4}, c), 0.16);    // containment
+    EXPECT_DOUBLE_EQ(ComputeIoU({0.5, 0, 2, 1}, {1, 0, 2, 1}, c), 0.6);     // sub-pixel
     EXPECT_DOUBLE_EQ(ComputeIoU({0, 0, 10, 10}, {10, 0, 10, 10}, c), 0.0);  // touching edges
     EXPECT_DOUBLE_EQ(ComputeIoU({0, 0, 10, 10}, {30, 30, 5, 5}, c), 0.0);   // far apart
 }
@@ -89,8 +89,8 @@ TEST(PascalOverlap, EveryPresenceCombination) {
             return ComputePascalOverlap(t, p, kContinuous, both_absent_is_one);
         };
         EXPECT_DOUBLE_EQ(*overlap(box, shifted), 25.0 / 175.0);
-        EXPECT_EQ(overlap(box, std::nullopt), 0.0);      // missed target
-        EXPECT_EQ(overlap(std::nullopt, box), 0.0);      // false alarm
+        EXPECT_EQ(overlap(box, std::nullopt), 0.0);  // missed target
+        EXPECT_EQ(overlap(std::nullopt, box), 0.0);  // false alarm
         EXPECT_EQ(overlap(box, nan_box), 0.0);
         EXPECT_EQ(overlap(nan_box, box), 0.0);
         const std::optional<double> expected_both_absent =

@@ -71,13 +71,13 @@ TEST_P(StcTable, ReproducesThePaperAuc) {
 
 // The paper's table (docs/metrics.md), to its printed 2 decimals. OAPF: the paper prints 0.26 but
 // its released results give 0.249 under the same definition as every other row.
-INSTANTIATE_TEST_SUITE_P(
-    OtrPaper, StcTable,
-    ::testing::Values(StcRow{"OTR", 0.49, 0.01}, StcRow{"CSR_DCF", 0.45, 0.01},
-                      StcRow{"CADMS", 0.43, 0.01}, StcRow{"STC", 0.40, 0.01},
-                      StcRow{"DSKCF2", 0.39, 0.01}, StcRow{"PT", 0.35, 0.01},
-                      StcRow{"DSKCF1", 0.34, 0.01}, StcRow{"OAPF", 0.249, 0.005}),
-    [](const auto& info) { return info.param.tracker; });
+INSTANTIATE_TEST_SUITE_P(OtrPaper, StcTable,
+                         ::testing::Values(StcRow{"OTR", 0.49, 0.01}, StcRow{"CSR_DCF", 0.45, 0.01},
+                                           StcRow{"CADMS", 0.43, 0.01}, StcRow{"STC", 0.40, 0.01},
+                                           StcRow{"DSKCF2", 0.39, 0.01}, StcRow{"PT", 0.35, 0.01},
+                                           StcRow{"DSKCF1", 0.34, 0.01},
+                                           StcRow{"OAPF", 0.249, 0.005}),
+                         [](const auto& info) { return info.param.tracker; });
 
 TEST(StcTable, PerSequenceAveragingGivesPublishedOtrNumber) {
     const auto otr = LoadStcResults("OTR");

@@ -88,7 +88,8 @@ TEST(VotToolkitLongTerm, PrecisionRecallAndF) {
     //  0.1: {1..4}      -> Pr 15/28, Re 15/28, F 15/28
     //  0, -inf: all 5   -> Pr 3/7, Re 15/28, F 10/21
     const VotToolkitSequence a = MakeVotToolkitSequence(SequenceA());
-    const LongTermCurve curve = ComputeVotToolkitCurve({&a}, DetermineVotToolkitThresholds({a}, 100));
+    const LongTermCurve curve =
+        ComputeVotToolkitCurve({&a}, DetermineVotToolkitThresholds({a}, 100));
     ASSERT_EQ(curve.f.size(), 7u);
     EXPECT_DOUBLE_EQ(curve.precision[0], 1.0);
     EXPECT_DOUBLE_EQ(curve.recall[0], 0.0);

@@ -65,7 +65,8 @@ TEST(LongTermPlots, OnlyTheLongTermProfilesHaveThem) {
     ExperimentEvaluation experiment = LongTermExperiment();
     size_t long_term = 0;
     for (const Plot& plot : BuildProfilePlots(experiment, experiment.profiles[0]))
-        long_term += plot.id.find("_pr_") != std::string::npos || plot.id.find("_f_") != std::string::npos;
+        long_term +=
+            plot.id.find("_pr_") != std::string::npos || plot.id.find("_f_") != std::string::npos;
     EXPECT_EQ(long_term, 2u);  // overall; the categories have no long-term curves here
     experiment.profiles[0].profile = report_test::TestProfile("ptb");
     for (const Plot& plot : BuildProfilePlots(experiment, experiment.profiles[0]))

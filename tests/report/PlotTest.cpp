@@ -116,13 +116,15 @@ TEST(Plot, DrawsTheBestVariantsOnlyAndSaysSo) {
     auto& variants = experiment.profiles[0].variants;
     variants.clear();
     for (int i = 0; i < 50; ++i)
-        variants.push_back(report_test::TestVariant("v" + std::to_string(i), 0.5, 0.01 * i, 0.5, 1));
+        variants.push_back(
+            report_test::TestVariant("v" + std::to_string(i), 0.5, 0.01 * i, 0.5, 1));
     const auto plot = BuildSuccessPlot(experiment, experiment.profiles[0]);
     ASSERT_TRUE(plot);
     ASSERT_EQ(plot->curves.size(), kMaxPlotCurves);
     EXPECT_EQ(plot->curves.front().label, "v49 [0.490]");
     EXPECT_EQ(plot->curves.back().label, "v30 [0.300]");
-    EXPECT_NE(plot->subtitle.find("the 20 best of 50 variants"), std::string::npos) << plot->subtitle;
+    EXPECT_NE(plot->subtitle.find("the 20 best of 50 variants"), std::string::npos)
+        << plot->subtitle;
     variants.resize(kMaxPlotCurves);
     EXPECT_EQ(BuildSuccessPlot(experiment, experiment.profiles[0])->subtitle, "profile ptb");
 }

@@ -116,14 +116,13 @@ TEST(ConsoleReporter, AlignsColumnsAndMarksTheBest) {
     table.rows = {Row{{Cell{"long_name\xE2\x80\xA0", std::nullopt, false}, Cell{"0.5", 0.5, true}}},
                   Row{{Cell{"b", std::nullopt, false}, Cell{"failed", std::nullopt, false}}}};
     table.notes = {"note"};
-    EXPECT_EQ(ConsoleReporter().Render(table),
-              "T\n"
-              "Variant         AUC\n"
-              "----------  -------\n"
-              "long_name\xE2\x80\xA0     0.5*\n"
-              "b           failed\n"
-              "  note\n"
-              "  * best\n");
+    EXPECT_EQ(ConsoleReporter().Render(table), "T\n"
+                                               "Variant         AUC\n"
+                                               "----------  -------\n"
+                                               "long_name\xE2\x80\xA0     0.5*\n"
+                                               "b           failed\n"
+                                               "  note\n"
+                                               "  * best\n");
 }
 
 TEST(JsonReporter, TableAsData) {

@@ -7,12 +7,8 @@
 namespace rgbdbench::harness {
 namespace {
 
-Cell Number(double value) {
-    return Cell{FormatFixed(value, 3), value, false};
-}
-Cell Label(const std::string& text) {
-    return Cell{text, std::nullopt, false};
-}
+Cell Number(double value) { return Cell{FormatFixed(value, 3), value, false}; }
+Cell Label(const std::string& text) { return Cell{text, std::nullopt, false}; }
 
 Table ThreeRows() {
     Table table;

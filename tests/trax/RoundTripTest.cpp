@@ -19,10 +19,11 @@ using testing::TemporaryFolder;
 
 std::string ViaServer(const std::string& name, const std::string& plugin, const std::string& type,
                       const std::string& image_format, const std::string& server_options) {
-    return R"({"name": ")" + name + R"(", "plugin": "trax", "type": "trax", "parameters": {"command": [")" +
+    return R"({"name": ")" + name +
+           R"(", "plugin": "trax", "type": "trax", "parameters": {"command": [")" +
            std::string(RGBDBENCH_CLI) + R"(", "--plugin-dir", ")" + RGBDBENCH_PLUGIN_DIR +
-           R"(", "trax-server", "--plugin", ")" + plugin + R"(", "--type", ")" + type + "\"" + server_options +
-           R"(], "image_format": ")" + image_format + R"("}})";
+           R"(", "trax-server", "--plugin", ")" + plugin + R"(", "--type", ")" + type + "\"" +
+           server_options + R"(], "image_format": ")" + image_format + R"("}})";
 }
 
 class RoundTripTest : public ::testing::Test {
@@ -50,7 +51,8 @@ protected:
         }
         for (const auto& [name, values] : direct.diagnostics) {
             ASSERT_TRUE(relayed.diagnostics.count(name)) << name;
-            for (size_t i = 1; i < values.size(); ++i) EXPECT_EQ(values[i], relayed.diagnostics.at(name)[i]) << name;
+            for (size_t i = 1; i < values.size(); ++i)
+                EXPECT_EQ(values[i], relayed.diagnostics.at(name)[i]) << name;
         }
     }
 
@@ -71,26 +73,36 @@ TEST_F(RoundTripTest, ClientServerAndPluginGiveThePluginsOwnBoxesExactly) {
     testing::WritePtbSequence(dir_.Path() / "data", moving);
     testing::WritePtbSequence(dir_.Path() / "data", raw);
     const std::string trackers =
-        std::string(R"({"name": "TM", "plugin": "example", "type": "template_matcher", "parameters": {"search_radius_px": 4}},)") +
+        std::string(
+            R"({"name": "TM", "plugin": "example", "type": "template_matcher", "parameters": {"search_radius_px": 4}},)") +
         R"({"name": "KCF", "plugin": "opencv", "type": "kcf"},)" +
-        ViaServer("TM_path", "example", "template_matcher", "auto", R"(, "--parameters", "{\"search_radius_px\": 4}")") + "," +
-        ViaServer("TM_memory", "example", "template_matcher", "memory", R"(, "--parameters", "{\"search_radius_px\": 4}")") + "," +
-        ViaServer("TM_buffer", "example", "template_matcher", "buffer", R"(, "--parameters", "{\"search_radius_px\": 4}")") + "," +
-        ViaServer("KCF_colour_only", "opencv", "kcf", "auto", R"(, "--channels", "color")");
-    testing::WriteText(dir_.Path() / "exp.json",
-                       R"({"name": "e", "output": "out", "jobs": 2, "profiles": ["ptb"], "datasets": [{"path": "data"}], "trackers": [)" +
-                           trackers + "]}");
+        ViaServer("TM_path", "example", "template_matcher", "auto",
+                  R"(, "--parameters", "{\"search_radius_px\": 4}")") +
+        "," +
+        ViaServer("TM_memory", "example", "template_matcher", "memory",
+                  R"(, "--parameters", "{\"search_radius_px\": 4}")") +
+        "," +
+        ViaServer("TM_buffer", "example", "template_matcher", "buffer",
+                  R"(, "--parameters", "{\"search_radius_px\": 4}")") +
+        "," + ViaServer("KCF_colour_only", "opencv", "kcf", "auto", R"(, "--channels", "color")");
+    testing::WriteText(
+        dir_.Path() / "exp.json",
+        R"({"name": "e", "output": "out", "jobs": 2, "profiles": ["ptb"], "datasets": [{"path": "data"}], "trackers": [)" +
+            trackers + "]}");
     std::ostringstream log;
-    const RunSummary summary = RunExperiment(ReadExperimentConfig(dir_.Path() / "exp.json"), registry_, {}, log);
+    const RunSummary summary =
+        RunExperiment(ReadExperimentConfig(dir_.Path() / "exp.json"), registry_, {}, log);
     ASSERT_EQ(summary.jobs_failed, 0) << (summary.failures.empty() ? "" : summary.failures[0]);
     for (const std::string sequence : {"moving", "raw"}) {
         const JobResult tm = Result("TM", sequence);
-        for (const std::string relay : {"TM_path", "TM_memory", "TM_buffer"}) ExpectSame(tm, Result(relay, sequence));
+        for (const std::string relay : {"TM_path", "TM_memory", "TM_buffer"})
+            ExpectSame(tm, Result(relay, sequence));
         ExpectSame(Result("KCF", sequence), Result("KCF_colour_only", sequence));
     }
     // The test means something: the matcher lost the fast target on some frames.
     const JobResult tm = Result("TM", "moving");
-    EXPECT_LT(std::count_if(tm.boxes.begin(), tm.boxes.end(), [](const auto& b) { return b.has_value(); }),
+    EXPECT_LT(std::count_if(tm.boxes.begin(), tm.boxes.end(),
+                            [](const auto& b) { return b.has_value(); }),
               static_cast<long>(tm.boxes.size()));
 }
 

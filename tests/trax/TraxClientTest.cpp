@@ -27,8 +27,9 @@ std::string Scripted(const std::string& name, const std::string& mode, int frame
     std::string command = R"([")" + kPython + R"(", ")" + kScript + R"(", ")" + mode + "\"";
     if (frame >= 0) command += ", \"" + std::to_string(frame) + "\"";
     command += "]";
-    return R"({"name": ")" + name + R"(", "plugin": "trax", "type": "trax", "parameters": {"command": )" +
-           command + extra + "}}";
+    return R"({"name": ")" + name +
+           R"(", "plugin": "trax", "type": "trax", "parameters": {"command": )" + command + extra +
+           "}}";
 }
 
 class TraxClientTest : public ::testing::Test {
@@ -39,14 +40,16 @@ protected:
     }
 
     RunSummary Run(const std::string& trackers, int jobs = 1) {
-        testing::WriteText(dir_.Path() / "exp.json",
-                           R"({"name": "e", "output": "out", "jobs": )" + std::to_string(jobs) +
-                               R"(, "profiles": ["ptb"], "datasets": [{"path": "data"}], "trackers": [)" +
-                               trackers + "]}");
+        testing::WriteText(
+            dir_.Path() / "exp.json",
+            R"({"name": "e", "output": "out", "jobs": )" + std::to_string(jobs) +
+                R"(, "profiles": ["ptb"], "datasets": [{"path": "data"}], "trackers": [)" +
+                trackers + "]}");
         std::ostringstream log;
         RunOptions options;
         options.force = true;
-        return RunExperiment(ReadExperimentConfig(dir_.Path() / "exp.json"), registry_, options, log);
+        return RunExperiment(ReadExperimentConfig(dir_.Path() / "exp.json"), registry_, options,
+                             log);
     }
 
     JobResult Result(const std::string& variant) {
@@ -87,7 +90,8 @@ TEST_F(TraxClientTest, AWellBehavedTrackerIsRunAndItsPropertiesKept) {
 }
 
 TEST_F(TraxClientTest, AnEmptyRegionMeansAbsent) {
-    ASSERT_EQ(Run(Scripted("absent", "absent", 4) + "," + Scripted("empty", "empty", 5)).jobs_failed, 0);
+    ASSERT_EQ(
+        Run(Scripted("absent", "absent", 4) + "," + Scripted("empty", "empty", 5)).jobs_failed, 0);
     const JobResult absent = Result("absent"), empty = Result("empty");
     EXPECT_FALSE(absent.boxes[3]);
     EXPECT_EQ(absent.confidence[3], 0.25);
@@ -144,31 +148,35 @@ TEST_F(TraxClientTest, ImagesAreSentAsFilesWherePossibleElseAsPixels) {
 
     // Forced formats, and a tracker that takes only buffers.
     fs::remove(record);
-    ASSERT_EQ(Run(R"({"name": "memory", "plugin": "trax", "type": "trax", "parameters": {"command": [")" + kPython + R"(", ")" +
-                  kScript + R"(", "record"], "image_format": "memory")" + env + "}}")
-                  .jobs_failed,
-              0);
+    ASSERT_EQ(
+        Run(R"({"name": "memory", "plugin": "trax", "type": "trax", "parameters": {"command": [")" +
+            kPython + R"(", ")" + kScript + R"(", "record"], "image_format": "memory")" + env +
+            "}}")
+            .jobs_failed,
+        0);
     std::ifstream memory_in(record);
     std::getline(memory_in, first);
     EXPECT_EQ(first, "1 color:image depth:image");
     fs::remove(record);
-    ASSERT_EQ(Run(R"({"name": "buffer", "plugin": "trax", "type": "trax", "parameters": {"command": [")" + kPython + R"(", ")" +
-                  kScript + R"(", "record", "buffer"])" + env + "}}")
-                  .jobs_failed,
-              0);
+    ASSERT_EQ(
+        Run(R"({"name": "buffer", "plugin": "trax", "type": "trax", "parameters": {"command": [")" +
+            kPython + R"(", ")" + kScript + R"(", "record", "buffer"])" + env + "}}")
+            .jobs_failed,
+        0);
     std::ifstream buffer_in(record);
     std::getline(buffer_in, first);
     EXPECT_EQ(first, "1 color:data depth:data");
     // "path" insisted on with bit-rotated depth is refused, saying why.
-    Run(R"({"name": "path", "plugin": "trax", "type": "trax", "parameters": {"command": [")" + kPython + R"(", ")" + kScript +
-        R"(", "ok"], "image_format": "path"}})");
-    EXPECT_NE(Failure("path").find("image_format is \"path\" but the depth image has no file"), std::string::npos)
+    Run(R"({"name": "path", "plugin": "trax", "type": "trax", "parameters": {"command": [")" +
+        kPython + R"(", ")" + kScript + R"(", "ok"], "image_format": "path"}})");
+    EXPECT_NE(Failure("path").find("image_format is \"path\" but the depth image has no file"),
+              std::string::npos)
         << Failure("path");
 }
 
 TEST_F(TraxClientTest, ACrashFailsTheJobWithTheExitStatusAndTheTailOfStderr) {
-    const RunSummary summary = Run(Scripted("crash", "crash", 4) + "," + Scripted("segv", "segfault", 3) + "," +
-                                   Scripted("ok", "ok"));
+    const RunSummary summary = Run(Scripted("crash", "crash", 4) + "," +
+                                   Scripted("segv", "segfault", 3) + "," + Scripted("ok", "ok"));
     EXPECT_EQ(summary.jobs_failed, 2);
     EXPECT_TRUE(Result("ok").ok);
     const std::string crash = Failure("crash");
@@ -184,13 +192,15 @@ TEST_F(TraxClientTest, AHangPastTimeoutFailsTheJob) {
     Run(Scripted("hang", "hang", 3, R"(, "timeout_s": 2)") + "," +
         Scripted("silent", "silent", -1, R"(, "startup_timeout_s": 2)"));
     const std::string silent = Failure("silent");
-    EXPECT_NE(silent.find("did not start a TraX session: did not send its hello within the time limit"),
-              std::string::npos)
+    EXPECT_NE(
+        silent.find("did not start a TraX session: did not send its hello within the time limit"),
+        std::string::npos)
         << silent;
     EXPECT_NE(silent.find("loading a very large model"), std::string::npos) << silent;
     const std::string hang = Failure("hang");
-    EXPECT_NE(hang.find("failed at frame 3: did not send its state for frame 3 within the time limit"),
-              std::string::npos)
+    EXPECT_NE(
+        hang.find("failed at frame 3: did not send its state for frame 3 within the time limit"),
+        std::string::npos)
         << hang;
     EXPECT_NE(hang.find("hanging at frame 3"), std::string::npos) << hang;
 }
@@ -200,52 +210,64 @@ TEST_F(TraxClientTest, ProtocolBreaksFailTheJobNamingTheBreak) {
         Scripted("two", "two_regions", 2) + "," + Scripted("quit", "quit", 5) + "," +
         Scripted("hello_args", "hello_args") + "," + Scripted("bad_format", "bad_format") + "," +
         Scripted("ir", "ir") + "," + Scripted("no_hello", "no_hello"));
-    EXPECT_NE(Failure("garbage").find("failed at frame 3: protocol error: malformed TraX state message: a quoted "
-                                      "argument is not closed"),
+    EXPECT_NE(Failure("garbage").find(
+                  "failed at frame 3: protocol error: malformed TraX state message: a quoted "
+                  "argument is not closed"),
               std::string::npos)
         << Failure("garbage");
-    EXPECT_NE(Failure("unknown").find("protocol error: unknown TraX message 'statusreport'"), std::string::npos)
-        << Failure("unknown");
-    EXPECT_NE(Failure("two").find("its reply to frame 2: a state message has one argument (the region), this one has 2"),
+    EXPECT_NE(Failure("unknown").find("protocol error: unknown TraX message 'statusreport'"),
               std::string::npos)
+        << Failure("unknown");
+    EXPECT_NE(
+        Failure("two").find(
+            "its reply to frame 2: a state message has one argument (the region), this one has 2"),
+        std::string::npos)
         << Failure("two");
-    EXPECT_NE(Failure("quit").find("protocol error: it quit at frame 5: giving up"), std::string::npos)
+    EXPECT_NE(Failure("quit").find("protocol error: it quit at frame 5: giving up"),
+              std::string::npos)
         << Failure("quit");
-    EXPECT_NE(Failure("hello_args").find("did not start a TraX session: protocol error: a hello message has no "
-                                         "arguments, this one has 1"),
+    EXPECT_NE(Failure("hello_args")
+                  .find("did not start a TraX session: protocol error: a hello message has no "
+                        "arguments, this one has 1"),
               std::string::npos)
         << Failure("hello_args");
-    EXPECT_NE(Failure("bad_format").find("unknown image format 'jpeg' in trax.image"), std::string::npos)
+    EXPECT_NE(Failure("bad_format").find("unknown image format 'jpeg' in trax.image"),
+              std::string::npos)
         << Failure("bad_format");
     EXPECT_NE(Failure("ir").find("asks for the ir channel"), std::string::npos) << Failure("ir");
     const std::string no_hello = Failure("no_hello");
-    EXPECT_NE(no_hello.find("did not start a TraX session: exited with status 5 before sending its hello"),
+    EXPECT_NE(no_hello.find(
+                  "did not start a TraX session: exited with status 5 before sending its hello"),
               std::string::npos)
         << no_hello;
     EXPECT_NE(no_hello.find("no hello today"), std::string::npos) << no_hello;
 }
 
 TEST_F(TraxClientTest, AFloodOfStderrOrChatterOnStdoutDoesNotBreakTheSession) {
-    ASSERT_EQ(Run(Scripted("flood", "flood") + "," + Scripted("chatter", "chatter")).jobs_failed, 0);
+    ASSERT_EQ(Run(Scripted("flood", "flood") + "," + Scripted("chatter", "chatter")).jobs_failed,
+              0);
     EXPECT_TRUE(Result("flood").boxes.back());
     EXPECT_TRUE(Result("chatter").boxes.back());
 }
 
 TEST_F(TraxClientTest, BadParametersAreAConfigErrorOrARefusalNamingTheKey) {
     // Typed by the schema: a config error before any job.
-    EXPECT_THROW(Run(R"({"name": "t", "plugin": "trax", "type": "trax", "parameters": {"command": "python3"}})"),
-                 Error);
+    EXPECT_THROW(
+        Run(R"({"name": "t", "plugin": "trax", "type": "trax", "parameters": {"command": "python3"}})"),
+        Error);
     EXPECT_THROW(Run(Scripted("t", "ok", -1, R"(, "image_format": "jpeg")")), Error);
     EXPECT_THROW(Run(Scripted("t", "ok", -1, R"(, "timeout_s": -1)")), Error);
     // What only create() can judge: the job fails with the plugin's refusal.
     Run(R"({"name": "empty", "plugin": "trax", "type": "trax"})");
-    EXPECT_NE(Failure("empty").find("trax/trax: rejected its parameters: parameter 'command' for trax/trax must "
-                                    "name the tracker program"),
+    EXPECT_NE(Failure("empty").find(
+                  "trax/trax: rejected its parameters: parameter 'command' for trax/trax must "
+                  "name the tracker program"),
               std::string::npos)
         << Failure("empty");
     Run(R"({"name": "missing", "plugin": "trax", "type": "trax", "parameters": {"command": ["no-such-tracker-xyz"]}})");
-    EXPECT_NE(Failure("missing").find("could not be started: cannot start the tracker: 'no-such-tracker-xyz' is not "
-                                      "on PATH"),
+    EXPECT_NE(Failure("missing").find(
+                  "could not be started: cannot start the tracker: 'no-such-tracker-xyz' is not "
+                  "on PATH"),
               std::string::npos)
         << Failure("missing");
 }

@@ -18,7 +18,8 @@ const std::vector<TraxImageFormat> kAll = {TraxImageFormat::kPath, TraxImageForm
                                            TraxImageFormat::kBuffer};
 
 bool Same(const cv::Mat& a, const cv::Mat& b) {
-    return a.size() == b.size() && a.type() == b.type() && cv::countNonZero(a.reshape(1) != b.reshape(1)) == 0;
+    return a.size() == b.size() && a.type() == b.type() &&
+           cv::countNonZero(a.reshape(1) != b.reshape(1)) == 0;
 }
 
 cv::Mat Pattern(int type) {
@@ -28,9 +29,13 @@ cv::Mat Pattern(int type) {
 }
 
 TEST(Base64, MatchesTheTestVectorsOfRfc4648) {
-    const std::vector<std::pair<std::string, std::string>> vectors = {
-        {"", ""},         {"f", "Zg=="},        {"fo", "Zm8="},        {"foo", "Zm9v"},
-        {"foob", "Zm9vYg=="}, {"fooba", "Zm9vYmE="}, {"foobar", "Zm9vYmFy"}};
+    const std::vector<std::pair<std::string, std::string>> vectors = {{"", ""},
+                                                                      {"f", "Zg=="},
+                                                                      {"fo", "Zm8="},
+                                                                      {"foo", "Zm9v"},
+                                                                      {"foob", "Zm9vYg=="},
+                                                                      {"fooba", "Zm9vYmE="},
+                                                                      {"foobar", "Zm9vYmFy"}};
     for (const auto& [plain, encoded] : vectors) {
         EXPECT_EQ(Base64Encode(plain), encoded);
         EXPECT_EQ(Base64Decode(encoded), plain);
@@ -53,7 +58,8 @@ TEST(TraxImage, MemoryImagesAreRowsOfPixelsInBase64) {
     cv::Mat depth(1, 2, CV_16UC1);
     depth.at<uint16_t>(0, 0) = 1;
     depth.at<uint16_t>(0, 1) = 258;
-    EXPECT_EQ(MemoryImage(depth), "image:2;1;gray16;" + Base64Encode(std::string("\x01\x00\x02\x01", 4)));
+    EXPECT_EQ(MemoryImage(depth),
+              "image:2;1;gray16;" + Base64Encode(std::string("\x01\x00\x02\x01", 4)));
     // rgb: R,G,B bytes row after row.
     cv::Mat rgb(1, 1, CV_8UC3, cv::Scalar(10, 20, 30));
     EXPECT_EQ(MemoryImage(rgb), "image:1;1;rgb;" + Base64Encode("\x0a\x14\x1e"));
@@ -82,12 +88,14 @@ TEST(TraxImage, BufferImagesAreLosslessPngs) {
         EXPECT_EQ(text.rfind("data:image/png;", 0), 0u);
         EXPECT_TRUE(Same(DecodeTraxImage(text, channel, kAll), image));
         // The RFC 2397 marker the specification's example shows is accepted too.
-        EXPECT_TRUE(Same(DecodeTraxImage("data:image/png;base64," + text.substr(15), channel, kAll), image));
+        EXPECT_TRUE(Same(DecodeTraxImage("data:image/png;base64," + text.substr(15), channel, kAll),
+                         image));
     }
 }
 
 TEST(TraxImage, PathImagesAreFileUrisOfAbsolutePaths) {
-    const std::filesystem::path folder = std::filesystem::temp_directory_path() / "rgbdbench-trax-image";
+    const std::filesystem::path folder =
+        std::filesystem::temp_directory_path() / "rgbdbench-trax-image";
     std::filesystem::create_directories(folder);
     const cv::Mat rgb = Pattern(CV_8UC3), depth = Pattern(CV_16UC1);
     cv::Mat bgr;
@@ -97,15 +105,18 @@ TEST(TraxImage, PathImagesAreFileUrisOfAbsolutePaths) {
     const std::string color_text = PathImage(folder / "c.png");
     EXPECT_EQ(color_text, "file://" + (folder / "c.png").string());
     EXPECT_TRUE(Same(DecodeTraxImage(color_text, TraxChannel::kColor, kAll), rgb));
-    EXPECT_TRUE(Same(DecodeTraxImage(PathImage(folder / "d.png"), TraxChannel::kDepth, kAll), depth));
+    EXPECT_TRUE(
+        Same(DecodeTraxImage(PathImage(folder / "d.png"), TraxChannel::kDepth, kAll), depth));
     // The legacy forms: a bare path, and file: without the authority.
     EXPECT_TRUE(Same(DecodeTraxImage((folder / "c.png").string(), TraxChannel::kColor, kAll), rgb));
-    EXPECT_TRUE(Same(DecodeTraxImage("file:" + (folder / "c.png").string(), TraxChannel::kColor, kAll), rgb));
+    EXPECT_TRUE(Same(
+        DecodeTraxImage("file:" + (folder / "c.png").string(), TraxChannel::kColor, kAll), rgb));
     try {
         DecodeTraxImage(PathImage(folder / "missing.png"), TraxChannel::kColor, kAll);
         FAIL();
     } catch (const std::runtime_error& e) {
-        EXPECT_NE(std::string(e.what()).find("missing.png: no such file"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("missing.png: no such file"), std::string::npos)
+            << e.what();
     }
     // 8-bit colour where depth is asked for.
     EXPECT_THROW(DecodeTraxImage(color_text, TraxChannel::kDepth, kAll), std::runtime_error);
@@ -123,19 +134,26 @@ std::string DecodeError(const std::string& text, TraxChannel channel = TraxChann
 }
 
 TEST(TraxImage, UndecodableImagesSayWhy) {
-    EXPECT_NE(DecodeError("image:2;1;gray16;AAE=").find("2 bytes of data, expected 4"), std::string::npos);
-    EXPECT_NE(DecodeError("image:2;1;gray12;AAAAAA==").find("unknown pixel format 'gray12'"), std::string::npos);
-    EXPECT_NE(DecodeError("image:2;x;rgb;AAAA").find("width and height must be integers"), std::string::npos);
+    EXPECT_NE(DecodeError("image:2;1;gray16;AAE=").find("2 bytes of data, expected 4"),
+              std::string::npos);
+    EXPECT_NE(DecodeError("image:2;1;gray12;AAAAAA==").find("unknown pixel format 'gray12'"),
+              std::string::npos);
+    EXPECT_NE(DecodeError("image:2;x;rgb;AAAA").find("width and height must be integers"),
+              std::string::npos);
     EXPECT_NE(DecodeError("image:0;1;rgb;").find("out of range"), std::string::npos);
     EXPECT_NE(DecodeError("image:1;1;rgb;AA!A").find("not valid base64"), std::string::npos);
     EXPECT_NE(DecodeError("image:1;1;rgb").find("is not image:<width>"), std::string::npos);
-    EXPECT_NE(DecodeError("data:image/gif;R0lG").find("not image/png or image/jpeg"), std::string::npos);
-    EXPECT_NE(DecodeError("data:image/png;" + Base64Encode("not a png")).find("cannot decode"), std::string::npos);
-    EXPECT_NE(DecodeError("http://example.com/a.jpg").find("a url image"), std::string::npos);
-    EXPECT_NE(DecodeError(MemoryImage(Pattern(CV_8UC3)), TraxChannel::kColor, {TraxImageFormat::kPath})
-                  .find("a memory image"),
+    EXPECT_NE(DecodeError("data:image/gif;R0lG").find("not image/png or image/jpeg"),
               std::string::npos);
-    EXPECT_NE(DecodeError(MemoryImage(Pattern(CV_8UC3)), TraxChannel::kDepth).find("16-bit"), std::string::npos);
+    EXPECT_NE(DecodeError("data:image/png;" + Base64Encode("not a png")).find("cannot decode"),
+              std::string::npos);
+    EXPECT_NE(DecodeError("http://example.com/a.jpg").find("a url image"), std::string::npos);
+    EXPECT_NE(
+        DecodeError(MemoryImage(Pattern(CV_8UC3)), TraxChannel::kColor, {TraxImageFormat::kPath})
+            .find("a memory image"),
+        std::string::npos);
+    EXPECT_NE(DecodeError(MemoryImage(Pattern(CV_8UC3)), TraxChannel::kDepth).find("16-bit"),
+              std::string::npos);
 }
 
 TEST(TraxImage, FormatAndChannelListsAreRead) {

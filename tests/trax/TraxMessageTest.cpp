@@ -26,7 +26,8 @@ TEST(TraxMessage, IsWrittenAsTheReferenceLibraryWritesIt) {
     TraxMessage hello{TraxMessageType::kHello, {}, {}};
     hello.Set("trax.version", "4");
     hello.Set("trax.name", "my tracker");
-    EXPECT_EQ(FormatTraxMessage(hello), "@@TRAX:hello \"trax.version=4\" \"trax.name=my tracker\"\n");
+    EXPECT_EQ(FormatTraxMessage(hello),
+              "@@TRAX:hello \"trax.version=4\" \"trax.name=my tracker\"\n");
     const TraxMessage state{TraxMessageType::kState, {"1,2,3,4"}, {{"confidence", "0.5"}}};
     EXPECT_EQ(FormatTraxMessage(state), "@@TRAX:state \"1,2,3,4\" \"confidence=0.5\"\n");
     EXPECT_EQ(FormatTraxMessage({TraxMessageType::kQuit, {}, {}}), "@@TRAX:quit\n");
@@ -96,12 +97,16 @@ TEST(TraxMessage, LinesWithoutThePrefixAreNotMessages) {
 TEST(TraxMessage, MalformedMessagesAreProtocolErrors) {
     EXPECT_EQ(ParseError("@@TRAX:greet"),
               "unknown TraX message 'greet' (known: hello, initialize, frame, state, quit)");
-    EXPECT_EQ(ParseError("@@TRAX:"), "unknown TraX message '' (known: hello, initialize, frame, state, quit)");
-    EXPECT_NE(ParseError("@@TRAX:state \"1,2,3,4").find("a quoted argument is not closed"), std::string::npos);
+    EXPECT_EQ(ParseError("@@TRAX:"),
+              "unknown TraX message '' (known: hello, initialize, frame, state, quit)");
+    EXPECT_NE(ParseError("@@TRAX:state \"1,2,3,4").find("a quoted argument is not closed"),
+              std::string::npos);
     EXPECT_NE(ParseError("@@TRAX:state \"1,2,3,4\\\"").find("not closed"), std::string::npos);
-    EXPECT_NE(ParseError("@@TRAX:state \"1,2\"x").find("text straight after a closing quote"), std::string::npos);
+    EXPECT_NE(ParseError("@@TRAX:state \"1,2\"x").find("text straight after a closing quote"),
+              std::string::npos);
     EXPECT_NE(ParseError("@@TRAX:state abc\\").find("ends in an escape"), std::string::npos);
-    EXPECT_NE(ParseError("@@TRAX:state\"1\"").find("a space must follow the name"), std::string::npos);
+    EXPECT_NE(ParseError("@@TRAX:state\"1\"").find("a space must follow the name"),
+              std::string::npos);
 }
 
 TEST(LineBuffer, CutsAStreamIntoLinesWhereverTheBytesBreak) {

@@ -41,7 +41,8 @@ TEST(TraxRegion, APolygonGivesItsAxisAlignedBounds) {
     const TraxRegion r = ParseTraxRegion("50,30,60,40,50,50,40,40");
     EXPECT_EQ(r.kind, TraxRegionKind::kPolygon);
     ExpectBox(r.Bounds(), 40, 30, 20, 20);
-    ExpectBox(ParseTraxRegion(FormatTraxRegion(PolygonRegion({1.5, 2, 3, 4}))).Bounds(), 1.5, 2, 3, 4);
+    ExpectBox(ParseTraxRegion(FormatTraxRegion(PolygonRegion({1.5, 2, 3, 4}))).Bounds(), 1.5, 2, 3,
+              4);
 }
 
 TEST(TraxRegion, AMaskIsRunLengthsFromItsOffsetAndGivesTheBoundsOfItsForeground) {
@@ -90,8 +91,10 @@ TEST(TraxRegion, NumbersAreWrittenExactly) {
     std::mt19937_64 random(7);
     std::uniform_real_distribution<double> any(-1e4, 1e4);
     for (int i = 0; i < 1000; ++i) {
-        const TraxBox box{any(random), any(random), std::fabs(any(random)) + 1e-9, std::fabs(any(random)) + 1e-9};
-        const std::optional<TraxBox> back = ParseTraxRegion(FormatTraxRegion(RectangleRegion(box))).Bounds();
+        const TraxBox box{any(random), any(random), std::fabs(any(random)) + 1e-9,
+                          std::fabs(any(random)) + 1e-9};
+        const std::optional<TraxBox> back =
+            ParseTraxRegion(FormatTraxRegion(RectangleRegion(box))).Bounds();
         ASSERT_TRUE(back);
         EXPECT_EQ(back->x, box.x);
         EXPECT_EQ(back->y, box.y);

@@ -22,14 +22,17 @@ namespace fs = std::filesystem;
 class Server {
 public:
     explicit Server(std::vector<std::string> extra = {}) {
-        std::vector<std::string> argv = {RGBDBENCH_CLI, "--plugin-dir", RGBDBENCH_PLUGIN_DIR, "trax-server",
-                                         "--plugin", "example", "--type", "template_matcher"};
+        std::vector<std::string> argv = {RGBDBENCH_CLI, "--plugin-dir",    RGBDBENCH_PLUGIN_DIR,
+                                         "trax-server", "--plugin",        "example",
+                                         "--type",      "template_matcher"};
         argv.insert(argv.end(), extra.begin(), extra.end());
         process_ = std::make_unique<TrackerProcess>(TrackerCommand{argv, {}, {}});
         hello_ = Read();
     }
     TraxMessage Read() { return process_->ReadMessage(DeadlineIn(30), "a message"); }
-    void Send(const std::string& line) { process_->Write(line + "\n", DeadlineIn(30), "a request"); }
+    void Send(const std::string& line) {
+        process_->Write(line + "\n", DeadlineIn(30), "a request");
+    }
     // Sends line; the server must quit with a reason containing `reason` and exit with code.
     void ExpectQuit(const std::string& line, const std::string& reason, int code) {
         Send(line);
@@ -67,7 +70,8 @@ protected:
         cv::imwrite((dir_.Path() / "d8.png").string(), cv::Mat(60, 80, CV_8UC1, cv::Scalar(9)));
     }
     std::string Images() const {
-        return "\"" + PathImage(dir_.Path() / "c.png") + "\" \"" + PathImage(dir_.Path() / "d.png") + "\"";
+        return "\"" + PathImage(dir_.Path() / "c.png") + "\" \"" +
+               PathImage(dir_.Path() / "d.png") + "\"";
     }
     cv::Mat rgb_, depth_;
     testing::TemporaryFolder dir_{"trax-server"};
@@ -139,7 +143,8 @@ TEST_F(TraxServerTest, EveryProtocolBreakEndsTheSessionWithAReason) {
     }
     // Breaks that need an initialized session.
     const std::vector<std::pair<std::string, std::string>> later = {
-        {"@@TRAX:frame \"" + PathImage(dir_.Path() / "c.png") + "\"", "frame with 1 images; the hello asked for 2"},
+        {"@@TRAX:frame \"" + PathImage(dir_.Path() / "c.png") + "\"",
+         "frame with 1 images; the hello asked for 2"},
         {"@@TRAX:frame \"image:80;60;rgb;AAAA\" " + memory_depth, "bytes of data, expected 14400"},
         {"@@TRAX:frame \"image:80;60;rgb;%%%%\" " + memory_depth, "not valid base64"},
         {"@@TRAX:frame \"https://x/c.png\" " + memory_depth, "a url image"},
@@ -160,9 +165,10 @@ TEST_F(TraxServerTest, EveryProtocolBreakEndsTheSessionWithAReason) {
 TEST_F(TraxServerTest, AnUnreadableImageOrAFailingTrackerEndsTheSessionWithTheReason) {
     Server missing;
     missing.Send("@@TRAX:initialize \"20,15,24,18\"");
-    missing.ExpectQuit("@@TRAX:frame \"" + PathImage(dir_.Path() / "nope.png") + "\" \"" +
-                           PathImage(dir_.Path() / "d.png") + "\"",
-                       "color image of frame 1: " + (dir_.Path() / "nope.png").string() + ": no such file", 1);
+    missing.ExpectQuit(
+        "@@TRAX:frame \"" + PathImage(dir_.Path() / "nope.png") + "\" \"" +
+            PathImage(dir_.Path() / "d.png") + "\"",
+        "color image of frame 1: " + (dir_.Path() / "nope.png").string() + ": no such file", 1);
     Server eight_bit;
     eight_bit.Send("@@TRAX:initialize \"20,15,24,18\"");
     eight_bit.ExpectQuit("@@TRAX:frame \"" + PathImage(dir_.Path() / "c.png") + "\" \"" +
@@ -182,7 +188,8 @@ TEST_F(TraxServerTest, TheEndOfInputEndsTheSessionAndBadOptionsStopBeforeTheHell
         server.Read();
     }  // closing its input (TrackerProcess::Stop) ends it; nothing to assert but no hang
     const auto refused = [](std::vector<std::string> extra) {
-        std::vector<std::string> argv = {RGBDBENCH_CLI, "--plugin-dir", RGBDBENCH_PLUGIN_DIR, "trax-server"};
+        std::vector<std::string> argv = {RGBDBENCH_CLI, "--plugin-dir", RGBDBENCH_PLUGIN_DIR,
+                                         "trax-server"};
         argv.insert(argv.end(), extra.begin(), extra.end());
         TrackerProcess process(TrackerCommand{argv, {}, {}});
         try {
@@ -192,14 +199,17 @@ TEST_F(TraxServerTest, TheEndOfInputEndsTheSessionAndBadOptionsStopBeforeTheHell
         }
         return std::string("it said hello");
     };
-    EXPECT_NE(refused({"--plugin", "nope", "--type", "x"}).find("exited with status 2"), std::string::npos);
-    EXPECT_NE(refused({"--plugin", "nope", "--type", "x"}).find("no plugin named 'nope'"), std::string::npos);
+    EXPECT_NE(refused({"--plugin", "nope", "--type", "x"}).find("exited with status 2"),
+              std::string::npos);
+    EXPECT_NE(refused({"--plugin", "nope", "--type", "x"}).find("no plugin named 'nope'"),
+              std::string::npos);
     EXPECT_NE(refused({"--plugin", "example", "--type", "template_matcher", "--parameters", "[1]"})
                   .find("--parameters: not a JSON object"),
               std::string::npos);
-    EXPECT_NE(refused({"--plugin", "example", "--type", "template_matcher", "--intrinsics", "1,2,3"})
-                  .find("--intrinsics: expected 4 numbers"),
-              std::string::npos);
+    EXPECT_NE(
+        refused({"--plugin", "example", "--type", "template_matcher", "--intrinsics", "1,2,3"})
+            .find("--intrinsics: expected 4 numbers"),
+        std::string::npos);
     // Parameters the plugin refuses are found before the hello.
     EXPECT_NE(refused({"--plugin", "example", "--type", "template_matcher", "--parameters",
                        R"({"search_radius_px": 0})"})

@@ -58,9 +58,9 @@ struct Range {
     static Range Any() { return {}; }
     static Range AtLeast(double lo) { return {lo, std::nullopt, false, false, {}}; }
     static Range Above(double lo) { return {lo, std::nullopt, true, false, {}}; }
-    static Range Closed(double lo, double hi) { return {lo, hi, false, false, {}}; }   // [lo, hi]
-    static Range LeftOpen(double lo, double hi) { return {lo, hi, true, false, {}}; }  // (lo, hi]
-    static Range RightOpen(double lo, double hi) { return {lo, hi, false, true, {}}; } // [lo, hi)
+    static Range Closed(double lo, double hi) { return {lo, hi, false, false, {}}; }    // [lo, hi]
+    static Range LeftOpen(double lo, double hi) { return {lo, hi, true, false, {}}; }   // (lo, hi]
+    static Range RightOpen(double lo, double hi) { return {lo, hi, false, true, {}}; }  // [lo, hi)
     static Range OneOf(std::vector<std::string> names) {
         Range r;
         r.choices = std::move(names);
@@ -77,8 +77,8 @@ struct Range {
     // "in [0, 1]", ">= 0", "> 0", "<= 5", "any number".
     std::string Text() const {
         if (min && max)
-            return "in " + std::string(min_open ? "(" : "[") + Number(*min) + ", " +
-                   Number(*max) + (max_open ? ")" : "]");
+            return "in " + std::string(min_open ? "(" : "[") + Number(*min) + ", " + Number(*max) +
+                   (max_open ? ")" : "]");
         if (min) return std::string(min_open ? "> " : ">= ") + Number(*min);
         if (max) return std::string(max_open ? "< " : "<= ") + Number(*max);
         return "any number";
@@ -130,10 +130,10 @@ decltype(auto) Follow(Object& o, Member m, Rest... rest) {
 // p.scale.step.
 template <class Params, class... Members>
 auto MemberPath(Members... members) {
-    using T = std::remove_reference_t<decltype(detail::Follow(std::declval<Params&>(),
-                                                              members...))>;
-    return FieldRef<Params, T>(std::function<T&(Params&)>(
-        [=](Params& p) -> T& { return detail::Follow(p, members...); }));
+    using T =
+        std::remove_reference_t<decltype(detail::Follow(std::declval<Params&>(), members...))>;
+    return FieldRef<Params, T>(
+        std::function<T&(Params&)>([=](Params& p) -> T& { return detail::Follow(p, members...); }));
 }
 
 // An int field of Params that JSON sets by name, e.g. KCF's descriptor bit masks ("gray", "cn").
@@ -146,9 +146,9 @@ struct NamedChoice {
 // One field of Params exposed to JSON.
 template <class Params>
 struct ParameterField {
-    using Member = std::variant<FieldRef<Params, bool>, FieldRef<Params, int>,
-                                FieldRef<Params, float>, FieldRef<Params, double>,
-                                FieldRef<Params, std::string>, NamedChoice<Params>>;
+    using Member =
+        std::variant<FieldRef<Params, bool>, FieldRef<Params, int>, FieldRef<Params, float>,
+                     FieldRef<Params, double>, FieldRef<Params, std::string>, NamedChoice<Params>>;
     std::string key;      // the JSON key; OpenCV's own field name wherever possible
     Member member;        // where the value goes
     std::string meaning;  // one line, with the unit
@@ -206,8 +206,8 @@ public:
         for (const auto& field : fields_) {
             nlohmann::ordered_json entry;
             entry["key"] = field.key;
-            entry["type"] = std::visit([](const auto& member) { return TypeName(member); },
-                                       field.member);
+            entry["type"] =
+                std::visit([](const auto& member) { return TypeName(member); }, field.member);
             entry["default"] = defaults.at(field.key);
             const Range& r = field.range;
             if (r.min) entry[r.min_open ? "exclusive_min" : "min"] = Bound(*r.min);
@@ -283,10 +283,8 @@ private:
                 throw std::logic_error(owner_ + ": value of '" + field.key + "' is not " +
                                        field.range.Text());
         }
-        if constexpr (std::is_same_v<T, float>)
-            return ShortestDecimal(value);
-        else
-            return value;
+        if constexpr (std::is_same_v<T, float>) return ShortestDecimal(value);
+        else return value;
     }
     nlohmann::ordered_json Write(const Params& p, const NamedChoice<Params>& c,
                                  const ParameterField<Params>& field) const {
@@ -299,7 +297,8 @@ private:
 
     void CheckRange(double value, const nlohmann::json& v,
                     const ParameterField<Params>& field) const {
-        if (!field.range.Contains(value)) throw BadParameters(Wrong(field.key, field.range.Text(), v));
+        if (!field.range.Contains(value))
+            throw BadParameters(Wrong(field.key, field.range.Text(), v));
     }
 
     void Read(const nlohmann::json& v, const FieldRef<Params, bool>& ref,

@@ -8,7 +8,8 @@
 //                     plugin name  plugin version
 RGBDBENCH_PLUGIN_BEGIN("example", "1.0.0")
 //                                 type name           one-line description
-RGBDBENCH_TRACKER_TYPE_WITH_SCHEMA("template_matcher", "NCC template matching in a search window (example)",
+RGBDBENCH_TRACKER_TYPE_WITH_SCHEMA("template_matcher",
+                                   "NCC template matching in a search window (example)",
                                    // default parameters (JSON), parameter schema (JSON), the class
                                    example::TemplateMatcherDefaultParametersJson(),
                                    example::TemplateMatcherParameterSchemaJson(),

@@ -75,8 +75,11 @@ TemplateMatcherParameters ParseTemplateMatcherParameters(const std::string& json
         } else if (key == "match_threshold") {
             if (!node.isInt() && !node.isReal()) throw wrong("a number");
             p.match_threshold = static_cast<double>(node);
-            if (!(p.match_threshold >= kMinMatchThreshold && p.match_threshold <= kMaxMatchThreshold))
-                throw wrong(("in [" + Number(kMinMatchThreshold) + ", " + Number(kMaxMatchThreshold) + "]").c_str());
+            if (!(p.match_threshold >= kMinMatchThreshold &&
+                  p.match_threshold <= kMaxMatchThreshold))
+                throw wrong(
+                    ("in [" + Number(kMinMatchThreshold) + ", " + Number(kMaxMatchThreshold) + "]")
+                        .c_str());
         } else {
             throw rgbdbench::BadParameters("unknown parameter '" + key + "' for " + kName +
                                            "; known: search_radius_px, match_threshold");
@@ -99,7 +102,8 @@ const char* TemplateMatcherParameterSchemaJson() {
     const TemplateMatcherParameters defaults;
     static const std::string json =
         "[{\"key\": \"search_radius_px\", \"type\": \"integer\", \"default\": " +
-        std::to_string(defaults.search_radius_px) + ", \"min\": " + std::to_string(kMinSearchRadiusPx) +
+        std::to_string(defaults.search_radius_px) +
+        ", \"min\": " + std::to_string(kMinSearchRadiusPx) +
         ", \"description\": \"how far the target may move between frames, in x and in y, px\"}, "
         "{\"key\": \"match_threshold\", \"type\": \"number\", \"default\": " +
         Number(defaults.match_threshold) + ", \"min\": " + Number(kMinMatchThreshold) +

@@ -14,10 +14,12 @@ RGBDBENCH_PLUGIN_BEGIN("opencv", "1.0.0")
 RGBDBENCH_TRACKER_TYPE_WITH_SCHEMA("csrt", "OpenCV CSR-DCF (cv::TrackerCSRT), colour only",
                                    rgbdbench::trackers::CsrtDefaultParametersJson(),
                                    rgbdbench::trackers::CsrtParameterSchemaJson(), CsrtTracker)
-RGBDBENCH_TRACKER_TYPE_WITH_SCHEMA("kcf", "OpenCV KCF with colour names (cv::TrackerKCF), colour only",
+RGBDBENCH_TRACKER_TYPE_WITH_SCHEMA("kcf",
+                                   "OpenCV KCF with colour names (cv::TrackerKCF), colour only",
                                    rgbdbench::trackers::KcfDefaultParametersJson(),
                                    rgbdbench::trackers::KcfParameterSchemaJson(), KcfTracker)
-RGBDBENCH_TRACKER_TYPE_WITH_SCHEMA("mosse", "OpenCV MOSSE (cv::legacy::TrackerMOSSE), grey levels only",
+RGBDBENCH_TRACKER_TYPE_WITH_SCHEMA("mosse",
+                                   "OpenCV MOSSE (cv::legacy::TrackerMOSSE), grey levels only",
                                    rgbdbench::trackers::MosseDefaultParametersJson(),
                                    rgbdbench::trackers::MosseParameterSchemaJson(), MosseTracker)
 RGBDBENCH_PLUGIN_END()

@@ -46,9 +46,9 @@ struct FrameRules {
 
 // What was measured on the frame.
 struct FrameEvidence {
-    bool was_lost = false;      // the target was lost before this frame (re-detection ran)
-    PresenceDecision cues;      // q and the two presence cues (its `present` is not read)
-    float occluder_ratio = 0;   // share of the box in front of the target, in [0, 1]
+    bool was_lost = false;     // the target was lost before this frame (re-detection ran)
+    PresenceDecision cues;     // q and the two presence cues (its `present` is not read)
+    float occluder_ratio = 0;  // share of the box in front of the target, in [0, 1]
 };
 
 struct FrameVerdict {

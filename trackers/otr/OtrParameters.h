@@ -44,15 +44,15 @@ struct OtrParameters {
     bool view_specific = true;
 
     // Template (CSR-DCF).
-    float padding = 3.0f;               // template side = mean(w, h) + padding * sqrt(w h)
-    int template_size_px = 200;         // the template is rescaled to at most this side
-    int max_cell_px = 4;                // cell = min(max_cell_px, max(1, ceil(w h / cell_area_px)))
+    float padding = 3.0f;        // template side = mean(w, h) + padding * sqrt(w h)
+    int template_size_px = 200;  // the template is rescaled to at most this side
+    int max_cell_px = 4;         // cell = min(max_cell_px, max(1, ceil(w h / cell_area_px)))
     int cell_area_px = 400;
-    float label_sigma_cells = 1.0f;     // desired Gaussian output
+    float label_sigma_cells = 1.0f;  // desired Gaussian output
 
     // Features (cell_px is the template's cell, set at Init).
     FeatureOptions features;
-    std::string color_names_path;       // a w2crs.txt table; empty: the built-in one
+    std::string color_names_path;  // a w2crs.txt table; empty: the built-in one
 
     // Constrained filter learning (ADMM) and update.
     AdmmOptions admm;
@@ -66,18 +66,18 @@ struct OtrParameters {
     bool use_segmentation_mask = true;  // false: the box is the learning mask
     float mask_min_area_ratio = 0.05f;  // smaller masks fall back to the box (filter space)
 
-    ScaleOptions scale;                 // DSST
-    SegmentationOptions segmentation;   // colour + depth segmentation (CSR-rgbd++)
-    PresenceOptions presence;           // q_t and the mask-area cue, the lost/recovery rules
-    FrameRules rules;                   // presence test on/off, learning pauses, occluder cue
-    OccluderOptions occluder;           // ours: what is in front of the target
-    ViewSnapshotOptions snapshots;      // view_specific only
+    ScaleOptions scale;                // DSST
+    SegmentationOptions segmentation;  // colour + depth segmentation (CSR-rgbd++)
+    PresenceOptions presence;          // q_t and the mask-area cue, the lost/recovery rules
+    FrameRules rules;                  // presence test on/off, learning pauses, occluder cue
+    OccluderOptions occluder;          // ours: what is in front of the target
+    ViewSnapshotOptions snapshots;     // view_specific only
     // On an evaluation frame a snapshot that beats the current filter takes over only when
     // the frame's verdict with it is confident (present, no cue fired); else the current
     // filter's own localisation is judged. false: the best raw peak takes over, lost or not
     // (before issue 12).
     bool snapshot_takeover_needs_confidence = true;
-    RedetectionOptions redetection;     // while lost, every variant
+    RedetectionOptions redetection;  // while lost, every variant
     // Re-acquired: the color and depth histograms start again from the re-detected box (the
     // authors' code restarts the depth histograms only); false: they are kept.
     bool redetection_restarts_histograms = true;

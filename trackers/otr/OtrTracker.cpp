@@ -115,10 +115,8 @@ cv::Mat OtrTracker::LearningMask(const Patch& patch, const SegmentationResult* s
     box_small.convertTo(box_small, CV_32F, 1.0 / 255.0);
     if (projected.empty() && (seg == nullptr || !params_.use_segmentation_mask)) return box_small;
     cv::Mat m;
-    if (!projected.empty())
-        cv::Mat(projected != 0).convertTo(m, CV_32F, 1.0 / 255.0);
-    else
-        seg->mask.convertTo(m, CV_32F);
+    if (!projected.empty()) cv::Mat(projected != 0).convertTo(m, CV_32F, 1.0 / 255.0);
+    else seg->mask.convertTo(m, CV_32F);
     m = m.mul(box_mask);
     cv::resize(m, mask_small, g_.map_size, 0, 0, cv::INTER_AREA);
     mask_small = mask_small > 0.5f;
@@ -154,7 +152,8 @@ void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
     if (!(box.w >= 1 && box.h >= 1) || !std::isfinite(box.x) || !std::isfinite(box.y))
         throw std::invalid_argument("otr: initial box must be finite with w, h >= 1");
     const cv::Mat rgb = RgbView(frame), depth = DepthView(frame);
-    centre_ = cv::Point2f(static_cast<float>(box.x + box.w / 2), static_cast<float>(box.y + box.h / 2));
+    centre_ =
+        cv::Point2f(static_cast<float>(box.x + box.w / 2), static_cast<float>(box.y + box.h / 2));
     base_size_ = cv::Size2f(static_cast<float>(box.w), static_cast<float>(box.h));
     scale_ = 1.0f;
     min_scale_ = std::max(4.0f / base_size_.width, 4.0f / base_size_.height);
@@ -171,7 +170,8 @@ void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
     const int cells = std::max(4, static_cast<int>(std::floor(side * g_.rescale / g_.cell_px)));
     g_.map_size = cv::Size(cells, cells);
     g_.template_px = cv::Size(cells * g_.cell_px, cells * g_.cell_px);
-    g_.region_px = cv::Size2f(g_.template_px.width / g_.rescale, g_.template_px.height / g_.rescale);
+    g_.region_px =
+        cv::Size2f(g_.template_px.width / g_.rescale, g_.template_px.height / g_.rescale);
     FeatureOptions fo = features_->Options();
     fo.cell_px = g_.cell_px;
     features_ = std::make_unique<FeatureExtractor>(fo, table_);
@@ -210,10 +210,11 @@ void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
     snapshots_.Reset(preimage_state_.aspect_ratio > 0 ? preimage_state_.aspect_ratio
                                                       : base_size_.width / base_size_.height);
     redetector_.Forget();
-    initial_depth_mm_ = MedianDepthMm(depth, cv::Rect2f(static_cast<float>(box.x),
-                                                        static_cast<float>(box.y),
-                                                        base_size_.width, base_size_.height),
-                                      params_.segmentation.depth_min_mm);
+    initial_depth_mm_ =
+        MedianDepthMm(depth,
+                      cv::Rect2f(static_cast<float>(box.x), static_cast<float>(box.y),
+                                 base_size_.width, base_size_.height),
+                      params_.segmentation.depth_min_mm);
     frame_ = 0;
     initialised_ = true;
 }
@@ -260,9 +261,9 @@ OtrTracker::Localisation OtrTracker::Redetect(const cv::Mat& rgb, const cv::Mat&
             ExtractPatch(depth, region.centre_px, region.size_px, region_px, PatchBorder::kZero);
     Localisation at;
     at.redetected = true;
-    const FilterChoice choice = redetector_.Search(
-        Fft(features_->Extract(patch_rgb, patch_depth)), filter_,
-        params_.view_specific ? &snapshots_ : nullptr);
+    const FilterChoice choice =
+        redetector_.Search(Fft(features_->Extract(patch_rgb, patch_depth)), filter_,
+                           params_.view_specific ? &snapshots_ : nullptr);
     at.snapshot = choice.index;
     at.peak = choice.peak;
     at.centre = region.centre_px + at.peak.displacement * (g_.cell_px / g_.rescale * scale_);
@@ -272,10 +273,11 @@ OtrTracker::Localisation OtrTracker::Redetect(const cv::Mat& rgb, const cv::Mat&
     // to tracking ones.
     if (params_.redetection.depth_ratio_scale) {
         const cv::Size2f box(base_size_.width * scale_, base_size_.height * scale_);
-        const auto now_mm = MedianDepthMm(
-            depth, cv::Rect2f(at.centre.x - box.width / 2, at.centre.y - box.height / 2,
-                              box.width, box.height),
-            params_.segmentation.depth_min_mm);
+        const auto now_mm =
+            MedianDepthMm(depth,
+                          cv::Rect2f(at.centre.x - box.width / 2, at.centre.y - box.height / 2,
+                                     box.width, box.height),
+                          params_.segmentation.depth_min_mm);
         if (const auto s = DepthRatioScale(initial_depth_mm_, now_mm))
             at.scale = std::clamp(*s, min_scale_, max_scale_);
     }
@@ -288,9 +290,9 @@ OtrTracker::Localisation OtrTracker::Redetect(const cv::Mat& rgb, const cv::Mat&
 }
 
 void OtrTracker::EstimateScale(const cv::Mat& rgb, Localisation& at) const {
-    at.scale = std::clamp(
-        scale_ * scale_estimator_.Estimate(rgb, at.centre, scale_, &at.scale_samples), min_scale_,
-        max_scale_);
+    at.scale =
+        std::clamp(scale_ * scale_estimator_.Estimate(rgb, at.centre, scale_, &at.scale_samples),
+                   min_scale_, max_scale_);
     at.scale_kept = at.scale == scale_;
 }
 
@@ -298,7 +300,8 @@ FrameEvidence OtrTracker::Measure(const Localisation& at, const SegmentationResu
                                   const cv::Mat& depth) const {
     FrameEvidence e;
     e.was_lost = at.redetected;
-    if (params_.rules.use_presence_test) e.cues = presence_.Measure(at.peak.value, seg.box_area_ratio);
+    if (params_.rules.use_presence_test)
+        e.cues = presence_.Measure(at.peak.value, seg.box_area_ratio);
     // The occluder cue, at the box reported (or re-detected) this frame.
     const cv::Size2f size(base_size_.width * at.scale, base_size_.height * at.scale);
     const cv::Rect2f box(at.centre.x - size.width / 2, at.centre.y - size.height / 2, size.width,
@@ -349,8 +352,8 @@ cv::Mat OtrTracker::FitPreimage(const RgbdbenchFrame& frame, const cv::Mat& rgb,
     cv::Mat projected;  // patch coordinates
     if (step.mask_usable) {
         const cv::Size2f region(g_.region_px.width * scale_, g_.region_px.height * scale_);
-        projected = ExtractPatch(step.projection.mask, centre_, region, g_.template_px,
-                                 PatchBorder::kZero);
+        projected =
+            ExtractPatch(step.projection.mask, centre_, region, g_.template_px, PatchBorder::kZero);
     }
     last_masks_.used_preimage = !projected.empty();
     return projected;
@@ -464,7 +467,8 @@ TrackResult OtrTracker::Report(const FrameVerdict& verdict, const FrameEvidence&
              {"icp_rms_m", ran ? pstep.icp.rms_m : nan},
              {"icp_inliers", pstep.icp.inliers},
              {"preimage_passed", preimage_state_.passed ? 1.0 : 0.0},
-             {"surfel_count", preimage_ ? static_cast<double>(preimage_->Model().surfels.size()) : 0.0},
+             {"surfel_count",
+              preimage_ ? static_cast<double>(preimage_->Model().surfels.size()) : 0.0},
              {"aspect_ratio", preimage_state_.aspect_ratio},
              {"learning_mask", last_masks_.used_preimage && verdict.present ? 1.0 : 0.0}});
     }

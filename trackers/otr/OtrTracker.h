@@ -20,8 +20,8 @@
 #pragma once
 
 #include <memory>
-#include <optional>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <rgbdbench/plugin.hpp>
 #include <string>
 #include <vector>
@@ -77,11 +77,11 @@ public:
 
 private:
     struct Geometry {
-        float rescale = 1;          // template pixels per image pixel at scale 1
+        float rescale = 1;  // template pixels per image pixel at scale 1
         int cell_px = 4;
-        cv::Size map_size;          // feature map, cells
-        cv::Size template_px;       // map_size * cell
-        cv::Size2f region_px;       // image region of the template at scale 1
+        cv::Size map_size;     // feature map, cells
+        cv::Size template_px;  // map_size * cell
+        cv::Size2f region_px;  // image region of the template at scale 1
     };
     struct Patch {
         cv::Mat rgb, depth;  // template resolution; depth empty without depth
@@ -106,8 +106,8 @@ private:
     // The stages of Update, in order.
     // Where the target seems to be this frame, before the presence test.
     struct Localisation {
-        Peak peak;             // of the filter that located it
-        cv::Point2f centre;    // image pixels
+        Peak peak;           // of the filter that located it
+        cv::Point2f centre;  // image pixels
         float scale = 1;
         bool redetected = false;  // searched for as lost (Redetect), not tracked (Localise)
         int snapshot = -1;        // the snapshot that found it (-1: the current filter)

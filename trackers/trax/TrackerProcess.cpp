@@ -63,7 +63,8 @@ private:
 
 bool IsExecutableFile(const std::string& path) {
     struct stat info {};
-    return stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode) && access(path.c_str(), X_OK) == 0;
+    return stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode) &&
+           access(path.c_str(), X_OK) == 0;
 }
 
 // argv[0] as execve needs it: a name with a '/' as given (relative to the working directory),
@@ -76,9 +77,8 @@ std::string ResolveProgram(const std::string& name, const std::string& path_vari
                 ? std::filesystem::path(name)
                 : working_directory / name;
         if (!IsExecutableFile(path.string()))
-            throw TrackerFailure("cannot start the tracker: '" + path.string() +
-                                     "' is not an executable file",
-                                 "");
+            throw TrackerFailure(
+                "cannot start the tracker: '" + path.string() + "' is not an executable file", "");
         return name;
     }
     size_t start = 0;
@@ -90,9 +90,8 @@ std::string ResolveProgram(const std::string& name, const std::string& path_vari
         if (IsExecutableFile(candidate)) return candidate;
         start = colon + 1;
     }
-    throw TrackerFailure("cannot start the tracker: '" + name + "' is not on PATH (" +
-                             path_variable + ")",
-                         "");
+    throw TrackerFailure(
+        "cannot start the tracker: '" + name + "' is not on PATH (" + path_variable + ")", "");
 }
 
 std::string Describe(int status) {
@@ -100,8 +99,8 @@ std::string Describe(int status) {
     if (WIFSIGNALED(status)) {
         const int signal = WTERMSIG(status);
         const char* name = strsignal(signal);
-        return "was killed by signal " + std::to_string(signal) + " (" +
-               (name ? name : "unknown") + ")";
+        return "was killed by signal " + std::to_string(signal) + " (" + (name ? name : "unknown") +
+               ")";
     }
     return "ended (wait status " + std::to_string(status) + ")";
 }
@@ -133,7 +132,8 @@ TrackerProcess::TrackerProcess(const TrackerCommand& command) {
     for (char** e = environ; e && *e; ++e) {
         const std::string entry = *e;
         const size_t equals = entry.find('=');
-        if (equals != std::string::npos) variables[entry.substr(0, equals)] = entry.substr(equals + 1);
+        if (equals != std::string::npos)
+            variables[entry.substr(0, equals)] = entry.substr(equals + 1);
     }
     for (const auto& [key, value] : command.environment) variables[key] = value;
     const auto path = variables.find("PATH");
@@ -160,7 +160,8 @@ TrackerProcess::TrackerProcess(const TrackerCommand& command) {
     harness::Pipe in, out, err, status;
     const pid_t parent = getpid();
     const pid_t pid = fork();
-    if (pid < 0) throw TrackerFailure("cannot start the tracker: fork: " + harness::ErrnoText(errno), "");
+    if (pid < 0)
+        throw TrackerFailure("cannot start the tracker: fork: " + harness::ErrnoText(errno), "");
     if (pid == 0) {
         setpgid(0, 0);
         prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -170,7 +171,8 @@ TrackerProcess::TrackerProcess(const TrackerCommand& command) {
         sigprocmask(SIG_SETMASK, &none, nullptr);
         struct sigaction fallback {};
         fallback.sa_handler = SIG_DFL;
-        for (int s : {SIGPIPE, SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGCHLD}) sigaction(s, &fallback, nullptr);
+        for (int s : {SIGPIPE, SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGCHLD})
+            sigaction(s, &fallback, nullptr);
         // dup2 clears close-on-exec on the copies: the program keeps exactly 0, 1 and 2.
         if (dup2(in.read, 0) < 0 || dup2(out.write, 1) < 0 || dup2(err.write, 2) < 0) {
             const int e = errno;
@@ -200,8 +202,8 @@ TrackerProcess::TrackerProcess(const TrackerCommand& command) {
     if (n > 0) {  // exec failed: the pipe carried errno instead of closing on exec
         waitpid(pid_, &wait_status_, 0);
         reaped_ = true;
-        throw TrackerFailure("cannot start the tracker '" + resolved + "': " + harness::ErrnoText(child_errno),
-                             "");
+        throw TrackerFailure(
+            "cannot start the tracker '" + resolved + "': " + harness::ErrnoText(child_errno), "");
     }
     stdin_fd_ = in.TakeWrite();
     stdout_fd_ = out.TakeRead();
@@ -249,7 +251,8 @@ void TrackerProcess::ReadAvailable(int fd, bool is_stdout) {
         LineBuffer& lines = is_stdout ? stdout_lines_ : stderr_lines_;
         lines.Append(buffer, static_cast<size_t>(n));
         while (std::optional<std::string> line = lines.NextLine()) {
-            if (is_stdout && line->rfind(kTraxPrefix, 0) == 0) pending_messages_.push_back(std::move(*line));
+            if (is_stdout && line->rfind(kTraxPrefix, 0) == 0)
+                pending_messages_.push_back(std::move(*line));
             else AddTailLine(is_stdout ? "stdout: " + *line : std::move(*line));
         }
         if (lines.PendingSize() > (64u << 20))
@@ -259,7 +262,8 @@ void TrackerProcess::ReadAvailable(int fd, bool is_stdout) {
 }
 
 bool TrackerProcess::Pump(const Deadline& deadline, short want_input_events) {
-    pollfd fds[3] = {{stdout_fd_, POLLIN, 0}, {stderr_fd_, POLLIN, 0}, {stdin_fd_, want_input_events, 0}};
+    pollfd fds[3] = {
+        {stdout_fd_, POLLIN, 0}, {stderr_fd_, POLLIN, 0}, {stdin_fd_, want_input_events, 0}};
     const nfds_t count = want_input_events ? 3 : 2;
     while (true) {
         const int ready = poll(fds, count, MillisecondsUntil(deadline));
@@ -316,8 +320,7 @@ void TrackerProcess::Write(const std::string& text, const Deadline& deadline,
             continue;
         }
         if (n < 0 && errno == EINTR) continue;
-        if (n < 0 && errno == EPIPE)
-            Fail(DescribeEnd(1.0) + " while being sent " + waiting_for);
+        if (n < 0 && errno == EPIPE) Fail(DescribeEnd(1.0) + " while being sent " + waiting_for);
         if (n < 0 && errno != EAGAIN) Fail("could not be written to: " + harness::ErrnoText(errno));
         if (Passed(deadline) || !Pump(deadline, POLLOUT))
             Fail("did not read " + waiting_for + " within the time limit");
@@ -355,7 +358,8 @@ void TrackerProcess::Stop(double grace_s) {
                 break;
             }
             if (Clock::now() >= until) break;
-            if (stdout_fd_ >= 0 || stderr_fd_ >= 0) Pump(Clock::now() + std::chrono::milliseconds(10), 0);
+            if (stdout_fd_ >= 0 || stderr_fd_ >= 0)
+                Pump(Clock::now() + std::chrono::milliseconds(10), 0);
             else std::this_thread::sleep_for(std::chrono::milliseconds(5));
         }
         if (!reaped_) {

@@ -38,7 +38,7 @@ private:
 struct TrackerCommand {
     std::vector<std::string> argv;  // argv[0] is looked up on PATH (of the merged environment)
     std::vector<std::pair<std::string, std::string>> environment;  // added to ours, or replacing
-    std::filesystem::path working_directory;  // empty: ours
+    std::filesystem::path working_directory;                       // empty: ours
 };
 
 using Deadline = std::optional<std::chrono::steady_clock::time_point>;  // nullopt: no limit

@@ -46,7 +46,8 @@ TraxCapabilities ParseHello(const TraxMessage& hello) {
     c.region_formats = ParseTraxRegionFormats(hello.Property("trax.region").value_or("rectangle"));
     if (c.region_formats.empty()) c.region_formats = {TraxRegionKind::kRectangle};
     // Channels exist from version 2 on; before, colour only.
-    if (c.version >= 2) c.channels = ParseTraxChannels(hello.Property("trax.channels").value_or("color"));
+    if (c.version >= 2)
+        c.channels = ParseTraxChannels(hello.Property("trax.channels").value_or("color"));
     if (c.channels.empty()) c.channels = {TraxChannel::kColor};
     if (c.version >= 4) {
         const std::string multi = hello.Property("trax.multiobject").value_or("0");
@@ -82,11 +83,13 @@ TraxClient::TraxClient(TrackerProcess& process, double startup_timeout_s, double
     const TraxMessage hello = process_.ReadMessage(DeadlineIn(startup_timeout_s_), "its hello");
     if (hello.type == TraxMessageType::kQuit)
         throw TraxProtocolError("it quit instead of saying hello" +
-                                (hello.Property("trax.reason") ? ": " + *hello.Property("trax.reason")
-                                                               : std::string()));
+                                (hello.Property("trax.reason")
+                                     ? ": " + *hello.Property("trax.reason")
+                                     : std::string()));
     capabilities_ = ParseHello(hello);
     if (Has(capabilities_.channels, TraxChannel::kIr))
-        throw TraxProtocolError("its hello asks for the ir channel, which RGB-D data does not have");
+        throw TraxProtocolError(
+            "its hello asks for the ir channel, which RGB-D data does not have");
     if (!Has(capabilities_.image_formats, TraxImageFormat::kPath) &&
         !Has(capabilities_.image_formats, TraxImageFormat::kMemory) &&
         !Has(capabilities_.image_formats, TraxImageFormat::kBuffer))
@@ -131,8 +134,9 @@ TraxState TraxClient::Exchange(const std::vector<TraxMessage>& requests, const s
     const TraxMessage reply = process_.ReadMessage(deadline, "its state for " + what);
     if (reply.type == TraxMessageType::kQuit) {
         const auto reason = reply.Property("trax.reason");
-        throw TraxProtocolError("it quit at " + what +
-                                (reason ? ": " + *reason : std::string(" without giving a reason")));
+        throw TraxProtocolError(
+            "it quit at " + what +
+            (reason ? ": " + *reason : std::string(" without giving a reason")));
     }
     try {
         return ParseState(reply);
@@ -143,7 +147,8 @@ TraxState TraxClient::Exchange(const std::vector<TraxMessage>& requests, const s
 
 void TraxClient::Quit() {
     try {
-        process_.Write(FormatTraxMessage({TraxMessageType::kQuit, {}, {}}), DeadlineIn(1.0), "quit");
+        process_.Write(FormatTraxMessage({TraxMessageType::kQuit, {}, {}}), DeadlineIn(1.0),
+                       "quit");
     } catch (const std::exception&) {
         // Gone already, or not reading: Stop() ends it either way.
     }

@@ -20,7 +20,8 @@ const std::vector<std::string>& ImageFormats() {
 }
 constexpr double kMaxTimeoutS = 86400.0;
 
-BadParameters Wrong(const std::string& key, const std::string& expected, const nlohmann::json& got) {
+BadParameters Wrong(const std::string& key, const std::string& expected,
+                    const nlohmann::json& got) {
     return BadParameters("parameter '" + key + "' for " + kOwner + " must be " + expected +
                          ", got " + got.dump());
 }
@@ -61,14 +62,15 @@ TraxParameters ParseTraxParameters(const std::string& text) {
                 throw Wrong(key, "one of \"auto\", \"path\", \"memory\", \"buffer\"", value);
             p.image_format = value.get<std::string>();
         } else {
-            throw trackers::UnknownParameter(
-                key, kOwner,
-                "command, environment, working_directory, timeout_s, startup_timeout_s, image_format");
+            throw trackers::UnknownParameter(key, kOwner,
+                                             "command, environment, working_directory, timeout_s, "
+                                             "startup_timeout_s, image_format");
         }
     }
     if (p.command.empty() || p.command[0].empty())
-        throw BadParameters(std::string("parameter 'command' for ") + kOwner +
-                            " must name the tracker program, e.g. [\"python3\", \"my_tracker.py\"]");
+        throw BadParameters(
+            std::string("parameter 'command' for ") + kOwner +
+            " must name the tracker program, e.g. [\"python3\", \"my_tracker.py\"]");
     return p;
 }
 
@@ -101,15 +103,20 @@ const char* TraxParameterSchemaJson() {
             return &schema.back();
         };
         add("command", "array",
-            "the tracker program and its arguments, e.g. [\"python3\", \"my_tracker.py\"]; required");
-        add("environment", "object", "environment variables set for the program, {\"NAME\": \"value\"}");
+            "the tracker program and its arguments, e.g. [\"python3\", \"my_tracker.py\"]; "
+            "required");
+        add("environment", "object",
+            "environment variables set for the program, {\"NAME\": \"value\"}");
         add("working_directory", "string",
-            "folder the program runs in (relative paths in command start there); \"\" = rgbdbench's");
+            "folder the program runs in (relative paths in command start there); \"\" = "
+            "rgbdbench's");
         for (const auto& [key, description] :
-             {std::pair{"timeout_s", "longest wait for the reply to a frame after the first, s; 0 = "
-                                     "no limit; longer fails the job"},
-              std::pair{"startup_timeout_s", "longest wait for the hello and the reply to the first "
-                                             "frame (start-up, model loading), s; 0 = no limit"}}) {
+             {std::pair{"timeout_s",
+                        "longest wait for the reply to a frame after the first, s; 0 = "
+                        "no limit; longer fails the job"},
+              std::pair{"startup_timeout_s",
+                        "longest wait for the hello and the reply to the first "
+                        "frame (start-up, model loading), s; 0 = no limit"}}) {
             nlohmann::ordered_json* timeout = add(key, "number", description);
             (*timeout)["min"] = 0;
             (*timeout)["max"] = kMaxTimeoutS;

@@ -21,7 +21,8 @@ cv::Mat RgbOf(const RgbdbenchFrame& f) {
 
 cv::Mat DepthOf(const RgbdbenchFrame& f) {
     if (f.depth == nullptr)
-        throw std::runtime_error("the tracker asks for the depth channel, but this sequence has no depth");
+        throw std::runtime_error(
+            "the tracker asks for the depth channel, but this sequence has no depth");
     return cv::Mat(f.height, f.width, CV_16UC1, const_cast<uint16_t*>(f.depth),
                    static_cast<size_t>(f.depth_stride_bytes));
 }
@@ -131,9 +132,8 @@ rgbdbench::TrackResult TraxTracker::ToResult(const TraxState& state) const {
 void TraxTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
     Close();  // a second init starts a fresh process
     try {
-        process_ = std::make_unique<TrackerProcess>(
-            TrackerCommand{parameters_.command, parameters_.environment,
-                           parameters_.working_directory});
+        process_ = std::make_unique<TrackerProcess>(TrackerCommand{
+            parameters_.command, parameters_.environment, parameters_.working_directory});
     } catch (const std::exception& e) {
         Fail("could not be started", e);
     }

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "TrackerProcess.h"
 #include "TraxClient.h"
 #include "TraxParameters.h"
-#include "TrackerProcess.h"
 
 namespace rgbdbench::trax {
 

@@ -23,7 +23,8 @@ double NoiseSigmaMm(double z_m) {
 TEST(KinectDepthModel, AxialNoiseGrowsWithTheSquareOfDepth) {
     const KinectDepthParams p;
     for (double z : {1.0, 2.0, 3.5}) {
-        const double expected_mm = 1000 * (p.noise_a_m + p.noise_b_m * (z - p.noise_z0_m) * (z - p.noise_z0_m));
+        const double expected_mm =
+            1000 * (p.noise_a_m + p.noise_b_m * (z - p.noise_z0_m) * (z - p.noise_z0_m));
         EXPECT_NEAR(NoiseSigmaMm(z), expected_mm, 0.1 * expected_mm + 0.3) << z;
     }
 }
@@ -37,7 +38,7 @@ TEST(KinectDepthModel, RangeLimitEdgesAndDropouts) {
     depth(cv::Rect(50, 0, 50, 100)).setTo(1.0);  // a step at x = 50
     const cv::Mat mm = ApplyKinectDepthModel(depth, p, rng);
     EXPECT_EQ(cv::countNonZero(mm(cv::Rect(0, 0, 20, 100))), 0);
-    EXPECT_EQ(cv::countNonZero(mm(cv::Rect(49, 0, 2, 100))), 0);  // the step's both sides
+    EXPECT_EQ(cv::countNonZero(mm(cv::Rect(49, 0, 2, 100))), 0);      // the step's both sides
     EXPECT_GT(cv::countNonZero(mm(cv::Rect(60, 0, 30, 100))), 2900);  // mostly valid
     const cv::Mat flat(200, 200, CV_32FC1, cv::Scalar(2.0));
     const int dropped = 200 * 200 - cv::countNonZero(ApplyKinectDepthModel(flat, p, rng));

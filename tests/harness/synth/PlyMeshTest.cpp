@@ -26,9 +26,10 @@ void ExpectSquare(const Mesh& mesh) {
 
 TEST(PlyMesh, ReadsAsciiWithColorsAndQuads) {
     testing::TemporaryFolder tmp("ply");
-    std::string text = "ply\nformat ascii 1.0\ncomment tiny\nelement vertex 4\nproperty float x\n"
-                       "property float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
-                       "property uchar blue\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    std::string text =
+        "ply\nformat ascii 1.0\ncomment tiny\nelement vertex 4\nproperty float x\n"
+        "property float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
+        "property uchar blue\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
     for (int i = 0; i < 4; ++i)
         text += std::to_string(kXyz[i][0]) + " " + std::to_string(kXyz[i][1]) + " " +
                 std::to_string(kXyz[i][2]) + " " + std::to_string(kRgb[i][0]) + " " +
@@ -68,14 +69,16 @@ TEST(PlyMesh, ErrorsNameTheFile) {
     } catch (const harness::Error& e) {
         EXPECT_NE(std::string(e.what()).find("big.ply:2"), std::string::npos) << e.what();
     }
-    testing::WriteText(tmp.Path() / "short.ply",
-                       "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
-                       "property float z\nend_header\n0 0 0\n");
+    testing::WriteText(
+        tmp.Path() / "short.ply",
+        "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+        "property float z\nend_header\n0 0 0\n");
     EXPECT_THROW(ReadPlyMesh(tmp.Path() / "short.ply"), harness::Error);
-    testing::WriteText(tmp.Path() / "bad_index.ply",
-                       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                       "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
-                       "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n");
+    testing::WriteText(
+        tmp.Path() / "bad_index.ply",
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+        "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n");
     EXPECT_THROW(ReadPlyMesh(tmp.Path() / "bad_index.ply"), harness::Error);
 }
 

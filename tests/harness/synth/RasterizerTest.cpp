@@ -17,9 +17,10 @@ FrameScene SquareScene(double z_m, double size_m) {
     scene.camera.cx = 100;
     scene.camera.cy = 80;
     Material white;
-    scene.objects.push_back({std::make_shared<const Mesh>(MakeRectangle(
-                                 {static_cast<float>(size_m), static_cast<float>(size_m)}, white, 3)),
-                             Eigen::Isometry3d(Eigen::Translation3d(0, 0, z_m)), 7});
+    scene.objects.push_back(
+        {std::make_shared<const Mesh>(
+             MakeRectangle({static_cast<float>(size_m), static_cast<float>(size_m)}, white, 3)),
+         Eigen::Isometry3d(Eigen::Translation3d(0, 0, z_m)), 7});
     return scene;
 }
 
@@ -47,8 +48,8 @@ TEST(Rasterizer, NearerSurfacesWinTheDepthTest) {
     EXPECT_NEAR(frame.depth_m.at<float>(80, 100), 1.0f, 1e-5);
     EXPECT_EQ(frame.object_id.at<uint8_t>(70, 90), 7);
     // Silhouettes ignore occlusion.
-    const cv::Mat alone = RenderSilhouette(*scene.objects[0].mesh, scene.objects[0].world_from_object,
-                                           scene.camera, 10);
+    const cv::Mat alone = RenderSilhouette(*scene.objects[0].mesh,
+                                           scene.objects[0].world_from_object, scene.camera, 10);
     EXPECT_EQ(cv::countNonZero(alone), 25 * 25);
 }
 

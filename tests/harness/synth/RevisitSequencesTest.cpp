@@ -25,7 +25,8 @@ SequenceScript Script(const std::string& name, uint32_t seed = 1) {
 
 std::vector<Eigen::Isometry3d> Poses(const SequenceScript& script) {
     std::vector<Eigen::Isometry3d> poses;
-    for (int i = 0; i < script.frame_count; ++i) poses.push_back(TargetCameraFromObject(script.frame_at(i)));
+    for (int i = 0; i < script.frame_count; ++i)
+        poses.push_back(TargetCameraFromObject(script.frame_at(i)));
     return poses;
 }
 
@@ -72,7 +73,8 @@ FrameTruth TruthAtQuarterResolution(const SequenceScript& script, int frame) {
     k.fy /= 4;
     k.cx = (k.cx + 0.5) / 4 - 0.5;
     k.cy = (k.cy + 0.5) / 4 - 0.5;
-    const SequenceTruth truth = ComputeTruth(scene, RenderScene(scene), *script.target_mesh, SynthParams{});
+    const SequenceTruth truth =
+        ComputeTruth(scene, RenderScene(scene), *script.target_mesh, SynthParams{});
     FrameTruth out;
     out.visible_fraction = truth.visible_fraction;
     if (cv::countNonZero(truth.mask) > 0) {
@@ -84,7 +86,8 @@ FrameTruth TruthAtQuarterResolution(const SequenceScript& script, int frame) {
 
 std::vector<FrameTruth> Truths(const SequenceScript& script) {
     std::vector<FrameTruth> truths;
-    for (int i = 0; i < script.frame_count; ++i) truths.push_back(TruthAtQuarterResolution(script, i));
+    for (int i = 0; i < script.frame_count; ++i)
+        truths.push_back(TruthAtQuarterResolution(script, i));
     return truths;
 }
 
@@ -94,21 +97,21 @@ struct Interval {
 };
 
 // Maximal runs of frames whose visible fraction is below threshold.
-std::vector<Interval> HiddenIntervals(const std::vector<FrameTruth>& truths, double threshold = 0.1) {
+std::vector<Interval> HiddenIntervals(const std::vector<FrameTruth>& truths,
+                                      double threshold = 0.1) {
     std::vector<Interval> runs;
     for (int i = 0; i < static_cast<int>(truths.size()); ++i) {
         if (truths[i].visible_fraction >= threshold) continue;
-        if (!runs.empty() && runs.back().last == i - 1)
-            runs.back().last = i;
-        else
-            runs.push_back({i, i});
+        if (!runs.empty() && runs.back().last == i - 1) runs.back().last = i;
+        else runs.push_back({i, i});
     }
     return runs;
 }
 
 // A full turn: the camera goes once round the object, sees its far side, and the last
 // hold_frames frames show the first view again (within tolerance_deg).
-void ExpectFullTurnBackToTheFirstView(const std::string& name, int hold_frames, double tolerance_deg) {
+void ExpectFullTurnBackToTheFirstView(const std::string& name, int hold_frames,
+                                      double tolerance_deg) {
     SCOPED_TRACE(name);
     const SequenceScript script = Script(name);
     const auto poses = Poses(script);
@@ -143,8 +146,9 @@ TEST(RevisitSequences, AViewSeenLongBeforeComesBackAfterAFullOcclusion) {
     const auto truths = Truths(script);
     const auto hidden = HiddenIntervals(truths);
     ASSERT_GE(hidden.size(), 3u);
-    const Interval longest = *std::max_element(hidden.begin(), hidden.end(),
-                                               [](const Interval& a, const Interval& b) { return a.Length() < b.Length(); });
+    const Interval longest = *std::max_element(
+        hidden.begin(), hidden.end(),
+        [](const Interval& a, const Interval& b) { return a.Length() < b.Length(); });
     EXPECT_GE(longest.Length(), 15);
     const int before = longest.first - 1, after = longest.last + 1;
     ASSERT_GT(before, 100);
@@ -156,7 +160,8 @@ TEST(RevisitSequences, AViewSeenLongBeforeComesBackAfterAFullOcclusion) {
     for (int i = before - 40; i <= before; ++i)
         EXPECT_GT(std::abs(AzimuthStepDeg(poses[i], poses[after])), 120.0) << "frame " << i + 1;
     double closest_early = 180;
-    for (int i = 0; i < before - 100; ++i) closest_early = std::min(closest_early, ViewAngleDeg(poses[i], poses[after]));
+    for (int i = 0; i < before - 100; ++i)
+        closest_early = std::min(closest_early, ViewAngleDeg(poses[i], poses[after]));
     EXPECT_LT(closest_early, 5.0);
     // The partial occlusion by the arm: a visible fraction between 0.3 and 0.9 early on.
     const auto partly = std::count_if(truths.begin(), truths.begin() + 60, [](const FrameTruth& t) {
@@ -166,7 +171,8 @@ TEST(RevisitSequences, AViewSeenLongBeforeComesBackAfterAFullOcclusion) {
 }
 
 TEST(RevisitSequences, LongSequencesHaveRepeatedFullOcclusions) {
-    for (const auto& [name, occlusions] : {std::pair{std::string("mug_occlusions"), 5}, {"kettle_revisit", 3}}) {
+    for (const auto& [name, occlusions] :
+         {std::pair{std::string("mug_occlusions"), 5}, {"kettle_revisit", 3}}) {
         SCOPED_TRACE(name);
         const SequenceScript script = Script(name);
         EXPECT_GE(script.frame_count, 300);
@@ -211,7 +217,9 @@ TEST(RevisitSequences, EveryDefaultSequenceHasCategoriesOfEachKind) {
         {"large", "small"}, {"slow", "fast"}, {"occlusion", "no_occlusion"}, {"passive", "active"}};
     for (const SequenceScript& s : MakeSuite("default", 1)) {
         SCOPED_TRACE(s.name);
-        auto has = [&](const std::string& c) { return std::count(s.categories.begin(), s.categories.end(), c) == 1; };
+        auto has = [&](const std::string& c) {
+            return std::count(s.categories.begin(), s.categories.end(), c) == 1;
+        };
         EXPECT_TRUE(has("rigid"));
         for (const auto& [a, b] : kinds) EXPECT_TRUE(has(a) != has(b)) << a << " / " << b;
     }

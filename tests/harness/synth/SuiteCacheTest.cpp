@@ -30,10 +30,11 @@ std::string FileText(const fs::path& file) {
 int RunCli(const std::string& arguments, std::string* output);
 
 harness::DatasetConfig SmokeDataset(const fs::path& path, int seed) {
-    const json document = {{"name", "t"},
-                           {"datasets", {{{"path", path.string()},
-                                          {"synthesize", {{"suite", "smoke"}, {"seed", seed}}}}}},
-                           {"trackers", {{{"plugin", "opencv"}, {"type", "csrt"}}}}};
+    const json document = {
+        {"name", "t"},
+        {"datasets",
+         {{{"path", path.string()}, {"synthesize", {{"suite", "smoke"}, {"seed", seed}}}}}},
+        {"trackers", {{{"plugin", "opencv"}, {"type", "csrt"}}}}};
     return harness::ParseExperimentConfig(document, "/cfg/x.json").datasets.at(0);
 }
 
@@ -53,18 +54,27 @@ TEST(SynthCache, ReusesWhenCurrentRerendersWhenStaleNeverReplacesForeignFolders)
 
     // Another seed is stale: rendered again, and the stamp says so.
     EXPECT_TRUE(harness::PrepareSynthesizedDataset(SmokeDataset(path, 4), log));
-    EXPECT_TRUE(IsSuiteCurrent(path, "smoke", [] { SynthParams p; p.seed = 4; return p; }()));
+    EXPECT_TRUE(IsSuiteCurrent(path, "smoke", [] {
+        SynthParams p;
+        p.seed = 4;
+        return p;
+    }()));
     EXPECT_FALSE(IsSuiteCurrent(path, "smoke", SynthParams{}));
 
     // An interrupted render (no stamp written) is not current.
     fs::remove(path / "synth.json");
-    EXPECT_FALSE(IsSuiteCurrent(path, "smoke", [] { SynthParams p; p.seed = 4; return p; }()));
+    EXPECT_FALSE(IsSuiteCurrent(path, "smoke", [] {
+        SynthParams p;
+        p.seed = 4;
+        return p;
+    }()));
     // ...but a folder without stamp is not ours to delete.
     try {
         harness::PrepareSynthesizedDataset(SmokeDataset(path, 4), log);
         FAIL() << "replaced a folder without a stamp";
     } catch (const harness::Error& e) {
-        EXPECT_NE(std::string(e.what()).find("datasets[0].synthesize"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("datasets[0].synthesize"), std::string::npos)
+            << e.what();
         EXPECT_NE(std::string(e.what()).find("refusing"), std::string::npos) << e.what();
     }
     EXPECT_TRUE(fs::exists(path / "smoke_turn" / "frames.json"));
@@ -137,13 +147,15 @@ TEST(SynthCache, ConfigChecksTheSynthesizeEntry) {
         }
         return std::string();
     };
-    EXPECT_NE(error({{"suite", "huge"}}).find("datasets[0].synthesize.suite: 'huge' is not one of: default, smoke"),
+    EXPECT_NE(error({{"suite", "huge"}})
+                  .find("datasets[0].synthesize.suite: 'huge' is not one of: default, smoke"),
               std::string::npos)
         << error({{"suite", "huge"}});
     EXPECT_NE(error({{"seed", -1}}).find("synthesize.seed"), std::string::npos);
     EXPECT_NE(error({{"seeds", 1}}).find("unknown key"), std::string::npos);
     EXPECT_EQ(error(json::object()), "");
-    const json plain = {{"name", "t"}, {"datasets", {{{"path", "d"}}}},
+    const json plain = {{"name", "t"},
+                        {"datasets", {{{"path", "d"}}}},
                         {"trackers", {{{"plugin", "opencv"}, {"type", "csrt"}}}}};
     EXPECT_FALSE(harness::ParseExperimentConfig(plain, "/cfg/x.json").datasets[0].synthesize);
 }
@@ -198,8 +210,8 @@ TEST(SynthCli, SynthSkipsACurrentSuiteAndShowWritesASheet) {
     EXPECT_NE(text.find("unknown suite 'nope'"), std::string::npos) << text;
     text.clear();
     const fs::path sheet = tmp.Path() / "sheet.png";
-    ASSERT_EQ(RunCli("show " + (out / "smoke_occlusion").string() + " --frames 3 --columns 3 --out " +
-                         sheet.string(),
+    ASSERT_EQ(RunCli("show " + (out / "smoke_occlusion").string() +
+                         " --frames 3 --columns 3 --out " + sheet.string(),
                      &text),
               0)
         << text;
@@ -216,22 +228,25 @@ TEST(SynthCli, ConvertedToVotLayoutTheSuiteScoresTheSame) {
     testing::TemporaryFolder tmp("synth-vot");
     const fs::path vot = tmp.Path() / "smoke_vot";
     std::string text;
-    ASSERT_EQ(RunCli("convert " + testing::SmokeSuiteDir().string() + " --out " + vot.string(), &text), 0)
+    ASSERT_EQ(
+        RunCli("convert " + testing::SmokeSuiteDir().string() + " --out " + vot.string(), &text), 0)
         << text;
     EXPECT_TRUE(fs::is_regular_file(vot / "list.txt"));
     EXPECT_TRUE(fs::is_regular_file(vot / "smoke_occlusion" / "sequence"));
-    EXPECT_EQ(RunCli("convert " + testing::SmokeSuiteDir().string() + " --out " + vot.string(), &text), 2)
+    EXPECT_EQ(
+        RunCli("convert " + testing::SmokeSuiteDir().string() + " --out " + vot.string(), &text), 2)
         << text;  // never over an existing folder
     json scores[2];
     const fs::path datasets[2] = {testing::SmokeSuiteDir(), vot};
     for (int k = 0; k < 2; ++k) {
         const fs::path config = tmp.Path() / ("run" + std::to_string(k) + ".json");
-        testing::WriteText(config, json{{"name", "layouts"},
-                                        {"datasets", {{{"path", datasets[k].string()}}}},
-                                        {"trackers", {{{"name", "KCF"}, {"plugin", "opencv"}, {"type", "kcf"}}}},
-                                        {"profiles", {"ptb", "vot_lt", "vot_lt_toolkit"}},
-                                        {"output", (tmp.Path() / ("out" + std::to_string(k))).string()}}
-                                       .dump());
+        testing::WriteText(
+            config, json{{"name", "layouts"},
+                         {"datasets", {{{"path", datasets[k].string()}}}},
+                         {"trackers", {{{"name", "KCF"}, {"plugin", "opencv"}, {"type", "kcf"}}}},
+                         {"profiles", {"ptb", "vot_lt", "vot_lt_toolkit"}},
+                         {"output", (tmp.Path() / ("out" + std::to_string(k))).string()}}
+                        .dump());
         text.clear();
         ASSERT_EQ(RunCli("run " + config.string(), &text), 0) << text;
         std::ifstream in(tmp.Path() / ("out" + std::to_string(k)) / "report" / "evaluation.json");

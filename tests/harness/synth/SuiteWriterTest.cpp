@@ -78,8 +78,8 @@ TEST(SynthSuite, VisibilityBelowTheThresholdGivesNaN) {
         ASSERT_EQ(static_cast<int>(visibility.size()), s.FrameCount());
         for (int i = 0; i < s.FrameCount(); ++i) {
             const int pixels = cv::countNonZero(testing::ReadMask(s.root, i));
-            const bool visible = visibility[i] >= params.visibility_threshold &&
-                                 pixels >= params.min_visible_px;
+            const bool visible =
+                visibility[i] >= params.visibility_threshold && pixels >= params.min_visible_px;
             EXPECT_EQ(s.ground_truth[i].has_value(), visible)
                 << "frame " << i + 1 << " visibility " << visibility[i];
             if (!visible) ++absent;
@@ -185,22 +185,29 @@ cv::Mat ProjectMesh(const Mesh& mesh, const Eigen::Isometry3d& camera_from_objec
     for (const Triangle& t : mesh.triangles) {
         Eigen::Vector2d q[3];
         for (int k = 0; k < 3; ++k) {
-            const Eigen::Vector3d p = camera_from_object * mesh.positions[t.vertices[k]].cast<double>();
+            const Eigen::Vector3d p =
+                camera_from_object * mesh.positions[t.vertices[k]].cast<double>();
             EXPECT_GT(p.z(), 0.1);
             q[k] = {fx * p.x() / p.z() + cx, fy * p.y() / p.z() + cy};
         }
-        const double area = (q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x();
+        const double area =
+            (q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x();
         if (std::abs(area) < 1e-12) continue;
-        const int x0 = std::max(0, static_cast<int>(std::floor(std::min({q[0].x(), q[1].x(), q[2].x()}))));
-        const int x1 = std::min(size.width - 1, static_cast<int>(std::ceil(std::max({q[0].x(), q[1].x(), q[2].x()}))));
-        const int y0 = std::max(0, static_cast<int>(std::floor(std::min({q[0].y(), q[1].y(), q[2].y()}))));
-        const int y1 = std::min(size.height - 1, static_cast<int>(std::ceil(std::max({q[0].y(), q[1].y(), q[2].y()}))));
+        const int x0 =
+            std::max(0, static_cast<int>(std::floor(std::min({q[0].x(), q[1].x(), q[2].x()}))));
+        const int x1 = std::min(
+            size.width - 1, static_cast<int>(std::ceil(std::max({q[0].x(), q[1].x(), q[2].x()}))));
+        const int y0 =
+            std::max(0, static_cast<int>(std::floor(std::min({q[0].y(), q[1].y(), q[2].y()}))));
+        const int y1 = std::min(
+            size.height - 1, static_cast<int>(std::ceil(std::max({q[0].y(), q[1].y(), q[2].y()}))));
         for (int y = y0; y <= y1; ++y)
             for (int x = x0; x <= x1; ++x) {
                 bool inside = true;
                 for (int k = 0; k < 3 && inside; ++k) {
                     const Eigen::Vector2d a = q[k], b = q[(k + 1) % 3];
-                    const double edge = (b.x() - a.x()) * (y - a.y()) - (b.y() - a.y()) * (x - a.x());
+                    const double edge =
+                        (b.x() - a.x()) * (y - a.y()) - (b.y() - a.y()) * (x - a.x());
                     inside = edge * area >= 0;
                 }
                 if (inside) projected.at<uint8_t>(y, x) = 255;
@@ -226,7 +233,8 @@ TEST(SynthSuite, StoredPosesAndIntrinsicsReproduceTheMasks) {
         ASSERT_EQ(static_cast<int>(poses.size()), script.frame_count);
         for (int i = 0; i < script.frame_count; ++i) {
             const cv::Mat mask = testing::ReadMask(dir, i);
-            const cv::Mat projected = ProjectMesh(*script.target_mesh, poses[i], fx, fy, cx, cy, mask.size());
+            const cv::Mat projected =
+                ProjectMesh(*script.target_mesh, poses[i], fx, fy, cx, cy, mask.size());
             const int both = cv::countNonZero(projected & mask);
             const int either = cv::countNonZero(projected | mask);
             if (visibility[i] > 0.999) {

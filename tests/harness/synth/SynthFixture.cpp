@@ -58,7 +58,8 @@ std::vector<std::string> ReadLines(const fs::path& file) {
 
 std::vector<double> ReadVisibility(const fs::path& sequence_dir) {
     std::vector<double> values;
-    for (const std::string& line : ReadLines(sequence_dir / "visibility.txt")) values.push_back(std::stod(line));
+    for (const std::string& line : ReadLines(sequence_dir / "visibility.txt"))
+        values.push_back(std::stod(line));
     return values;
 }
 

@@ -21,16 +21,16 @@ cv::Mat CircularShift(const cv::Mat& m, double dx, double dy) {
         for (int x = 0; x < m.cols; ++x) {
             const int kx = x <= m.cols / 2 ? x : x - m.cols;
             // Nyquist bins of even sizes: keep them real so that the result stays real.
-            const bool nyquist = (m.cols % 2 == 0 && x == m.cols / 2) ||
-                                 (m.rows % 2 == 0 && y == m.rows / 2);
+            const bool nyquist =
+                (m.cols % 2 == 0 && x == m.cols / 2) || (m.rows % 2 == 0 && y == m.rows / 2);
             auto& v = spectrum.at<cv::Vec2f>(y, x);
             if (nyquist) {
                 v = {0, 0};
                 continue;
             }
             const double phase = -2 * CV_PI * (kx * dx / m.cols + ky * dy / m.rows);
-            const std::complex<double> c = std::complex<double>(v[0], v[1]) *
-                                           std::polar(1.0, phase);
+            const std::complex<double> c =
+                std::complex<double>(v[0], v[1]) * std::polar(1.0, phase);
             v = {static_cast<float>(c.real()), static_cast<float>(c.imag())};
         }
     }
@@ -70,8 +70,8 @@ TEST(CorrelationFilter, CircularlyShiftedTrainingPatchIsLocalisedAtTheShift) {
     std::vector<cv::Mat> train = Channels(size, 4, 1);
     for (auto& c : train) c = CircularShift(c, 0, 0);
     const Learnt l = LearnOn(train, BoxMask(size, cv::Rect(8, 6, 32, 28)));
-    const std::vector<std::pair<double, double>> shifts = {
-        {0, 0}, {5, -3}, {-7, 4}, {2.5, 0}, {-1.25, 3.75}, {10.4, -6.6}};
+    const std::vector<std::pair<double, double>> shifts = {{0, 0},   {5, -3},       {-7, 4},
+                                                           {2.5, 0}, {-1.25, 3.75}, {10.4, -6.6}};
     for (const auto& [dx, dy] : shifts) {
         std::vector<cv::Mat> test;
         for (const auto& c : train) test.push_back(CircularShift(c, dx, dy));
@@ -143,7 +143,8 @@ cv::Mat TwoPeaks(float second) {
 TEST(CorrelationFilter, SecondPeakRatioMeasuresTheRunnerUp) {
     EXPECT_NEAR(SecondPeakRatio(TwoPeaks(0.3f)), 0.3f, 1e-4f);
     EXPECT_NEAR(SecondPeakRatio(TwoPeaks(0.8f)), 0.8f, 1e-4f);
-    EXPECT_NEAR(SecondPeakRatio(TwoPeaks(0.0f)), 0.0f, 1e-4f);  // one peak: its shoulders don't count
+    EXPECT_NEAR(SecondPeakRatio(TwoPeaks(0.0f)), 0.0f,
+                1e-4f);  // one peak: its shoulders don't count
     EXPECT_FLOAT_EQ(SecondPeakRatio(cv::Mat(8, 8, CV_32F, cv::Scalar(0.2f))), 0.0f);  // flat
 }
 

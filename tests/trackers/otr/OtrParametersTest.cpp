@@ -57,7 +57,7 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_EQ(p.presence.history_frames, 30);
     EXPECT_TRUE(p.presence.lost_needs_both_cues);
     EXPECT_TRUE(p.rules.freeze_learning_on_area_cue);  // the reference implementation's update flag
-    EXPECT_EQ(p.snapshots.max_count, 10);  // ours
+    EXPECT_EQ(p.snapshots.max_count, 10);              // ours
     // Ours, not the reference code's (docs/otr-vs-reference.md, section 2).
     EXPECT_FLOAT_EQ(p.segmentation.class_prior_object, p.segmentation.class_prior_background);
     EXPECT_FLOAT_EQ(p.segmentation.kernel_radius_half_sizes, 1.0f);
@@ -66,7 +66,8 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_FLOAT_EQ(p.segmentation.depth_fg_peak_regulariser, 0.0f);
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
-    EXPECT_EQ(defaults.size(), 126u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 5
+    EXPECT_EQ(defaults.size(),
+              126u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 5
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 
@@ -123,7 +124,8 @@ TEST(OtrParameters, NestedKeysSetTheirComponentsFields) {
     EXPECT_FLOAT_EQ(reference.segmentation.background_ring_box_sizes, 0.5f);
     EXPECT_TRUE(reference.segmentation.foreground_from_mask);
     EXPECT_FLOAT_EQ(reference.segmentation.depth_bg_total_regulariser, 0.2f);
-    EXPECT_NE(ErrorOf(R"({"class_prior_object": 0})").find("class_prior_object"), std::string::npos);
+    EXPECT_NE(ErrorOf(R"({"class_prior_object": 0})").find("class_prior_object"),
+              std::string::npos);
     const auto json = nlohmann::json::parse(ToJson(p));
     EXPECT_EQ(json["icp_iterations_coarse"], 7);
     EXPECT_EQ(json["icp_iterations_middle"], 5);
@@ -133,7 +135,8 @@ TEST(OtrParameters, NestedKeysSetTheirComponentsFields) {
 // The table's ranges are the parser's: the message names the key, the range and the value.
 TEST(OtrParameters, OutOfRangeValuesNameTheRangeAndTheValue) {
     const std::pair<const char*, const char*> cases[] = {
-        {R"({"filter_learning_rate": 2})", "'filter_learning_rate' for otr/otr must be in [0, 1], got 2"},
+        {R"({"filter_learning_rate": 2})",
+         "'filter_learning_rate' for otr/otr must be in [0, 1], got 2"},
         {R"({"icp_max_normal_angle_deg": 0})",
          "'icp_max_normal_angle_deg' for otr/otr must be in (0, 90], got 0"},
         {R"({"scale_step": 1})", "'scale_step' for otr/otr must be > 1, got 1"},

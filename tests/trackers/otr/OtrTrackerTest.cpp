@@ -23,7 +23,8 @@ double Iou(const RgbdbenchBox& a, const RgbdbenchBox& b) {
 
 // The repository's table read from its file (the defaults use the same table, built in).
 std::string ParametersWithTable() {
-    return "{\"color_names_path\": \"" + std::string(RGBDBENCH_DATA_DIR) + "/colornames/w2crs.txt\"}";
+    return "{\"color_names_path\": \"" + std::string(RGBDBENCH_DATA_DIR) +
+           "/colornames/w2crs.txt\"}";
 }
 
 const cv::Size kSize(320, 240);
@@ -55,7 +56,9 @@ TEST(OtrTracker, TracksAMovingSquare) {
 TEST(OtrTracker, FollowsAScaleChange) {
     OtrTracker tracker("{}");  // HOG + gray only
     const cv::Point2d c(160, 120);
-    auto box = [&](double side) { return RgbdbenchBox{c.x - side / 2, c.y - side / 2, side, side}; };
+    auto box = [&](double side) {
+        return RgbdbenchBox{c.x - side / 2, c.y - side / 2, side, side};
+    };
     Scene s = RenderSquare(kSize, c.x - 30, c.y - 30, 60, true);
     tracker.Init(MakeFrame(s.rgb, s.depth, 0), box(60));
     double side = 60;
@@ -163,9 +166,10 @@ TEST(OtrTracker, AnUnboundedReDetectionReachesATargetFarFromWhereItWasLost) {
     EXPECT_GE(FramesToReacquireFarAway(WithKey(unbounded, "\"view_specific\": false"), &hidden,
                                        &elsewhere),
               0);
-    EXPECT_EQ(FramesToReacquireFarAway(WithKey(ParametersWithTable(), "\"redetection_max_factor\": 2"),
-                                       &hidden, &elsewhere),
-              -1);
+    EXPECT_EQ(
+        FramesToReacquireFarAway(WithKey(ParametersWithTable(), "\"redetection_max_factor\": 2"),
+                                 &hidden, &elsewhere),
+        -1);
 }
 
 // A twin of the target (same colours, its own print, same size) at 700 mm passes in front of
@@ -206,8 +210,8 @@ TwinPass PassATwinInFront(const std::string& parameters) {
 }
 
 TEST(OtrTracker, ATwinPassingInFrontHidesTheTargetAndIsNotFollowed) {
-    const std::string three_d_vs = WithKey(ParametersWithTable(),
-                                           "\"preimage\": false, \"view_specific\": false");
+    const std::string three_d_vs =
+        WithKey(ParametersWithTable(), "\"preimage\": false, \"view_specific\": false");
     const TwinPass with_depth = PassATwinInFront(three_d_vs);
     EXPECT_EQ(with_depth.learned_while_covered, 0);
     EXPECT_GE(with_depth.absent, 3) << "the target was hidden";
@@ -215,8 +219,7 @@ TEST(OtrTracker, ATwinPassingInFrontHidesTheTargetAndIsNotFollowed) {
     EXPECT_GT(with_depth.final_iou, 0.7);
     // Without the occluder cue the tracker takes the twin for the target and follows it
     // (until it loses the twin, and re-detection finds the target again).
-    const TwinPass without = PassATwinInFront(WithKey(
-        three_d_vs, "\"use_occluder_cue\": false"));
+    const TwinPass without = PassATwinInFront(WithKey(three_d_vs, "\"use_occluder_cue\": false"));
     EXPECT_GT(without.present_elsewhere, 10);
     // Nor is pausing the learning enough: the twin looks like the target, only depth says
     // that it is not.

@@ -14,8 +14,8 @@ namespace {
 using testing::RandomMap;
 using testing::RenderSquare;
 
-constexpr int kMap = 32;     // template feature map, cells
-constexpr int kBox = 12;     // target box, cells, centred in the template
+constexpr int kMap = 32;  // template feature map, cells
+constexpr int kBox = 12;  // target box, cells, centred in the template
 constexpr int kChannels = 6;
 
 // The features of one target: kChannels random kBox x kBox patterns.
@@ -27,8 +27,7 @@ std::vector<cv::Mat> Target(int seed) {
 }
 
 // A fresh random background of side cells with target pasted centred at (cx, cy).
-std::vector<cv::Mat> Scene(int side, const std::vector<cv::Mat>& target, int cx, int cy,
-                           int seed) {
+std::vector<cv::Mat> Scene(int side, const std::vector<cv::Mat>& target, int cx, int cy, int seed) {
     std::vector<cv::Mat> s;
     for (int d = 0; d < kChannels; ++d) {
         cv::Mat m = RandomMap(cv::Size(side, side), seed * 1000 + d);
@@ -47,8 +46,8 @@ FilterModel LearnOn(const std::vector<cv::Mat>& target, int seed) {
     mask(cv::Rect(kMap / 2 - kBox / 2, kMap / 2 - kBox / 2, kBox, kBox)).setTo(1.0f);
     const auto spectra = Fft(patch);
     FilterModel m;
-    m.spectra = LearnConstrainedFilter(spectra, Fft(GaussianLabel(cv::Size(kMap, kMap), 1.0)),
-                                       mask);
+    m.spectra =
+        LearnConstrainedFilter(spectra, Fft(GaussianLabel(cv::Size(kMap, kMap), 1.0)), mask);
     m.weights = ChannelReliability(spectra, m.spectra);
     return m;
 }

@@ -105,7 +105,6 @@ TEST(Segmentation, DepthSeparatesRegionsOfTheSameColour) {
     EXPECT_LT(Fraction(r.mask != 0, t.truth == 0), 0.05);
 }
 
-
 // Two exact colours and no noise, so that every histogram value is known: red (A) fills the
 // box's left half, blue (B) its right half (equal Epanechnikov weight: the halves mirror each
 // other); outside the box a band of 21 full rows at the top is red (2100 pixels) and the rest
@@ -192,14 +191,16 @@ TEST(Segmentation, TheKernelRadiusWidensTheLocationPrior) {
             const double dx = (x + 0.5 - 40) / (radius * 20), dy = (y + 0.5 - 40) / (radius * 20);
             return std::max(0.0, 1.0 - dx * dx - dy * dy);
         };
-        for (const cv::Point q : {cv::Point(49, 39), cv::Point(59, 39), cv::Point(20, 20), cv::Point(5, 70)})
+        for (const cv::Point q :
+             {cv::Point(49, 39), cv::Point(59, 39), cv::Point(20, 20), cv::Point(5, 70)})
             EXPECT_NEAR(p.at<float>(q), expected(q.x, q.y), 1e-5) << q;
     }
     // The middle of the box's side is the kernel's edge at radius 1, half-way up at sqrt 2.
     o.kernel_radius_half_sizes = 1.0f;
     EXPECT_LT(ColorDepthSegmenter(o).LocationPrior(cv::Size(80, 80), box).at<float>(39, 59), 0.05f);
     o.kernel_radius_half_sizes = 1.4142f;
-    EXPECT_NEAR(ColorDepthSegmenter(o).LocationPrior(cv::Size(80, 80), box).at<float>(39, 59), 0.52f, 0.01f);
+    EXPECT_NEAR(ColorDepthSegmenter(o).LocationPrior(cv::Size(80, 80), box).at<float>(39, 59),
+                0.52f, 0.01f);
 }
 
 TEST(Segmentation, ForegroundHistogramsFromTheMask) {
@@ -242,7 +243,8 @@ TEST(Segmentation, AuthorsDepthRegularisersAreATriangleAndAnEvenFloor) {
     s.Init(t.rgb, depth, t.box);
     const int n = o.depth_bins;
     double triangle = 0;
-    for (int i = 0; i < n; ++i) triangle += 0.02 * (1.0 - std::abs(i - 12) / static_cast<double>(n));
+    for (int i = 0; i < n; ++i)
+        triangle += 0.02 * (1.0 - std::abs(i - 12) / static_cast<double>(n));
     const auto& fg = s.DepthForeground();
     EXPECT_NEAR(fg[12], (1 + 0.02) / (1 + triangle), 1e-6);
     EXPECT_NEAR(fg[50], 0.02 * (1 - 38.0 / n) / (1 + triangle), 1e-7);

@@ -1,8 +1,8 @@
 // Small synthetic inputs for the otr tests: textures, and RGB-D sequences of a moving square.
 #pragma once
 
-#include <opencv2/core.hpp>
 #include <rgbdbench/plugin_abi.h>
+#include <opencv2/core.hpp>
 
 namespace rgbdbench::otr::testing {
 

@@ -15,8 +15,8 @@ ColorNamesTable ColorNamesTable::Load(const std::string& path) {
     for (int r = 0; r < kRows; ++r) {
         if (!std::getline(in, line))
             throw std::runtime_error("colour-names table '" + path + "' ends at line " +
-                                     std::to_string(r + 1) + ", expected " +
-                                     std::to_string(kRows) + " rows");
+                                     std::to_string(r + 1) + ", expected " + std::to_string(kRows) +
+                                     " rows");
         std::istringstream fields(line);
         for (int k = 0; k < kNames; ++k) {
             if (!(fields >> table.values_[static_cast<size_t>(r) * kNames + k]))

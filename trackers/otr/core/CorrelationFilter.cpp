@@ -182,8 +182,8 @@ std::vector<float> DetectionReliability(const std::vector<cv::Mat>& features_fft
         throw std::invalid_argument("DetectionReliability: channel counts differ");
     std::vector<float> r(features_fft.size(), 1.0f);
     for (size_t d = 0; d < features_fft.size(); ++d)
-        r[d] = std::max(0.5f, 1.0f - SecondPeakRatio(ChannelResponse(features_fft[d],
-                                                                     filter_fft[d])));
+        r[d] =
+            std::max(0.5f, 1.0f - SecondPeakRatio(ChannelResponse(features_fft[d], filter_fft[d])));
     return r;
 }
 
@@ -198,10 +198,10 @@ Peak FindPeak(const cv::Mat& response) {
         const float den = 2.0f * (2.0f * c - l - r);
         return den > 1e-12f ? (r - l) / den : 0.0f;
     };
-    float dx = w > 2 ? parabola(value(at.y, at.x - 1), value(at.y, at.x), value(at.y, at.x + 1))
-                     : 0.0f;
-    float dy = h > 2 ? parabola(value(at.y - 1, at.x), value(at.y, at.x), value(at.y + 1, at.x))
-                     : 0.0f;
+    float dx =
+        w > 2 ? parabola(value(at.y, at.x - 1), value(at.y, at.x), value(at.y, at.x + 1)) : 0.0f;
+    float dy =
+        h > 2 ? parabola(value(at.y - 1, at.x), value(at.y, at.x), value(at.y + 1, at.x)) : 0.0f;
     float px = at.x + dx, py = at.y + dy;
     if (px >= w / 2.0f) px -= w;
     if (py >= h / 2.0f) py -= h;

@@ -43,8 +43,7 @@ std::vector<cv::Mat> LearnConstrainedFilter(const std::vector<cv::Mat>& features
 cv::Mat ChannelResponse(const cv::Mat& feature_fft, const cv::Mat& filter_fft);
 // sum_d weights_d * IFFT(F_d . conj(H_d)), computed with one inverse DFT.
 cv::Mat WeightedResponse(const std::vector<cv::Mat>& features_fft,
-                         const std::vector<cv::Mat>& filter_fft,
-                         const std::vector<float>& weights);
+                         const std::vector<cv::Mat>& filter_fft, const std::vector<float>& weights);
 
 // Channel learning reliability: the maximum of each channel's response on its training
 // features, normalised to sum 1 (uniform if all are <= 0).

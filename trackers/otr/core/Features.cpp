@@ -59,11 +59,11 @@ std::vector<cv::Mat> FeatureExtractor::Extract(const cv::Mat& rgb, const cv::Mat
             const uint16_t* p = depth.ptr<uint16_t>(y);
             float* q = d.ptr<float>(y);
             for (int x = 0; x < depth.cols; ++x)
-                q[x] = (p[x] == 0 || centre == 0)
-                           ? 0.0f
-                           : std::clamp((static_cast<float>(p[x]) - centre) /
-                                            options_.depth_range_mm,
-                                        -0.5f, 0.5f);
+                q[x] =
+                    (p[x] == 0 || centre == 0)
+                        ? 0.0f
+                        : std::clamp((static_cast<float>(p[x]) - centre) / options_.depth_range_mm,
+                                     -0.5f, 0.5f);
         }
         channels.push_back(CellAverage(d, cell));
     }

@@ -116,9 +116,9 @@ std::vector<cv::Mat> ComputeFhog(const cv::Mat& image, const FhogOptions& option
             int k = 0;
             for (int dy = -1; dy <= 0; ++dy)
                 for (int dx = -1; dx <= 0; ++dx)
-                    n[k++] = 1.0f / std::sqrt(E(y + dy, x + dx) + E(y + dy + 1, x + dx) +
-                                              E(y + dy, x + dx + 1) + E(y + dy + 1, x + dx + 1) +
-                                              kEps);
+                    n[k++] =
+                        1.0f / std::sqrt(E(y + dy, x + dx) + E(y + dy + 1, x + dx) +
+                                         E(y + dy, x + dx + 1) + E(y + dy + 1, x + dx + 1) + kEps);
             const float* hc = &hist[(static_cast<size_t>(y) * cols + x) * bins];
             for (int o = 0; o < bins; ++o) {
                 float s = 0.0f;

@@ -8,9 +8,9 @@
 namespace rgbdbench::otr {
 
 struct FhogOptions {
-    int cell_px = 4;             // side of one HOG cell in pixels
-    int orientations = 18;       // contrast-sensitive bins over 0..360 degrees
-    float truncation = 0.2f;     // clip of each normalised value (Felzenszwalb: 0.2)
+    int cell_px = 4;          // side of one HOG cell in pixels
+    int orientations = 18;    // contrast-sensitive bins over 0..360 degrees
+    float truncation = 0.2f;  // clip of each normalised value (Felzenszwalb: 0.2)
 };
 
 // image: CV_8UC1 or CV_8UC3 (any channel order; the gradient is the strongest channel's).

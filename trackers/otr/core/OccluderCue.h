@@ -17,8 +17,8 @@
 namespace rgbdbench::otr {
 
 struct OccluderOptions {
-    float margin_mm = 200.0f;        // nearer than the reference by more than this: in front
-    float margin_growth_mm = 30.0f;  // added to the margin per frame without a refresh
+    float margin_mm = 200.0f;         // nearer than the reference by more than this: in front
+    float margin_growth_mm = 30.0f;   // added to the margin per frame without a refresh
     float reference_fraction = 0.5f;  // the reference's region: the box's centre, this side
     float min_depth_mm = 100.0f;
 };

@@ -16,9 +16,10 @@ cv::Rect PatchRect(cv::Point2f centre, cv::Size2f region) {
 }
 
 cv::Rect BoxPixels(const cv::Rect2f& box, cv::Size image) {
-    return cv::Rect(cv::Point(static_cast<int>(std::floor(box.x)), static_cast<int>(std::floor(box.y))),
-                    cv::Point(static_cast<int>(std::ceil(box.br().x)),
-                              static_cast<int>(std::ceil(box.br().y)))) &
+    return cv::Rect(
+               cv::Point(static_cast<int>(std::floor(box.x)), static_cast<int>(std::floor(box.y))),
+               cv::Point(static_cast<int>(std::ceil(box.br().x)),
+                         static_cast<int>(std::ceil(box.br().y)))) &
            cv::Rect(0, 0, image.width, image.height);
 }
 
@@ -34,8 +35,8 @@ cv::Mat PatchMaskToImage(const cv::Mat& patch_mask, cv::Point2f centre, cv::Size
     return out;
 }
 
-cv::Mat ExtractPatch(const cv::Mat& image, cv::Point2f centre, cv::Size2f region,
-                     cv::Size out_size, PatchBorder border) {
+cv::Mat ExtractPatch(const cv::Mat& image, cv::Point2f centre, cv::Size2f region, cv::Size out_size,
+                     PatchBorder border) {
     if (image.empty() || out_size.width < 1 || out_size.height < 1)
         throw std::invalid_argument("ExtractPatch: empty image or output size");
     const cv::Rect wanted = PatchRect(centre, region);
@@ -56,17 +57,17 @@ cv::Mat ExtractPatch(const cv::Mat& image, cv::Point2f centre, cv::Size2f region
     } else if (inside == wanted) {
         cut = image(wanted);
     } else {
-        cv::copyMakeBorder(image(inside), cut, inside.y - y0, y0 + h - inside.br().y,
-                           inside.x - x0, x0 + w - inside.br().x,
-                           border == PatchBorder::kZero ? cv::BORDER_CONSTANT
-                                                        : cv::BORDER_REPLICATE,
-                           cv::Scalar::all(0));
+        cv::copyMakeBorder(
+            image(inside), cut, inside.y - y0, y0 + h - inside.br().y, inside.x - x0,
+            x0 + w - inside.br().x,
+            border == PatchBorder::kZero ? cv::BORDER_CONSTANT : cv::BORDER_REPLICATE,
+            cv::Scalar::all(0));
     }
     if (cut.size() == out_size) return cut.clone();
     cv::Mat out;
-    cv::resize(cut, out, out_size, 0, 0,
-               (interp == cv::INTER_LINEAR && cut.cols > out_size.width * 2) ? cv::INTER_AREA
-                                                                             : interp);
+    cv::resize(
+        cut, out, out_size, 0, 0,
+        (interp == cv::INTER_LINEAR && cut.cols > out_size.width * 2) ? cv::INTER_AREA : interp);
     return out;
 }
 

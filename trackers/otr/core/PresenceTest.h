@@ -58,7 +58,6 @@ public:
     std::size_t HistorySize() const { return history_.size(); }
 
 private:
-
     PresenceOptions options_;
     std::deque<float> history_;
 };

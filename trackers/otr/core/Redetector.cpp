@@ -25,8 +25,8 @@ int Redetector::RegionMapSide(int map_side, float factor) {
     return side;
 }
 
-SearchRegion Redetector::RegionInImage(cv::Point2f centre_px, float template_side_px,
-                                       int map_side, float factor, cv::Size image) {
+SearchRegion Redetector::RegionInImage(cv::Point2f centre_px, float template_side_px, int map_side,
+                                       float factor, cv::Size image) {
     const float half = template_side_px * std::max(1.0f, factor) / 2;
     const float x0 = std::max(0.0f, centre_px.x - half);
     const float y0 = std::max(0.0f, centre_px.y - half);
@@ -44,9 +44,8 @@ SearchRegion Redetector::RegionInImage(cv::Point2f centre_px, float template_sid
     auto place = [](float c, float extent, float limit) {
         return extent >= limit ? limit / 2 : std::clamp(c, extent / 2, limit - extent / 2);
     };
-    const cv::Point2f clip_centre = x1 > x0 && y1 > y0
-                                        ? cv::Point2f((x0 + x1) / 2, (y0 + y1) / 2)
-                                        : centre_px;
+    const cv::Point2f clip_centre =
+        x1 > x0 && y1 > y0 ? cv::Point2f((x0 + x1) / 2, (y0 + y1) / 2) : centre_px;
     return SearchRegion{cv::Point2f(place(clip_centre.x, size.width, image.width),
                                     place(clip_centre.y, size.height, image.height)),
                         size, map};

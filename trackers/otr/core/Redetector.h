@@ -22,7 +22,7 @@
 namespace rgbdbench::otr {
 
 struct RedetectionOptions {
-    float growth = 1.07f;     // alpha_s: region side factor per lost frame
+    float growth = 1.07f;  // alpha_s: region side factor per lost frame
     // The largest region, in template sides. The default 100 is FuCoLoT's and the authors'
     // rule (no bound: the region grows until it covers the image); a small value (e.g. 2)
     // bounds the cost while lost. Measured on suite seed 1, full OTR: 2 gave success 0.681,
@@ -59,8 +59,8 @@ public:
     // Rounded out to whole cells with even margins (at least the template map) and kept
     // inside the image where it fits; only a region larger than the image reaches beyond it
     // (by up to two cells).
-    static SearchRegion RegionInImage(cv::Point2f centre_px, float template_side_px,
-                                      int map_side, float factor, cv::Size image);
+    static SearchRegion RegionInImage(cv::Point2f centre_px, float template_side_px, int map_side,
+                                      float factor, cv::Size image);
 
     // The best of current and every snapshot (snapshots may be null) on the region's feature
     // spectra (no window; the region's map size). index -1 is current, >= 0 a snapshot;

@@ -20,8 +20,8 @@ ScaleEstimator::ScaleEstimator(ScaleOptions options) : options_(options) {
         factors_.push_back(std::pow(options_.step, static_cast<float>(-k)));
         // The label peaks at the middle column, the one sampled at the current scale.
         label.at<float>(0, i) = static_cast<float>(std::exp(-0.5 * k * k / (sigma * sigma)));
-        window_.push_back(n <= 1 ? 1.0f
-                                 : static_cast<float>(0.5 * (1 - std::cos(2 * CV_PI * i / (n - 1)))));
+        window_.push_back(
+            n <= 1 ? 1.0f : static_cast<float>(0.5 * (1 - std::cos(2 * CV_PI * i / (n - 1)))));
     }
     // Column i samples at scale factor factors_[i], from large to small.
     cv::dft(label, label_fft_, cv::DFT_COMPLEX_OUTPUT | cv::DFT_ROWS);
@@ -74,16 +74,16 @@ void ScaleEstimator::Init(const cv::Mat& image, cv::Point2f centre, cv::Size2f b
                           float scale) {
     base_size_px_ = base_size_px;
     const float area = base_size_px.width * base_size_px.height;
-    const float f = area > options_.model_max_area_px
-                        ? std::sqrt(options_.model_max_area_px / area)
-                        : 1.0f;
-    model_size_ = cv::Size(std::max(options_.cell_px * 2, static_cast<int>(base_size_px.width * f)),
-                           std::max(options_.cell_px * 2, static_cast<int>(base_size_px.height * f)));
+    const float f =
+        area > options_.model_max_area_px ? std::sqrt(options_.model_max_area_px / area) : 1.0f;
+    model_size_ =
+        cv::Size(std::max(options_.cell_px * 2, static_cast<int>(base_size_px.width * f)),
+                 std::max(options_.cell_px * 2, static_cast<int>(base_size_px.height * f)));
     Learn(Samples(image, centre, scale), num_, den_);
 }
 
 float ScaleEstimator::Estimate(const cv::Mat& image, cv::Point2f centre, float scale,
-                              cv::Mat* samples) const {
+                               cv::Mat* samples) const {
     if (num_.empty()) throw std::logic_error("ScaleEstimator::Estimate before Init");
     const cv::Mat x = Samples(image, centre, scale);
     if (samples != nullptr) *samples = x;
@@ -111,8 +111,8 @@ float ScaleEstimator::Estimate(const cv::Mat& image, cv::Point2f centre, float s
 void ScaleEstimator::Update(const cv::Mat& image, cv::Point2f centre, float scale,
                             const cv::Mat* samples) {
     cv::Mat num, den;
-    Learn(samples != nullptr && !samples->empty() ? *samples : Samples(image, centre, scale),
-          num, den);
+    Learn(samples != nullptr && !samples->empty() ? *samples : Samples(image, centre, scale), num,
+          den);
     const float r = options_.learning_rate;
     cv::addWeighted(num_, 1 - r, num, r, 0, num_);
     cv::addWeighted(den_, 1 - r, den, r, 0, den_);

@@ -47,11 +47,11 @@ private:
     ScaleOptions options_;
     std::vector<float> factors_;
     std::vector<float> window_;
-    cv::Mat label_fft_;       // 1 x scales, CV_32FC2
+    cv::Mat label_fft_;  // 1 x scales, CV_32FC2
     cv::Size2f base_size_px_;
     cv::Size model_size_;
-    cv::Mat num_;             // dims x scales CV_32FC2
-    cv::Mat den_;             // 1 x scales CV_32F
+    cv::Mat num_;  // dims x scales CV_32FC2
+    cv::Mat den_;  // 1 x scales CV_32F
 };
 
 }  // namespace rgbdbench::otr

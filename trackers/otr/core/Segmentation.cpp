@@ -33,7 +33,8 @@ float Epanechnikov(float x, float y, const cv::Rect2f& box, float radius) {
 }
 
 // The authors' depth regularisers: a triangle at the foreground's mode, an even background.
-void AddDepthRegularisers(std::vector<float>& fg, std::vector<float>& bg, float fg_peak, float bg_total) {
+void AddDepthRegularisers(std::vector<float>& fg, std::vector<float>& bg, float fg_peak,
+                          float bg_total) {
     if (fg_peak <= 0 && bg_total <= 0) return;
     const int n = static_cast<int>(fg.size());
     const int mode = static_cast<int>(std::max_element(fg.begin(), fg.end()) - fg.begin());
@@ -100,10 +101,10 @@ cv::Mat ColorDepthSegmenter::ColorBins(const cv::Mat& rgb) const {
 }
 
 ColorDepthSegmenter::Histograms ColorDepthSegmenter::Extract(const cv::Mat& rgb,
-                                                               const cv::Mat& depth,
-                                                               const cv::Rect2f& box,
-                                                               int depth_peak_bin,
-                                                               const cv::Mat& mask) const {
+                                                             const cv::Mat& depth,
+                                                             const cv::Rect2f& box,
+                                                             int depth_peak_bin,
+                                                             const cv::Mat& mask) const {
     const int nc = options_.color_bins * options_.color_bins * options_.color_bins;
     Histograms h;
     h.color_fg.assign(nc, 0.0f);
@@ -114,9 +115,10 @@ ColorDepthSegmenter::Histograms ColorDepthSegmenter::Extract(const cv::Mat& rgb,
     const bool with_depth = !depth.empty();
     // The background colour's ring: the box grown by ring x its size on every side.
     const float ring = options_.background_ring_box_sizes;
-    const cv::Rect2f outer = ring > 0 ? cv::Rect2f(box.x - ring * box.width, box.y - ring * box.height,
-                                                   box.width * (1 + 2 * ring), box.height * (1 + 2 * ring))
-                                      : cv::Rect2f(0, 0, static_cast<float>(rgb.cols), static_cast<float>(rgb.rows));
+    const cv::Rect2f outer =
+        ring > 0 ? cv::Rect2f(box.x - ring * box.width, box.y - ring * box.height,
+                              box.width * (1 + 2 * ring), box.height * (1 + 2 * ring))
+                 : cv::Rect2f(0, 0, static_cast<float>(rgb.cols), static_cast<float>(rgb.rows));
     // The foreground from the mask when it has any weight inside the box, else from the box.
     bool from_mask = options_.foreground_from_mask && !mask.empty();
     if (from_mask) {
@@ -150,11 +152,11 @@ ColorDepthSegmenter::Histograms ColorDepthSegmenter::Extract(const cv::Mat& rgb,
     }
     if (with_depth) {
         // Keep the foreground depth histogram to the mode near the previous foreground peak.
-        const int peak = depth_peak_bin >= 0
-                             ? depth_peak_bin
-                             : static_cast<int>(std::max_element(h.depth_fg.begin(),
-                                                                 h.depth_fg.end()) -
-                                                h.depth_fg.begin());
+        const int peak =
+            depth_peak_bin >= 0
+                ? depth_peak_bin
+                : static_cast<int>(std::max_element(h.depth_fg.begin(), h.depth_fg.end()) -
+                                   h.depth_fg.begin());
         const float s = options_.depth_fg_window_sigma_bins;
         for (int i = 0; i < options_.depth_bins; ++i)
             h.depth_fg[i] *= std::exp(-0.5f * (i - peak) * (i - peak) / (s * s));
@@ -187,7 +189,7 @@ void ColorDepthSegmenter::Init(const cv::Mat& rgb, const cv::Mat& depth, const c
 }
 
 void ColorDepthSegmenter::Update(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box,
-                                  const cv::Mat& mask) {
+                                 const cv::Mat& mask) {
     if (color_fg_.empty()) throw std::logic_error("ColorDepthSegmenter::Update before Init");
     const int peak = has_depth_model_
                          ? static_cast<int>(std::max_element(depth_fg_.begin(), depth_fg_.end()) -
@@ -220,8 +222,8 @@ cv::Mat ColorDepthSegmenter::DepthPrior(const cv::Mat& depth) const {
                 q[x] = 0.0f;
                 continue;
             }
-            const int b = std::min(options_.depth_bins - 1,
-                                   static_cast<int>(d[x] / options_.depth_bin_mm));
+            const int b =
+                std::min(options_.depth_bins - 1, static_cast<int>(d[x] / options_.depth_bin_mm));
             q[x] = depth_fg_[b] / (depth_fg_[b] + depth_bg_[b]);
         }
     }
@@ -239,8 +241,8 @@ cv::Mat ColorDepthSegmenter::LocationPrior(cv::Size size, const cv::Rect2f& box)
 }
 
 void ColorDepthSegmenter::ColorPosteriors(const cv::Mat& rgb, const cv::Mat& prior_o,
-                                           const cv::Mat& prior_b, cv::Mat& prob_o,
-                                           cv::Mat& prob_b) const {
+                                          const cv::Mat& prior_b, cv::Mat& prob_o,
+                                          cv::Mat& prob_b) const {
     if (color_fg_.empty()) throw std::logic_error("ColorDepthSegmenter: segmenting before Init");
     CV_Assert(prior_o.size() == rgb.size() && prior_b.size() == rgb.size() &&
               prior_o.type() == CV_32F && prior_b.type() == CV_32F);
@@ -260,14 +262,14 @@ void ColorDepthSegmenter::ColorPosteriors(const cv::Mat& rgb, const cv::Mat& pri
 }
 
 cv::Mat ColorDepthSegmenter::ColorPosterior(const cv::Mat& rgb, const cv::Mat& prior_o,
-                                             const cv::Mat& prior_b) const {
+                                            const cv::Mat& prior_b) const {
     cv::Mat prob_o, prob_b;
     ColorPosteriors(rgb, prior_o, prior_b, prob_o, prob_b);
     return prob_o;
 }
 
 SegmentationResult ColorDepthSegmenter::Segment(const cv::Mat& rgb, const cv::Mat& depth,
-                                                 const cv::Rect2f& box) const {
+                                                const cv::Rect2f& box) const {
     if (color_fg_.empty()) throw std::logic_error("ColorDepthSegmenter::Segment before Init");
     // Work on a copy of about area_px pixels.
     const double factor =

@@ -13,21 +13,21 @@
 namespace rgbdbench::otr {
 
 struct SegmentationOptions {
-    int color_bins = 8;                  // per HSV channel (8^3 = 512 bins)
+    int color_bins = 8;  // per HSV channel (8^3 = 512 bins)
     float color_learning_rate = 0.04f;
-    bool use_depth = true;               // depth prior (when the frame has depth)
-    int depth_bins = 101;                // of depth_bin_mm each, from 0 mm
+    bool use_depth = true;  // depth prior (when the frame has depth)
+    int depth_bins = 101;   // of depth_bin_mm each, from 0 mm
     float depth_bin_mm = 100.0f;
-    float depth_min_mm = 100.0f;         // depth below this is missing: never foreground
+    float depth_min_mm = 100.0f;              // depth below this is missing: never foreground
     float depth_fg_window_sigma_bins = 3.3f;  // Gaussian around the previous foreground peak
     float depth_fg_learning_rate = 0.15f;
     float depth_bg_learning_rate = 0.15f;
-    float histogram_regulariser = 1e-4f;      // added to every normalised bin
+    float histogram_regulariser = 1e-4f;  // added to every normalised bin
     float location_prior_min = 0.5f;
     float location_prior_max = 0.9f;
-    float area_px = 1000.0f;             // the MRF runs on the patch resized to about this area
+    float area_px = 1000.0f;  // the MRF runs on the patch resized to about this area
     int mrf_max_iterations = 50;
-    float mrf_convergence = 0.1f;        // stop when the mean log-likelihood changes less
+    float mrf_convergence = 0.1f;  // stop when the mean log-likelihood changes less
 
     // Where the authors' code (ugurkart/OTR, on CSR-DCF's) differs, docs/otr-vs-reference.md
     // section 2 gives the measured choice; the values in brackets are theirs.
@@ -84,7 +84,8 @@ public:
     // The colour posterior before the MRF (CV_32F, rgb's size) for per-pixel object and
     // background priors prior_o, prior_b (CV_32F, rgb's size): with the class priors p_o, p_b,
     // p_o h_o L_o / (p_o h_o L_o + p_b h_b L_b).
-    cv::Mat ColorPosterior(const cv::Mat& rgb, const cv::Mat& prior_o, const cv::Mat& prior_b) const;
+    cv::Mat ColorPosterior(const cv::Mat& rgb, const cv::Mat& prior_o,
+                           const cv::Mat& prior_b) const;
 
     const std::vector<float>& ColorForeground() const { return color_fg_; }
     const std::vector<float>& ColorBackground() const { return color_bg_; }

@@ -19,8 +19,8 @@ void ViewSnapshots::Reset(float initial_aspect) {
     reference_aspect_ = initial_aspect;
 }
 
-bool ViewSnapshots::Offer(const FilterModel& current, float aspect, bool confident,
-                          bool fit_passed, const std::vector<cv::Mat>& view_fft) {
+bool ViewSnapshots::Offer(const FilterModel& current, float aspect, bool confident, bool fit_passed,
+                          const std::vector<cv::Mat>& view_fft) {
     if (!confident || !fit_passed || !std::isfinite(aspect) || current.Empty()) return false;
     if (!(std::abs(reference_aspect_ - aspect) > options_.aspect_threshold)) return false;
     if (!view_fft.empty() && IsNearCopy(view_fft, current)) return false;
@@ -69,7 +69,8 @@ void ViewSnapshots::Adopt(int index, FilterModel& current, float current_aspect)
 }
 
 void ViewSnapshots::Store(ViewSnapshot snapshot) {
-    if (options_.max_count == 0 || snapshots_.size() < static_cast<std::size_t>(options_.max_count)) {
+    if (options_.max_count == 0 ||
+        snapshots_.size() < static_cast<std::size_t>(options_.max_count)) {
         snapshots_.push_back(std::move(snapshot));
         return;
     }

@@ -18,7 +18,7 @@
 namespace rgbdbench::otr {
 
 struct ViewSnapshotOptions {
-    float aspect_threshold = 0.20f;     // tau_rho: |rho_0 - rho_t| above it stores a snapshot
+    float aspect_threshold = 0.20f;      // tau_rho: |rho_0 - rho_t| above it stores a snapshot
     int evaluation_interval_frames = 5;  // N_R: frames between evaluations of all snapshots
     // Ours, not the paper's: at most this many snapshots (0: unbounded). A full set replaces
     // the snapshot whose aspect is nearest the newcomer's: the view it most nearly repeats.

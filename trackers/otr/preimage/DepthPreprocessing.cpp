@@ -117,9 +117,10 @@ FramePyramid PreprocessDepth(const cv::Mat& depth_mm, const cv::Mat& rgb, const 
         ComputeVerticesAndNormals(depth, cam, o.max_depth_jump_m * (1 << level), l.vertices,
                                   l.normals);
         if (o.normal_backend == NormalBackend::kPclIntegralImage)
-            ComputeNormalsPcl(l.vertices,
-                              std::max(2.5f, o.pcl_normal_smoothing_px / static_cast<float>(1 << level)),
-                              o.pcl_max_depth_change_factor, l.normals);
+            ComputeNormalsPcl(
+                l.vertices,
+                std::max(2.5f, o.pcl_normal_smoothing_px / static_cast<float>(1 << level)),
+                o.pcl_max_depth_change_factor, l.normals);
         l.intensity = intensity;
         out.levels.push_back(std::move(l));
         if (level + 1 == o.pyramid_levels) break;

@@ -24,25 +24,25 @@ struct DepthPreprocessingOptions {
     float pcl_max_depth_change_factor = 0.02f;  // ... no normal across a jump of this * z
     float bilateral_sigma_space_px = 4.5f;
     float bilateral_sigma_depth_m = 0.03f;
-    int bilateral_radius_px = 6;           // kernel side 2 r + 1; 0 disables the filter
-    float min_depth_m = 0.1f;              // nearer depth is "missing"
-    float max_depth_jump_m = 0.05f;        // neighbours farther apart in z: no normal there
-    int pyramid_levels = 3;                // level k is downsampled by 2^k
+    int bilateral_radius_px = 6;     // kernel side 2 r + 1; 0 disables the filter
+    float min_depth_m = 0.1f;        // nearer depth is "missing"
+    float max_depth_jump_m = 0.05f;  // neighbours farther apart in z: no normal there
+    int pyramid_levels = 3;          // level k is downsampled by 2^k
 };
 
 // One pyramid level of the crop. Pixels without a measurement have z = 0 in vertices and a zero
 // normal. Invariant: normals are unit or zero and face the camera (n . v < 0).
 struct FrameLevel {
-    PinholeCamera camera;                // of this level's crop
-    cv::Mat_<cv::Vec3f> vertices;        // camera frame, metres
+    PinholeCamera camera;          // of this level's crop
+    cv::Mat_<cv::Vec3f> vertices;  // camera frame, metres
     cv::Mat_<cv::Vec3f> normals;
-    cv::Mat_<float> intensity;           // gray in [0, 1]
+    cv::Mat_<float> intensity;  // gray in [0, 1]
 };
 
 struct FramePyramid {
-    cv::Rect roi;                        // the crop, full-resolution image pixels
-    std::vector<FrameLevel> levels;      // [0] = full resolution
-    cv::Mat color;                       // CV_8UC3 R,G,B of the crop (level 0)
+    cv::Rect roi;                    // the crop, full-resolution image pixels
+    std::vector<FrameLevel> levels;  // [0] = full resolution
+    cv::Mat color;                   // CV_8UC3 R,G,B of the crop (level 0)
 };
 
 // The crop roi of depth_mm (CV_16UC1, 0 = missing) and rgb (CV_8UC3 R,G,B), keeping only

@@ -45,14 +45,14 @@ ProjectedMask ProjectModel(const SurfelModel& model, const Eigen::Isometry3f& po
     if (points.empty()) return out;
     // Morphology and components on the points' box only (plus the dilation margin).
     const int margin = o.dilation_px;
-    const cv::Rect roi = (cv::boundingRect(points) + cv::Size(2 * margin, 2 * margin) -
-                          cv::Point(margin, margin)) &
-                         cv::Rect(0, 0, size.width, size.height);
+    const cv::Rect roi =
+        (cv::boundingRect(points) + cv::Size(2 * margin, 2 * margin) - cv::Point(margin, margin)) &
+        cv::Rect(0, 0, size.width, size.height);
     cv::Mat part = out.mask(roi);
     if (o.dilation_px > 1)
-        cv::dilate(part, part,
-                   cv::getStructuringElement(cv::MORPH_ELLIPSE,
-                                             cv::Size(o.dilation_px, o.dilation_px)));
+        cv::dilate(
+            part, part,
+            cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(o.dilation_px, o.dilation_px)));
     cv::Mat labels, stats, centroids;
     const int n = cv::connectedComponentsWithStats(part, labels, stats, centroids, 8, CV_32S);
     int best = 0, best_area = 0;
@@ -63,10 +63,9 @@ ProjectedMask ProjectModel(const SurfelModel& model, const Eigen::Isometry3f& po
     part.setTo(0);
     part.setTo(255, labels == best);
     out.area_px = best_area;
-    out.box = cv::Rect(stats.at<int>(best, cv::CC_STAT_LEFT) + roi.x,
-                       stats.at<int>(best, cv::CC_STAT_TOP) + roi.y,
-                       stats.at<int>(best, cv::CC_STAT_WIDTH),
-                       stats.at<int>(best, cv::CC_STAT_HEIGHT));
+    out.box = cv::Rect(
+        stats.at<int>(best, cv::CC_STAT_LEFT) + roi.x, stats.at<int>(best, cv::CC_STAT_TOP) + roi.y,
+        stats.at<int>(best, cv::CC_STAT_WIDTH), stats.at<int>(best, cv::CC_STAT_HEIGHT));
     out.aspect = static_cast<float>(out.box.width) / static_cast<float>(out.box.height);
     return out;
 }

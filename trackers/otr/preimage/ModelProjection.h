@@ -20,10 +20,10 @@ struct ProjectionOptions {
 };
 
 struct ProjectedMask {
-    cv::Mat mask;         // CV_8U, image size, 255 = target; all zero when nothing projects
+    cv::Mat mask;  // CV_8U, image size, 255 = target; all zero when nothing projects
     int area_px = 0;
-    cv::Rect box;         // of the mask
-    float aspect = 0;     // box width / height (0 without a mask)
+    cv::Rect box;      // of the mask
+    float aspect = 0;  // box width / height (0 without a mask)
     // The per-frame quality signal (no ground truth needed): of the drawn surfels whose pixel
     // has a depth measurement, the share that the measurement agrees with (1 without depth).
     int agreeing = 0, contradicted = 0;

@@ -27,11 +27,10 @@ int RemoveContradicted(const cv::Mat& depth_mm, const cv::Mat& target, const cv:
         s.misses = confirmed ? 0 : s.misses + 1;
     }
     const size_t before = model.surfels.size();
-    model.surfels.erase(std::remove_if(model.surfels.begin(), model.surfels.end(),
-                                       [&](const Surfel& s) {
-                                           return s.misses >= o.remove_after_misses;
-                                       }),
-                        model.surfels.end());
+    model.surfels.erase(
+        std::remove_if(model.surfels.begin(), model.surfels.end(),
+                       [&](const Surfel& s) { return s.misses >= o.remove_after_misses; }),
+        model.surfels.end());
     return static_cast<int>(before - model.surfels.size());
 }
 

@@ -18,10 +18,10 @@ struct RenderOptions {
 // Invariant: index >= 0 exactly where a surfel was drawn; there vertices.z > 0 and normals are
 // unit and face the camera.
 struct ModelView {
-    cv::Mat_<int> index;             // surfel index, -1 = nothing
-    cv::Mat_<cv::Vec3f> vertices;    // camera frame, metres (z = 0 where nothing)
-    cv::Mat_<cv::Vec3f> normals;     // camera frame
-    cv::Mat_<float> intensity;       // gray in [0, 1] of the surfel colour
+    cv::Mat_<int> index;           // surfel index, -1 = nothing
+    cv::Mat_<cv::Vec3f> vertices;  // camera frame, metres (z = 0 where nothing)
+    cv::Mat_<cv::Vec3f> normals;   // camera frame
+    cv::Mat_<float> intensity;     // gray in [0, 1] of the surfel colour
 };
 
 // The model at camera_from_object, seen by camera in an image of size.

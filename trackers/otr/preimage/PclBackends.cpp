@@ -32,11 +32,13 @@ pcl::PointCloud<pcl::PointNormal>::Ptr Subsampled(const cv::Mat_<cv::Vec3f>& ver
     std::vector<cv::Point> valid;
     for (int y = 0; y < vertices.rows; ++y)
         for (int x = 0; x < vertices.cols; ++x) {
-            if (drawn != nullptr ? (*drawn)(y, x) < 0 : normals(y, x) == cv::Vec3f(0, 0, 0)) continue;
+            if (drawn != nullptr ? (*drawn)(y, x) < 0 : normals(y, x) == cv::Vec3f(0, 0, 0))
+                continue;
             valid.emplace_back(x, y);
         }
     auto cloud = std::make_shared<pcl::PointCloud<pcl::PointNormal>>();
-    const size_t step = std::max<size_t>(1, (valid.size() + max_points - 1) / std::max(1, max_points));
+    const size_t step =
+        std::max<size_t>(1, (valid.size() + max_points - 1) / std::max(1, max_points));
     for (size_t i = 0; i < valid.size(); i += step)
         cloud->push_back(PointOf(vertices(valid[i]), normals(valid[i])));
     return cloud;

@@ -6,8 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 #include <vector>
 
 namespace rgbdbench::preimage {
@@ -180,8 +180,8 @@ void Preimage::Prune(const cv::Mat& depth_mm, const cv::Mat& target, const cv::R
 }
 
 PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
-                             const PinholeCamera& camera, const cv::Mat& mask,
-                             cv::Point2f centre, int frame_index) {
+                             const PinholeCamera& camera, const cv::Mat& mask, cv::Point2f centre,
+                             int frame_index) {
     PreimageStep step;
     step.surfel_count = model_.surfels.size();
     if (!initialised_ || depth_mm.empty()) return step;
@@ -207,7 +207,8 @@ PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
             ? step.icp.aligned
             : step.icp.camera_from_object;
     if (step.fitted) {
-        step.fusion = FuseFrame(frame, camera, depth_mm.size(), frame_index, options_.fusion, model_);
+        step.fusion =
+            FuseFrame(frame, camera, depth_mm.size(), frame_index, options_.fusion, model_);
         Prune(depth_mm, layer, cv::boundingRect(mask), camera, step.pruning);
     }
     step.ms.fusion = Lap(t);

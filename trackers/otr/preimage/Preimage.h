@@ -34,7 +34,7 @@ struct PreimageOptions {
     // frame's aspect ratio is not the projection's). 0 = no such test; 0.6 measured on the
     // rendered suite (docs/preimage.md).
     float min_segmentation_agreement = 0.6f;
-    int crop_margin_px = 16;     // the frame is processed in the model's predicted box + this
+    int crop_margin_px = 16;  // the frame is processed in the model's predicted box + this
     float max_depth_from_median_m = 0.5f;  // masked pixels farther from their median depth
                                            // are background, not target
     // A model that has failed to fit this many frames in a row while the target's masked depth
@@ -60,7 +60,7 @@ struct PreimageStep {
     // (min_depth_agreement, min_segmentation_agreement)
     bool mask_usable = false;
     float segmentation_agreement = 0;  // SegmentationAgreement(projection.mask, the mask)
-    ProjectedMask projection;  // at the model's pose after the step (image coordinates)
+    ProjectedMask projection;          // at the model's pose after the step (image coordinates)
     FusionStats fusion;
     PruningStats pruning;
     size_t surfel_count = 0;

@@ -112,11 +112,10 @@ Accumulated Accumulate(const FrameLevel& f, const ModelView& view, const Eigen::
             if (o.use_photometric && IntensityGradient(view, iu, iv, g)) {
                 // d(I_model(pi(p')))/dp' = grad * dpi/dp'.
                 const float iz = 1.0f / p.z();
-                const Eigen::Vector3f gp(g.x() * f.camera.fx * iz, g.y() * f.camera.fy * iz,
-                                         -(g.x() * f.camera.fx * p.x() +
-                                           g.y() * f.camera.fy * p.y()) * iz * iz);
-                const double rp =
-                    view.intensity(iv, iu) - f.intensity(y, x) - brightness_offset;
+                const Eigen::Vector3f gp(
+                    g.x() * f.camera.fx * iz, g.y() * f.camera.fy * iz,
+                    -(g.x() * f.camera.fx * p.x() + g.y() * f.camera.fy * p.y()) * iz * iz);
+                const double rp = view.intensity(iv, iu) - f.intensity(y, x) - brightness_offset;
                 acc.photometric_sum += rp + brightness_offset;
                 ++acc.photometric_pairs;
                 Vector6 Jp;
@@ -179,8 +178,7 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
         Accumulated previous;
         Eigen::Isometry3f before_step = inc;
         for (int it = 0; it < iterations; ++it) {
-            const Accumulated acc =
-                Accumulate(f, view, inc, stride, o, brightness_offset);
+            const Accumulated acc = Accumulate(f, view, inc, stride, o, brightness_offset);
             if (it > 0 && acc.inliers < o.min_inliers_kept * previous.inliers) {
                 // The last step threw most inliers away (a diverging step, e.g. the photometric
                 // term on a small, finely textured target at a coarse level): undo it, and let
@@ -189,7 +187,8 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
                 break;
             }
             last = previous = acc;
-            if (acc.photometric_pairs > 0) brightness_offset = acc.photometric_sum / acc.photometric_pairs;
+            if (acc.photometric_pairs > 0)
+                brightness_offset = acc.photometric_sum / acc.photometric_pairs;
             if (acc.inliers < 6) break;
             const Vector6 xi = ConstrainedStep(acc, o.degenerate_eigenvalue_ratio);
             if (!xi.allFinite()) {

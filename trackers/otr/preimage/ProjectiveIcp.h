@@ -21,27 +21,28 @@ enum class IcpBackend {
 
 struct IcpOptions {
     IcpBackend backend = IcpBackend::kProjective;
-    int pcl_max_points = 3000;     // PCL backends: each cloud subsampled to at most this many
-    int pcl_max_iterations = 30;   // PCL backends: their own iteration limit
-    std::array<int, 3> iterations = {10, 5, 4};  // per level, finest first (coarse-to-fine: 4, 5, 10)
-    float max_distance_m = 0.10f;        // inlier: frame point within this of its model point
-    float max_normal_angle_deg = 20.0f;  // and normals within this angle
-    bool use_photometric = false;        // add the intensity term
-    float geometric_weight = 10.0f;      // geometric rows (metres) weigh this much against the
-                                         // photometric rows (intensity in [0, 1])
-    float error_threshold = 5e-4f;       // tau_ICP on the Co-Fusion error
-    int min_inliers = 50;                // fewer: the fit fails whatever its error (ours)
-    float min_inlier_ratio = 0.5f;       // inliers / frame points that found a model pixel (ours)
-    float min_confidence = 0;            // model surfels below are not used
+    int pcl_max_points = 3000;    // PCL backends: each cloud subsampled to at most this many
+    int pcl_max_iterations = 30;  // PCL backends: their own iteration limit
+    std::array<int, 3> iterations = {10, 5,
+                                     4};  // per level, finest first (coarse-to-fine: 4, 5, 10)
+    float max_distance_m = 0.10f;         // inlier: frame point within this of its model point
+    float max_normal_angle_deg = 20.0f;   // and normals within this angle
+    bool use_photometric = false;         // add the intensity term
+    float geometric_weight = 10.0f;       // geometric rows (metres) weigh this much against the
+                                          // photometric rows (intensity in [0, 1])
+    float error_threshold = 5e-4f;        // tau_ICP on the Co-Fusion error
+    int min_inliers = 50;                 // fewer: the fit fails whatever its error (ours)
+    float min_inlier_ratio = 0.5f;        // inliers / frame points that found a model pixel (ours)
+    float min_confidence = 0;             // model surfels below are not used
     // Directions of the 6x6 system weaker than this times its strongest are not stepped along
     // (they keep the prediction); 0 = plain LDLT on all six (ours, see ConstrainedStep).
     double degenerate_eigenvalue_ratio = 0;
-    int max_splat_px = 2;                // see RenderOptions
-    int fine_stride_px = 2;              // every k-th pixel (and row) at the finest level
-    float convergence_m = 1e-5f;         // a level stops when a step moves less than this
-    float convergence_rad = 1e-5f;       // ... and turns less than this
-    float min_inliers_kept = 0.5f;       // a step keeping fewer than this share of the inliers
-                                         // is undone and ends the level (ours)
+    int max_splat_px = 2;           // see RenderOptions
+    int fine_stride_px = 2;         // every k-th pixel (and row) at the finest level
+    float convergence_m = 1e-5f;    // a level stops when a step moves less than this
+    float convergence_rad = 1e-5f;  // ... and turns less than this
+    float min_inliers_kept = 0.5f;  // a step keeping fewer than this share of the inliers
+                                    // is undone and ends the level (ours)
 };
 
 struct IcpResult {
@@ -49,10 +50,10 @@ struct IcpResult {
     // Co-Fusion's error sqrt(sum r_i^2) / N_inliers (metres) at the last iteration of the finest
     // level; it shrinks as the target covers more pixels, hence also the RMS below.
     double icp_error = 0;
-    double rms_m = 0;          // sqrt(sum r_i^2 / N_inliers), same residuals
+    double rms_m = 0;  // sqrt(sum r_i^2 / N_inliers), same residuals
     int inliers = 0;
-    float inlier_ratio = 0;    // inliers / associated frame points
-    bool passed = false;       // icp_error < threshold, enough inliers, a finite solve
+    float inlier_ratio = 0;  // inliers / associated frame points
+    bool passed = false;     // icp_error < threshold, enough inliers, a finite solve
     // Where the alignment ended, passed or not (camera_from_object is the prediction when it
     // failed).
     Eigen::Isometry3f aligned = Eigen::Isometry3f::Identity();

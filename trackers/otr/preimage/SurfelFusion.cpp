@@ -28,8 +28,8 @@ Surfel MakeSurfel(const Eigen::Isometry3f& pose, const Eigen::Vector3f& vertex,
     s.normal = object_from_camera.linear() * normal;  // rotation only
     s.color = color;
     // The disc that covers the pixel's footprint on a surface tilted by acos(|n_z|).
-    s.radius_m = std::sqrt(2.0f) * vertex.z() / focal_px /
-                 std::max(std::abs(normal.z()), min_abs_normal_z);
+    s.radius_m =
+        std::sqrt(2.0f) * vertex.z() / focal_px / std::max(std::abs(normal.z()), min_abs_normal_z);
     s.confidence = weight;
     s.last_update_frame = frame_index;
     return s;
@@ -58,8 +58,8 @@ FusionStats FuseFrame(const FramePyramid& frame, const PinholeCamera& full, cv::
     const FrameLevel& f = frame.levels[static_cast<size_t>(level)];
     const int growth_px = o.growth_radius_px >> level;
     const Eigen::Isometry3f& pose = model.camera_from_object;
-    const ModelView view = RenderModel(model, pose, f.camera, f.vertices.size(),
-                                       RenderOptions{0.0f, o.max_splat_px});
+    const ModelView view =
+        RenderModel(model, pose, f.camera, f.vertices.size(), RenderOptions{0.0f, o.max_splat_px});
     // Where new surfels may appear: near what the model already covers (the segmentation may
     // leak into the background; the model grows only from its own border).
     cv::Mat near = view.index >= 0;
@@ -87,7 +87,8 @@ FusionStats FuseFrame(const FramePyramid& frame, const PinholeCamera& full, cv::
             for (int dy = -o.search_radius_px; dy <= o.search_radius_px; ++dy)
                 for (int dx = -o.search_radius_px; dx <= o.search_radius_px; ++dx) {
                     const int xx = x + dx, yy = y + dy;
-                    if (xx < 0 || yy < 0 || xx >= view.index.cols || yy >= view.index.rows) continue;
+                    if (xx < 0 || yy < 0 || xx >= view.index.cols || yy >= view.index.rows)
+                        continue;
                     const int i = view.index(yy, xx);
                     if (i < 0) continue;
                     const float dz = std::abs(view.vertices(yy, xx)[2] - p.z());
@@ -105,8 +106,8 @@ FusionStats FuseFrame(const FramePyramid& frame, const PinholeCamera& full, cv::
             if (best >= 0) {
                 Surfel& s = model.surfels[static_cast<size_t>(best)];
                 if (s.last_update_frame == frame_index) continue;  // one merge per frame
-                const Surfel m = MakeSurfel(pose, p, n, color, f.camera.fx, w, frame_index,
-                                            o.min_abs_normal_z);
+                const Surfel m =
+                    MakeSurfel(pose, p, n, color, f.camera.fx, w, frame_index, o.min_abs_normal_z);
                 const float c = s.confidence, sum = c + w;
                 s.position = (c * s.position + w * m.position) / sum;
                 s.normal = (c * s.normal + w * m.normal).normalized();
@@ -118,8 +119,8 @@ FusionStats FuseFrame(const FramePyramid& frame, const PinholeCamera& full, cv::
             } else if (occupied && o.skip_occupied) {
                 ++stats.occupied;
             } else if (near.at<uint8_t>(y, x) != 0) {
-                added.push_back(MakeSurfel(pose, p, n, color, f.camera.fx, w, frame_index,
-                                           o.min_abs_normal_z));
+                added.push_back(
+                    MakeSurfel(pose, p, n, color, f.camera.fx, w, frame_index, o.min_abs_normal_z));
             }
         }
     }

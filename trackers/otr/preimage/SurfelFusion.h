@@ -9,16 +9,16 @@
 namespace rgbdbench::preimage {
 
 struct FusionOptions {
-    int search_radius_px = 1;             // model surfels projecting this close to the pixel
-    float max_depth_delta_m = 0.05f;      // |dz| of a match
-    float max_normal_angle_deg = 30.0f;   // normals of a match agree this well
-    float confidence_sigma = 0.6f;        // weight exp(-g^2 / 2 s^2), g = normalised radius
-                                          // of the pixel from the principal point
-    float min_abs_normal_z = 0.2f;        // radius sqrt(2) z / f / max(|n_z|, this)
-    int growth_radius_px = 12;            // new surfels only this close to the model's view
-    float stable_confidence = 3.0f;       // surfels at least this confident are "stable"
-    int clean_after_frames = 20;          // unstable surfels not updated for this long go
-    int max_splat_px = 2;                 // see RenderOptions
+    int search_radius_px = 1;            // model surfels projecting this close to the pixel
+    float max_depth_delta_m = 0.05f;     // |dz| of a match
+    float max_normal_angle_deg = 30.0f;  // normals of a match agree this well
+    float confidence_sigma = 0.6f;       // weight exp(-g^2 / 2 s^2), g = normalised radius
+                                         // of the pixel from the principal point
+    float min_abs_normal_z = 0.2f;       // radius sqrt(2) z / f / max(|n_z|, this)
+    int growth_radius_px = 12;           // new surfels only this close to the model's view
+    float stable_confidence = 3.0f;      // surfels at least this confident are "stable"
+    int clean_after_frames = 20;         // unstable surfels not updated for this long go
+    int max_splat_px = 2;                // see RenderOptions
     // The pyramid level fused: 0 = full resolution (Co-Fusion's). Coarser levels give a quarter
     // of the surfels per level, but on the rendered turning box the model then barely grows
     // over newly seen faces (not understood yet), so 0 is the default.

@@ -18,9 +18,9 @@ struct Surfel {
     Eigen::Vector3f normal = Eigen::Vector3f::UnitZ();   // object frame, unit
     Eigen::Vector3f color = Eigen::Vector3f::Zero();     // R, G, B in [0, 255]
     float radius_m = 0;
-    float confidence = 0;     // sum of the fusion weights of its observations
+    float confidence = 0;  // sum of the fusion weights of its observations
     int last_update_frame = 0;
-    int misses = 0;           // consecutive fitted frames that contradicted it (ModelPruning.h)
+    int misses = 0;  // consecutive fitted frames that contradicted it (ModelPruning.h)
 };
 
 struct SurfelModel {

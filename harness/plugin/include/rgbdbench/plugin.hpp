@@ -126,7 +126,8 @@ inline RgbdbenchStatus Create(const TypeEntry* entries, int count, const char* t
             }
         }
         std::string offered;
-        for (int i = 0; i < count; ++i) offered += std::string(i ? ", " : "") + entries[i].type.name;
+        for (int i = 0; i < count; ++i)
+            offered += std::string(i ? ", " : "") + entries[i].type.name;
         CopyError("unknown tracker type '" + wanted + "'; this plugin offers: " + offered, error,
                   capacity);
     } catch (const BadParameters& e) {
@@ -195,55 +196,54 @@ inline const char* LastError(const RgbdbenchInstance* instance) {
 }  // namespace rgbdbench
 
 // Opens the plugin's type list. Use once per plugin, in one source file.
-#define RGBDBENCH_PLUGIN_BEGIN(plugin_name, plugin_version)                 \
-    namespace {                                                             \
-    const char* const kRgbdbenchPluginName = plugin_name;                  \
-    const char* const kRgbdbenchPluginVersion = plugin_version;            \
+#define RGBDBENCH_PLUGIN_BEGIN(plugin_name, plugin_version)     \
+    namespace {                                                 \
+    const char* const kRgbdbenchPluginName = plugin_name;       \
+    const char* const kRgbdbenchPluginVersion = plugin_version; \
     const ::rgbdbench::detail::TypeEntry kRgbdbenchTypeEntries[] = {
-
 // One tracker type: name, one-line description, default parameters (JSON), the class.
 #define RGBDBENCH_TRACKER_TYPE(name, description, default_json, TrackerClass) \
     {{name, description, default_json, nullptr}, &::rgbdbench::detail::Make<TrackerClass>},
 
 // The same with a parameter schema (a JSON array, see RgbdbenchTrackerType in plugin_abi.h).
-#define RGBDBENCH_TRACKER_TYPE_WITH_SCHEMA(name, description, default_json, schema_json,        \
-                                           TrackerClass)                                        \
-    {{name, description, default_json, schema_json},                                            \
-     &::rgbdbench::detail::Make<TrackerClass>},
+#define RGBDBENCH_TRACKER_TYPE_WITH_SCHEMA(name, description, default_json, schema_json, \
+                                           TrackerClass)                                 \
+    {{name, description, default_json, schema_json}, &::rgbdbench::detail::Make<TrackerClass>},
 
 // Closes the list and defines the exported entry function.
-#define RGBDBENCH_PLUGIN_END()                                                                 \
-    }                                                                                          \
-    ;                                                                                          \
-    constexpr int kRgbdbenchTypeCount =                                                        \
-        static_cast<int>(sizeof(kRgbdbenchTypeEntries) / sizeof(kRgbdbenchTypeEntries[0]));    \
-    struct RgbdbenchTypeTable {                                                                \
-        RgbdbenchTrackerType types[kRgbdbenchTypeCount];                                       \
-        RgbdbenchTypeTable() {                                                                 \
-            for (int i = 0; i < kRgbdbenchTypeCount; ++i) types[i] = kRgbdbenchTypeEntries[i].type; \
-        }                                                                                      \
-    };                                                                                         \
-    RgbdbenchStatus RgbdbenchCreate(const char* t, const char* p, RgbdbenchInstance** i,       \
-                                    char* e, size_t c) {                                       \
+#define RGBDBENCH_PLUGIN_END()                                                                     \
+    }                                                                                              \
+    ;                                                                                              \
+    constexpr int kRgbdbenchTypeCount =                                                            \
+        static_cast<int>(sizeof(kRgbdbenchTypeEntries) / sizeof(kRgbdbenchTypeEntries[0]));        \
+    struct RgbdbenchTypeTable {                                                                    \
+        RgbdbenchTrackerType types[kRgbdbenchTypeCount];                                           \
+        RgbdbenchTypeTable() {                                                                     \
+            for (int i = 0; i < kRgbdbenchTypeCount; ++i)                                          \
+                types[i] = kRgbdbenchTypeEntries[i].type;                                          \
+        }                                                                                          \
+    };                                                                                             \
+    RgbdbenchStatus RgbdbenchCreate(const char* t, const char* p, RgbdbenchInstance** i, char* e,  \
+                                    size_t c) {                                                    \
         return ::rgbdbench::detail::Create(kRgbdbenchTypeEntries, kRgbdbenchTypeCount, t, p, i, e, \
-                                           c);                                                 \
-    }                                                                                          \
-    }                                                                                          \
-    extern "C" RGBDBENCH_EXPORT const RgbdbenchPlugin* rgbdbench_plugin_entry(void) {          \
-        static const RgbdbenchTypeTable table;                                                 \
-        static const RgbdbenchPlugin plugin = {RGBDBENCH_ABI_VERSION,                          \
-                                               sizeof(RgbdbenchPlugin),                        \
-                                               kRgbdbenchPluginName,                           \
-                                               kRgbdbenchPluginVersion,                        \
-                                               kRgbdbenchTypeCount,                            \
-                                               sizeof(RgbdbenchTrackerType),                   \
-                                               table.types,                                    \
-                                               &RgbdbenchCreate,                               \
-                                               &::rgbdbench::detail::Init,                     \
-                                               &::rgbdbench::detail::Update,                   \
-                                               &::rgbdbench::detail::Destroy,                  \
-                                               &::rgbdbench::detail::LastError};               \
-        return &plugin;                                                                        \
+                                           c);                                                     \
+    }                                                                                              \
+    }                                                                                              \
+    extern "C" RGBDBENCH_EXPORT const RgbdbenchPlugin* rgbdbench_plugin_entry(void) {              \
+        static const RgbdbenchTypeTable table;                                                     \
+        static const RgbdbenchPlugin plugin = {RGBDBENCH_ABI_VERSION,                              \
+                                               sizeof(RgbdbenchPlugin),                            \
+                                               kRgbdbenchPluginName,                               \
+                                               kRgbdbenchPluginVersion,                            \
+                                               kRgbdbenchTypeCount,                                \
+                                               sizeof(RgbdbenchTrackerType),                       \
+                                               table.types,                                        \
+                                               &RgbdbenchCreate,                                   \
+                                               &::rgbdbench::detail::Init,                         \
+                                               &::rgbdbench::detail::Update,                       \
+                                               &::rgbdbench::detail::Destroy,                      \
+                                               &::rgbdbench::detail::LastError};                   \
+        return &plugin;                                                                            \
     }
 
 #endif  // RGBDBENCH_PLUGIN_HPP

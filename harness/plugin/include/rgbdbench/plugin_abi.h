@@ -58,8 +58,8 @@ extern "C" {
 /* Status codes of every call that can fail. On failure last_error() (create: error) says why. */
 typedef enum RgbdbenchStatus {
     RGBDBENCH_OK = 0,
-    RGBDBENCH_ERROR = 1,           /* any failure inside the tracker */
-    RGBDBENCH_BAD_PARAMETERS = 2   /* the parameter JSON was rejected (unknown key, bad type...) */
+    RGBDBENCH_ERROR = 1,         /* any failure inside the tracker */
+    RGBDBENCH_BAD_PARAMETERS = 2 /* the parameter JSON was rejected (unknown key, bad type...) */
 } RgbdbenchStatus;
 
 /* Pinhole intrinsics in pixels (fx, fy focal lengths; cx, cy principal point). */
@@ -94,10 +94,10 @@ typedef struct RgbdbenchFrame {
     const uint16_t* depth;
     int64_t depth_stride_bytes;
     RgbdbenchIntrinsics intrinsics;
-    int32_t frame_index; /* 0-based position in the sequence */
+    int32_t frame_index;         /* 0-based position in the sequence */
     int32_t depth_file_encoding; /* an RgbdbenchDepthFile; meaningful when depth_path is set */
-    const char* rgb_path;   /* 8-bit colour PNG or JPEG, or NULL */
-    const char* depth_path; /* 16-bit depth PNG, or NULL */
+    const char* rgb_path;        /* 8-bit colour PNG or JPEG, or NULL */
+    const char* depth_path;      /* 16-bit depth PNG, or NULL */
 } RgbdbenchFrame;
 
 /* Axis-aligned box in continuous pixel coordinates: top-left (x, y), size (w, h). */

@@ -45,12 +45,13 @@ TEST_P(DepthPreprocessingTest, ATiltedPlaneGivesItsNormalOnEveryLevel) {
                 const cv::Vec3f nv = f.normals(y, x);
                 if (nv == cv::Vec3f(0, 0, 0)) continue;
                 ++valid;
-                const Eigen::Vector3f v(f.vertices(y, x)[0], f.vertices(y, x)[1], f.vertices(y, x)[2]);
+                const Eigen::Vector3f v(f.vertices(y, x)[0], f.vertices(y, x)[1],
+                                        f.vertices(y, x)[2]);
                 const Eigen::Vector3f ne(nv[0], nv[1], nv[2]);
                 ASSERT_NEAR(ne.norm(), 1.0f, 1e-4f);
-                ASSERT_LT(ne.dot(v), 0.0f);                    // faces the camera
+                ASSERT_LT(ne.dot(v), 0.0f);                                  // faces the camera
                 ASSERT_GT(ne.dot(n), std::cos(3.0f * M_PI / 180)) << level;  // the plane's normal
-                ASSERT_NEAR(-n.dot(v), d, 0.003f);             // on the plane
+                ASSERT_NEAR(-n.dot(v), d, 0.003f);                           // on the plane
                 // The vertex projects back onto its own pixel.
                 const Eigen::Vector2f uv = f.camera.Project(v);
                 ASSERT_NEAR(uv.x(), x, 0.6f);

@@ -24,8 +24,8 @@ constexpr int kPasses = 8;       // 640 frames
 // A triangle wave in yaw, with a slow sideways drift that also turns back each pass.
 Eigen::Isometry3f BackAndForth(int frame) {
     const int k = frame % kPassFrames;
-    const float t = k < kPassFrames / 2 ? static_cast<float>(k)
-                                        : static_cast<float>(kPassFrames - k);
+    const float t =
+        k < kPassFrames / 2 ? static_cast<float>(k) : static_cast<float>(kPassFrames - k);
     return PoseAt(-0.02f + 0.001f * t, 0.0f, 0.85f, 20.0f + 2.0f * t, 20.0f);
 }
 
@@ -68,8 +68,8 @@ TEST(LongSequence, TurningBackAndForthKeepsTheModelTheSizeOfTheObject) {
     const int last = kPasses * kPassFrames;
     const RenderedView view = Render(box, BackAndForth(last));
     const ProjectedMask projected =
-        ProjectModel(preimage.Model(), BackAndForth(last) * mesh_from_model, Camera(),
-                     ImageSize(), preimage.Options().projection);
+        ProjectModel(preimage.Model(), BackAndForth(last) * mesh_from_model, Camera(), ImageSize(),
+                     preimage.Options().projection);
     EXPECT_GT(MaskIou(projected.mask, view.mask), 0.85);
 }
 

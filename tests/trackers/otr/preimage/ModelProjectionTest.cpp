@@ -87,8 +87,8 @@ TEST(Preimage, TheSegmentationAgreementThresholdDecidesWhetherTheMaskIsUsable) {
         options.min_segmentation_agreement = threshold;
         Preimage preimage(options);
         ASSERT_TRUE(preimage.Init(first.rgb, first.depth_mm, Camera(), first.mask, 0));
-        const PreimageStep step = preimage.Track(next.rgb, next.depth_mm, Camera(), next.mask,
-                                                 centre, 1);
+        const PreimageStep step =
+            preimage.Track(next.rgb, next.depth_mm, Camera(), next.mask, centre, 1);
         ASSERT_TRUE(step.fitted);
         EXPECT_FLOAT_EQ(step.segmentation_agreement,
                         SegmentationAgreement(step.projection.mask, next.mask));

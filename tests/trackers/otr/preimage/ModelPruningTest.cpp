@@ -7,7 +7,8 @@
 namespace rgbdbench::preimage {
 namespace {
 
-Surfel At(float x, float y, float z, const Eigen::Vector3f& normal, float confidence, int frame = 0) {
+Surfel At(float x, float y, float z, const Eigen::Vector3f& normal, float confidence,
+          int frame = 0) {
     Surfel s;
     s.position = {x, y, z};
     s.normal = normal.normalized();
@@ -64,7 +65,7 @@ TEST(ModelPruning, SeeingThroughASurfelIsAMiss) {
 
 TEST(ModelPruning, NoEvidenceWhenCoveredUnmeasuredOutsideTheSupportOrFacingAway) {
     OneSurfelScene scene;
-    scene.target.setTo(0);  // would be a miss wherever there is evidence
+    scene.target.setTo(0);                   // would be a miss wherever there is evidence
     scene.depth.at<uint16_t>(32, 32) = 700;  // something in front of it
     scene.Step();
     scene.depth.at<uint16_t>(32, 32) = 0;  // no measurement
@@ -84,11 +85,11 @@ TEST(ModelPruning, NoEvidenceWhenCoveredUnmeasuredOutsideTheSupportOrFacingAway)
 
 TEST(ModelPruning, TheBudgetKeepsStableThenRecentSurfels) {
     SurfelModel model;
-    model.surfels = {At(0, 0, 1, kTowardsCamera, 1, 9),    // unstable, recent
-                     At(0, 0, 2, kTowardsCamera, 5, 1),    // stable, old
-                     At(0, 0, 3, kTowardsCamera, 4, 7),    // stable, recent
+    model.surfels = {At(0, 0, 1, kTowardsCamera, 1, 9),      // unstable, recent
+                     At(0, 0, 2, kTowardsCamera, 5, 1),      // stable, old
+                     At(0, 0, 3, kTowardsCamera, 4, 7),      // stable, recent
                      At(0, 0, 4, kTowardsCamera, 0.5f, 2)};  // unstable, old
-    EXPECT_EQ(EnforceBudget(0, 3.0f, model), 0);  // unlimited
+    EXPECT_EQ(EnforceBudget(0, 3.0f, model), 0);             // unlimited
     EXPECT_EQ(EnforceBudget(2, 3.0f, model), 2);
     ASSERT_EQ(model.surfels.size(), 2u);
     for (const Surfel& s : model.surfels) EXPECT_GE(s.confidence, 3.0f);

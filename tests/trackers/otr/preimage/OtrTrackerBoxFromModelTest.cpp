@@ -25,7 +25,7 @@ double Iou(const RgbdbenchBox& a, const RgbdbenchBox& b) {
 }
 
 struct TurnRun {
-    double mean_iou_late = 0;  // over the last 15 frames, when the box is narrowest
+    double mean_iou_late = 0;     // over the last 15 frames, when the box is narrowest
     double last_width_ratio = 0;  // reported width / true width on the last frame
 };
 

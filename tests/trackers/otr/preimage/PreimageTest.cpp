@@ -25,8 +25,8 @@ int FirstRestart(Preimage& preimage, int frames) {
     const RenderedView ball = Render(TexturedSphere(0.12f), PoseAt(0, 0, 0.6f, 0, 0));
     EXPECT_GT(cv::countNonZero(ball.mask), 2 * static_cast<int>(preimage.Model().surfels.size()));
     for (int i = 1; i <= frames; ++i) {
-        const PreimageStep step = preimage.Track(ball.rgb, ball.depth_mm, Camera(), ball.mask,
-                                                 Centroid(ball.mask), i);
+        const PreimageStep step =
+            preimage.Track(ball.rgb, ball.depth_mm, Camera(), ball.mask, Centroid(ball.mask), i);
         EXPECT_FALSE(step.fitted) << "frame " << i;
         if (step.restarted) return i;
     }
@@ -40,8 +40,8 @@ TEST(Preimage, RestartsAfterConsecutiveFailuresWhenTheDataOutgrowsTheModel) {
     EXPECT_EQ(FirstRestart(preimage, 6), 4);
     // The new model is the ball's: the next frame of it fits.
     const RenderedView ball = Render(TexturedSphere(0.12f), PoseAt(0, 0, 0.6f, 0, 0));
-    const PreimageStep next = preimage.Track(ball.rgb, ball.depth_mm, Camera(), ball.mask,
-                                             Centroid(ball.mask), 5);
+    const PreimageStep next =
+        preimage.Track(ball.rgb, ball.depth_mm, Camera(), ball.mask, Centroid(ball.mask), 5);
     EXPECT_TRUE(next.fitted);
     EXPECT_TRUE(next.mask_usable);
 }

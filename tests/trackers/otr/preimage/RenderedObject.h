@@ -2,10 +2,10 @@
 // one object at a known pose in front of a far wall, with noiseless depth and its true mask.
 #pragma once
 
+#include <rgbdbench/plugin_abi.h>
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 #include <random>
-#include <rgbdbench/plugin_abi.h>
 
 #include "harness/synth/Mesh.h"
 #include "preimage/PinholeCamera.h"

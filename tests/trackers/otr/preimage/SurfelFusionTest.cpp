@@ -45,8 +45,9 @@ TEST(SurfelFusion, ATurningBoxGrowsTheModelAndProjectsToItsMask) {
     // The faces the first view does not see but the last one does (normals facing away from,
     // then towards the camera).
     std::vector<Eigen::Vector3f> revealed;
-    const std::array<Eigen::Vector3f, 4> sides = {Eigen::Vector3f::UnitX(), -Eigen::Vector3f::UnitX(),
-                                                  Eigen::Vector3f::UnitZ(), -Eigen::Vector3f::UnitZ()};
+    const std::array<Eigen::Vector3f, 4> sides = {
+        Eigen::Vector3f::UnitX(), -Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitZ(),
+        -Eigen::Vector3f::UnitZ()};
     for (const auto& n : sides)
         if ((Turning(0).linear() * n).z() > 0 && (Turning(kFrames).linear() * n).z() < -0.5f)
             revealed.push_back(n);
