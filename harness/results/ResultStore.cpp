@@ -113,6 +113,9 @@ void ResultStore::RefuseForeignFolder() const {
         // A run's first write is its manifest; jobs/ and a temporary manifest come from a run
         // interrupted around it (or from a sibling shard writing it at this moment).
         if (name == "jobs" || name.rfind("manifest.json.tmp.", 0) == 0) continue;
+        // scripts/slurm/submit.sh has Slurm write the shards' logs into slurm/ before any
+        // shard writes the manifest.
+        if (name == "slurm" && entry.is_directory(ec)) continue;
         if (++count <= 3) foreign += (foreign.empty() ? "" : ", ") + name;
     }
     if (count == 0) return;

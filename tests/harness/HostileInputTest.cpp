@@ -317,6 +317,21 @@ TEST_F(HostileInput, TheOutputFolderMayNotBeInsideADataset) {
     EXPECT_FALSE(fs::exists(dir_.Path() / "data" / "alpha" / "r"));
 }
 
+TEST_F(HostileInput, AFolderHoldingOnlySlurmLogsIsARunFolderToBe) {
+    // scripts/slurm/submit.sh has Slurm create <results>/slurm/ for the shards' logs before any
+    // shard writes the manifest; a shard must still run there.
+    testing::WriteText(dir_.Path() / "sub" / "slurm" / "shard-1_0.out", "array.sbatch: shard 0/4");
+    const Output out =
+        Cli("run " + DefaultConfig().string() + " --out " + (dir_.Path() / "sub").string());
+    EXPECT_EQ(out.exit_code, 0) << out.text;
+    EXPECT_TRUE(fs::exists(dir_.Path() / "sub" / "manifest.json"));
+    // A file named slurm is not that folder.
+    testing::WriteText(dir_.Path() / "other" / "slurm", "x");
+    EXPECT_EQ(Cli("run " + DefaultConfig().string() + " --out " + (dir_.Path() / "other").string())
+                  .exit_code,
+              2);
+}
+
 TEST_F(HostileInput, AFolderThatIsNoRunFolderIsNotWrittenInto) {
     testing::WriteText(dir_.Path() / "mine" / "report" / "index.html", "my page");
     const Output out =
