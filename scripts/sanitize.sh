@@ -34,14 +34,18 @@ case "$kind" in
     # Slurm test installs and starts daemons. Both run in the plain build only.
     exclude='plugins.OutOfTreeExampleBuild|slurm\.'
     # To keep CI near 30 minutes on 2 cores (docs/ci.md): the longest end-to-end tests (15-47 s
-    # each in Release, several times that under ASan) run in the Release stage only. Their code
-    # stays covered here by shorter tests: OTR by trackers.otr.OtrTracker.TracksAMovingSquare,
-    # FollowsAScaleChange and the other trackers.* tests, the renderer by synth.RenderSmokeSuite;
-    # and the synth ones run under TSan. RGBDBENCH_ASAN_ALL=1 runs them too.
+    # each in Release, 1.5 to more than 10 minutes each under ASan: the 640-frame model-size test,
+    # the turning-target box test, the long revisit sequences) run in the Release stage only.
+    # Their code stays covered here by shorter tests: OTR by trackers.otr.OtrTracker.*, the
+    # pre-image's fusion and pruning by trackers.preimage.SurfelFusion.* and Preimage.*, the
+    # renderer by synth.RenderSmokeSuite and the other synth.RevisitSequences.*; and the synth
+    # ones run under TSan. RGBDBENCH_ASAN_ALL=1 runs them too.
     if [ "${RGBDBENCH_ASAN_ALL:-0}" != 1 ]; then
       exclude+='|^trackers\.otr\.OtrTracker\.(ATwinPassing|ViewSpecificReDetection)'
       exclude+='|^trackers\.preimage\.(OtrTrackerSnapshots\.|SurfelFusion\.ATurningBox|OtrTrackerPreimage\.Learns)'
+      exclude+='|^trackers\.preimage\.(LongSequence\.|OtrTrackerBoxFromModel\.TheBoxNarrows)'
       exclude+='|^synth\.SynthCache\.(Reuses|ReRendering|ARenderRemoves)|^synth\.SynthSuite\.SameSeed'
+      exclude+='|^synth\.RevisitSequences\.LongSequences|^synth\.RenderExactSmokeSuite'
       exclude+='|^harness\.SharedResultsFolder\.ShardsFinding'
     fi
     only=''
@@ -78,7 +82,8 @@ fi
 
 start=$SECONDS
 mkdir -p "$folder"
-cmake -S . -B "$folder" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRGBDBENCH_WERROR=ON \
+source scripts/ccache-env.sh
+cmake -S . -B "$folder" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRGBDBENCH_WERROR=ON "${ccache_launcher[@]}" \
   -DRGBDBENCH_BUILD_BENCH=OFF -DRGBDBENCH_BUILD_TOOLS=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="$link" -DCMAKE_SHARED_LINKER_FLAGS="$link" \

@@ -16,12 +16,16 @@ packages=(
   libbenchmark-dev                      # bench/
   libpcl-dev                            # the pre-image's PCL registration and normals backends
   python3 python3-opencv                # TraX trackers in Python: the example and its test
+  ccache                                # rebuilds (and CI's repeated clean builds) reuse objects
 )
 
 scripts/install-packages.sh "${packages[@]}"
 
 jobs=$(nproc 2>/dev/null || echo 2)
 # RGBDBENCH_WERROR=ON (as .ci/run sets it): compiler warnings are errors.
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DRGBDBENCH_WERROR="${RGBDBENCH_WERROR:-OFF}"
+# ccache: a clean clone rebuilt on the same machine compiles again only what changed (scripts/ccache-env.sh).
+source scripts/ccache-env.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DRGBDBENCH_WERROR="${RGBDBENCH_WERROR:-OFF}" \
+  "${ccache_launcher[@]}"
 cmake --build build -j "$jobs"
 echo "setup: built build/rgbdbench and build/plugins/"

@@ -161,8 +161,10 @@ Mesh ReadPlyMesh(const std::filesystem::path& file) {
         }
     }
     (void)has_colors;
-    if (!has_normals) ComputeVertexNormals(mesh);
+    // Indices are checked before the normals are computed from them: a face naming a vertex
+    // that does not exist must be an error, not a read past the vertex array.
     CheckMesh(mesh, where);
+    if (!has_normals) ComputeVertexNormals(mesh);
     return mesh;
 }
 
