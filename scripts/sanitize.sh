@@ -41,7 +41,7 @@ case "$kind" in
     # renderer by synth.RenderSmokeSuite and the other synth.RevisitSequences.*; and the synth
     # ones run under TSan. RGBDBENCH_ASAN_ALL=1 runs them too.
     if [ "${RGBDBENCH_ASAN_ALL:-0}" != 1 ]; then
-      exclude+='|^trackers\.otr\.OtrTracker\.(ATwinPassing|ViewSpecificReDetection)'
+      exclude+='|^trackers\.otr\.OtrTracker\.ATwinPassing'
       exclude+='|^trackers\.preimage\.(OtrTrackerSnapshots\.|SurfelFusion\.ATurningBox|OtrTrackerPreimage\.Learns)'
       exclude+='|^trackers\.preimage\.(LongSequence\.|OtrTrackerBoxFromModel\.TheBoxNarrows)'
       exclude+='|^synth\.SynthCache\.(Reuses|ReRendering|ARenderRemoves)|^synth\.SynthSuite\.SameSeed'
