@@ -7,12 +7,16 @@
 // and the mean Update time of the last third over the first third's.
 //
 //   build/tools/otr_cost_over_length SEQUENCES_DIR [PARAMETERS_JSON] [GROUND_TRUTH_DIR] [BLOCK]
+//                                    [REPEATS]
 //
 // GROUND_TRUTH_DIR: <seq>.txt files of x1,y1,x2,y2 rows (a reference tracker's boxes, e.g.
 // DAL's on PTB); BLOCK: frames per row (default 100). Thread CPU time is what the tracker
 // itself spends; on a shared machine it is far steadier than wall-clock time, and the
 // instructions retired (perf_event_open; 0 where the kernel refuses the counter) do not depend on
-// the load at all.
+// the load at all. On a virtual machine without that counter, thread CPU time still varies by
+// 20% and more from one run to the next (the host's other tenants, the clock): REPEATS (default
+// 1) runs the sequence that many times and keeps each frame's smallest time, and checks that
+// every repeat tracked identically (the tracker is deterministic).
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -63,12 +67,45 @@ double Max(const std::vector<Frame>& f, size_t a, size_t b, double Frame::*field
     return m;
 }
 
+// One run of the tracker over the sequence: per update its thread CPU time, instructions,
+// surfel count and overlap.
+std::vector<Frame> Track(const harness::Sequence& seq, const nlohmann::json& params) {
+    otr::OtrTracker tracker(params.dump());
+    harness::FrameLoader loader(seq);
+    const harness::Frame first = loader.Load(0);
+    const metrics::Box& b = seq.init_box;
+    tracker.Init(tools::AbiFrame(first, seq), RgbdbenchBox{b.x, b.y, b.w, b.h});
+    std::vector<Frame> frames;
+    const tools::InstructionCounter counter;
+    for (int i = 1; i < seq.FrameCount(); ++i) {
+        const harness::Frame frame = loader.Load(i);
+        const uint64_t n0 = counter.Read();
+        const double t0 = tools::ThreadCpuMs();
+        const TrackResult r = tracker.Update(tools::AbiFrame(frame, seq));
+        Frame f;
+        f.cpu_ms = tools::ThreadCpuMs() - t0;
+        f.minstructions = static_cast<double>(counter.Read() - n0) * 1e-6;
+        f.surfels = Diagnostic(r, "surfel_count");
+        if (seq.HasGroundTruth()) {
+            const metrics::MaybeBox prediction =
+                r.present ? metrics::MaybeBox(metrics::Box{r.box.x, r.box.y, r.box.w, r.box.h})
+                          : std::nullopt;
+            f.overlap =
+                metrics::ComputePascalOverlap(seq.ground_truth[static_cast<size_t>(i)], prediction,
+                                              metrics::PixelConvention::kContinuous, true)
+                    .value_or(-1);
+        }
+        frames.push_back(f);
+    }
+    return frames;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc < 2 || argc > 5) {
+    if (argc < 2 || argc > 6) {
         std::cerr << "usage: " << argv[0]
-                  << " SEQUENCES_DIR [PARAMETERS_JSON] [GROUND_TRUTH_DIR] [BLOCK]\n";
+                  << " SEQUENCES_DIR [PARAMETERS_JSON] [GROUND_TRUTH_DIR] [BLOCK] [REPEATS]\n";
         return 2;
     }
     cv::setNumThreads(0);
@@ -84,38 +121,31 @@ int main(int argc, char** argv) {
         }
         const int block = argc >= 5 ? std::stoi(argv[4]) : 100;
         if (block < 1) throw std::invalid_argument("BLOCK must be at least 1");
+        const int repeats = argc >= 6 ? std::stoi(argv[5]) : 1;
+        if (repeats < 1) throw std::invalid_argument("REPEATS must be at least 1");
         std::printf("parameters: %s\n", params.dump().c_str());
         for (const harness::Sequence& seq : harness::LoadDataset(options)) {
-            otr::OtrTracker tracker(params.dump());
-            harness::FrameLoader loader(seq);
-            const harness::Frame first = loader.Load(0);
-            const metrics::Box& b = seq.init_box;
-            tracker.Init(tools::AbiFrame(first, seq), RgbdbenchBox{b.x, b.y, b.w, b.h});
             std::vector<Frame> frames;
-            const tools::InstructionCounter counter;
-            for (int i = 1; i < seq.FrameCount(); ++i) {
-                const harness::Frame frame = loader.Load(i);
-                const uint64_t n0 = counter.Read();
-                const double t0 = tools::ThreadCpuMs();
-                const TrackResult r = tracker.Update(tools::AbiFrame(frame, seq));
-                Frame f;
-                f.cpu_ms = tools::ThreadCpuMs() - t0;
-                f.minstructions = static_cast<double>(counter.Read() - n0) * 1e-6;
-                f.surfels = Diagnostic(r, "surfel_count");
-                if (seq.HasGroundTruth()) {
-                    const metrics::MaybeBox prediction =
-                        r.present
-                            ? metrics::MaybeBox(metrics::Box{r.box.x, r.box.y, r.box.w, r.box.h})
-                            : std::nullopt;
-                    f.overlap = metrics::ComputePascalOverlap(
-                                    seq.ground_truth[static_cast<size_t>(i)], prediction,
-                                    metrics::PixelConvention::kContinuous, true)
-                                    .value_or(-1);
+            for (int repeat = 0; repeat < repeats; ++repeat) {
+                std::vector<Frame> run = Track(seq, params);
+                if (repeat == 0) {
+                    frames = std::move(run);
+                    continue;
                 }
-                frames.push_back(f);
+                for (size_t i = 0; i < frames.size(); ++i) {
+                    if (run[i].surfels != frames[i].surfels || run[i].overlap != frames[i].overlap)
+                        throw std::runtime_error("repeat " + std::to_string(repeat + 1) +
+                                                 " tracked differently at frame " +
+                                                 std::to_string(i + 1) + " of " + seq.name);
+                    frames[i].cpu_ms = std::min(frames[i].cpu_ms, run[i].cpu_ms);
+                    frames[i].minstructions =
+                        std::min(frames[i].minstructions, run[i].minstructions);
+                }
             }
-            std::printf("\n%s (%zu updates)\n%-12s %10s %10s %10s %10s\n", seq.name.c_str(),
-                        frames.size(), "frames", "CPU ms", "M instr.", "surfels", "overlap");
+            std::printf(
+                "\n%s (%zu updates, fastest of %d runs per frame)\n%-12s %10s %10s %10s %10s\n",
+                seq.name.c_str(), frames.size(), repeats, "frames", "CPU ms", "M instr.", "surfels",
+                "overlap");
             for (size_t a = 0; a < frames.size(); a += static_cast<size_t>(block)) {
                 const size_t e = std::min(frames.size(), a + static_cast<size_t>(block));
                 std::printf(
