@@ -177,6 +177,9 @@ ParameterTable<P> BuildTable() {
              "a kept snapshot peaking at this share of the current filter's on the view: not "
              "stored again (ours; 0: off)",
              non_negative},
+            {"snapshot_own_reference", snapshot(&ViewSnapshotOptions::own_reference),
+             "each filter's peak judged against its own typical peak, not the current "
+             "filter's (ours)"},
             {"snapshot_takeover_needs_confidence", &P::snapshot_takeover_needs_confidence,
              "a snapshot replaces the current filter only on a confident frame (ours)"},
             {"redetection_growth", redetection(&RedetectionOptions::growth),

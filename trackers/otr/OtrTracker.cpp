@@ -230,7 +230,7 @@ OtrTracker::Candidates OtrTracker::Localise(const cv::Mat& rgb, const cv::Mat& d
     c.current.centre = centre_ + c.current.peak.displacement * cell;
     c.current.scale = scale_;
     if (params_.view_specific && snapshots_.EvaluationDue(frame_)) {
-        const FilterChoice best = snapshots_.Evaluate(c.spectra, filter_);
+        const FilterChoice best = snapshots_.Evaluate(c.spectra, filter_, presence_.HistoryMean());
         if (best.index >= 0) {
             Localisation at;
             at.peak = best.peak;
@@ -263,7 +263,7 @@ OtrTracker::Localisation OtrTracker::Redetect(const cv::Mat& rgb, const cv::Mat&
     at.redetected = true;
     const FilterChoice choice =
         redetector_.Search(Fft(features_->Extract(patch_rgb, patch_depth)), filter_,
-                           params_.view_specific ? &snapshots_ : nullptr);
+                           params_.view_specific ? &snapshots_ : nullptr, presence_.HistoryMean());
     at.snapshot = choice.index;
     at.peak = choice.peak;
     at.centre = region.centre_px + at.peak.displacement * (g_.cell_px / g_.rescale * scale_);
@@ -285,6 +285,7 @@ OtrTracker::Localisation OtrTracker::Redetect(const cv::Mat& rgb, const cv::Mat&
         at.snapshot < 0 ? filter_ : snapshots_[static_cast<size_t>(at.snapshot)].model;
     const Patch again = Cut(rgb, depth, at.centre, at.scale);
     at.peak = FindPeak(WeightedResponse(FeatureSpectra(again), winner.spectra, winner.weights));
+    at.peak.value = snapshots_.InCurrentUnits(at.snapshot, at.peak.value, presence_.HistoryMean());
     at.centre += at.peak.displacement * (g_.cell_px / g_.rescale * at.scale);
     return at;
 }
@@ -328,7 +329,7 @@ void OtrTracker::Accept(const Localisation& at) {
     // The snapshot that localised the target becomes the current filter (after a re-detection:
     // keep the filter that found it, which the reference loses, docs/otr.md, "The paper's, and
     // ours").
-    if (at.snapshot >= 0) snapshots_.Adopt(at.snapshot, filter_, preimage_state_.aspect_ratio);
+    if (at.snapshot >= 0) AdoptSnapshot(at.snapshot);
     lost_frames_ = 0;
     centre_ = at.centre;
     scale_ = at.scale;
@@ -364,7 +365,18 @@ void OtrTracker::OfferSnapshot(const preimage::PreimageStep& step,
     // "Pre-image successfully updated": the fit passed and its projection was usable, which
     // is also when rho_t (the projection's aspect) is this frame's. The caller has checked
     // that the frame is confident.
-    snapshots_.Offer(filter_, preimage_state_.aspect_ratio, true, step.mask_usable, view_fft);
+    snapshots_.Offer(filter_, preimage_state_.aspect_ratio, true, step.mask_usable, view_fft,
+                     presence_.HistoryMean());
+}
+
+void OtrTracker::AdoptSnapshot(int index) {
+    // With own_reference the presence history is in the current filter's units: the snapshot
+    // taking over brings its own, so the history is carried over into them.
+    const float current_typical = presence_.HistoryMean();
+    const float own = snapshots_[static_cast<size_t>(index)].typical_peak;
+    if (params_.snapshots.own_reference && current_typical > 0 && own > 0)
+        presence_.Rescale(own / current_typical);
+    snapshots_.Adopt(index, filter_, preimage_state_.aspect_ratio, current_typical);
 }
 
 RgbdbenchBox OtrTracker::CurrentBox() const {
@@ -404,8 +416,7 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     if (verdict.present && params_.rules.use_presence_test) presence_.Remember(at.peak.value);
     occluder_.Advance(here.depth, here.box, verdict.confident, seg.mask);
     // Without confidence a winning snapshot still takes over here (the old rule), lost or not.
-    if (!verdict.present && at.snapshot >= 0 && !at.redetected)
-        snapshots_.Adopt(at.snapshot, filter_, preimage_state_.aspect_ratio);
+    if (!verdict.present && at.snapshot >= 0 && !at.redetected) AdoptSnapshot(at.snapshot);
 
     preimage::PreimageStep pstep;
     preimage_state_.passed = preimage_state_.mask_used = false;

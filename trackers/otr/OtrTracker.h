@@ -149,6 +149,9 @@ private:
                         preimage::PreimageStep& step);
     // View-specific snapshots after a confident frame; view_fft: its training features.
     void OfferSnapshot(const preimage::PreimageStep& step, const std::vector<cv::Mat>& view_fft);
+    // Makes snapshot index the current filter (ViewSnapshots::Adopt), carrying the presence
+    // history over into its units with own_reference.
+    void AdoptSnapshot(int index);
     TrackResult Report(const FrameVerdict& verdict, const FrameEvidence& evidence,
                        const Localisation& at, const SegmentationResult& seg,
                        const preimage::PreimageStep& pstep) const;

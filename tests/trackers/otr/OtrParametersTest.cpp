@@ -67,7 +67,7 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
     EXPECT_EQ(defaults.size(),
-              126u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 5
+              127u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 

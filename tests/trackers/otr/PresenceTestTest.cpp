@@ -80,6 +80,16 @@ TEST(PresenceTest, AHiddenTargetIsLostWhateverTheCuesSay) {
     EXPECT_TRUE(test.DecideRecovery(1.0f, 0.5f).present);
 }
 
+TEST(PresenceTest, RescalingTheHistoryScalesItsMeanAndKeepsTheRatiosOfTheNewFilter) {
+    PresenceTest test;
+    for (float peak : {1.0f, 2.0f, 3.0f}) test.Remember(peak);
+    EXPECT_FLOAT_EQ(test.HistoryMean(), 2.0f);
+    test.Rescale(2.0f);  // a filter with twice the typical peak took over
+    EXPECT_FLOAT_EQ(test.HistoryMean(), 4.0f);
+    EXPECT_FLOAT_EQ(test.Measure(2.0f, 1.0f).q, 0.5f);
+    EXPECT_EQ(test.HistorySize(), 3u);
+}
+
 TEST(PresenceTest, EmptyHistoryMeansRatioOne) {
     PresenceTest test;
     const PresenceDecision d = test.Decide(0.01f, 0.5f);

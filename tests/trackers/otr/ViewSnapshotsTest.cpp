@@ -123,6 +123,40 @@ TEST(ViewSnapshots, TheSnapshotOfViewAWinsOnViewAOverTheCurrentFilterOfViewB) {
     EXPECT_EQ(set.Evaluate(Fft(Windowed(b)), current).index, -1) << "the current view keeps it";
 }
 
+// snapshot_own_reference: a filter whose responses are higher everywhere (here: 4 times the
+// gain) must not win the comparison by its gain alone. On a view that is 30% view a and 70%
+// view b, the snapshot of a peaks higher in raw value than the current filter of b, but
+// against its own typical peak it explains the view less well than the current filter does.
+TEST(ViewSnapshots, WithItsOwnReferenceASnapshotDoesNotWinByItsGainAlone) {
+    const auto a = View(1), b = View(2);
+    FilterModel loud = LearnOn(a);
+    for (cv::Mat& s : loud.spectra) s *= 4.0;
+    const FilterModel current = LearnOn(b);
+    auto peak = [](const FilterModel& m, const std::vector<cv::Mat>& view) {
+        return FindPeak(WeightedResponse(Fft(Windowed(view)), m.spectra, m.weights)).value;
+    };
+    const float loud_typical = peak(loud, a), current_typical = peak(current, b);
+    std::vector<cv::Mat> mixed;
+    for (size_t d = 0; d < a.size(); ++d) mixed.push_back(0.3 * a[d] + 0.7 * b[d]);
+    const auto mixed_fft = Fft(Windowed(mixed));
+    ASSERT_GT(peak(loud, mixed), peak(current, mixed)) << "the case needs a louder snapshot";
+
+    for (const bool own : {false, true}) {
+        ViewSnapshotOptions o;
+        o.own_reference = own;
+        ViewSnapshots set(o);
+        set.Reset(1.0f);
+        ASSERT_TRUE(set.Offer(loud, 0.5f, true, true, {}, loud_typical));
+        EXPECT_FLOAT_EQ(set[0].typical_peak, loud_typical);
+        const FilterChoice choice = set.Evaluate(mixed_fft, current, current_typical);
+        EXPECT_EQ(choice.index, own ? -1 : 0) << "own_reference " << own;
+        EXPECT_FLOAT_EQ(set.InCurrentUnits(0, 2.0f, current_typical),
+                        own ? 2.0f * current_typical / loud_typical : 2.0f);
+        EXPECT_FLOAT_EQ(set.InCurrentUnits(-1, 2.0f, current_typical), 2.0f);
+        EXPECT_FLOAT_EQ(set.InCurrentUnits(0, 2.0f, 0.0f), 2.0f) << "no history: raw";
+    }
+}
+
 TEST(ViewSnapshots, EvaluationIsDueEveryNthFrameOnceThereIsASnapshot) {
     ViewSnapshotOptions o;
     o.evaluation_interval_frames = 5;

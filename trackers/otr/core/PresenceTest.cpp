@@ -19,6 +19,10 @@ PresenceDecision PresenceTest::Measure(float peak, float area_ratio) const {
     return d;
 }
 
+void PresenceTest::Rescale(float factor) {
+    for (float& peak : history_) peak *= factor;
+}
+
 void PresenceTest::Remember(float peak) {
     history_.push_back(peak);
     while (static_cast<int>(history_.size()) > options_.history_frames) history_.pop_front();

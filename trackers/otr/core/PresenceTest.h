@@ -54,6 +54,9 @@ public:
     PresenceDecision Measure(float peak, float area_ratio) const;
     // Adds peak to the history (a frame the target was judged present in).
     void Remember(float peak);
+    // Multiplies every remembered peak by factor (the filter they were measured with changed
+    // to one whose typical peak is factor times as high).
+    void Rescale(float factor);
     float HistoryMean() const;
     std::size_t HistorySize() const { return history_.size(); }
 

@@ -82,7 +82,7 @@ const std::vector<cv::Mat>& Redetector::Padded(std::size_t slot, const FilterMod
 }
 
 FilterChoice Redetector::Search(const std::vector<cv::Mat>& region_fft, const FilterModel& current,
-                                const ViewSnapshots* snapshots) {
+                                const ViewSnapshots* snapshots, float current_typical) {
     if (region_fft.empty()) throw std::invalid_argument("Redetector::Search: no channels");
     const cv::Size region = region_fft[0].size();
     auto peak_of = [&](std::size_t slot, const FilterModel& m) {
@@ -92,7 +92,8 @@ FilterChoice Redetector::Search(const std::vector<cv::Mat>& region_fft, const Fi
     best.peak = peak_of(0, current);
     const std::size_t n = snapshots == nullptr ? 0 : snapshots->Size();
     for (std::size_t i = 0; i < n; ++i) {
-        const Peak p = peak_of(i + 1, (*snapshots)[i].model);
+        Peak p = peak_of(i + 1, (*snapshots)[i].model);
+        p.value = snapshots->InCurrentUnits(static_cast<int>(i), p.value, current_typical);
         if (p.value > best.peak.value) {
             best.index = static_cast<int>(i);
             best.peak = p;

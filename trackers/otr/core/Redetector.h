@@ -64,13 +64,14 @@ public:
 
     // The best of current and every snapshot (snapshots may be null) on the region's feature
     // spectra (no window; the region's map size). index -1 is current, >= 0 a snapshot;
-    // peak.displacement is in cells from the region's centre.
+    // peak.displacement is in cells from the region's centre. Snapshots are compared in the
+    // current filter's units (ViewSnapshots::InCurrentUnits with current_typical).
     //
     // The zero-padded spectra are kept for the next call with the same region size (padding
     // costs two FFTs per channel and candidate; while lost the filters are frozen and the
     // region soon stops changing). Call Forget() whenever a candidate may have changed.
     FilterChoice Search(const std::vector<cv::Mat>& region_features_fft, const FilterModel& current,
-                        const ViewSnapshots* snapshots);
+                        const ViewSnapshots* snapshots, float current_typical = 0);
     void Forget() { padded_.clear(); }
 
     const RedetectionOptions& Options() const { return options_; }

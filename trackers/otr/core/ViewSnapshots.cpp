@@ -20,11 +20,11 @@ void ViewSnapshots::Reset(float initial_aspect) {
 }
 
 bool ViewSnapshots::Offer(const FilterModel& current, float aspect, bool confident, bool fit_passed,
-                          const std::vector<cv::Mat>& view_fft) {
+                          const std::vector<cv::Mat>& view_fft, float typical_peak) {
     if (!confident || !fit_passed || !std::isfinite(aspect) || current.Empty()) return false;
     if (!(std::abs(reference_aspect_ - aspect) > options_.aspect_threshold)) return false;
     if (!view_fft.empty() && IsNearCopy(view_fft, current)) return false;
-    Store(ViewSnapshot{current.Clone(), aspect});
+    Store(ViewSnapshot{current.Clone(), aspect, typical_peak});
     reference_aspect_ = aspect;
     return true;
 }
@@ -45,13 +45,20 @@ bool ViewSnapshots::EvaluationDue(int frame) const {
     return !snapshots_.empty() && frame > 0 && frame % options_.evaluation_interval_frames == 0;
 }
 
+float ViewSnapshots::InCurrentUnits(int index, float value, float current_typical) const {
+    if (index < 0 || !options_.own_reference || !(current_typical > 0)) return value;
+    const float own = snapshots_.at(static_cast<std::size_t>(index)).typical_peak;
+    return own > 0 ? value * current_typical / own : value;
+}
+
 FilterChoice ViewSnapshots::Evaluate(const std::vector<cv::Mat>& features_fft,
-                                     const FilterModel& current) const {
+                                     const FilterModel& current, float current_typical) const {
     FilterChoice best;
     best.peak = FindPeak(WeightedResponse(features_fft, current.spectra, current.weights));
     for (std::size_t i = 0; i < snapshots_.size(); ++i) {
         const FilterModel& m = snapshots_[i].model;
-        const Peak p = FindPeak(WeightedResponse(features_fft, m.spectra, m.weights));
+        Peak p = FindPeak(WeightedResponse(features_fft, m.spectra, m.weights));
+        p.value = InCurrentUnits(static_cast<int>(i), p.value, current_typical);
         if (p.value > best.peak.value) {
             best.index = static_cast<int>(i);
             best.peak = p;
@@ -60,11 +67,12 @@ FilterChoice ViewSnapshots::Evaluate(const std::vector<cv::Mat>& features_fft,
     return best;
 }
 
-void ViewSnapshots::Adopt(int index, FilterModel& current, float current_aspect) {
+void ViewSnapshots::Adopt(int index, FilterModel& current, float current_aspect,
+                          float current_typical) {
     if (index < 0 || static_cast<std::size_t>(index) >= snapshots_.size())
         throw std::out_of_range("ViewSnapshots::Adopt: no snapshot " + std::to_string(index));
     FilterModel winner = snapshots_[static_cast<std::size_t>(index)].model.Clone();
-    Store(ViewSnapshot{std::move(current), current_aspect});
+    Store(ViewSnapshot{std::move(current), current_aspect, current_typical});
     current = std::move(winner);
 }
 

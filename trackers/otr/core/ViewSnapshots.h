@@ -30,15 +30,25 @@ struct ViewSnapshotOptions {
     // the frame's target (its training features) with a peak of at least this fraction of the
     // current filter's: that view is kept already (0: no such check).
     float near_copy_ratio = 0.9f;
+    // Ours: every filter's response is judged against that filter's own typical peak on the
+    // target (a snapshot's: the presence test's mean when it was stored), not against the
+    // current filter's. Choosing among several filters by their raw maxima favours whichever
+    // filter peaks higher everywhere, background included, and its peak then passes the
+    // presence test more easily; in the current filter's units (peak x current typical /
+    // the snapshot's typical) a snapshot must explain the view as well as the current filter
+    // explains its own. false: raw peaks (the authors' rule).
+    bool own_reference = false;
 };
 
 struct ViewSnapshot {
     FilterModel model;
-    float aspect = 0;  // rho = w/h of the target when stored
+    float aspect = 0;        // rho = w/h of the target when stored
+    float typical_peak = 0;  // the presence test's mean peak when stored (0: unknown)
 };
 
 // The result of correlating several filters with one patch: which one has the highest
-// response maximum and its peak. index -1 is the current filter, >= 0 a snapshot.
+// response maximum and its peak. index -1 is the current filter, >= 0 a snapshot. With
+// own_reference, peak.value is in the current filter's units (ViewSnapshots::InCurrentUnits).
 struct FilterChoice {
     int index = -1;
     Peak peak;
@@ -56,8 +66,9 @@ public:
     // |rho_0 - aspect| > tau_rho and, given the frame's features view_fft (windowed, the map
     // size), the view is not a near copy of a kept one (IsNearCopy); then rho_0 <- aspect.
     // Returns whether it stored one.
+    // typical_peak: the presence test's mean peak now (the current filter's typical response).
     bool Offer(const FilterModel& current, float aspect, bool confident, bool fit_passed,
-               const std::vector<cv::Mat>& view_fft = {});
+               const std::vector<cv::Mat>& view_fft = {}, float typical_peak = 0);
     // Whether a kept snapshot finds the target in view_fft with a peak of at least
     // near_copy_ratio times current's (false when near_copy_ratio is 0 or the set is empty).
     bool IsNearCopy(const std::vector<cv::Mat>& view_fft, const FilterModel& current) const;
@@ -67,13 +78,20 @@ public:
     bool EvaluationDue(int frame) const;
 
     // Correlates the current filter and every snapshot with the feature spectra of one patch
-    // (windowed, the feature-map size) and returns the best. Ties keep the current filter.
-    FilterChoice Evaluate(const std::vector<cv::Mat>& features_fft,
-                          const FilterModel& current) const;
+    // (windowed, the feature-map size) and returns the best, compared in the current
+    // filter's units (InCurrentUnits; current_typical: the current filter's typical peak).
+    // Ties keep the current filter.
+    FilterChoice Evaluate(const std::vector<cv::Mat>& features_fft, const FilterModel& current,
+                          float current_typical = 0) const;
+
+    // Snapshot index's peak value in the current filter's units: value x current_typical /
+    // the snapshot's typical peak with own_reference (and both known), else value.
+    float InCurrentUnits(int index, float value, float current_typical) const;
 
     // Makes snapshot index the current filter: current becomes a copy of it, and the filter
-    // it replaces (whose view is current_aspect) joins the set.
-    void Adopt(int index, FilterModel& current, float current_aspect);
+    // it replaces (whose view is current_aspect, its typical peak current_typical) joins the
+    // set.
+    void Adopt(int index, FilterModel& current, float current_aspect, float current_typical = 0);
 
     std::size_t Size() const { return snapshots_.size(); }
     const ViewSnapshot& operator[](std::size_t i) const { return snapshots_[i]; }
