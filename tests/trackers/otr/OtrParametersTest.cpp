@@ -58,8 +58,11 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_TRUE(p.presence.lost_needs_both_cues);
     EXPECT_TRUE(p.rules.freeze_learning_on_area_cue);  // the reference implementation's update flag
     EXPECT_EQ(p.snapshots.max_count, 10);              // ours
-    // Ours, not the reference code's (docs/otr-vs-reference.md, section 2).
-    EXPECT_FLOAT_EQ(p.segmentation.class_prior_object, p.segmentation.class_prior_background);
+    // The reference code's class priors, adopted; the rest ours (docs/otr-vs-reference.md,
+    // section 2).
+    EXPECT_FLOAT_EQ(p.segmentation.class_prior_object, 0.375f);
+    EXPECT_FLOAT_EQ(p.segmentation.class_prior_background, 5.0f / 3.0f);
+    EXPECT_TRUE(p.snapshots.own_reference);  // ours (issue 12)
     EXPECT_FLOAT_EQ(p.segmentation.kernel_radius_half_sizes, 1.0f);
     EXPECT_FLOAT_EQ(p.segmentation.background_ring_box_sizes, 0.0f);
     EXPECT_FALSE(p.segmentation.foreground_from_mask);

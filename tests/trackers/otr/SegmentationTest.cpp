@@ -140,7 +140,9 @@ std::pair<float, float> RedAndBluePosterior(const ColorDepthSegmenter& s, const 
 TEST(Segmentation, ClassPriorsWeighTheColorPosterior) {
     const TwoColors t = MakeTwoColors();
     // h_o(red) = h_o(blue) = 1/2, h_b(red) = 1/4, h_b(blue) = 3/4.
-    ColorDepthSegmenter equal(Exact());
+    SegmentationOptions no_priors = Exact();
+    no_priors.class_prior_object = no_priors.class_prior_background = 1.0f;
+    ColorDepthSegmenter equal(no_priors);
     equal.Init(t.rgb, cv::Mat(), t.box);
     auto [red, blue] = RedAndBluePosterior(equal, t);
     EXPECT_NEAR(red, 0.5 / (0.5 + 0.25), 1e-5);

@@ -32,9 +32,11 @@ struct SegmentationOptions {
     // Where the authors' code (ugurkart/OTR, on CSR-DCF's) differs, docs/otr-vs-reference.md
     // section 2 gives the measured choice; the values in brackets are theirs.
     // Class priors of the colour posterior: p_o h_o(c) L_o / (p_o h_o(c) L_o + p_b h_b(c) L_b),
-    // L the location and depth priors [p_b = 5/3, p_o = 1 / (1 + p_b) = 0.375].
-    float class_prior_object = 1.0f;
-    float class_prior_background = 1.0f;
+    // L the location and depth priors [p_b = 5/3, p_o = 1 / (1 + p_b) = 0.375]: the authors'
+    // values, adopted (every variant gains over three seeds of the rendered suite; 1 and 1
+    // were ours).
+    float class_prior_object = 0.375f;
+    float class_prior_background = 5.0f / 3.0f;
     // Radius of the Epanechnikov kernel of the location prior and of the foreground colour
     // histogram's weights, in half-sizes of the box: 1 reaches the middle of its sides, sqrt 2
     // its corners [1.4142].

@@ -36,8 +36,9 @@ struct ViewSnapshotOptions {
     // filter peaks higher everywhere, background included, and its peak then passes the
     // presence test more easily; in the current filter's units (peak x current typical /
     // the snapshot's typical) a snapshot must explain the view as well as the current filter
-    // explains its own. false: raw peaks (the authors' rule).
-    bool own_reference = false;
+    // explains its own. false: raw peaks (the authors' rule). Default true: measured on three
+    // seeds of the rendered suite (docs/results.md).
+    bool own_reference = true;
 };
 
 struct ViewSnapshot {
