@@ -37,7 +37,7 @@ case "$kind" in
     # each in Release, 1.5 to more than 10 minutes each under ASan: the 640-frame model-size test,
     # the turning-target box test, the long revisit sequences) run in the Release stage only.
     # Their code stays covered here by shorter tests: OTR by trackers.otr.OtrTracker.*, the
-    # pre-image's fusion and pruning by trackers.preimage.SurfelFusion.* and Preimage.*, the
+    # pre-image's fusion and pruning by trackers.preimage.Preimage.* and ModelPruning.*, the
     # renderer by synth.RenderSmokeSuite and the other synth.RevisitSequences.*; and the synth
     # ones run under TSan. RGBDBENCH_ASAN_ALL=1 runs them too.
     if [ "${RGBDBENCH_ASAN_ALL:-0}" != 1 ]; then

@@ -22,6 +22,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,20 @@ double Max(const std::vector<Frame>& f, size_t a, size_t b, double Frame::*field
     double m = 0;
     for (size_t i = a; i < b; ++i) m = std::max(m, f[i].*field);
     return m;
+}
+
+// A command-line count: a whole number >= 1, or an error naming the argument.
+int PositiveCount(const std::string& name, const std::string& text) {
+    size_t used = 0;
+    int value = 0;
+    try {
+        value = std::stoi(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != text.size() || value < 1)
+        throw std::invalid_argument(name + ": '" + text + "' is not a whole number >= 1");
+    return value;
 }
 
 // One run of the tracker over the sequence: per update its thread CPU time, instructions,
@@ -119,10 +134,8 @@ int main(int argc, char** argv) {
             options.ground_truth_dir = argv[3];
             options.ground_truth_format = harness::BoxFormat::kX1Y1X2Y2;
         }
-        const int block = argc >= 5 ? std::stoi(argv[4]) : 100;
-        if (block < 1) throw std::invalid_argument("BLOCK must be at least 1");
-        const int repeats = argc >= 6 ? std::stoi(argv[5]) : 1;
-        if (repeats < 1) throw std::invalid_argument("REPEATS must be at least 1");
+        const int block = argc >= 5 ? PositiveCount("BLOCK", argv[4]) : 100;
+        const int repeats = argc >= 6 ? PositiveCount("REPEATS", argv[5]) : 1;
         std::printf("parameters: %s\n", params.dump().c_str());
         for (const harness::Sequence& seq : harness::LoadDataset(options)) {
             std::vector<Frame> frames;

@@ -373,9 +373,8 @@ void OtrTracker::AdoptSnapshot(int index) {
     // With own_reference the presence history is in the current filter's units: the snapshot
     // taking over brings its own, so the history is carried over into them.
     const float current_typical = presence_.HistoryMean();
-    const float own = snapshots_[static_cast<size_t>(index)].typical_peak;
-    if (params_.snapshots.own_reference && current_typical > 0 && own > 0)
-        presence_.Rescale(own / current_typical);
+    if (snapshots_.ConvertsUnits(index, current_typical))
+        presence_.Rescale(snapshots_[static_cast<size_t>(index)].typical_peak / current_typical);
     snapshots_.Adopt(index, filter_, preimage_state_.aspect_ratio, current_typical);
 }
 

@@ -45,10 +45,14 @@ bool ViewSnapshots::EvaluationDue(int frame) const {
     return !snapshots_.empty() && frame > 0 && frame % options_.evaluation_interval_frames == 0;
 }
 
+bool ViewSnapshots::ConvertsUnits(int index, float current_typical) const {
+    return index >= 0 && options_.own_reference && current_typical > 0 &&
+           snapshots_.at(static_cast<std::size_t>(index)).typical_peak > 0;
+}
+
 float ViewSnapshots::InCurrentUnits(int index, float value, float current_typical) const {
-    if (index < 0 || !options_.own_reference || !(current_typical > 0)) return value;
-    const float own = snapshots_.at(static_cast<std::size_t>(index)).typical_peak;
-    return own > 0 ? value * current_typical / own : value;
+    if (!ConvertsUnits(index, current_typical)) return value;
+    return value * current_typical / snapshots_[static_cast<std::size_t>(index)].typical_peak;
 }
 
 FilterChoice ViewSnapshots::Evaluate(const std::vector<cv::Mat>& features_fft,

@@ -86,8 +86,11 @@ public:
                           float current_typical = 0) const;
 
     // Snapshot index's peak value in the current filter's units: value x current_typical /
-    // the snapshot's typical peak with own_reference (and both known), else value.
+    // the snapshot's typical peak when ConvertsUnits, else value.
     float InCurrentUnits(int index, float value, float current_typical) const;
+    // Whether snapshot index's peaks are converted: own_reference, index a snapshot, and both
+    // its typical peak and current_typical known (> 0).
+    bool ConvertsUnits(int index, float current_typical) const;
 
     // Makes snapshot index the current filter: current becomes a copy of it, and the filter
     // it replaces (whose view is current_aspect, its typical peak current_typical) joins the
