@@ -18,7 +18,9 @@
 //   frames      frames scored (OTR-VS reports the target and it is visible)
 //   IoU seg.    the segmentation (inside the box, as the filter sees it), every scored frame
 //   pre. used   the share of scored frames whose learning mask was the projection
-//   IoU pre.    the projection where it was the learning mask (clipped to the box as learnt)
+//   IoU pre.    the projection where it was the learning mask (cut to the box as learnt, unless
+//               mask_clip_projection_to_box is off; the filter grid's resampling and dilation
+//               are not modelled: these are image-resolution IoUs)
 //   pre. all    the same frames' whole projection, not clipped to the box (the authors' mask)
 //   seg. same   the segmentation over exactly those frames
 //   IoU learnt  the mask actually learnt from (the projection where used, else the segmentation)
@@ -202,8 +204,12 @@ int main(int argc, char** argv) {
                         masks.preimage.empty() ? 0.0 : MaskIou(masks.preimage & box, truth), seg);
                 }
                 if (masks.used_preimage) {
-                    // As OtrTracker::LearningMask learns it: the projection inside the box.
-                    const double pre = MaskIou(masks.preimage & box, truth);
+                    // As the tracker learns it (core/LearningMask.h): the projection inside the
+                    // box, or all of it with mask_clip_projection_to_box off.
+                    const double pre =
+                        tracker.Parameters().learning_mask.clip_projection_to_box
+                            ? MaskIou(masks.preimage & box, truth)
+                            : MaskIou(masks.preimage, truth);
                     ++sums.used;
                     sums.preimage += pre;
                     sums.preimage_alone += MaskIou(masks.preimage, truth);

@@ -139,7 +139,7 @@ auto MemberPath(Members... members) {
 // An int field of Params that JSON sets by name, e.g. KCF's descriptor bit masks ("gray", "cn").
 template <class Params>
 struct NamedChoice {
-    int Params::*member;
+    FieldRef<Params, int> member;  // &Params::x, or MemberPath<Params>(...) for a nested one
     std::vector<std::pair<std::string, int>> choices;  // JSON string -> value of the field
 };
 
@@ -289,10 +289,10 @@ private:
     nlohmann::ordered_json Write(const Params& p, const NamedChoice<Params>& c,
                                  const ParameterField<Params>& field) const {
         for (const auto& [name, value] : c.choices)
-            if (value == p.*(c.member)) return name;
+            if (value == c.member(p)) return name;
         // OpenCV changed a default to a value we have no name for: fail loudly at load.
         throw std::logic_error(owner_ + ": default of '" + field.key + "' (" +
-                               std::to_string(p.*(c.member)) + ") has no name");
+                               std::to_string(c.member(p)) + ") has no name");
     }
 
     void CheckRange(double value, const nlohmann::json& v,
@@ -353,7 +353,7 @@ private:
         std::string names;
         for (const auto& [name, value] : c.choices) {
             if (v.is_string() && v.get<std::string>() == name) {
-                p.*(c.member) = value;
+                c.member(p) = value;
                 return;
             }
             names += (names.empty() ? "\"" : ", \"") + name + "\"";

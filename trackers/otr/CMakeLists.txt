@@ -32,6 +32,7 @@ add_library(rgbdbench_dcf STATIC
   core/CorrelationFilter.cpp
   core/ScaleEstimator.cpp
   core/Segmentation.cpp
+  core/LearningMask.cpp
   core/PresenceTest.cpp
   core/OccluderCue.cpp
   core/ViewSnapshots.cpp

@@ -21,6 +21,7 @@ ParameterTable<P> BuildTable() {
     auto admm = [](auto member) { return MemberPath<P>(&P::admm, member); };
     auto scale = [](auto member) { return MemberPath<P>(&P::scale, member); };
     auto seg = [](auto member) { return MemberPath<P>(&P::segmentation, member); };
+    auto mask = [](auto member) { return MemberPath<P>(&P::learning_mask, member); };
     auto presence = [](auto member) { return MemberPath<P>(&P::presence, member); };
     auto rules = [](auto member) { return MemberPath<P>(&P::rules, member); };
     auto occluder = [](auto member) { return MemberPath<P>(&P::occluder, member); };
@@ -83,8 +84,24 @@ ParameterTable<P> BuildTable() {
              rate},
             {"channel_detection_reliability", &P::channel_detection_reliability,
              "weights times the detection term 1 - max2/max1 (reference code)"},
-            {"use_segmentation_mask", &P::use_segmentation_mask, "segmentation as learning mask"},
-            {"mask_min_area_ratio", &P::mask_min_area_ratio, "mask/box below this: box mask", rate},
+            {"use_segmentation_mask", mask(&LearningMaskOptions::use_segmentation),
+             "segmentation as learning mask"},
+            {"mask_min_area_ratio", mask(&LearningMaskOptions::min_area_ratio),
+             "mask/box below this: box mask", rate},
+            {"mask_clip_projection_to_box", mask(&LearningMaskOptions::clip_projection_to_box),
+             "the projection as learning mask is cut to the box (ours; reference: false)"},
+            {"mask_resampling",
+             trackers::NamedChoice<P>{mask(&LearningMaskOptions::resampling),
+                                      {{"area", LearningMaskOptions::kArea},
+                                       {"nearest", LearningMaskOptions::kNearest}}},
+             "mask to filter grid: \"area\" over half the cell (ours), \"nearest\" its centre "
+             "pixel (reference)"},
+            {"mask_dilation_cells", mask(&LearningMaskOptions::dilation_cells),
+             "learning mask dilated by a disk of this radius, cells (reference: 1)",
+             Range::Closed(0, 8)},
+            {"foreground_from_projection", &P::foreground_from_projection,
+             "with foreground_from_mask: fg histograms from the projection when it is the "
+             "learning mask (reference: true)"},
             {"scale_count", scale(&ScaleOptions::scales), "DSST scales (odd)", Range::AtLeast(1)},
             {"scale_step", scale(&ScaleOptions::step), "DSST scale step", Range::Above(1)},
             {"scale_sigma_factor", scale(&ScaleOptions::sigma_factor), "DSST label sigma factor",

@@ -20,6 +20,7 @@
 #include "FrameVerdict.h"
 #include "core/CorrelationFilter.h"
 #include "core/Features.h"
+#include "core/LearningMask.h"
 #include "core/OccluderCue.h"
 #include "core/PresenceTest.h"
 #include "core/Redetector.h"
@@ -63,8 +64,11 @@ struct OtrParameters {
     // and the OTR reference code do. Off: the paper's description (learning term only); on
     // the rendered suite, three seeds, it changed OTR-3D-VS by at most 0.001 and costs 5%.
     bool channel_detection_reliability = false;
-    bool use_segmentation_mask = true;  // false: the box is the learning mask
-    float mask_min_area_ratio = 0.05f;  // smaller masks fall back to the box (filter space)
+    LearningMaskOptions learning_mask;  // the segmentation or projection as learning mask
+    // With foreground_from_mask: on a frame whose learning mask is the projection, the
+    // foreground histograms come from the projection inside the box, not the segmentation
+    // (the authors').
+    bool foreground_from_projection = false;
 
     ScaleOptions scale;                // DSST
     SegmentationOptions segmentation;  // colour + depth segmentation (CSR-rgbd++)

@@ -103,32 +103,11 @@ cv::Mat OtrTracker::SegmentationInImage(const SegmentationResult& seg, const Pat
     return PatchMaskToImage(in_box, centre, region, image);
 }
 
-cv::Mat OtrTracker::LearningMask(const Patch& patch, const SegmentationResult* seg,
-                                 const cv::Mat& projected) const {
-    // The box in filter space, and the segmentation inside it.
-    cv::Mat box_mask = cv::Mat::zeros(g_.template_px, CV_32F);
-    const cv::Rect ibox = BoxPixels(patch.box, g_.template_px);
-    box_mask(ibox).setTo(1.0f);
-    cv::Mat box_small, mask_small;
-    cv::resize(box_mask, box_small, g_.map_size, 0, 0, cv::INTER_AREA);
-    box_small = box_small > 0.5f;
-    box_small.convertTo(box_small, CV_32F, 1.0 / 255.0);
-    if (projected.empty() && (seg == nullptr || !params_.use_segmentation_mask)) return box_small;
-    cv::Mat m;
-    if (!projected.empty()) cv::Mat(projected != 0).convertTo(m, CV_32F, 1.0 / 255.0);
-    else seg->mask.convertTo(m, CV_32F);
-    m = m.mul(box_mask);
-    cv::resize(m, mask_small, g_.map_size, 0, 0, cv::INTER_AREA);
-    mask_small = mask_small > 0.5f;
-    mask_small.convertTo(mask_small, CV_32F, 1.0 / 255.0);
-    const double box_cells = std::max(1.0, cv::sum(box_small)[0]);
-    if (cv::sum(mask_small)[0] < params_.mask_min_area_ratio * box_cells) return box_small;
-    return mask_small;
-}
-
 void OtrTracker::Learn(const Patch& patch, const std::vector<cv::Mat>& spectra,
                        const SegmentationResult* seg, bool first, const cv::Mat& projected) {
-    const cv::Mat mask = LearningMask(patch, seg, projected);
+    const cv::Mat mask = LearningMask(g_.template_px, g_.map_size, patch.box,
+                                      seg != nullptr ? seg->mask : cv::Mat(), projected,
+                                      params_.learning_mask);
     std::vector<cv::Mat> h = LearnConstrainedFilter(spectra, label_fft_, mask, params_.admm);
     std::vector<float> w = ChannelReliability(spectra, h);
     if (detection_reliability_.size() == w.size()) {
@@ -438,7 +417,12 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
             scale_estimator_.Update(rgb, centre_, scale_,
                                     at.scale_kept ? &at.scale_samples : nullptr);
         }
-        if (verdict.learn_histograms) segmenter_.Update(here.rgb, here.depth, here.box, seg.mask);
+        if (verdict.learn_histograms) {
+            // The authors' histograms learn from the projection while it is the learning mask.
+            const bool from_projection = params_.foreground_from_projection && !projected.empty();
+            segmenter_.Update(here.rgb, here.depth, here.box,
+                              from_projection ? cv::Mat(projected != 0) : seg.mask);
+        }
     } else {
         ++lost_frames_;
     }

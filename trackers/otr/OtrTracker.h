@@ -90,11 +90,9 @@ private:
 
     Patch Cut(const cv::Mat& rgb, const cv::Mat& depth, cv::Point2f centre, float scale) const;
     std::vector<cv::Mat> FeatureSpectra(const Patch& patch) const;
-    // projected: the pre-image's mask in patch coordinates (CV_8U), replacing the segmentation
-    // when not empty.
-    cv::Mat LearningMask(const Patch& patch, const SegmentationResult* segmentation,
-                         const cv::Mat& projected) const;
-    // spectra: FeatureSpectra(patch).
+    // spectra: FeatureSpectra(patch); projected: the pre-image's mask in patch coordinates
+    // (CV_8U), the learning mask instead of the segmentation when not empty
+    // (core/LearningMask.h).
     void Learn(const Patch& patch, const std::vector<cv::Mat>& spectra,
                const SegmentationResult* segmentation, bool first,
                const cv::Mat& projected = cv::Mat());

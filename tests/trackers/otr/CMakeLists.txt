@@ -8,6 +8,7 @@ add_executable(otr_tests
   CorrelationFilterTest.cpp
   ScaleEstimatorTest.cpp
   SegmentationTest.cpp
+  LearningMaskTest.cpp
   PresenceTestTest.cpp
   FrameVerdictTest.cpp
   OccluderCueTest.cpp

@@ -67,10 +67,16 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_FLOAT_EQ(p.segmentation.background_ring_box_sizes, 0.0f);
     EXPECT_FALSE(p.segmentation.foreground_from_mask);
     EXPECT_FLOAT_EQ(p.segmentation.depth_fg_peak_regulariser, 0.0f);
+    // The learning mask (issue 17, item 1).
+    EXPECT_TRUE(p.learning_mask.clip_projection_to_box);
+    EXPECT_EQ(p.learning_mask.resampling, LearningMaskOptions::kArea);
+    EXPECT_EQ(p.learning_mask.dilation_cells, 0);
+    EXPECT_FALSE(p.foreground_from_projection);
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
     EXPECT_EQ(defaults.size(),
-              127u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6
+              131u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6 +
+                      // issue 17's learning mask 4
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 

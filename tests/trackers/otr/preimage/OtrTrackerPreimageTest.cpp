@@ -70,6 +70,41 @@ TEST(OtrTrackerPreimage, LearnsFromTheProjectionOfARenderedTurningBox) {
     std::filesystem::remove_all(ply.parent_path());
 }
 
+TEST(OtrTrackerPreimage, ForegroundFromProjectionLearnsTheHistogramsFromTheProjection) {
+    // The authors' histograms learn from the projection while it is the learning mask
+    // (foreground_from_projection, with foreground_from_mask). The segmentation of frame i uses
+    // the histograms of frames < i: learning from the mask and from the projection agree until
+    // a frame after one whose projection was learnt from, then they segment differently;
+    // without foreground_from_mask the option changes nothing.
+    const auto box = TexturedBox();
+    // Without the depth prior the wall behind decides nothing: the colour histograms do.
+    otr::OtrTracker mask("{\"use_depth_prior\": false, \"foreground_from_mask\": true}");
+    otr::OtrTracker projection("{\"use_depth_prior\": false, \"foreground_from_mask\": true, "
+                               "\"foreground_from_projection\": true}");
+    otr::OtrTracker plain("{\"use_depth_prior\": false}");
+    otr::OtrTracker plain_projection(
+        "{\"use_depth_prior\": false, \"foreground_from_projection\": true}");
+    RenderedView view = Render(box, Path(0));
+    for (otr::OtrTracker* t : {&mask, &projection, &plain, &plain_projection})
+        t->Init(FrameOf(view, 0), BoxOf(view.mask));
+    int first_used = -1, first_different = -1;
+    for (int i = 1; i <= 12; ++i) {
+        view = Render(box, Path(i));
+        for (otr::OtrTracker* t : {&mask, &projection, &plain, &plain_projection})
+            ASSERT_TRUE(t->Update(FrameOf(view, i)).present) << "frame " << i;
+        const bool same = cv::countNonZero(mask.LastMasks().segmentation !=
+                                           projection.LastMasks().segmentation) == 0;
+        if (!same && first_different < 0) first_different = i;
+        EXPECT_EQ(cv::countNonZero(plain.LastMasks().segmentation !=
+                                   plain_projection.LastMasks().segmentation),
+                  0)
+            << "frame " << i;
+        if (projection.LastPreimage().mask_used && first_used < 0) first_used = i;
+    }
+    ASSERT_GE(first_used, 1);
+    ASSERT_GT(first_different, first_used);  // never before a projection was learnt from
+}
+
 TEST(OtrTrackerPreimage, OffMeansNoPreimage) {
     otr::OtrTracker tracker("{\"preimage\": false, \"view_specific\": false}");
     const RenderedView view = Render(TexturedBox(), Path(0));
