@@ -206,10 +206,9 @@ int main(int argc, char** argv) {
                 if (masks.used_preimage) {
                     // As the tracker learns it (core/LearningMask.h): the projection inside the
                     // box, or all of it with mask_clip_projection_to_box off.
-                    const double pre =
-                        tracker.Parameters().learning_mask.clip_projection_to_box
-                            ? MaskIou(masks.preimage & box, truth)
-                            : MaskIou(masks.preimage, truth);
+                    const double pre = tracker.Parameters().learning_mask.clip_projection_to_box
+                                           ? MaskIou(masks.preimage & box, truth)
+                                           : MaskIou(masks.preimage, truth);
                     ++sums.used;
                     sums.preimage += pre;
                     sums.preimage_alone += MaskIou(masks.preimage, truth);

@@ -71,8 +71,8 @@ TEST(LearningMask, DilationByOneCellIsTheCrossOfMatlabsDiskOne) {
     EXPECT_EQ(cv::countNonZero(d), 16 + 4 * 4);
     EXPECT_EQ(cv::countNonZero(d(cv::Rect(2, 3, 6, 4))), 24);
     EXPECT_EQ(cv::countNonZero(d(cv::Rect(3, 2, 4, 6))), 24);
-    for (const cv::Point corner : {cv::Point(2, 2), cv::Point(7, 2), cv::Point(2, 7),
-                                   cv::Point(7, 7)})
+    for (const cv::Point corner :
+         {cv::Point(2, 2), cv::Point(7, 2), cv::Point(2, 7), cv::Point(7, 7)})
         EXPECT_EQ(d.at<uchar>(corner), 0) << corner;
     // The box fallback is never dilated.
     const cv::Mat tiny = Filled(cv::Rect(12, 12, 4, 4));  // 1 of the box's 16 cells

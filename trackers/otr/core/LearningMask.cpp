@@ -15,11 +15,11 @@ namespace {
 cv::Mat NearestLikeMatlab(const cv::Mat& mask, cv::Size map_size) {
     cv::Mat small(map_size, mask.type());
     for (int r = 0; r < map_size.height; ++r) {
-        const int y = std::min(mask.rows - 1, static_cast<int>((r + 0.5) * mask.rows /
-                                                                map_size.height));
+        const int y =
+            std::min(mask.rows - 1, static_cast<int>((r + 0.5) * mask.rows / map_size.height));
         for (int c = 0; c < map_size.width; ++c) {
-            const int x = std::min(mask.cols - 1,
-                                   static_cast<int>((c + 0.5) * mask.cols / map_size.width));
+            const int x =
+                std::min(mask.cols - 1, static_cast<int>((c + 0.5) * mask.cols / map_size.width));
             small.at<float>(r, c) = mask.at<float>(y, x);
         }
     }
@@ -46,8 +46,7 @@ cv::Mat LearningMask(cv::Size patch_size, cv::Size map_size, const cv::Rect2f& b
     cv::Mat box_mask = cv::Mat::zeros(patch_size, CV_32F);
     box_mask(BoxPixels(box, patch_size)).setTo(1.0f);
     const cv::Mat box_small = ToGrid(box_mask, map_size, LearningMaskOptions::kArea);
-    if (projection.empty() && (segmentation.empty() || !options.use_segmentation))
-        return box_small;
+    if (projection.empty() && (segmentation.empty() || !options.use_segmentation)) return box_small;
     CV_Assert((projection.empty() || projection.size() == patch_size) &&
               (segmentation.empty() || segmentation.size() == patch_size));
     cv::Mat m;
