@@ -199,6 +199,13 @@ ParameterTable<P> BuildTable() {
              "filter's (ours)"},
             {"snapshot_takeover_needs_confidence", &P::snapshot_takeover_needs_confidence,
              "a snapshot replaces the current filter only on a confident frame (ours)"},
+            {"snapshot_before_update", &P::snapshot_before_update,
+             "a snapshot is the filter before this frame's update (reference: true)"},
+            {"snapshot_initial_aspect",
+             trackers::NamedChoice<P>{
+                 &P::snapshot_initial_aspect,
+                 {{"projection", P::kInitialAspectProjection}, {"box", P::kInitialAspectBox}}},
+             "rho_0: the first projection's aspect (ours) or the initial box's (reference)"},
             {"redetection_growth", redetection(&RedetectionOptions::growth),
              "alpha_s: search region growth per lost frame", Range::AtLeast(1)},
             {"redetection_max_factor", redetection(&RedetectionOptions::max_factor),

@@ -81,6 +81,14 @@ struct OtrParameters {
     // filter's own localisation is judged. false: the best raw peak takes over, lost or not
     // (before issue 12).
     bool snapshot_takeover_needs_confidence = true;
+    // A snapshot is the filter as it was before this frame's update (the authors' code copies
+    // it before tracker_update); false: after it, so it has learnt the view that stored it (ours).
+    bool snapshot_before_update = false;
+    // rho_0, the aspect the first snapshot is measured from: kInitialAspectProjection, the
+    // first projection's (the model's own box, as every later rho_t; ours), or
+    // kInitialAspectBox, the initial box's w/h (the authors').
+    enum InitialAspect { kInitialAspectProjection = 0, kInitialAspectBox = 1 };
+    int snapshot_initial_aspect = kInitialAspectProjection;
     RedetectionOptions redetection;  // while lost, every variant
     // Re-acquired: the color and depth histograms start again from the re-detected box (the
     // authors' code restarts the depth histograms only); false: they are kept.

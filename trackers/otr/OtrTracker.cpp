@@ -105,9 +105,9 @@ cv::Mat OtrTracker::SegmentationInImage(const SegmentationResult& seg, const Pat
 
 void OtrTracker::Learn(const Patch& patch, const std::vector<cv::Mat>& spectra,
                        const SegmentationResult* seg, bool first, const cv::Mat& projected) {
-    const cv::Mat mask = LearningMask(g_.template_px, g_.map_size, patch.box,
-                                      seg != nullptr ? seg->mask : cv::Mat(), projected,
-                                      params_.learning_mask);
+    const cv::Mat mask =
+        LearningMask(g_.template_px, g_.map_size, patch.box, seg != nullptr ? seg->mask : cv::Mat(),
+                     projected, params_.learning_mask);
     std::vector<cv::Mat> h = LearnConstrainedFilter(spectra, label_fft_, mask, params_.admm);
     std::vector<float> w = ChannelReliability(spectra, h);
     if (detection_reliability_.size() == w.size()) {
@@ -185,9 +185,12 @@ void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
             preimage_state_.aspect_ratio = preimage_->AspectRatio();
     }
 
-    // rho_0: the first projection's aspect (the box's until the pre-image starts).
-    snapshots_.Reset(preimage_state_.aspect_ratio > 0 ? preimage_state_.aspect_ratio
-                                                      : base_size_.width / base_size_.height);
+    // rho_0: the first projection's aspect (the box's until the pre-image starts), or the box's.
+    const bool from_projection =
+        params_.snapshot_initial_aspect == OtrParameters::kInitialAspectProjection;
+    snapshots_.Reset(from_projection && preimage_state_.aspect_ratio > 0
+                         ? preimage_state_.aspect_ratio
+                         : base_size_.width / base_size_.height);
     redetector_.Forget();
     initial_depth_mm_ =
         MedianDepthMm(depth,
@@ -319,7 +322,8 @@ cv::Mat OtrTracker::FitPreimage(const RgbdbenchFrame& frame, const cv::Mat& rgb,
     if (preimage_ == nullptr) return cv::Mat();
     if (!preimage_->Initialised()) {  // the first frame had no usable depth
         if (preimage_->Init(rgb, depth, camera_, last_masks_.segmentation, frame.frame_index) &&
-            snapshots_.Size() == 0)
+            snapshots_.Size() == 0 &&
+            params_.snapshot_initial_aspect == OtrParameters::kInitialAspectProjection)
             snapshots_.Reset(preimage_->AspectRatio());  // rho_0 from the model now
     } else {
         step = preimage_->Track(rgb, depth, camera_, last_masks_.segmentation, centre_,
@@ -340,11 +344,11 @@ cv::Mat OtrTracker::FitPreimage(const RgbdbenchFrame& frame, const cv::Mat& rgb,
 }
 
 void OtrTracker::OfferSnapshot(const preimage::PreimageStep& step,
-                               const std::vector<cv::Mat>& view_fft) {
+                               const std::vector<cv::Mat>& view_fft, const FilterModel& filter) {
     // "Pre-image successfully updated": the fit passed and its projection was usable, which
     // is also when rho_t (the projection's aspect) is this frame's. The caller has checked
     // that the frame is confident.
-    snapshots_.Offer(filter_, preimage_state_.aspect_ratio, true, step.mask_usable, view_fft,
+    snapshots_.Offer(filter, preimage_state_.aspect_ratio, true, step.mask_usable, view_fft,
                      presence_.HistoryMean());
 }
 
@@ -412,8 +416,11 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
         redetector_.Forget();  // the current filter may change (and the snapshots)
         if (verdict.learn_filter) {
             const std::vector<cv::Mat> spectra = FeatureSpectra(here);
+            const bool offer = params_.view_specific && verdict.confident;
+            const FilterModel before =
+                offer && params_.snapshot_before_update ? filter_.Clone() : FilterModel{};
             Learn(here, spectra, &seg, false, projected);
-            if (params_.view_specific && verdict.confident) OfferSnapshot(pstep, spectra);
+            if (offer) OfferSnapshot(pstep, spectra, before.Empty() ? filter_ : before);
             scale_estimator_.Update(rgb, centre_, scale_,
                                     at.scale_kept ? &at.scale_samples : nullptr);
         }

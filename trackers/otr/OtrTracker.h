@@ -68,6 +68,8 @@ public:
     const preimage::Preimage* GetPreimage() const { return preimage_.get(); }
     // The view-specific snapshots (always empty without view_specific).
     const ViewSnapshots& Snapshots() const { return snapshots_; }
+    // The current filter h_t and its channel weights.
+    const FilterModel& CurrentFilter() const { return filter_; }
 
     void Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) override;
     TrackResult Update(const RgbdbenchFrame& frame) override;
@@ -145,8 +147,10 @@ private:
     // coordinates when it may be the learning mask (else empty).
     cv::Mat FitPreimage(const RgbdbenchFrame& frame, const cv::Mat& rgb, const cv::Mat& depth,
                         preimage::PreimageStep& step);
-    // View-specific snapshots after a confident frame; view_fft: its training features.
-    void OfferSnapshot(const preimage::PreimageStep& step, const std::vector<cv::Mat>& view_fft);
+    // View-specific snapshots after a confident frame; view_fft: its training features;
+    // filter: what would be stored (the current filter, or it before this frame's update).
+    void OfferSnapshot(const preimage::PreimageStep& step, const std::vector<cv::Mat>& view_fft,
+                       const FilterModel& filter);
     // Makes snapshot index the current filter (ViewSnapshots::Adopt), carrying the presence
     // history over into its units with own_reference.
     void AdoptSnapshot(int index);

@@ -72,11 +72,14 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_EQ(p.learning_mask.resampling, LearningMaskOptions::kArea);
     EXPECT_EQ(p.learning_mask.dilation_cells, 0);
     EXPECT_FALSE(p.foreground_from_projection);
+    // The snapshots (issue 17, item 3): after the update, from the first projection (ours).
+    EXPECT_FALSE(p.snapshot_before_update);
+    EXPECT_EQ(p.snapshot_initial_aspect, OtrParameters::kInitialAspectProjection);
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
     EXPECT_EQ(defaults.size(),
-              131u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6 +
-                      // issue 17's learning mask 4
+              133u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6 +
+                      // issue 17's learning mask 4 and snapshots 2
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 

@@ -61,6 +61,53 @@ TEST(OtrTrackerSnapshots, ATurningBoxStoresSnapshotsOnceItsAspectMovesBeyondTauR
     EXPECT_LT(std::abs(otr.snapshot_aspects[0] - otr.first_aspect), 0.3f);
 }
 
+TEST(OtrTrackerSnapshots, TheAuthorsMeasureTheFirstSnapshotFromTheInitialBox) {
+    const auto box = TexturedBox();
+    const RenderedView view = Render(box, Turn(0));
+    const RgbdbenchBox b = BoxOf(view.mask);
+    otr::OtrTracker ours("{}"), theirs("{\"snapshot_initial_aspect\": \"box\"}");
+    ours.Init(FrameOf(view, 0), b);
+    theirs.Init(FrameOf(view, 0), b);
+    EXPECT_FLOAT_EQ(theirs.Snapshots().ReferenceAspect(), static_cast<float>(b.w / b.h));
+    EXPECT_FLOAT_EQ(ours.Snapshots().ReferenceAspect(), ours.LastPreimage().aspect_ratio);
+    // The projection's box is not the initial box: the two rules start from different rho_0.
+    EXPECT_NE(ours.Snapshots().ReferenceAspect(), theirs.Snapshots().ReferenceAspect());
+}
+
+TEST(OtrTrackerSnapshots, BeforeUpdateStoresTheFilterThatHadNotLearntTheView) {
+    // The first snapshot of the turn is, bit for bit, the filter after the previous frame
+    // (snapshot_before_update, the authors') or after its own frame's update (ours).
+    for (const bool before : {false, true}) {
+        SCOPED_TRACE(before ? "before the update" : "after the update");
+        otr::OtrTracker tracker(std::string("{\"snapshot_before_update\": ") +
+                                (before ? "true" : "false") + "}");
+        const auto box = TexturedBox();
+        RenderedView view = Render(box, Turn(0));
+        tracker.Init(FrameOf(view, 0), BoxOf(view.mask));
+        otr::FilterModel previous = tracker.CurrentFilter().Clone();
+        bool stored = false;
+        for (int i = 1; i <= kFrames && !stored; ++i) {
+            view = Render(box, Turn(i));
+            tracker.Update(FrameOf(view, i));
+            if (tracker.Snapshots().Size() == 1) {
+                stored = true;
+                const otr::FilterModel& expected = before ? previous : tracker.CurrentFilter();
+                const otr::FilterModel& got = tracker.Snapshots()[0].model;
+                ASSERT_EQ(got.spectra.size(), expected.spectra.size());
+                for (size_t d = 0; d < got.spectra.size(); ++d)
+                    EXPECT_EQ(cv::norm(got.spectra[d], expected.spectra[d], cv::NORM_INF), 0.0)
+                        << "channel " << d << ", frame " << i;
+                EXPECT_EQ(got.weights, expected.weights);
+                // ... and it is not the other one: this frame's update changed the filter.
+                const otr::FilterModel& other = before ? tracker.CurrentFilter() : previous;
+                EXPECT_GT(cv::norm(got.spectra[0], other.spectra[0], cv::NORM_INF), 0.0);
+            }
+            previous = tracker.CurrentFilter().Clone();
+        }
+        EXPECT_TRUE(stored) << "the turn stored no snapshot";
+    }
+}
+
 TEST(OtrTrackerSnapshots, OtrVsStoresNone) {
     const TurnRun vs = TrackTheTurn(R"({"view_specific": false})");
     EXPECT_TRUE(vs.snapshot_aspects.empty());
