@@ -167,6 +167,9 @@ ParameterTable<P> BuildTable() {
              "mask/box below: area cue", non_negative},
             {"presence_lost_needs_both_cues", presence(&PresenceOptions::lost_needs_both_cues),
              "lost only when both cues fire"},
+            {"presence_history_includes_current",
+             presence(&PresenceOptions::history_includes_current),
+             "q_t's mean includes this frame's peak (reference: true)"},
             {"freeze_learning_on_area_cue", rules(&FrameRules::freeze_learning_on_area_cue),
              "no model update while the area cue fires"},
             {"freeze_learning_on_response_cue", rules(&FrameRules::freeze_learning_on_response_cue),
@@ -197,6 +200,9 @@ ParameterTable<P> BuildTable() {
             {"snapshot_own_reference", snapshot(&ViewSnapshotOptions::own_reference),
              "each filter's peak judged against its own typical peak, not the current "
              "filter's (ours)"},
+            {"snapshot_current_weights", snapshot(&ViewSnapshotOptions::current_weights),
+             "every filter scored with the current channel weights; an adopted snapshot keeps "
+             "them (reference: true)"},
             {"snapshot_takeover_needs_confidence", &P::snapshot_takeover_needs_confidence,
              "a snapshot replaces the current filter only on a confident frame (ours)"},
             {"snapshot_before_update", &P::snapshot_before_update,
@@ -318,6 +324,8 @@ ParameterTable<P> BuildTable() {
              "projected mask dilation, px", Range::AtLeast(1)},
             {"projection_min_area_px", pre(&PreimageOptions::min_mask_area_px),
              "smaller projected masks are not learnt from, px", non_negative},
+            {"box_previous_scale", &P::box_previous_scale,
+             "the reported box has the scale before this frame's estimate (reference: true)"},
             {"box_from_model",
              trackers::NamedChoice<P>{&P::box_from_model,
                                       {{"off", P::kBoxFromFilter},

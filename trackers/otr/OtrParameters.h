@@ -101,6 +101,10 @@ struct OtrParameters {
     //   kBoxFromModel: the projection's box itself.
     enum BoxSource { kBoxFromFilter = 0, kBoxSizeFromModel = 1, kBoxFromModel = 2 };
     int box_from_model = kBoxFromFilter;
+    // The authors' box lags the scale by a frame: tracker_process_frame.m reports the region at
+    // the scale it started from and applies the new estimate to the next frame. false: the
+    // box has this frame's scale (ours). The filter's own scale is the same either way.
+    bool box_previous_scale = false;
     // The pre-image's registration and normals by name (preimage/ProjectiveIcp.h,
     // DepthPreprocessing.h): "projective" (ours), "pcl_point_to_plane", "pcl_gicp";
     // "central_differences" (ours), "pcl_integral_image".

@@ -265,8 +265,11 @@ OtrTracker::Localisation OtrTracker::Redetect(const cv::Mat& rgb, const cv::Mat&
     }
     const FilterModel& winner =
         at.snapshot < 0 ? filter_ : snapshots_[static_cast<size_t>(at.snapshot)].model;
+    const std::vector<float>& weights =
+        at.snapshot < 0 ? filter_.weights
+                        : snapshots_.WeightsOf(static_cast<size_t>(at.snapshot), filter_);
     const Patch again = Cut(rgb, depth, at.centre, at.scale);
-    at.peak = FindPeak(WeightedResponse(FeatureSpectra(again), winner.spectra, winner.weights));
+    at.peak = FindPeak(WeightedResponse(FeatureSpectra(again), winner.spectra, weights));
     at.peak.value = snapshots_.InCurrentUnits(at.snapshot, at.peak.value, presence_.HistoryMean());
     at.centre += at.peak.displacement * (g_.cell_px / g_.rescale * at.scale);
     return at;
@@ -361,8 +364,8 @@ void OtrTracker::AdoptSnapshot(int index) {
     snapshots_.Adopt(index, filter_, preimage_state_.aspect_ratio, current_typical);
 }
 
-RgbdbenchBox OtrTracker::CurrentBox() const {
-    const double w = base_size_.width * scale_, h = base_size_.height * scale_;
+RgbdbenchBox OtrTracker::BoxAt(float scale) const {
+    const double w = base_size_.width * scale, h = base_size_.height * scale;
     return RgbdbenchBox{centre_.x - w / 2, centre_.y - h / 2, w, h};
 }
 
@@ -403,6 +406,7 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     preimage::PreimageStep pstep;
     preimage_state_.passed = preimage_state_.mask_used = false;
     last_masks_ = LearningMasks{};
+    const float scale_before = scale_;
     if (verdict.present) {
         Accept(at);
         if (params_.channel_detection_reliability && !at.redetected)
@@ -433,14 +437,15 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     } else {
         ++lost_frames_;
     }
-    return Report(verdict, x->evidence, at, seg, pstep);
+    return Report(verdict, x->evidence, at, seg, pstep,
+                  params_.box_previous_scale ? scale_before : scale_);
 }
 
 TrackResult OtrTracker::Report(const FrameVerdict& verdict, const FrameEvidence& evidence,
                                const Localisation& at, const SegmentationResult& seg,
-                               const preimage::PreimageStep& pstep) const {
+                               const preimage::PreimageStep& pstep, float box_scale) const {
     // The model's box this frame (its projection's) when the fit passed.
-    RgbdbenchBox box = CurrentBox();
+    RgbdbenchBox box = BoxAt(box_scale);
     if (verdict.present && pstep.mask_usable) {
         const cv::Rect& m = pstep.projection.box;
         if (params_.box_from_model == OtrParameters::kBoxSizeFromModel)

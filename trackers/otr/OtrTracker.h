@@ -101,7 +101,8 @@ private:
     // The segmentation inside the box, in image coordinates.
     cv::Mat SegmentationInImage(const SegmentationResult& seg, const Patch& patch,
                                 cv::Point2f centre, float scale, cv::Size image) const;
-    RgbdbenchBox CurrentBox() const;
+    // The filter's box at the current centre with the given scale.
+    RgbdbenchBox BoxAt(float scale) const;
 
     // The stages of Update, in order.
     // Where the target seems to be this frame, before the presence test.
@@ -154,9 +155,11 @@ private:
     // Makes snapshot index the current filter (ViewSnapshots::Adopt), carrying the presence
     // history over into its units with own_reference.
     void AdoptSnapshot(int index);
+    // The frame's result; box_scale: the reported box's scale (this frame's, or with
+    // box_previous_scale the one it started from).
     TrackResult Report(const FrameVerdict& verdict, const FrameEvidence& evidence,
                        const Localisation& at, const SegmentationResult& seg,
-                       const preimage::PreimageStep& pstep) const;
+                       const preimage::PreimageStep& pstep, float box_scale) const;
 
     OtrParameters params_;
     std::shared_ptr<const ColorNamesTable> table_;

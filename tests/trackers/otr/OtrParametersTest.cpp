@@ -75,11 +75,15 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     // The snapshots (issue 17, item 3): after the update, from the first projection (ours).
     EXPECT_FALSE(p.snapshot_before_update);
     EXPECT_EQ(p.snapshot_initial_aspect, OtrParameters::kInitialAspectProjection);
+    // Item 5: ours.
+    EXPECT_FALSE(p.snapshots.current_weights);
+    EXPECT_FALSE(p.presence.history_includes_current);
+    EXPECT_FALSE(p.box_previous_scale);
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
     EXPECT_EQ(defaults.size(),
-              133u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6 +
-                      // issue 17's learning mask 4 and snapshots 2
+              136u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6 +
+                      // issue 17's learning mask 4, snapshots 2 and item 5's 3
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 

@@ -73,6 +73,35 @@ TEST(OtrTracker, FollowsAScaleChange) {
     EXPECT_NEAR(r.box.w / side, 1.0, 0.08);
 }
 
+TEST(OtrTracker, TheAuthorsBoxLagsTheScaleByOneFrame) {
+    // box_previous_scale changes only what is reported: frame t's box has the size that ours
+    // reports at frame t - 1, around frame t's centre.
+    OtrTracker ours("{}"), theirs(R"({"box_previous_scale": true})");
+    const cv::Point2d c(160, 120);
+    const RgbdbenchBox first{c.x - 30, c.y - 30, 60, 60};
+    Scene s = RenderSquare(kSize, c.x - 30, c.y - 30, 60, true);
+    ours.Init(MakeFrame(s.rgb, s.depth, 0), first);
+    theirs.Init(MakeFrame(s.rgb, s.depth, 0), first);
+    RgbdbenchBox previous = first;
+    double side = 60;
+    bool grew = false;
+    for (int i = 1; i <= 20; ++i) {
+        side *= 1.02;
+        const int is = static_cast<int>(std::lround(side));
+        s = RenderSquare(kSize, c.x - is / 2.0, c.y - is / 2.0, is, true);
+        const TrackResult a = ours.Update(MakeFrame(s.rgb, s.depth, i));
+        const TrackResult b = theirs.Update(MakeFrame(s.rgb, s.depth, i));
+        ASSERT_TRUE(a.present && b.present) << "frame " << i;
+        EXPECT_DOUBLE_EQ(b.box.w, previous.w) << "frame " << i;
+        EXPECT_DOUBLE_EQ(b.box.h, previous.h) << "frame " << i;
+        EXPECT_DOUBLE_EQ(b.box.x + b.box.w / 2, a.box.x + a.box.w / 2) << "frame " << i;
+        EXPECT_DOUBLE_EQ(b.box.y + b.box.h / 2, a.box.y + a.box.h / 2) << "frame " << i;
+        grew = grew || a.box.w > previous.w;
+        previous = a.box;
+    }
+    EXPECT_TRUE(grew) << "the scale never changed, so the test shows nothing";
+}
+
 // Starts tracker on the square at `at` and tracks it jittering by a pixel or two in place
 // for frames - 1 updates; returns the next frame index.
 int TrackAJitteringSquare(OtrTracker& tracker, cv::Size size, cv::Point2d at, int frames) {

@@ -22,6 +22,29 @@ TEST(PresenceTest, FiresWhenResponseAndMaskCollapseAndRecovers) {
     EXPECT_TRUE(test.Decide(0.45f, 0.6f).present);
 }
 
+TEST(PresenceTest, TheAuthorsMeanHoldsThisFramesPeakWhichIsAThresholdShift) {
+    PresenceOptions theirs_options;
+    theirs_options.history_includes_current = true;
+    PresenceTest ours, theirs(theirs_options);
+    const int n = 30;
+    for (int i = 0; i < n; ++i) {
+        ours.Remember(1.0f);
+        theirs.Remember(1.0f);
+    }
+    // History mean 1, peak 0.5: ours 0.5 / 1; theirs 0.5 / ((30 + 0.5) / 31).
+    EXPECT_NEAR(ours.Measure(0.5f, 1.0f).q, 0.5f, 1e-6f);
+    EXPECT_NEAR(theirs.Measure(0.5f, 1.0f).q, 0.5f * 31.0f / 30.5f, 1e-6f);
+    // Their cue fires below tau = 0.67 exactly where ours fires below tau n / (n + 1 - tau).
+    const float tau = 0.67f, shifted = tau * n / (n + 1 - tau);
+    EXPECT_LT(shifted, tau);
+    for (const float q : {shifted - 1e-3f, shifted + 1e-3f}) {
+        EXPECT_EQ(theirs.Measure(q, 1.0f).response_cue, q < shifted) << q;
+        EXPECT_EQ(ours.Measure(q, 1.0f).response_cue, q < tau) << q;
+    }
+    // An empty history gives q = 1 either way.
+    EXPECT_FLOAT_EQ(PresenceTest(theirs_options).Measure(0.3f, 1.0f).q, 1.0f);
+}
+
 TEST(PresenceTest, EitherCueAloneMeansLostUnlessBothAreRequired) {
     PresenceOptions either;
     either.lost_needs_both_cues = false;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "SyntheticImages.h"
 
 namespace rgbdbench::otr {
@@ -184,6 +186,37 @@ TEST(ViewSnapshots, AdoptingASnapshotKeepsTheReplacedFilterInTheSet) {
     Blend(current.spectra, b.spectra, 0.5f);
     EXPECT_EQ(MaxAbsDifference(set[0].model, a), 0.0);
     EXPECT_THROW(set.Adopt(2, current, 1.0f), std::out_of_range);
+}
+
+TEST(ViewSnapshots, WithTheCurrentWeightsASnapshotIsOnlyItsFilter) {
+    // The authors' rule: every candidate is weighed by the current filter's channel weights,
+    // and adopting a snapshot takes its filter but keeps the current weights.
+    const FilterModel a = LearnOn(View(1)), b = LearnOn(View(2));
+    FilterModel current = b.Clone();
+    // Weights that differ from a's: all on the channel a relies on least.
+    const auto least = std::min_element(a.weights.begin(), a.weights.end()) - a.weights.begin();
+    current.weights.assign(a.weights.size(), 0.0f);
+    current.weights[static_cast<size_t>(least)] = 1.0f;
+    const auto view_a = Fft(Windowed(View(1)));
+    for (const bool use_current : {false, true}) {
+        SCOPED_TRACE(use_current ? "current weights" : "own weights");
+        ViewSnapshotOptions o;
+        o.current_weights = use_current;
+        o.own_reference = false;  // raw peaks, to compare with a direct correlation
+        ViewSnapshots set(o);
+        set.Reset(1.0f);
+        ASSERT_TRUE(set.Offer(a, 0.5f, true, true));
+        const std::vector<float>& w = use_current ? current.weights : a.weights;
+        EXPECT_EQ(set.WeightsOf(0, current), w);
+        const float expected = FindPeak(WeightedResponse(view_a, a.spectra, w)).value;
+        const FilterChoice c = set.Evaluate(view_a, current);
+        ASSERT_EQ(c.index, 0);
+        EXPECT_FLOAT_EQ(c.peak.value, expected);
+        FilterModel adopted = current.Clone();
+        set.Adopt(0, adopted, 0.9f);
+        EXPECT_EQ(MaxAbsDifference(adopted, a), 0.0);
+        EXPECT_EQ(adopted.weights, w);
+    }
 }
 
 TEST(ViewSnapshots, AFullSetReplacesTheSnapshotOfTheNearestAspect) {

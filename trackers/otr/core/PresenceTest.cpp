@@ -12,7 +12,10 @@ float PresenceTest::HistoryMean() const {
 
 PresenceDecision PresenceTest::Measure(float peak, float area_ratio) const {
     PresenceDecision d;
-    const float mean = HistoryMean();
+    float mean = HistoryMean();
+    if (options_.history_includes_current && !history_.empty())
+        mean = (mean * static_cast<float>(history_.size()) + peak) /
+               static_cast<float>(history_.size() + 1);
     d.q = mean > 0 ? peak / mean : 1.0f;
     d.response_cue = d.q < options_.ratio_threshold;
     d.area_cue = area_ratio < options_.area_ratio_threshold;

@@ -1,5 +1,6 @@
 // Target presence test (FuCoLoT's response ratio + CSR-rgbd++'s mask-area cue, as in OTR):
-// q_t = R_t / mean(R over the last history_frames frames judged visible), and the ratio of the
+// q_t = R_t / mean(R over the last history_frames frames judged visible; with
+// history_includes_current, and R_t), and the ratio of the
 // segmentation mask's area to the box area. The response cue fires when q_t < ratio_threshold,
 // the area cue when the area ratio < area_ratio_threshold.
 //
@@ -23,6 +24,11 @@ struct PresenceOptions {
     float area_ratio_threshold = 0.11f;
     bool lost_needs_both_cues = true;
     bool recovery_needs_both_cues = true;
+    // The authors' q_t divides by a mean that already holds this frame's peak
+    // (run_csr.m stores resp_score before analyze_mean_response); false: the mean of the earlier
+    // visible frames only (ours). With a full history of n frames the two differ only by the
+    // threshold: theirs fires below tau, ours below tau n / (n + 1 - tau).
+    bool history_includes_current = false;
 };
 
 struct PresenceDecision {

@@ -33,9 +33,10 @@ bool ViewSnapshots::IsNearCopy(const std::vector<cv::Mat>& view_fft,
                                const FilterModel& current) const {
     if (!(options_.near_copy_ratio > 0) || snapshots_.empty()) return false;
     const float own = FindPeak(WeightedResponse(view_fft, current.spectra, current.weights)).value;
-    for (const ViewSnapshot& s : snapshots_) {
+    for (std::size_t i = 0; i < snapshots_.size(); ++i) {
         const float peak =
-            FindPeak(WeightedResponse(view_fft, s.model.spectra, s.model.weights)).value;
+            FindPeak(WeightedResponse(view_fft, snapshots_[i].model.spectra, WeightsOf(i, current)))
+                .value;
         if (peak >= options_.near_copy_ratio * own) return true;
     }
     return false;
@@ -61,7 +62,7 @@ FilterChoice ViewSnapshots::Evaluate(const std::vector<cv::Mat>& features_fft,
     best.peak = FindPeak(WeightedResponse(features_fft, current.spectra, current.weights));
     for (std::size_t i = 0; i < snapshots_.size(); ++i) {
         const FilterModel& m = snapshots_[i].model;
-        Peak p = FindPeak(WeightedResponse(features_fft, m.spectra, m.weights));
+        Peak p = FindPeak(WeightedResponse(features_fft, m.spectra, WeightsOf(i, current)));
         p.value = InCurrentUnits(static_cast<int>(i), p.value, current_typical);
         if (p.value > best.peak.value) {
             best.index = static_cast<int>(i);
@@ -76,6 +77,7 @@ void ViewSnapshots::Adopt(int index, FilterModel& current, float current_aspect,
     if (index < 0 || static_cast<std::size_t>(index) >= snapshots_.size())
         throw std::out_of_range("ViewSnapshots::Adopt: no snapshot " + std::to_string(index));
     FilterModel winner = snapshots_[static_cast<std::size_t>(index)].model.Clone();
+    if (options_.current_weights) winner.weights = current.weights;
     Store(ViewSnapshot{std::move(current), current_aspect, current_typical});
     current = std::move(winner);
 }

@@ -39,6 +39,11 @@ struct ViewSnapshotOptions {
     // explains its own. false: raw peaks (the authors' rule). Default true: measured on three
     // seeds of the rendered suite (docs/results.md).
     bool own_reference = true;
+    // The authors' rule: a snapshot is only its filter; every filter is scored with the current
+    // filter's channel weights, and an adopted snapshot takes them over
+    // (tracker_find_best_filter.m weighs every candidate by tracker.chann_w and assigns only
+    // tracker.H). false: each snapshot keeps the weights it was stored with (ours).
+    bool current_weights = false;
 };
 
 struct ViewSnapshot {
@@ -96,6 +101,12 @@ public:
     // it replaces (whose view is current_aspect, its typical peak current_typical) joins the
     // set.
     void Adopt(int index, FilterModel& current, float current_aspect, float current_typical = 0);
+
+    // The channel weights snapshot i is scored with: its own, or with current_weights the
+    // current filter's.
+    const std::vector<float>& WeightsOf(std::size_t i, const FilterModel& current) const {
+        return options_.current_weights ? current.weights : snapshots_[i].model.weights;
+    }
 
     std::size_t Size() const { return snapshots_.size(); }
     const ViewSnapshot& operator[](std::size_t i) const { return snapshots_[i]; }
