@@ -89,15 +89,15 @@ ParameterTable<P> BuildTable() {
             {"mask_min_area_ratio", mask(&LearningMaskOptions::min_area_ratio),
              "mask/box below this: box mask", rate},
             {"mask_clip_projection_to_box", mask(&LearningMaskOptions::clip_projection_to_box),
-             "the projection as learning mask is cut to the box (ours; reference: false)"},
+             "the projection as learning mask is cut to the box (ours; false: the reference's)"},
             {"mask_resampling",
              trackers::NamedChoice<P>{mask(&LearningMaskOptions::resampling),
                                       {{"area", LearningMaskOptions::kArea},
                                        {"nearest", LearningMaskOptions::kNearest}}},
-             "mask to filter grid: \"area\" over half the cell (ours), \"nearest\" its centre "
-             "pixel (reference)"},
+             "mask to filter grid: \"nearest\" the cell's centre pixel (reference), \"area\" "
+             "over half the cell (ours)"},
             {"mask_dilation_cells", mask(&LearningMaskOptions::dilation_cells),
-             "learning mask dilated by a disk of this radius, cells (reference: 1)",
+             "learning mask dilated by a disk of this radius, cells (reference: 1; ours: 0)",
              Range::Closed(0, 8)},
             {"foreground_from_projection", &P::foreground_from_projection,
              "with foreground_from_mask: fg histograms from the projection when it is the "
@@ -206,12 +206,13 @@ ParameterTable<P> BuildTable() {
             {"snapshot_takeover_needs_confidence", &P::snapshot_takeover_needs_confidence,
              "a snapshot replaces the current filter only on a confident frame (ours)"},
             {"snapshot_before_update", &P::snapshot_before_update,
-             "a snapshot is the filter before this frame's update (reference: true)"},
+             "a snapshot is the filter before this frame's update (reference); false: after "
+             "(ours)"},
             {"snapshot_initial_aspect",
              trackers::NamedChoice<P>{
                  &P::snapshot_initial_aspect,
                  {{"projection", P::kInitialAspectProjection}, {"box", P::kInitialAspectBox}}},
-             "rho_0: the first projection's aspect (ours) or the initial box's (reference)"},
+             "rho_0: the initial box's aspect (reference) or the first projection's (ours)"},
             {"redetection_growth", redetection(&RedetectionOptions::growth),
              "alpha_s: search region growth per lost frame", Range::AtLeast(1)},
             {"redetection_max_factor", redetection(&RedetectionOptions::max_factor),

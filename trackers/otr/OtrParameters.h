@@ -83,12 +83,13 @@ struct OtrParameters {
     bool snapshot_takeover_needs_confidence = true;
     // A snapshot is the filter as it was before this frame's update (the authors' code copies
     // it before tracker_update); false: after it, so it has learnt the view that stored it (ours).
-    bool snapshot_before_update = false;
-    // rho_0, the aspect the first snapshot is measured from: kInitialAspectProjection, the
-    // first projection's (the model's own box, as every later rho_t; ours), or
-    // kInitialAspectBox, the initial box's w/h (the authors').
+    // The authors' rule and the next are the defaults, measured (docs/otr-vs-reference.md, 3).
+    bool snapshot_before_update = true;
+    // rho_0, the aspect the first snapshot is measured from: kInitialAspectBox, the initial
+    // box's w/h (the authors'), or kInitialAspectProjection, the first projection's (the
+    // model's own box, as every later rho_t; ours).
     enum InitialAspect { kInitialAspectProjection = 0, kInitialAspectBox = 1 };
-    int snapshot_initial_aspect = kInitialAspectProjection;
+    int snapshot_initial_aspect = kInitialAspectBox;
     RedetectionOptions redetection;  // while lost, every variant
     // Re-acquired: the color and depth histograms start again from the re-detected box (the
     // authors' code restarts the depth histograms only); false: they are kept.

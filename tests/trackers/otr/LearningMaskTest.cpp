@@ -19,6 +19,16 @@ cv::Mat Cells(const cv::Mat& grid) {  // CV_32F 0/1 -> CV_8U 0/1 for comparisons
     return c;
 }
 
+// Each test switches on what it looks at, from the plainest mask: cut to the box, area
+// resampling, no dilation (the defaults are the authors' rules: LearningMask.h).
+LearningMaskOptions Plain() {
+    LearningMaskOptions o;
+    o.clip_projection_to_box = true;
+    o.resampling = LearningMaskOptions::kArea;
+    o.dilation_cells = 0;
+    return o;
+}
+
 cv::Mat Filled(cv::Rect px) {
     cv::Mat m = cv::Mat::zeros(kPatch, CV_8U);
     m(px).setTo(255);
@@ -27,7 +37,7 @@ cv::Mat Filled(cv::Rect px) {
 
 TEST(LearningMask, TheProjectionIsCutToTheBoxUnlessAskedNotTo) {
     const cv::Mat projection = Filled(cv::Rect(12, 4, 16, 32));  // cells y 1..8, taller than box
-    LearningMaskOptions o;
+    LearningMaskOptions o = Plain();
     const cv::Mat clipped = Cells(LearningMask(kPatch, kGrid, kBox, cv::Mat(), projection, o));
     EXPECT_EQ(cv::countNonZero(clipped), 16);
     EXPECT_EQ(cv::countNonZero(clipped(cv::Rect(3, 3, 4, 4))), 16);
@@ -45,7 +55,7 @@ TEST(LearningMask, AreaNeedsOverHalfTheCellNearestTakesItsCentrePixel) {
     cv::Mat dots = cv::Mat::zeros(kPatch, CV_8U);
     for (int y = 12; y < 28; y += 4)
         for (int x = 12; x < 28; x += 4) dots.at<uchar>(y + 2, x + 2) = 255;
-    LearningMaskOptions o;
+    LearningMaskOptions o = Plain();
     o.min_area_ratio = 0;  // no fallback: see the resampling alone
     EXPECT_EQ(cv::countNonZero(LearningMask(kPatch, kGrid, kBox, dots, cv::Mat(), o)), 0);
     o.resampling = LearningMaskOptions::kNearest;
@@ -64,7 +74,7 @@ TEST(LearningMask, AreaNeedsOverHalfTheCellNearestTakesItsCentrePixel) {
 
 TEST(LearningMask, DilationByOneCellIsTheCrossOfMatlabsDiskOne) {
     const cv::Mat seg = Filled(cv::Rect(12, 12, 16, 16));  // the box's 4x4 cells
-    LearningMaskOptions o;
+    LearningMaskOptions o = Plain();
     o.dilation_cells = 1;
     const cv::Mat d = Cells(LearningMask(kPatch, kGrid, kBox, seg, cv::Mat(), o));
     // 4x4 grown by one cell on each side, without the four diagonal corners.
@@ -83,7 +93,7 @@ TEST(LearningMask, DilationByOneCellIsTheCrossOfMatlabsDiskOne) {
 }
 
 TEST(LearningMask, TheBoxStandsInWithoutAMask) {
-    LearningMaskOptions o;
+    LearningMaskOptions o = Plain();
     const cv::Mat none = Cells(LearningMask(kPatch, kGrid, kBox, cv::Mat(), cv::Mat(), o));
     EXPECT_EQ(cv::countNonZero(none), 16);
     EXPECT_EQ(cv::countNonZero(none(cv::Rect(3, 3, 4, 4))), 16);

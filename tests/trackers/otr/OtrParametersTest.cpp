@@ -67,14 +67,14 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_FLOAT_EQ(p.segmentation.background_ring_box_sizes, 0.0f);
     EXPECT_FALSE(p.segmentation.foreground_from_mask);
     EXPECT_FLOAT_EQ(p.segmentation.depth_fg_peak_regulariser, 0.0f);
-    // The learning mask (issue 17, item 1).
-    EXPECT_TRUE(p.learning_mask.clip_projection_to_box);
-    EXPECT_EQ(p.learning_mask.resampling, LearningMaskOptions::kArea);
-    EXPECT_EQ(p.learning_mask.dilation_cells, 0);
+    // The learning mask (issue 17, item 1): the authors', adopted.
+    EXPECT_FALSE(p.learning_mask.clip_projection_to_box);
+    EXPECT_EQ(p.learning_mask.resampling, LearningMaskOptions::kNearest);
+    EXPECT_EQ(p.learning_mask.dilation_cells, 1);
     EXPECT_FALSE(p.foreground_from_projection);
-    // The snapshots (issue 17, item 3): after the update, from the first projection (ours).
-    EXPECT_FALSE(p.snapshot_before_update);
-    EXPECT_EQ(p.snapshot_initial_aspect, OtrParameters::kInitialAspectProjection);
+    // The snapshots (issue 17, item 3): before the update, from the initial box (the authors').
+    EXPECT_TRUE(p.snapshot_before_update);
+    EXPECT_EQ(p.snapshot_initial_aspect, OtrParameters::kInitialAspectBox);
     // Item 5: ours.
     EXPECT_FALSE(p.snapshots.current_weights);
     EXPECT_FALSE(p.presence.history_includes_current);

@@ -239,8 +239,12 @@ TwinPass PassATwinInFront(const std::string& parameters) {
 }
 
 TEST(OtrTracker, ATwinPassingInFrontHidesTheTargetAndIsNotFollowed) {
+    // With our undilated, area-resampled learning mask, the one this scene was built for: with
+    // the authors' (the default, one cell wider) the tracker here does not follow the twin
+    // even without the cue, so the two control runs below would show nothing.
     const std::string three_d_vs =
-        WithKey(ParametersWithTable(), "\"preimage\": false, \"view_specific\": false");
+        WithKey(ParametersWithTable(), "\"preimage\": false, \"view_specific\": false, "
+                                       "\"mask_resampling\": \"area\", \"mask_dilation_cells\": 0");
     const TwinPass with_depth = PassATwinInFront(three_d_vs);
     EXPECT_EQ(with_depth.learned_while_covered, 0);
     EXPECT_GE(with_depth.absent, 3) << "the target was hidden";

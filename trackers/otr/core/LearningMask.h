@@ -9,16 +9,18 @@ namespace rgbdbench::otr {
 struct LearningMaskOptions {
     bool use_segmentation = true;  // false: the box is the learning mask (without projection)
     float min_area_ratio = 0.05f;  // a mask with fewer cells than this x the box's: the box
+    // The defaults below are the authors' rules, adopted after measuring them against ours on
+    // three seeds of the rendered suite and on bag1 (docs/otr-vs-reference.md, section 1).
     // The projection is cut to the box (ours); false: all of it in the patch, as the authors'
-    // code (their segmentation mask is cut to the box too, and so is ours).
-    bool clip_projection_to_box = true;
+    // code (their segmentation mask is cut to the box, and so is ours).
+    bool clip_projection_to_box = false;
     // To the filter grid: kArea, a cell is target when over half of it is (ours); kNearest,
     // the pixel at the cell's centre (the authors' imresize 'nearest').
     enum Resampling { kArea = 0, kNearest = 1 };
-    int resampling = kArea;
+    int resampling = kNearest;
     // Dilation on the filter grid by a disk of this radius, cells (1: the 3x3 cross, MATLAB's
     // strel('disk', 1), the authors'); 0: none (ours). Not applied to the box fallback.
-    int dilation_cells = 0;
+    int dilation_cells = 1;
 };
 
 // The learning mask on a grid of map_size cells (CV_32F, 1 = learn, 0 = not) for a patch of

@@ -24,6 +24,7 @@ Eigen::Isometry3f Turn(int i) {
 
 struct TurnRun {
     float first_aspect = 0, last_aspect = 0;
+    float reference_aspect = 0;  // rho_0 after Init
     int present = 0;
     double last_snapshot_count = -1;  // the diagnostic; -1 when not reported
     std::vector<float> snapshot_aspects;
@@ -36,6 +37,7 @@ TurnRun TrackTheTurn(const std::string& parameters) {
     RenderedView view = Render(box, Turn(0));
     tracker.Init(FrameOf(view, 0), BoxOf(view.mask));
     run.first_aspect = tracker.LastPreimage().aspect_ratio;
+    run.reference_aspect = tracker.Snapshots().ReferenceAspect();
     for (int i = 1; i <= kFrames; ++i) {
         view = Render(box, Turn(i));
         const TrackResult r = tracker.Update(FrameOf(view, i));
@@ -55,17 +57,18 @@ TEST(OtrTrackerSnapshots, ATurningBoxStoresSnapshotsOnceItsAspectMovesBeyondTauR
     ASSERT_GT(std::abs(otr.last_aspect - otr.first_aspect), 0.2f) << "the turn is too small";
     ASSERT_GE(otr.snapshot_aspects.size(), 1u);
     EXPECT_EQ(otr.last_snapshot_count, static_cast<double>(otr.snapshot_aspects.size()));
-    // The first snapshot was stored when rho_t had left rho_0 = the first projection's aspect
-    // by more than tau_rho = 0.2, and not much later (the aspect moves ~0.02 per frame).
-    EXPECT_GT(std::abs(otr.snapshot_aspects[0] - otr.first_aspect), 0.2f);
-    EXPECT_LT(std::abs(otr.snapshot_aspects[0] - otr.first_aspect), 0.3f);
+    // The first snapshot was stored when rho_t had left rho_0 (the initial box's aspect, the
+    // authors' rule and the default) by more than tau_rho = 0.2, and not much later (the
+    // aspect moves ~0.02 per frame).
+    EXPECT_GT(std::abs(otr.snapshot_aspects[0] - otr.reference_aspect), 0.2f);
+    EXPECT_LT(std::abs(otr.snapshot_aspects[0] - otr.reference_aspect), 0.3f);
 }
 
 TEST(OtrTrackerSnapshots, TheAuthorsMeasureTheFirstSnapshotFromTheInitialBox) {
     const auto box = TexturedBox();
     const RenderedView view = Render(box, Turn(0));
     const RgbdbenchBox b = BoxOf(view.mask);
-    otr::OtrTracker ours("{}"), theirs("{\"snapshot_initial_aspect\": \"box\"}");
+    otr::OtrTracker ours("{\"snapshot_initial_aspect\": \"projection\"}"), theirs("{}");
     ours.Init(FrameOf(view, 0), b);
     theirs.Init(FrameOf(view, 0), b);
     EXPECT_FLOAT_EQ(theirs.Snapshots().ReferenceAspect(), static_cast<float>(b.w / b.h));
@@ -135,7 +138,9 @@ Eigen::Isometry3f FastTurn(int i) {
 TEST(OtrTrackerSnapshots, SnapshotsDoNotKeepAFastTurningTargetPresentOnceItIsGone) {
     constexpr int kTracked = 14, kGone = 30;
     const auto box = TexturedBox();
-    otr::OtrTracker tracker("{}");
+    // rho_0 from the first projection: measured from the initial box's aspect (the default)
+    // this turn stores no snapshot in its 14 frames, and the property needs some.
+    otr::OtrTracker tracker(R"({"snapshot_initial_aspect": "projection"})");
     RenderedView view = Render(box, FastTurn(0));
     tracker.Init(FrameOf(view, 0), BoxOf(view.mask));
     int tracked = 0, present_after = 0;
