@@ -110,11 +110,16 @@ std::vector<int> SurvivorsAfter(const std::string& text, std::chrono::millisecon
 }
 
 // Waits (up to 5 s) until `count` processes mention `text`.
+// Whether, within 5 s, one look at the process table finds exactly count processes mentioning
+// text. (One sample decides: a second look after the first had found them could catch a job's
+// process ending between the two, which failed CI once.)
 bool SeeProcesses(const std::string& text, size_t count) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-    while (ProcessesMentioning(text).size() < count && std::chrono::steady_clock::now() < deadline)
+    do {
+        if (ProcessesMentioning(text).size() == count) return true;
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    return ProcessesMentioning(text).size() == count;
+    } while (std::chrono::steady_clock::now() < deadline);
+    return false;
 }
 
 std::string Tracker(const std::string& name, const std::string& type) {
