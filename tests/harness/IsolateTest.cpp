@@ -66,6 +66,16 @@ CliRun RunCli(const std::vector<std::string>& arguments, const fs::path& log) {
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadText(log)};
 }
 
+// A /proc file of a process, or "" when the process ended before or while it was read (reading
+// the file of a process that is gone fails with ESRCH, which failed CI under ASan once).
+std::string ProcText(const fs::path& file) {
+    try {
+        return ReadText(file);
+    } catch (const std::exception&) {
+        return "";
+    }
+}
+
 // Pids of live processes whose command line contains `text` (the test's temporary folder: every
 // process of a run, the children included, names its config there).
 std::vector<int> ProcessesMentioning(const std::string& text) {
@@ -73,7 +83,7 @@ std::vector<int> ProcessesMentioning(const std::string& text) {
     for (const auto& entry : fs::directory_iterator("/proc")) {
         const std::string name = entry.path().filename().string();
         if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-        std::string command = ReadText(entry.path() / "cmdline");
+        std::string command = ProcText(entry.path() / "cmdline");
         for (char& c : command)
             if (c == '\0') c = ' ';
         if (command.find(text) != std::string::npos && std::stoi(name) != getpid())
@@ -89,7 +99,7 @@ std::vector<int> ProcessesWithEnvironment(const std::string& entry) {
     for (const auto& process : fs::directory_iterator("/proc")) {
         const std::string name = process.path().filename().string();
         if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-        const std::string environment = ReadText(process.path() / "environ");
+        const std::string environment = ProcText(process.path() / "environ");
         if (environment.find(entry + '\0') != std::string::npos ||
             (environment.size() >= entry.size() &&
              environment.compare(environment.size() - entry.size(), entry.size(), entry) == 0))
