@@ -347,11 +347,11 @@ cv::Mat OtrTracker::FitPreimage(const RgbdbenchFrame& frame, const cv::Mat& rgb,
 }
 
 void OtrTracker::OfferSnapshot(const preimage::PreimageStep& step,
-                               const std::vector<cv::Mat>& view_fft, const FilterModel& filter) {
+                               const std::vector<cv::Mat>& view_fft) {
     // "Pre-image successfully updated": the fit passed and its projection was usable, which
     // is also when rho_t (the projection's aspect) is this frame's. The caller has checked
     // that the frame is confident.
-    snapshots_.Offer(filter, preimage_state_.aspect_ratio, true, step.mask_usable, view_fft,
+    snapshots_.Offer(filter_, preimage_state_.aspect_ratio, true, step.mask_usable, view_fft,
                      presence_.HistoryMean());
 }
 
@@ -420,11 +420,12 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
         redetector_.Forget();  // the current filter may change (and the snapshots)
         if (verdict.learn_filter) {
             const std::vector<cv::Mat> spectra = FeatureSpectra(here);
+            // A snapshot is offered before or after this frame's update: nothing the offer
+            // reads but the filter changes in Learn, and a stored one is copied then.
             const bool offer = params_.view_specific && verdict.confident;
-            const FilterModel before =
-                offer && params_.snapshot_before_update ? filter_.Clone() : FilterModel{};
+            if (offer && params_.snapshot_before_update) OfferSnapshot(pstep, spectra);
             Learn(here, spectra, &seg, false, projected);
-            if (offer) OfferSnapshot(pstep, spectra, before.Empty() ? filter_ : before);
+            if (offer && !params_.snapshot_before_update) OfferSnapshot(pstep, spectra);
             scale_estimator_.Update(rgb, centre_, scale_,
                                     at.scale_kept ? &at.scale_samples : nullptr);
         }

@@ -148,10 +148,9 @@ private:
     // coordinates when it may be the learning mask (else empty).
     cv::Mat FitPreimage(const RgbdbenchFrame& frame, const cv::Mat& rgb, const cv::Mat& depth,
                         preimage::PreimageStep& step);
-    // View-specific snapshots after a confident frame; view_fft: its training features;
-    // filter: what would be stored (the current filter, or it before this frame's update).
-    void OfferSnapshot(const preimage::PreimageStep& step, const std::vector<cv::Mat>& view_fft,
-                       const FilterModel& filter);
+    // View-specific snapshots on a confident frame (the current filter, before or after this
+    // frame's update: snapshot_before_update); view_fft: its training features.
+    void OfferSnapshot(const preimage::PreimageStep& step, const std::vector<cv::Mat>& view_fft);
     // Makes snapshot index the current filter (ViewSnapshots::Adopt), carrying the presence
     // history over into its units with own_reference.
     void AdoptSnapshot(int index);

@@ -11,8 +11,8 @@ struct LearningMaskOptions {
     float min_area_ratio = 0.05f;  // a mask with fewer cells than this x the box's: the box
     // The defaults below are the authors' rules, adopted after measuring them against ours on
     // three seeds of the rendered suite and on bag1 (docs/otr-vs-reference.md, section 1).
-    // The projection is cut to the box (ours); false: all of it in the patch, as the authors'
-    // code (their segmentation mask is cut to the box, and so is ours).
+    // true: the projection is cut to the box (ours); false: all of it in the patch, as the
+    // authors' code (their segmentation mask is cut to the box, and so is ours).
     bool clip_projection_to_box = false;
     // To the filter grid: kArea, a cell is target when over half of it is (ours); kNearest,
     // the pixel at the cell's centre (the authors' imresize 'nearest').
