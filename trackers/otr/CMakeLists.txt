@@ -50,6 +50,7 @@ add_library(rgbdbench_preimage STATIC
   preimage/ProjectiveIcp.cpp
   preimage/SurfelFusion.cpp
   preimage/ModelPruning.cpp
+  preimage/MaskBoxFit.cpp
   preimage/ModelProjection.cpp
   preimage/Preimage.cpp
   preimage/PlyExport.cpp

@@ -90,10 +90,20 @@ struct OtrParameters {
     // model's own box, as every later rho_t; ours).
     enum InitialAspect { kInitialAspectProjection = 0, kInitialAspectBox = 1 };
     int snapshot_initial_aspect = kInitialAspectBox;
+    // The authors' snapshot at the loss: when a target tracked on the previous frame (not
+    // just re-acquired) is lost, the current filter joins the snapshots
+    // (rgbd_plugin_process_frame.m 97-110); false: snapshots only from the aspect rule (ours).
+    bool snapshot_at_loss = false;
+    // ... unless the loss comes within this many frames of a re-acquisition (the authors'
+    // occlusion_frame_recovery_limit; rgbd_plugin_init.m 37).
+    int snapshot_at_loss_after_frames = 5;
     RedetectionOptions redetection;  // while lost, every variant
     // Re-acquired: the color and depth histograms start again from the re-detected box (the
     // authors' code restarts the depth histograms only); false: they are kept.
     bool redetection_restarts_histograms = true;
+    // With redetection_restarts_histograms: the colour histograms are kept and only the depth
+    // ones start again (the authors'); false: both start again (ours).
+    bool redetection_keeps_color_histograms = false;
     preimage::PreimageOptions preimage_options;  // preimage only
     // Ours (issue 12): what the reported box takes from the model's projection on a frame whose
     // pre-image fit passed (the filter's own template and scale are never touched):

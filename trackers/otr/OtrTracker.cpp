@@ -164,12 +164,13 @@ void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
     const SegmentationResult seg = segmenter_.Segment(patch.rgb, patch.depth, patch.box);
     Learn(patch, FeatureSpectra(patch), &seg, true);
     scale_estimator_ = ScaleEstimator(params_.scale);
-    scale_estimator_.Init(rgb, centre_, base_size_, scale_);
+    scale_estimator_.Init(rgb, centre_, base_size_, scale_, g_.region_px.width);
     presence_ = PresenceTest(params_.presence);
     occluder_ = OccluderCue(params_.occluder);
     occluder_.Reset(depth, cv::Rect2f(static_cast<float>(box.x), static_cast<float>(box.y),
                                       base_size_.width, base_size_.height));
     lost_frames_ = 0;
+    reacquired_frame_ = 0;
 
     // The pre-image starts from the segmentation inside the initial box.
     preimage_.reset();
@@ -401,7 +402,17 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     if (verdict.present && params_.rules.use_presence_test) presence_.Remember(at.peak.value);
     occluder_.Advance(here.depth, here.box, verdict.confident, seg.mask);
     // Without confidence a winning snapshot still takes over here (the old rule), lost or not.
-    if (!verdict.present && at.snapshot >= 0 && !at.redetected) AdoptSnapshot(at.snapshot);
+    if (!verdict.present && at.snapshot >= 0 && !at.redetected) {
+        AdoptSnapshot(at.snapshot);
+        redetector_.Forget();
+    }
+    // The authors' snapshot at the loss of a target tracked (not just re-acquired) until now.
+    const int after = params_.snapshot_at_loss_after_frames;
+    if (!verdict.present && !at.redetected && params_.view_specific && params_.snapshot_at_loss &&
+        (frame_ - reacquired_frame_ > after || frame_ <= after)) {
+        snapshots_.KeepAtLoss(filter_, preimage_state_.aspect_ratio, presence_.HistoryMean());
+        redetector_.Forget();
+    }
 
     preimage::PreimageStep pstep;
     preimage_state_.passed = preimage_state_.mask_used = false;
@@ -412,9 +423,13 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
         if (params_.channel_detection_reliability && !at.redetected)
             detection_reliability_ = DetectionReliability(search_spectra, filter_.spectra);
         // Found again: the target may be at another depth now, so its color and depth models
-        // start again from this box (the segmenter rebuilds both together).
-        if (at.redetected && params_.redetection_restarts_histograms)
-            segmenter_.Init(here.rgb, here.depth, here.box);
+        // start again from this box (or, as the authors', the depth model only).
+        if (at.redetected) reacquired_frame_ = frame_;
+        if (at.redetected && params_.redetection_restarts_histograms) {
+            if (params_.redetection_keeps_color_histograms)
+                segmenter_.RestartDepth(here.rgb, here.depth, here.box);
+            else segmenter_.Init(here.rgb, here.depth, here.box);
+        }
         last_masks_.segmentation = SegmentationInImage(seg, here, centre_, scale_, rgb.size());
         const cv::Mat projected = FitPreimage(frame, rgb, depth, pstep);
         redetector_.Forget();  // the current filter may change (and the snapshots)

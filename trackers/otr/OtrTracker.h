@@ -182,6 +182,7 @@ private:
     cv::Size2f base_size_;
     float scale_ = 1, min_scale_ = 0, max_scale_ = 0;
     int lost_frames_ = 0;
+    int reacquired_frame_ = 0;  // frame_ of the last re-acquisition (0: none yet)
     bool initialised_ = false;
 
     // Pre-image state (null when off or without depth).

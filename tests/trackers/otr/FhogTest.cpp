@@ -42,5 +42,36 @@ TEST(Fhog, ValuesAreTruncatedNormalisedEnergies) {
     }
 }
 
+TEST(Fhog, AllThirtyOneChannelsExtendTheSensitiveOnesExactly) {
+    // Felzenszwalb's 31 features: the first 18 are the sensitive ones unchanged; an insensitive
+    // channel is at least either of its two sensitive bins (their sum is normalised); and the
+    // four texture channels sum to 0.2357 x 2 x the sensitive channels' sum (each sensitive
+    // value is 0.5 x the sum of its four truncated normalisations, each texture one 0.2357 x
+    // one normalisation's sum over the 18 bins).
+    cv::Mat image(64, 56, CV_8UC3);
+    cv::randu(image, cv::Scalar::all(0), cv::Scalar::all(255));
+    cv::GaussianBlur(image, image, cv::Size(5, 5), 1.5);
+    FhogOptions full;
+    full.insensitive_and_texture = true;
+    const auto sensitive = ComputeFhog(image, FhogOptions{});
+    const auto all = ComputeFhog(image, full);
+    ASSERT_EQ(all.size(), 31u);
+    for (int o = 0; o < 18; ++o) EXPECT_EQ(cv::norm(all[o], sensitive[o], cv::NORM_INF), 0) << o;
+    double sensitive_sum = 0, texture_sum = 0;
+    for (int o = 0; o < 18; ++o) sensitive_sum += cv::sum(sensitive[o])[0];
+    for (int j = 27; j < 31; ++j) texture_sum += cv::sum(all[j])[0];
+    EXPECT_NEAR(texture_sum, 0.2357 * 2 * sensitive_sum, 1e-4 * texture_sum);
+    for (int o = 0; o < 9; ++o) {
+        cv::Mat below = (all[18 + o] + 1e-6f) < cv::max(all[o], all[o + 9]);
+        EXPECT_EQ(cv::countNonZero(below), 0) << o;
+    }
+    // A single edge polarity: the insensitive bin equals the sensitive one it comes from.
+    cv::Mat edge(40, 40, CV_8UC1, cv::Scalar(0));
+    edge(cv::Rect(20, 0, 20, 40)).setTo(200);
+    const auto e = ComputeFhog(edge, full);
+    EXPECT_GT(cv::sum(e[18])[0], 0.5);
+    EXPECT_LT(cv::norm(e[18], e[0], cv::NORM_INF), 1e-6);
+}
+
 }  // namespace
 }  // namespace rgbdbench::otr

@@ -147,6 +147,54 @@ TEST(Redetector, PicksTheSnapshotOfTheTargetInTheRegion) {
     }
 }
 
+TEST(Redetector, UniformWeightsSumTheChannelResponsesEqually) {
+    // The authors' region search: every channel weighs 1/C, whatever the filter's reliability
+    // weights say. With all the weight on one channel the learnt sum is that channel's
+    // response; uniform, it is the channels' mean.
+    const auto target = Target(4);
+    FilterModel current = LearnOn(target, 5);
+    current.weights.assign(kChannels, 0.0f);
+    current.weights[2] = 1.0f;
+    const int side = Redetector::RegionMapSide(kMap, 2.0f);
+    const auto region = Fft(Scene(side, target, side / 2 + 9, side / 2 - 7, 31));
+    const std::vector<cv::Mat> padded = ZeroPadFilter(current.spectra, cv::Size(side, side));
+    RedetectionOptions uniform_options;
+    uniform_options.uniform_channel_weights = true;
+    Redetector learnt, uniform(uniform_options);
+    const Peak one = learnt.Search(region, current, nullptr).peak;
+    const Peak mean = uniform.Search(region, current, nullptr).peak;
+    const std::vector<float> equal(kChannels, 1.0f / kChannels);
+    EXPECT_FLOAT_EQ(one.value, FindPeak(WeightedResponse(region, padded, current.weights)).value);
+    EXPECT_FLOAT_EQ(mean.value, FindPeak(WeightedResponse(region, padded, equal)).value);
+    EXPECT_GT(std::abs(one.value - mean.value), 1e-3f * std::abs(one.value));
+    EXPECT_NEAR(mean.displacement.x, 9, 1.0);
+    EXPECT_NEAR(mean.displacement.y, -7, 1.0);
+}
+
+TEST(Redetector, SnapshotsOnlySkipsTheCurrentFilterOnceThereIsASnapshot) {
+    // The current filter's own target is in the region; the authors' search, given a snapshot,
+    // answers with the snapshot anyway, and without one with the current filter.
+    const auto a = Target(1), b = Target(2);
+    const FilterModel current = LearnOn(a, 11);
+    ViewSnapshots snapshots;
+    snapshots.Reset(1.0f);
+    RedetectionOptions options;
+    options.snapshots_only = true;
+    Redetector theirs(options), ours;
+    const int side = Redetector::RegionMapSide(kMap, 2.0f);
+    const auto region = Fft(Scene(side, a, side / 2 - 10, side / 2 + 12, 41));
+    ViewSnapshots none;
+    none.Reset(1.0f);
+    EXPECT_EQ(theirs.Search(region, current, &none).index, -1);
+    ASSERT_TRUE(snapshots.Offer(LearnOn(b, 12), 1.5f, true, true));
+    const FilterChoice with_current = ours.Search(region, current, &snapshots);
+    const FilterChoice snapshot = theirs.Search(region, current, &snapshots);
+    EXPECT_EQ(with_current.index, -1);
+    EXPECT_NEAR(with_current.peak.displacement.x, -10, 1.0);
+    EXPECT_EQ(snapshot.index, 0);
+    EXPECT_LT(snapshot.peak.value, with_current.peak.value);
+}
+
 TEST(Redetector, KeptPaddingIsForgottenOnRequestAndOnANewRegionSize) {
     const auto a = Target(1), b = Target(2);
     Redetector r;

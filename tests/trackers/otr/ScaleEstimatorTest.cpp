@@ -32,6 +32,26 @@ TEST(ScaleEstimator, RecoversAKnownScaleChange) {
     }
 }
 
+TEST(ScaleEstimator, TheAuthorsSquareModelWithAllHogChannelsRecoversAScaleChange) {
+    // The reference code's DSST: samples resized to a square of the padded template's side
+    // shrunk to the model area (floor(sqrt(512)) = 22 px for a 150 px template), 31 channels.
+    const cv::Mat image = testing::Texture(cv::Size(320, 240), 23, 2.5);
+    const cv::Point2f centre(160, 120);
+    ScaleOptions o;
+    o.square_model = o.all_hog_channels = true;
+    ScaleEstimator dsst(o);
+    dsst.Init(image, centre, cv::Size2f(64, 80), 1.0f, 150.0f);
+    EXPECT_EQ(dsst.ModelSize(), cv::Size(22, 22));
+    EXPECT_EQ(dsst.Numerator().rows, 31 * 5 * 5) << "31 channels of 5 x 5 cells";
+    ScaleEstimator small(o);
+    small.Init(image, centre, cv::Size2f(12, 15), 1.0f, 20.0f);
+    EXPECT_EQ(small.ModelSize(), cv::Size(20, 20)) << "a template under the area keeps its side";
+    for (double factor : {1.10, 0.90, 1.2}) {
+        const float estimate = dsst.Estimate(Rescaled(image, centre, factor), centre, 1.0f);
+        EXPECT_NEAR(estimate / factor, 1.0, 0.021) << "true factor " << factor;
+    }
+}
+
 TEST(ScaleEstimator, EstimatesRelativeToTheCurrentScale) {
     const cv::Mat image = testing::Texture(cv::Size(320, 240), 22, 2.5);
     const cv::Point2f centre(150, 110);

@@ -234,6 +234,27 @@ TEST(Segmentation, ForegroundHistogramsFromTheMask) {
     }
 }
 
+TEST(Segmentation, RestartingDepthKeepsTheColourModelAndRebuildsTheDepthOne) {
+    // The authors' re-acquisition: the colour histograms stay as learnt, the depth ones are
+    // exactly a fresh Init's on the new patch (the target now at another depth).
+    const TwoRegions first = MakeTwoRegions(true, 3);
+    TwoRegions later = MakeTwoRegions(true, 4);
+    later.depth.setTo(cv::Scalar(2100), later.truth);
+    ColorDepthSegmenter s, fresh;
+    s.Init(first.rgb, first.depth, first.box);
+    s.Update(later.rgb, later.depth, later.box);
+    const std::vector<float> colour_fg = s.ColorForeground(), colour_bg = s.ColorBackground();
+    s.RestartDepth(later.rgb, later.depth, later.box);
+    fresh.Init(later.rgb, later.depth, later.box);
+    EXPECT_EQ(s.ColorForeground(), colour_fg);
+    EXPECT_EQ(s.ColorBackground(), colour_bg);
+    EXPECT_EQ(s.DepthForeground(), fresh.DepthForeground());
+    EXPECT_EQ(s.DepthBackground(), fresh.DepthBackground());
+    // The depth model is the later one: its foreground peak is at 2100 mm, bin 21.
+    const std::vector<float>& d = s.DepthForeground();
+    EXPECT_EQ(std::max_element(d.begin(), d.end()) - d.begin(), 21);
+}
+
 TEST(Segmentation, AuthorsDepthRegularisersAreATriangleAndAnEvenFloor) {
     const TwoColors t = MakeTwoColors();
     cv::Mat depth(100, 100, CV_16UC1, cv::Scalar(3050));  // background: bin 30

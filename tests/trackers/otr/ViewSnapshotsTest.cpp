@@ -233,6 +233,28 @@ TEST(ViewSnapshots, AFullSetReplacesTheSnapshotOfTheNearestAspect) {
     EXPECT_FLOAT_EQ(set[1].aspect, 1.6f);
 }
 
+TEST(ViewSnapshots, AtTheLossTheCurrentFilterIsKeptWhateverItsAspect) {
+    // The authors' snapshot at the loss: no aspect rule, rho_0 unchanged, the bound still holds.
+    ViewSnapshotOptions o;
+    o.max_count = 2;
+    ViewSnapshots set(o);
+    set.Reset(1.0f);
+    const FilterModel f = LearnOn(View(3)), g = LearnOn(View(4));
+    ASSERT_FALSE(set.Offer(f, 1.05f, true, true)) << "within tau of rho_0";
+    set.KeepAtLoss(f, 1.05f, 0.7f);
+    ASSERT_EQ(set.Size(), 1u);
+    EXPECT_EQ(MaxAbsDifference(set[0].model, f), 0.0);
+    EXPECT_FLOAT_EQ(set[0].aspect, 1.05f);
+    EXPECT_FLOAT_EQ(set[0].typical_peak, 0.7f);
+    EXPECT_FLOAT_EQ(set.ReferenceAspect(), 1.0f);
+    set.KeepAtLoss(g, 1.5f);
+    set.KeepAtLoss(f, 1.4f);
+    ASSERT_EQ(set.Size(), 2u);
+    EXPECT_FLOAT_EQ(set[1].aspect, 1.4f) << "replaced 1.5, the nearest";
+    set.KeepAtLoss(FilterModel{}, 1.0f);
+    EXPECT_EQ(set.Size(), 2u) << "an empty filter is not kept";
+}
+
 TEST(ViewSnapshots, RejectsMeaninglessOptions) {
     ViewSnapshotOptions o;
     o.evaluation_interval_frames = 0;

@@ -106,7 +106,8 @@ std::vector<cv::Mat> ComputeFhog(const cv::Mat& image, const FhogOptions& option
         return energy[static_cast<size_t>(y) * cols + x];
     };
 
-    std::vector<cv::Mat> out(bins);
+    const bool full = options.insensitive_and_texture;
+    std::vector<cv::Mat> out(full ? bins + half + 4 : bins);
     for (auto& m : out) m.create(rows, cols, CV_32F);
     const float kEps = 1e-4f;
     for (int y = 0; y < rows; ++y) {
@@ -120,11 +121,23 @@ std::vector<cv::Mat> ComputeFhog(const cv::Mat& image, const FhogOptions& option
                         1.0f / std::sqrt(E(y + dy, x + dx) + E(y + dy + 1, x + dx) +
                                          E(y + dy, x + dx + 1) + E(y + dy + 1, x + dx + 1) + kEps);
             const float* hc = &hist[(static_cast<size_t>(y) * cols + x) * bins];
+            float texture[4] = {0, 0, 0, 0};
             for (int o = 0; o < bins; ++o) {
                 float s = 0.0f;
-                for (float nk : n) s += std::min(hc[o] * nk, options.truncation);
+                for (int j = 0; j < 4; ++j) {
+                    const float v = std::min(hc[o] * n[j], options.truncation);
+                    s += v;
+                    texture[j] += v;
+                }
                 out[o].at<float>(y, x) = 0.5f * s;
             }
+            if (!full) continue;
+            for (int o = 0; o < half; ++o) {
+                float s = 0.0f;
+                for (float nk : n) s += std::min((hc[o] + hc[o + half]) * nk, options.truncation);
+                out[bins + o].at<float>(y, x) = 0.5f * s;
+            }
+            for (int j = 0; j < 4; ++j) out[bins + half + j].at<float>(y, x) = 0.2357f * texture[j];
         }
     }
     return out;

@@ -85,16 +85,20 @@ FilterChoice Redetector::Search(const std::vector<cv::Mat>& region_fft, const Fi
                                 const ViewSnapshots* snapshots, float current_typical) {
     if (region_fft.empty()) throw std::invalid_argument("Redetector::Search: no channels");
     const cv::Size region = region_fft[0].size();
+    const std::vector<float> uniform(region_fft.size(),
+                                     1.0f / static_cast<float>(region_fft.size()));
     auto peak_of = [&](std::size_t slot, const FilterModel& m, const std::vector<float>& w) {
-        return FindPeak(WeightedResponse(region_fft, Padded(slot, m, region), w));
+        return FindPeak(WeightedResponse(region_fft, Padded(slot, m, region),
+                                         options_.uniform_channel_weights ? uniform : w));
     };
-    FilterChoice best;
-    best.peak = peak_of(0, current, current.weights);
     const std::size_t n = snapshots == nullptr ? 0 : snapshots->Size();
+    FilterChoice best;
+    const bool try_current = !(options_.snapshots_only && n > 0);
+    if (try_current) best.peak = peak_of(0, current, current.weights);
     for (std::size_t i = 0; i < n; ++i) {
         Peak p = peak_of(i + 1, (*snapshots)[i].model, snapshots->WeightsOf(i, current));
         p.value = snapshots->InCurrentUnits(static_cast<int>(i), p.value, current_typical);
-        if (p.value > best.peak.value) {
+        if ((!try_current && i == 0) || p.value > best.peak.value) {
             best.index = static_cast<int>(i);
             best.peak = p;
         }

@@ -31,6 +31,14 @@ struct RedetectionOptions {
     // FuCoLoT's scale of the re-detected target, s = D_0 / D_t (see below); false: the scale
     // at which it was lost.
     bool depth_ratio_scale = true;
+    // The authors' region search (redetection/target_redetect.m 108-110, 175-177) sums the
+    // channels' responses with equal weights 1/C for every filter; false: each filter's own
+    // channel reliability weights, as in tracking (ours).
+    bool uniform_channel_weights = false;
+    // The authors' search tries only the snapshots once there is one (target_redetect.m 59-60;
+    // their filter at the loss is one of them, OtrParameters::snapshot_at_loss); false: the
+    // current filter and every snapshot (ours).
+    bool snapshots_only = false;
 };
 
 // Where re-detection looks: a region of the image (centre and size in image pixels) and the
@@ -63,7 +71,8 @@ public:
                                       float factor, cv::Size image);
 
     // The best of current and every snapshot (snapshots may be null) on the region's feature
-    // spectra (no window; the region's map size). index -1 is current, >= 0 a snapshot;
+    // spectra (no window; the region's map size); with snapshots_only and at least one
+    // snapshot, the best snapshot. index -1 is current, >= 0 a snapshot;
     // peak.displacement is in cells from the region's centre. Snapshots are compared in the
     // current filter's units (ViewSnapshots::InCurrentUnits with current_typical).
     //

@@ -31,6 +31,7 @@ cv::Mat ScaleEstimator::Samples(const cv::Mat& image, cv::Point2f centre, float 
     cv::Mat samples;
     FhogOptions hog;
     hog.cell_px = options_.cell_px;
+    hog.insensitive_and_texture = options_.all_hog_channels;
     for (size_t i = 0; i < factors_.size(); ++i) {
         const float s = scale * factors_[i];
         const cv::Mat patch = ExtractPatch(
@@ -71,14 +72,25 @@ void ScaleEstimator::Learn(const cv::Mat& samples, cv::Mat& num, cv::Mat& den) c
 }
 
 void ScaleEstimator::Init(const cv::Mat& image, cv::Point2f centre, cv::Size2f base_size_px,
-                          float scale) {
+                          float scale, float template_side_px) {
     base_size_px_ = base_size_px;
-    const float area = base_size_px.width * base_size_px.height;
-    const float f =
-        area > options_.model_max_area_px ? std::sqrt(options_.model_max_area_px / area) : 1.0f;
-    model_size_ =
-        cv::Size(std::max(options_.cell_px * 2, static_cast<int>(base_size_px.width * f)),
-                 std::max(options_.cell_px * 2, static_cast<int>(base_size_px.height * f)));
+    const int smallest = options_.cell_px * 2;
+    if (options_.square_model) {
+        const float side = template_side_px > 0
+                               ? template_side_px
+                               : std::sqrt(base_size_px.width * base_size_px.height);
+        const float f = side * side > options_.model_max_area_px
+                            ? std::sqrt(options_.model_max_area_px) / side
+                            : 1.0f;
+        const int s = std::max(smallest, static_cast<int>(std::floor(side * f)));
+        model_size_ = cv::Size(s, s);
+    } else {
+        const float area = base_size_px.width * base_size_px.height;
+        const float f =
+            area > options_.model_max_area_px ? std::sqrt(options_.model_max_area_px / area) : 1.0f;
+        model_size_ = cv::Size(std::max(smallest, static_cast<int>(base_size_px.width * f)),
+                               std::max(smallest, static_cast<int>(base_size_px.height * f)));
+    }
     Learn(Samples(image, centre, scale), num_, den_);
 }
 

@@ -15,6 +15,12 @@ struct ScaleOptions {
     float learning_rate = 0.025f;
     float lambda = 0.01f;
     int cell_px = 4;
+    // The authors' DSST (tracker_init.m 97-101, utils/get_scale_subwindow.m): every scale
+    // sample resized to a square of the padded template's side, shrunk to model_max_area_px,
+    // and all 31 fHOG channels; false: the target's own aspect and the 18 sensitive channels
+    // (ours, CSR-DCF's C++ scale features).
+    bool square_model = false;
+    bool all_hog_channels = false;
 };
 
 class ScaleEstimator {
@@ -22,8 +28,10 @@ public:
     explicit ScaleEstimator(ScaleOptions options = {});
 
     // Learns the model from image (CV_8UC3) around centre for a target of base_size_px at
-    // relative scale `scale`. Sets up the model size from base_size_px.
-    void Init(const cv::Mat& image, cv::Point2f centre, cv::Size2f base_size_px, float scale);
+    // relative scale `scale`. Sets up the model size from base_size_px (with square_model from
+    // template_side_px, the padded template's side in image pixels; 0: the box's sqrt(area)).
+    void Init(const cv::Mat& image, cv::Point2f centre, cv::Size2f base_size_px, float scale,
+              float template_side_px = 0);
     // The scale factor (relative to `scale`) that best explains image at centre: one of
     // step^k, k = -(n-1)/2 .. (n-1)/2.
     // samples, when given, receives the scale samples it computed: an Update at the same
@@ -36,6 +44,8 @@ public:
                 const cv::Mat* samples = nullptr);
 
     const std::vector<float>& Factors() const { return factors_; }
+    // The size every scale sample is resized to (after Init).
+    cv::Size ModelSize() const { return model_size_; }
     // The model's numerator (dims x scales, CV_32FC2), for tests.
     const cv::Mat& Numerator() const { return num_; }
 

@@ -188,6 +188,15 @@ void ColorDepthSegmenter::Init(const cv::Mat& rgb, const cv::Mat& depth, const c
     if (has_depth_model_) depth_fg_ = std::move(refined.depth_fg);
 }
 
+void ColorDepthSegmenter::RestartDepth(const cv::Mat& rgb, const cv::Mat& depth,
+                                       const cv::Rect2f& box) {
+    if (color_fg_.empty()) return Init(rgb, depth, box);
+    Histograms h = Extract(rgb, depth, box, -1, cv::Mat());
+    depth_fg_ = std::move(h.depth_fg);
+    depth_bg_ = std::move(h.depth_bg);
+    has_depth_model_ = !depth.empty();
+}
+
 void ColorDepthSegmenter::Update(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box,
                                  const cv::Mat& mask) {
     if (color_fg_.empty()) throw std::logic_error("ColorDepthSegmenter::Update before Init");

@@ -68,6 +68,9 @@ public:
     // Builds the histograms from scratch (with foreground_from_mask: from the box, then again
     // from the segmentation of this patch with them).
     void Init(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box);
+    // The depth histograms only, from scratch at box (the colour ones are kept): the authors'
+    // restart after re-detection (rgbd_plugin_process_frame.m 30-51). Before Init: Init.
+    void RestartDepth(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box);
     // Segments the patch with the current histograms.
     SegmentationResult Segment(const cv::Mat& rgb, const cv::Mat& depth,
                                const cv::Rect2f& box) const;

@@ -29,6 +29,11 @@ bool ViewSnapshots::Offer(const FilterModel& current, float aspect, bool confide
     return true;
 }
 
+void ViewSnapshots::KeepAtLoss(const FilterModel& current, float aspect, float typical_peak) {
+    if (current.Empty()) return;
+    Store(ViewSnapshot{current.Clone(), std::isfinite(aspect) ? aspect : 0.0f, typical_peak});
+}
+
 bool ViewSnapshots::IsNearCopy(const std::vector<cv::Mat>& view_fft,
                                const FilterModel& current) const {
     if (!(options_.near_copy_ratio > 0) || snapshots_.empty()) return false;

@@ -75,6 +75,10 @@ public:
     // typical_peak: the presence test's mean peak now (the current filter's typical response).
     bool Offer(const FilterModel& current, float aspect, bool confident, bool fit_passed,
                const std::vector<cv::Mat>& view_fft = {}, float typical_peak = 0);
+    // The authors' snapshot at the loss (rgbd_plugin_process_frame.m 97-110): when a target
+    // that was being tracked is lost, a copy of current joins the set whatever its aspect
+    // (with aspect, the last known one, for the max_count rule); rho_0 stays.
+    void KeepAtLoss(const FilterModel& current, float aspect, float typical_peak = 0);
     // Whether a kept snapshot finds the target in view_fft with a peak of at least
     // near_copy_ratio times current's (false when near_copy_ratio is 0 or the set is empty).
     bool IsNearCopy(const std::vector<cv::Mat>& view_fft, const FilterModel& current) const;

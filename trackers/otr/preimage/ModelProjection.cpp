@@ -4,6 +4,8 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "MaskBoxFit.h"
+
 namespace rgbdbench::preimage {
 
 ProjectedMask ProjectModel(const SurfelModel& model, const Eigen::Isometry3f& pose,
@@ -19,6 +21,7 @@ ProjectedMask ProjectModel(const SurfelModel& model, const Eigen::Isometry3f& po
     // Mark surfel centres; the dilation closes the gaps between them.
     std::vector<cv::Point> points;
     points.reserve(model.surfels.size());
+    double confidence_sum = 0;
     for (const Surfel& s : model.surfels) {
         if (s.confidence < o.min_confidence) continue;
         const Eigen::Vector3f p = R * s.position + t;
@@ -38,7 +41,10 @@ ProjectedMask ProjectModel(const SurfelModel& model, const Eigen::Isometry3f& po
         }
         out.mask.at<uint8_t>(v, u) = 255;
         points.emplace_back(u, v);
+        confidence_sum += s.confidence;
     }
+    out.drawn = static_cast<int>(points.size());
+    if (out.drawn > 0) out.mean_confidence = static_cast<float>(confidence_sum / out.drawn);
     if (out.agreeing + out.contradicted > 0)
         out.depth_agreement =
             static_cast<float>(out.agreeing) / static_cast<float>(out.agreeing + out.contradicted);
@@ -66,8 +72,16 @@ ProjectedMask ProjectModel(const SurfelModel& model, const Eigen::Isometry3f& po
     out.box = cv::Rect(
         stats.at<int>(best, cv::CC_STAT_LEFT) + roi.x, stats.at<int>(best, cv::CC_STAT_TOP) + roi.y,
         stats.at<int>(best, cv::CC_STAT_WIDTH), stats.at<int>(best, cv::CC_STAT_HEIGHT));
-    out.aspect = static_cast<float>(out.box.width) / static_cast<float>(out.box.height);
+    const cv::Rect fit = o.ratio_aspect_fit ? RatioFitBox(part) : out.box;
+    out.aspect = static_cast<float>(fit.width) / static_cast<float>(fit.height);
     return out;
+}
+
+float NextConfidenceThreshold(float threshold, const ProjectedMask& projection,
+                              double image_area_px, const ProjectionOptions& o) {
+    const double average =
+        image_area_px > 0 ? projection.area_px / image_area_px * projection.mean_confidence : 0.0;
+    return std::min(std::max(threshold, static_cast<float>(average)), o.adaptive_max_confidence);
 }
 
 float SegmentationAgreement(const cv::Mat& projection, const cv::Mat& segmentation) {

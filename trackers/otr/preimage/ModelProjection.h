@@ -17,18 +17,42 @@ struct ProjectionOptions {
     // (the model hangs over the background, or something covers it) is left out of the mask;
     // 0 = every surfel is drawn (ours; Co-Fusion draws every one).
     float depth_tolerance_m = 0.03f;
+    // The aspect from the authors' greedy 'ratio' box fit of the mask (MaskBoxFit.h), which
+    // ignores thin appendages and strays; false: the mask's min-max box (ours). The mask's box
+    // is the min-max one either way.
+    bool ratio_aspect_fit = false;
+    // Co-Fusion's adaptive threshold, as OTR runs it (Core/CoFusion.cpp 362-366, the object
+    // model's start 0.01 in GUI/MainController.cpp 146): the threshold starts at
+    // adaptive_initial_confidence and, after every fitted frame, becomes
+    //     min(max(threshold, avg_t), adaptive_max_confidence),
+    // where avg_t is the model's confidence averaged over the whole image, 0 where it is not
+    // seen (Core/Segmentation/Segmentation.cpp 202-214 average it over SLIC superpixels; we
+    // take the projected mask's area over the image's times the drawn surfels' mean
+    // confidence). false: min_confidence, fixed (ours).
+    bool adaptive_confidence = false;
+    float adaptive_initial_confidence = 0.01f;
+    float adaptive_max_confidence = 9.0f;
 };
 
 struct ProjectedMask {
     cv::Mat mask;  // CV_8U, image size, 255 = target; all zero when nothing projects
     int area_px = 0;
     cv::Rect box;      // of the mask
-    float aspect = 0;  // box width / height (0 without a mask)
+    float aspect = 0;  // box width / height, or ratio_aspect_fit's (0 without a mask)
     // The per-frame quality signal (no ground truth needed): of the drawn surfels whose pixel
     // has a depth measurement, the share that the measurement agrees with (1 without depth).
     int agreeing = 0, contradicted = 0;
     float depth_agreement = 1;
+    // The drawn surfels (confident, camera-facing, in the image, not contradicted by depth):
+    // how many, and their mean confidence.
+    int drawn = 0;
+    float mean_confidence = 0;
 };
+
+// Co-Fusion's rule (ProjectionOptions::adaptive_confidence): the next threshold from the
+// current one and a projection made with it (image_area_px: the frame's pixel count).
+float NextConfidenceThreshold(float threshold, const ProjectedMask& projection,
+                              double image_area_px, const ProjectionOptions& options);
 
 // depth_mm: the frame's CV_16UC1 depth (0 = missing) for the depth test; empty = no test.
 ProjectedMask ProjectModel(const SurfelModel& model, const Eigen::Isometry3f& camera_from_object,

@@ -101,11 +101,20 @@ IcpResult AlignModel(const FramePyramid& frame, const SurfelModel& model,
 
 Preimage::Preimage(PreimageOptions options) : options_(std::move(options)) {}
 
+ProjectionOptions Preimage::ProjectionNow() const {
+    ProjectionOptions o = options_.projection;
+    o.min_confidence = projection_threshold_;
+    return o;
+}
+
 bool Preimage::Init(const cv::Mat& rgb, const cv::Mat& depth_mm, const PinholeCamera& camera,
                     const cv::Mat& mask, int frame_index) {
     initialised_ = false;
     failures_ = 0;
     model_ = SurfelModel{};
+    projection_threshold_ = options_.projection.adaptive_confidence
+                                ? options_.projection.adaptive_initial_confidence
+                                : options_.projection.min_confidence;
     if (depth_mm.empty() || mask.empty()) return false;
     CheckInputs(depth_mm, mask);
     if (cv::countNonZero(mask) == 0) return false;
@@ -132,8 +141,8 @@ bool Preimage::Init(const cv::Mat& rgb, const cv::Mat& depth_mm, const PinholeCa
     // The first mask is the given target: its surfels start stable.
     AddAllPixels(frame, options_.fusion.level, options_.fusion.stable_confidence, frame_index,
                  options_.fusion.min_abs_normal_z, model_);
-    const ProjectedMask projection = ProjectModel(model_, model_.camera_from_object, camera,
-                                                  depth_mm.size(), options_.projection);
+    const ProjectedMask projection =
+        ProjectModel(model_, model_.camera_from_object, camera, depth_mm.size(), ProjectionNow());
     aspect_ = projection.aspect;
     initialised_ = true;
     return true;
@@ -213,7 +222,11 @@ PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
     }
     step.ms.fusion = Lap(t);
     step.projection = ProjectModel(model_, model_.camera_from_object, camera, depth_mm.size(),
-                                   options_.projection, depth_mm);
+                                   ProjectionNow(), depth_mm);
+    if (options_.projection.adaptive_confidence && step.fitted)
+        projection_threshold_ =
+            NextConfidenceThreshold(projection_threshold_, step.projection,
+                                    static_cast<double>(depth_mm.total()), options_.projection);
     step.segmentation_agreement = SegmentationAgreement(step.projection.mask, mask);
     step.mask_usable = step.fitted && step.projection.area_px > options_.min_mask_area_px &&
                        step.projection.depth_agreement >= options_.min_depth_agreement &&

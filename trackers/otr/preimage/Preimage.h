@@ -89,6 +89,8 @@ public:
     const SurfelModel& Model() const { return model_; }
     // rho_t: w/h of the last usable projected mask (the first frame's projection at Init).
     float AspectRatio() const { return aspect_; }
+    // The confidence a surfel needs to be projected now (ProjectionOptions).
+    float ProjectionThreshold() const { return projection_threshold_; }
     const PreimageOptions& Options() const { return options_; }
 
     // The pose the next Track starts ICP from: the previous rotation, and the translation that
@@ -107,8 +109,13 @@ private:
     Eigen::Isometry3f PredictPoseAt(const PinholeCamera& camera, float z_m,
                                     cv::Point2f dcf_centre_px) const;
 
+    // The projection's options with this frame's confidence threshold.
+    ProjectionOptions ProjectionNow() const;
+
     PreimageOptions options_;
     SurfelModel model_;
+    // The projection's confidence threshold: min_confidence, or Co-Fusion's adaptive one.
+    float projection_threshold_ = 0;
     int failures_ = 0;  // consecutive frames whose fit failed
     float aspect_ = 0;
     bool initialised_ = false;

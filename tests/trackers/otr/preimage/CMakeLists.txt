@@ -10,6 +10,7 @@ add_executable(preimage_tests
   ModelPruningTest.cpp
   PlyExportTest.cpp
   PreimageTest.cpp
+  MaskBoxFitTest.cpp
   ModelProjectionTest.cpp
   OtrTrackerPreimageTest.cpp
   OtrTrackerSnapshotsTest.cpp

@@ -100,5 +100,54 @@ TEST(Preimage, TheSegmentationAgreementThresholdDecidesWhetherTheMaskIsUsable) {
     EXPECT_LT(agreement, 0.999f);
 }
 
+TEST_F(ModelProjectionTest, TheDrawnSurfelsMeanConfidenceIsReported) {
+    // Straight from Init every surfel has the stable confidence and all of them are drawn.
+    const ProjectedMask m = Project(view_.depth_mm, 0.0f);
+    EXPECT_EQ(m.drawn, static_cast<int>(preimage_.Model().surfels.size()));
+    EXPECT_FLOAT_EQ(m.mean_confidence, FusionOptions{}.stable_confidence);
+}
+
+TEST(NextConfidenceThreshold, RisesToTheImageAverageAndNeverFallsOrPassesTheCap) {
+    // Co-Fusion's min(max(threshold, avg), cap), avg = the mask's share of the image x the
+    // drawn surfels' mean confidence.
+    ProjectionOptions o;
+    ProjectedMask p;
+    p.area_px = 3072;  // 1% of 640 x 480
+    p.mean_confidence = 40.0f;
+    const double image = 640.0 * 480.0;
+    EXPECT_FLOAT_EQ(NextConfidenceThreshold(0.01f, p, image, o), 0.4f);
+    EXPECT_FLOAT_EQ(NextConfidenceThreshold(0.5f, p, image, o), 0.5f) << "never falls";
+    p.mean_confidence = 4000.0f;
+    EXPECT_FLOAT_EQ(NextConfidenceThreshold(0.5f, p, image, o), 9.0f) << "the cap";
+    EXPECT_FLOAT_EQ(NextConfidenceThreshold(0.5f, ProjectedMask{}, image, o), 0.5f);
+}
+
+TEST(Preimage, TheAdaptiveThresholdStartsLowAndFollowsTheRule) {
+    PreimageOptions options;
+    options.projection.adaptive_confidence = true;
+    Preimage preimage(options);
+    RenderedView view = Render(TexturedBox(), PoseAt(0, 0, 1.0f, 30, 20));
+    ASSERT_TRUE(preimage.Init(view.rgb, view.depth_mm, Camera(), view.mask, 0));
+    EXPECT_FLOAT_EQ(preimage.ProjectionThreshold(), 0.01f);
+    float threshold = preimage.ProjectionThreshold();
+    for (int i = 1; i <= 6; ++i) {
+        view = Render(TexturedBox(), PoseAt(0.005f * i, 0, 1.0f, 30 + 2 * i, 20));
+        const cv::Moments m = cv::moments(view.mask, true);
+        const cv::Point2f centre(static_cast<float>(m.m10 / m.m00),
+                                 static_cast<float>(m.m01 / m.m00));
+        const PreimageStep step =
+            preimage.Track(view.rgb, view.depth_mm, Camera(), view.mask, centre, i);
+        ASSERT_TRUE(step.fitted) << i;
+        const float expected =
+            NextConfidenceThreshold(threshold, step.projection,
+                                    static_cast<double>(view.depth_mm.total()), options.projection);
+        EXPECT_FLOAT_EQ(preimage.ProjectionThreshold(), expected) << i;
+        EXPECT_GE(expected, threshold);
+        threshold = expected;
+    }
+    EXPECT_GT(threshold, 0.01f) << "a fitted, growing model raises it";
+    EXPECT_LT(threshold, FusionOptions{}.stable_confidence) << "below our fixed threshold";
+}
+
 }  // namespace
 }  // namespace rgbdbench::preimage

@@ -163,5 +163,47 @@ TEST(OtrTrackerSnapshots, SnapshotsDoNotKeepAFastTurningTargetPresentOnceItIsGon
     EXPECT_EQ(present_after, 0) << "of " << kGone - 2 << " frames after it vanished";
 }
 
+TEST(OtrTrackerSnapshots, TheAuthorsKeepTheFilterTheTargetWasLostWith) {
+    // snapshot_at_loss: the frame a tracked box vanishes, the current filter joins the set, a
+    // bit-for-bit copy (nothing learns while lost), once; without it the set does not change.
+    constexpr int kTracked = 20, kGone = 8;
+    const auto box = TexturedBox();
+    struct Run {
+        std::vector<double> counts;  // snapshot_count per frame
+        bool last_is_current = false;
+        int present_after = 0;
+    };
+    auto run = [&](const std::string& parameters) {
+        Run out;
+        otr::OtrTracker tracker(parameters);
+        RenderedView view = Render(box, Turn(0));
+        tracker.Init(FrameOf(view, 0), BoxOf(view.mask));
+        for (int i = 1; i <= kTracked + kGone; ++i) {
+            view = Render(i > kTracked ? nullptr : box, Turn(i));
+            const TrackResult r = tracker.Update(FrameOf(view, i));
+            out.counts.push_back(Diagnostic(r, "snapshot_count"));
+            if (i > kTracked + 2) out.present_after += r.present ? 1 : 0;
+        }
+        const otr::ViewSnapshots& set = tracker.Snapshots();
+        if (set.Size() > 0) {
+            const otr::FilterModel& last = set[set.Size() - 1].model;
+            const otr::FilterModel& current = tracker.CurrentFilter();
+            out.last_is_current = last.weights == current.weights;
+            for (size_t d = 0; d < last.spectra.size(); ++d)
+                out.last_is_current =
+                    out.last_is_current &&
+                    cv::norm(last.spectra[d], current.spectra[d], cv::NORM_INF) == 0;
+        }
+        return out;
+    };
+    const Run ours = run("{}"), theirs = run(R"({"snapshot_at_loss": true})");
+    ASSERT_EQ(ours.present_after, 0) << "the vanished box must be lost";
+    ASSERT_EQ(theirs.present_after, 0);
+    for (int i = 0; i < kTracked; ++i) ASSERT_EQ(theirs.counts[i], ours.counts[i]) << i;
+    EXPECT_EQ(ours.counts.back(), ours.counts[kTracked - 1]);
+    EXPECT_EQ(theirs.counts.back(), theirs.counts[kTracked - 1] + 1);
+    EXPECT_TRUE(theirs.last_is_current);
+}
+
 }  // namespace
 }  // namespace rgbdbench::preimage
