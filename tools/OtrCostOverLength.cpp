@@ -17,8 +17,21 @@
 // 20% and more from one run to the next (the host's other tenants, the clock): REPEATS (default
 // 1) runs the sequence that many times and keeps each frame's smallest time, and checks that
 // every repeat tracked identically (the tracker is deterministic).
+//
+// Where no counter is available, valgrind's callgrind counts the instructions exactly. The whole
+// run under callgrind is slow (about 20 s per update on the development VM, four and a half
+// hours for bag1 forward-backward-forward), so with RGBDBENCH_CALLGRIND_EVERY=K in the
+// environment only every K-th update is instrumented (the others run uninstrumented, several
+// times faster) and each instrumented update's count goes to a file of its own, labelled with
+// its index (a no-op outside valgrind); one command line:
+//
+//   RGBDBENCH_CALLGRIND_EVERY=5 valgrind --tool=callgrind --instr-atstart=no
+//       --callgrind-out-file=cg.%p build/tools/otr_cost_over_length SEQUENCES_DIR '' GT_DIR
+//
+// then `grep -H '^summary:' cg.*.*` lists the instructions of updates K, 2K, 3K, ...
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -28,6 +41,15 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
+
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#else
+#define CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_STOP_INSTRUMENTATION
+#define CALLGRIND_ZERO_STATS
+#define CALLGRIND_DUMP_STATS_AT(label) ((void)(label))
+#endif
 
 #include "InstructionCounter.h"
 #include "OtrTracker.h"
@@ -84,7 +106,8 @@ int PositiveCount(const std::string& name, const std::string& text) {
 
 // One run of the tracker over the sequence: per update its thread CPU time, instructions,
 // surfel count and overlap.
-std::vector<Frame> Track(const harness::Sequence& seq, const nlohmann::json& params) {
+std::vector<Frame> Track(const harness::Sequence& seq, const nlohmann::json& params,
+                         int callgrind_every) {
     otr::OtrTracker tracker(params.dump());
     harness::FrameLoader loader(seq);
     const harness::Frame first = loader.Load(0);
@@ -94,11 +117,21 @@ std::vector<Frame> Track(const harness::Sequence& seq, const nlohmann::json& par
     const tools::InstructionCounter counter;
     for (int i = 1; i < seq.FrameCount(); ++i) {
         const harness::Frame frame = loader.Load(i);
+        const bool instrumented = callgrind_every > 0 && i % callgrind_every == 0;
+        if (instrumented) {  // the count starts from zero at this update
+            CALLGRIND_START_INSTRUMENTATION;
+            CALLGRIND_ZERO_STATS;
+        }
         const uint64_t n0 = counter.Read();
         const double t0 = tools::ThreadCpuMs();
         const TrackResult r = tracker.Update(tools::AbiFrame(frame, seq));
         Frame f;
         f.cpu_ms = tools::ThreadCpuMs() - t0;
+        if (instrumented) {  // dumped while instrumented: stopping first would lose the count
+            const std::string label = seq.name + " update " + std::to_string(i);
+            CALLGRIND_DUMP_STATS_AT(label.c_str());
+            CALLGRIND_STOP_INSTRUMENTATION;
+        }
         f.minstructions = static_cast<double>(counter.Read() - n0) * 1e-6;
         f.surfels = Diagnostic(r, "surfel_count");
         if (seq.HasGroundTruth()) {
@@ -136,11 +169,14 @@ int main(int argc, char** argv) {
         }
         const int block = argc >= 5 ? PositiveCount("BLOCK", argv[4]) : 100;
         const int repeats = argc >= 6 ? PositiveCount("REPEATS", argv[5]) : 1;
+        const char* every = std::getenv("RGBDBENCH_CALLGRIND_EVERY");
+        const int callgrind_every =
+            every != nullptr ? PositiveCount("RGBDBENCH_CALLGRIND_EVERY", every) : 0;
         std::printf("parameters: %s\n", params.dump().c_str());
         for (const harness::Sequence& seq : harness::LoadDataset(options)) {
             std::vector<Frame> frames;
             for (int repeat = 0; repeat < repeats; ++repeat) {
-                std::vector<Frame> run = Track(seq, params);
+                std::vector<Frame> run = Track(seq, params, callgrind_every);
                 if (repeat == 0) {
                     frames = std::move(run);
                     continue;

@@ -228,15 +228,15 @@ ParameterTable<P> BuildTable() {
              "re-acquired: color and depth histograms start again from the box"},
             {"redetection_keeps_color_histograms", &P::redetection_keeps_color_histograms,
              "with redetection_restarts_histograms: only the depth ones start again "
-             "(reference: true)"},
+             "(reference, adopted)"},
             {"redetection_uniform_channel_weights",
              redetection(&RedetectionOptions::uniform_channel_weights),
-             "the region search weighs every channel 1/C, not by reliability (reference: true)"},
+             "the region search weighs every channel 1/C, not by reliability (reference, adopted)"},
             {"redetection_snapshots_only", redetection(&RedetectionOptions::snapshots_only),
              "with snapshots, the region search tries only them, not the current filter "
-             "(reference: true)"},
+             "(reference, adopted)"},
             {"snapshot_at_loss", &P::snapshot_at_loss,
-             "a tracked target lost: the current filter joins the snapshots (reference: true)"},
+             "a tracked target lost: the current filter joins the snapshots (reference, adopted)"},
             {"snapshot_at_loss_after_frames", &P::snapshot_at_loss_after_frames,
              "snapshot_at_loss only this many frames after a re-acquisition", non_negative},
             {"redetection_needs_both_cues", presence(&PresenceOptions::recovery_needs_both_cues),
@@ -362,7 +362,7 @@ ParameterTable<P> BuildTable() {
              "the adaptive threshold's cap (reference: 9)", positive},
             {"projection_ratio_aspect_fit", projection(&ProjectionOptions::ratio_aspect_fit),
              "rho from the greedy 'ratio' box fit of the projection, not its min-max box "
-             "(reference: true)"},
+             "(reference, adopted)"},
             {"projection_depth_tolerance_m", projection(&ProjectionOptions::depth_tolerance_m),
              "surfels whose pixel measures a surface this far away are not drawn, m; 0: all",
              non_negative},

@@ -93,7 +93,8 @@ struct OtrParameters {
     // The authors' snapshot at the loss: when a target tracked on the previous frame (not
     // just re-acquired) is lost, the current filter joins the snapshots
     // (rgbd_plugin_process_frame.m 97-110); false: snapshots only from the aspect rule (ours).
-    bool snapshot_at_loss = false;
+    // Adopted with the authors' re-detection (RedetectionOptions; docs/otr-vs-reference.md 6).
+    bool snapshot_at_loss = true;
     // ... unless the loss comes within this many frames of a re-acquisition (the authors'
     // occlusion_frame_recovery_limit; rgbd_plugin_init.m 37).
     int snapshot_at_loss_after_frames = 5;
@@ -102,8 +103,9 @@ struct OtrParameters {
     // authors' code restarts the depth histograms only); false: they are kept.
     bool redetection_restarts_histograms = true;
     // With redetection_restarts_histograms: the colour histograms are kept and only the depth
-    // ones start again (the authors'); false: both start again (ours).
-    bool redetection_keeps_color_histograms = false;
+    // ones start again (the authors', adopted: docs/otr-vs-reference.md section 6); false: both
+    // start again (ours).
+    bool redetection_keeps_color_histograms = true;
     preimage::PreimageOptions preimage_options;  // preimage only
     // Ours (issue 12): what the reported box takes from the model's projection on a frame whose
     // pre-image fit passed (the filter's own template and scale are never touched):

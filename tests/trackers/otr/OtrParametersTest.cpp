@@ -78,6 +78,16 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     // Item 5: ours.
     EXPECT_FALSE(p.snapshots.current_weights);
     EXPECT_FALSE(p.presence.history_includes_current);
+    // The rest (section 6): the authors' re-detection, histogram restart and aspect fit adopted;
+    // their DSST and adaptive projection threshold not.
+    EXPECT_TRUE(p.redetection.uniform_channel_weights);
+    EXPECT_TRUE(p.redetection.snapshots_only);
+    EXPECT_TRUE(p.snapshot_at_loss);
+    EXPECT_TRUE(p.redetection_keeps_color_histograms);
+    EXPECT_TRUE(p.preimage_options.projection.ratio_aspect_fit);
+    EXPECT_FALSE(p.scale.square_model);
+    EXPECT_FALSE(p.scale.all_hog_channels);
+    EXPECT_FALSE(p.preimage_options.projection.adaptive_confidence);
     EXPECT_FALSE(p.box_previous_scale);
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());

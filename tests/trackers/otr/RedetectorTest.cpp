@@ -107,6 +107,15 @@ TEST(Redetector, ZeroPaddingToTheMapSizeIsTheIdentityAndOddMarginsAreRefused) {
     EXPECT_THROW(ZeroPadFilter(f.spectra, cv::Size(kMap - 2, kMap)), std::invalid_argument);
 }
 
+// Our region search: each filter's own channel weights, the current filter always tried (the
+// defaults are the authors': uniform weights, only the snapshots once there are any).
+RedetectionOptions Ours() {
+    RedetectionOptions o;
+    o.uniform_channel_weights = false;
+    o.snapshots_only = false;
+    return o;
+}
+
 TEST(Redetector, FindsTheTargetFarOutsideTheNormalSearchRange) {
     const auto target = Target(1);
     const FilterModel current = LearnOn(target, 2);
@@ -130,7 +139,7 @@ TEST(Redetector, PicksTheSnapshotOfTheTargetInTheRegion) {
     snapshots.Reset(1.0f);
     ASSERT_TRUE(snapshots.Offer(LearnOn(b, 12), 1.5f, true, true));
     ASSERT_TRUE(snapshots.Offer(LearnOn(c, 13), 0.5f, true, true));
-    Redetector r;
+    Redetector r(Ours());
     const int side = Redetector::RegionMapSide(kMap, 2.0f);
     struct Case {
         const std::vector<cv::Mat>* target;
@@ -158,9 +167,9 @@ TEST(Redetector, UniformWeightsSumTheChannelResponsesEqually) {
     const int side = Redetector::RegionMapSide(kMap, 2.0f);
     const auto region = Fft(Scene(side, target, side / 2 + 9, side / 2 - 7, 31));
     const std::vector<cv::Mat> padded = ZeroPadFilter(current.spectra, cv::Size(side, side));
-    RedetectionOptions uniform_options;
+    RedetectionOptions uniform_options = Ours();
     uniform_options.uniform_channel_weights = true;
-    Redetector learnt, uniform(uniform_options);
+    Redetector learnt(Ours()), uniform(uniform_options);
     const Peak one = learnt.Search(region, current, nullptr).peak;
     const Peak mean = uniform.Search(region, current, nullptr).peak;
     const std::vector<float> equal(kChannels, 1.0f / kChannels);
@@ -178,9 +187,9 @@ TEST(Redetector, SnapshotsOnlySkipsTheCurrentFilterOnceThereIsASnapshot) {
     const FilterModel current = LearnOn(a, 11);
     ViewSnapshots snapshots;
     snapshots.Reset(1.0f);
-    RedetectionOptions options;
+    RedetectionOptions options = Ours();
     options.snapshots_only = true;
-    Redetector theirs(options), ours;
+    Redetector theirs(options), ours(Ours());
     const int side = Redetector::RegionMapSide(kMap, 2.0f);
     const auto region = Fft(Scene(side, a, side / 2 - 10, side / 2 + 12, 41));
     ViewSnapshots none;

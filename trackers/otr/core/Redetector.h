@@ -33,12 +33,13 @@ struct RedetectionOptions {
     bool depth_ratio_scale = true;
     // The authors' region search (redetection/target_redetect.m 108-110, 175-177) sums the
     // channels' responses with equal weights 1/C for every filter; false: each filter's own
-    // channel reliability weights, as in tracking (ours).
-    bool uniform_channel_weights = false;
+    // channel reliability weights, as in tracking (ours). Adopted with the next two: three seeds
+    // of the rendered suite, docs/otr-vs-reference.md section 6.
+    bool uniform_channel_weights = true;
     // The authors' search tries only the snapshots once there is one (target_redetect.m 59-60;
     // their filter at the loss is one of them, OtrParameters::snapshot_at_loss); false: the
     // current filter and every snapshot (ours).
-    bool snapshots_only = false;
+    bool snapshots_only = true;
 };
 
 // Where re-detection looks: a region of the image (centre and size in image pixels) and the

@@ -18,9 +18,9 @@ struct ProjectionOptions {
     // 0 = every surfel is drawn (ours; Co-Fusion draws every one).
     float depth_tolerance_m = 0.03f;
     // The aspect from the authors' greedy 'ratio' box fit of the mask (MaskBoxFit.h), which
-    // ignores thin appendages and strays; false: the mask's min-max box (ours). The mask's box
-    // is the min-max one either way.
-    bool ratio_aspect_fit = false;
+    // ignores thin appendages and strays (adopted: docs/otr-vs-reference.md section 6); false:
+    // the mask's min-max box (ours). The mask's box is the min-max one either way.
+    bool ratio_aspect_fit = true;
     // Co-Fusion's adaptive threshold, as OTR runs it (Core/CoFusion.cpp 362-366, the object
     // model's start 0.01 in GUI/MainController.cpp 146): the threshold starts at
     // adaptive_initial_confidence and, after every fitted frame, becomes

@@ -138,9 +138,11 @@ Eigen::Isometry3f FastTurn(int i) {
 TEST(OtrTrackerSnapshots, SnapshotsDoNotKeepAFastTurningTargetPresentOnceItIsGone) {
     constexpr int kTracked = 14, kGone = 30;
     const auto box = TexturedBox();
-    // rho_0 from the first projection: measured from the initial box's aspect (the default)
-    // this turn stores no snapshot in its 14 frames, and the property needs some.
-    otr::OtrTracker tracker(R"({"snapshot_initial_aspect": "projection"})");
+    // rho_0 from the first projection and rho_t from the min-max box: with the initial box's
+    // aspect or the 'ratio' fit (the defaults) this turn stores no snapshot in its 14 frames, and
+    // the property needs some. (The snapshot at the loss, a default, is on.)
+    otr::OtrTracker tracker(
+        R"({"snapshot_initial_aspect": "projection", "projection_ratio_aspect_fit": false})");
     RenderedView view = Render(box, FastTurn(0));
     tracker.Init(FrameOf(view, 0), BoxOf(view.mask));
     int tracked = 0, present_after = 0;
@@ -164,8 +166,9 @@ TEST(OtrTrackerSnapshots, SnapshotsDoNotKeepAFastTurningTargetPresentOnceItIsGon
 }
 
 TEST(OtrTrackerSnapshots, TheAuthorsKeepTheFilterTheTargetWasLostWith) {
-    // snapshot_at_loss: the frame a tracked box vanishes, the current filter joins the set, a
-    // bit-for-bit copy (nothing learns while lost), once; without it the set does not change.
+    // snapshot_at_loss (the default): the frame a tracked box vanishes, the current filter joins
+    // the set, a bit-for-bit copy (nothing learns while lost), once; without it the set does not
+    // change.
     constexpr int kTracked = 20, kGone = 8;
     const auto box = TexturedBox();
     struct Run {
@@ -196,7 +199,7 @@ TEST(OtrTrackerSnapshots, TheAuthorsKeepTheFilterTheTargetWasLostWith) {
         }
         return out;
     };
-    const Run ours = run("{}"), theirs = run(R"({"snapshot_at_loss": true})");
+    const Run ours = run(R"({"snapshot_at_loss": false})"), theirs = run("{}");
     ASSERT_EQ(ours.present_after, 0) << "the vanished box must be lost";
     ASSERT_EQ(theirs.present_after, 0);
     for (int i = 0; i < kTracked; ++i) ASSERT_EQ(theirs.counts[i], ours.counts[i]) << i;

@@ -79,8 +79,9 @@ TEST(SurfelFusion, ATurningBoxGrowsTheModelAndProjectsToItsMask) {
         ProjectModel(preimage.Model(), Turning(kFrames) * mesh_from_model, Camera(), ImageSize(),
                      preimage.Options().projection);
     EXPECT_GT(MaskIou(projected.mask, view.mask), 0.85);
+    // Its box is the true mask's (the aspect the snapshots see is fitted on it: MaskBoxFit).
     const cv::Rect truth_box = cv::boundingRect(view.mask);
-    EXPECT_NEAR(projected.aspect,
+    EXPECT_NEAR(static_cast<float>(projected.box.width) / static_cast<float>(projected.box.height),
                 static_cast<float>(truth_box.width) / static_cast<float>(truth_box.height), 0.1);
 }
 
