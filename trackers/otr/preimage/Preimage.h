@@ -43,6 +43,11 @@ struct PreimageOptions {
     // hence never grows; ours).
     int restart_after_failures = 10;
     float restart_min_pixels_per_surfel = 2.0f;
+    // ... and a model that has failed as many fits in a row while its projection agrees with the
+    // segmentation (SegmentationAgreement) less than this is lost (it drifted off a turning
+    // target and the prediction cannot bring it back): it is started again too, whatever its
+    // size (ours). 0 = only the outgrown rule (docs/preimage.md, "A lost model starts again").
+    float restart_below_segmentation_agreement = 0.0f;
 };
 
 // Wall-clock milliseconds of the step's stages (for profiling; bench/OtrBench reports them).

@@ -1,5 +1,6 @@
-// The per-frame step's restart rule: a model that keeps failing while the target's data has
-// outgrown it (a target first seen small and far) is started again from the frame.
+// The per-frame step's restart rules: a model that keeps failing while the target's data has
+// outgrown it (a target first seen small and far), or while its projection no longer agrees with
+// the segmentation (a lost model), is started again from the frame.
 #include "preimage/Preimage.h"
 
 #include <gtest/gtest.h>
@@ -59,6 +60,46 @@ TEST(Preimage, NoRestartWhileTheDataHasNotOutgrownTheModelByTheRatio) {
     options.restart_min_pixels_per_surfel = 1e6f;  // the ball never has that many pixels
     Preimage preimage(options);
     EXPECT_EQ(FirstRestart(preimage, 6), -1);
+}
+
+// A small ball as the model, then a large near box as the data: the ball's projection covers a
+// small part of the box's segmentation, the fits fail, and the outgrown rule is off.
+int FirstLostRestart(Preimage& preimage, int frames) {
+    const RenderedView ball = Render(TexturedSphere(0.05f), PoseAt(0, 0, 1.2f, 0, 0));
+    EXPECT_TRUE(preimage.Init(ball.rgb, ball.depth_mm, Camera(), ball.mask, 0));
+    const RenderedView box = Render(TexturedBox(), PoseAt(0, 0, 0.7f, 30, 20));
+    for (int i = 1; i <= frames; ++i) {
+        const PreimageStep step =
+            preimage.Track(box.rgb, box.depth_mm, Camera(), box.mask, Centroid(box.mask), i);
+        EXPECT_FALSE(step.fitted) << "frame " << i;
+        if (step.restarted) return i;
+        EXPECT_LT(step.segmentation_agreement, 0.5f) << "frame " << i;
+    }
+    return -1;
+}
+
+TEST(Preimage, RestartsALostModelThatNoLongerAgreesWithTheSegmentation) {
+    PreimageOptions options;
+    options.restart_after_failures = 4;
+    options.restart_min_pixels_per_surfel = 1e6f;  // never outgrown
+    options.restart_below_segmentation_agreement = 0.5f;
+    Preimage preimage(options);
+    EXPECT_EQ(FirstLostRestart(preimage, 6), 4);
+    // The new model is the box's: the next frame of it fits and agrees.
+    const RenderedView box = Render(TexturedBox(), PoseAt(0, 0, 0.7f, 30, 20));
+    const PreimageStep next =
+        preimage.Track(box.rgb, box.depth_mm, Camera(), box.mask, Centroid(box.mask), 5);
+    EXPECT_TRUE(next.fitted);
+    EXPECT_GT(next.segmentation_agreement, 0.8f);
+}
+
+TEST(Preimage, KeepsALostModelWhenTheAgreementRuleIsOff) {
+    PreimageOptions options;
+    options.restart_after_failures = 4;
+    options.restart_min_pixels_per_surfel = 1e6f;
+    options.restart_below_segmentation_agreement = 0;
+    Preimage preimage(options);
+    EXPECT_EQ(FirstLostRestart(preimage, 6), -1);
 }
 
 TEST(Preimage, RefusesDepthAndMasksOfTheWrongKind) {
