@@ -55,10 +55,12 @@ ProjectedMask ProjectModel(const SurfelModel& model, const Eigen::Isometry3f& po
         (cv::boundingRect(points) + cv::Size(2 * margin, 2 * margin) - cv::Point(margin, margin)) &
         cv::Rect(0, 0, size.width, size.height);
     cv::Mat part = out.mask(roi);
-    if (o.dilation_px > 1)
-        cv::dilate(
-            part, part,
-            cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(o.dilation_px, o.dilation_px)));
+    if (o.dilation_px > 1) {
+        const cv::Mat element =
+            cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(o.dilation_px, o.dilation_px));
+        cv::dilate(part, part, element);
+        if (o.closing) cv::erode(part, part, element);
+    }
     cv::Mat labels, stats, centroids;
     const int n = cv::connectedComponentsWithStats(part, labels, stats, centroids, 8, CV_32S);
     int best = 0, best_area = 0;

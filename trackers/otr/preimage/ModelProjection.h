@@ -13,6 +13,10 @@ namespace rgbdbench::preimage {
 struct ProjectionOptions {
     float min_confidence = 3.0f;  // only stable surfels
     int dilation_px = 7;          // side of the elliptic structuring element
+    // Erode by the same element after the dilation (a morphological closing): the gaps between
+    // surfel centres still close, but the outline no longer grows by half the element, which
+    // on a small target is a large share of its area (ours; false: the dilation alone).
+    bool closing = false;
     // With the frame's depth: a surfel whose pixel measures a surface farther than this from it
     // (the model hangs over the background, or something covers it) is left out of the mask;
     // 0 = every surfel is drawn (ours; Co-Fusion draws every one).

@@ -63,6 +63,41 @@ TEST_F(ModelProjectionTest, SurfelsTheDepthContradictsAreLeftOut) {
     EXPECT_GT(MaskIou(Project(cv::Mat(), 0.03f).mask, view_.mask), 0.85);
 }
 
+// The dilation alone grows the outline by half its element: a small target's projection is much
+// larger than the target. The closing keeps the outline and still fills the gaps between surfel
+// centres when a model fused far away is seen from twice nearer.
+TEST(ModelProjection, TheClosingKeepsASmallTargetsOutlineAndFillsTheGaps) {
+    const Eigen::Isometry3f far = PoseAt(0, 0, 1.6f, 0, 0);
+    const RenderedView ball = Render(TexturedSphere(0.04f), far);
+    Preimage preimage;
+    ASSERT_TRUE(preimage.Init(ball.rgb, ball.depth_mm, Camera(), ball.mask, 0));
+    const SurfelModel& model = preimage.Model();
+    const Eigen::Isometry3f object_from_camera = far.inverse();
+    // The model's pose for a camera pose of the object (the model's frame is its own).
+    const auto at = [&](const Eigen::Isometry3f& pose) {
+        return Eigen::Isometry3f(pose * object_from_camera * model.camera_from_object);
+    };
+    ProjectionOptions dilated = AllSurfels(0), closed = AllSurfels(0);
+    closed.closing = true;
+    const int area = cv::countNonZero(ball.mask);
+    const ProjectedMask grown = ProjectModel(model, at(far), Camera(), ImageSize(), dilated);
+    const ProjectedMask kept = ProjectModel(model, at(far), Camera(), ImageSize(), closed);
+    EXPECT_GT(grown.area_px, 1.3 * area);
+    EXPECT_LT(kept.area_px, 1.1 * area);
+    EXPECT_GT(MaskIou(kept.mask, ball.mask), MaskIou(grown.mask, ball.mask) + 0.1);
+    EXPECT_GT(MaskIou(kept.mask, ball.mask), 0.85);
+    // Twice nearer: the surfel centres are about 2 px apart, and the closing still gives one
+    // solid mask of the nearer ball.
+    const Eigen::Isometry3f near = PoseAt(0, 0, 0.8f, 0, 0);
+    const RenderedView near_ball = Render(TexturedSphere(0.04f), near);
+    ProjectionOptions points = AllSurfels(0);
+    points.dilation_px = 1;
+    const ProjectedMask sparse = ProjectModel(model, at(near), Camera(), ImageSize(), points);
+    const ProjectedMask solid = ProjectModel(model, at(near), Camera(), ImageSize(), closed);
+    EXPECT_LT(MaskIou(sparse.mask, near_ball.mask), 0.5);
+    EXPECT_GT(MaskIou(solid.mask, near_ball.mask), 0.85);
+}
+
 TEST(SegmentationAgreement, IsTheIouInsideTheSegmentationsBox) {
     cv::Mat seg = cv::Mat::zeros(100, 100, CV_8U), proj = cv::Mat::zeros(100, 100, CV_8U);
     seg(cv::Rect(10, 10, 20, 20)).setTo(255);
