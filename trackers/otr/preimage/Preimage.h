@@ -46,8 +46,9 @@ struct PreimageOptions {
     // ... and a model that has failed as many fits in a row while its projection agrees with the
     // segmentation (SegmentationAgreement) less than this is lost (it drifted off a turning
     // target and the prediction cannot bring it back): it is started again too, whatever its
-    // size (ours). 0 = only the outgrown rule (docs/preimage.md, "A lost model starts again").
-    float restart_below_segmentation_agreement = 0.0f;
+    // size (ours). 0 = only the outgrown rule; 0.5 measured on the rendered suite (docs/
+    // preimage.md, "What was left, per sequence, and a lost model's restart").
+    float restart_below_segmentation_agreement = 0.5f;
 };
 
 // Wall-clock milliseconds of the step's stages (for profiling; bench/OtrBench reports them).

@@ -57,7 +57,8 @@ TEST(Preimage, NeverRestartsWhenTheRuleIsOff) {
 TEST(Preimage, NoRestartWhileTheDataHasNotOutgrownTheModelByTheRatio) {
     PreimageOptions options;
     options.restart_after_failures = 4;
-    options.restart_min_pixels_per_surfel = 1e6f;  // the ball never has that many pixels
+    options.restart_min_pixels_per_surfel = 1e6f;      // the ball never has that many pixels
+    options.restart_below_segmentation_agreement = 0;  // the outgrown rule alone
     Preimage preimage(options);
     EXPECT_EQ(FirstRestart(preimage, 6), -1);
 }
