@@ -234,11 +234,14 @@ PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
     if (step.mask_usable) aspect_ = step.projection.aspect;
     step.ms.projection = Lap(t);
     failures_ = step.fitted ? 0 : failures_ + 1;
-    const bool outgrown = cv::countNonZero(layer) > options_.restart_min_pixels_per_surfel *
-                                                        static_cast<double>(model_.surfels.size());
-    const bool lost = step.segmentation_agreement < options_.restart_below_segmentation_agreement;
+    // Only after enough failures: the outgrown test counts the layer's pixels.
+    const auto outgrown_or_lost = [&] {
+        return step.segmentation_agreement < options_.restart_below_segmentation_agreement ||
+               cv::countNonZero(layer) > options_.restart_min_pixels_per_surfel *
+                                             static_cast<double>(model_.surfels.size());
+    };
     if (options_.restart_after_failures > 0 && failures_ >= options_.restart_after_failures &&
-        (outgrown || lost)) {
+        outgrown_or_lost()) {
         SurfelModel old = std::move(model_);  // Init starts a new one
         const float aspect = aspect_;
         step.restarted = Init(rgb, depth_mm, camera, layer, frame_index);
