@@ -14,6 +14,7 @@ packages=(
   libtbb-dev                            # parallel loops (trackers)
   libgtest-dev libgmock-dev             # tests
   libbenchmark-dev                      # bench/
+  libfftw3-dev                          # the correlation filters' Fourier transforms (FFTW)
   libpcl-dev                            # the pre-image's PCL registration and normals backends
   python3 python3-opencv                # TraX trackers in Python: the example and its test
   ccache                                # rebuilds (and CI's repeated clean builds) reuse objects

@@ -29,6 +29,7 @@ add_library(rgbdbench_dcf STATIC
   ${color_names_source}
   core/Features.cpp
   core/Patch.cpp
+  core/Fft.cpp
   core/CorrelationFilter.cpp
   core/ScaleEstimator.cpp
   core/Segmentation.cpp
@@ -38,7 +39,10 @@ add_library(rgbdbench_dcf STATIC
   core/ViewSnapshots.cpp
   core/Redetector.cpp)
 target_include_directories(rgbdbench_dcf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rgbdbench_dcf PUBLIC opencv_core opencv_imgproc)
+# FFTW 3 in single precision (libfftw3-dev, scripts/setup.sh): the filters' transforms (core/Fft.h).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
+target_link_libraries(rgbdbench_dcf PUBLIC opencv_core opencv_imgproc PRIVATE PkgConfig::FFTW3F)
 set_target_properties(rgbdbench_dcf PROPERTIES CXX_VISIBILITY_PRESET hidden
                                                VISIBILITY_INLINES_HIDDEN ON)
 

@@ -5,6 +5,7 @@ add_executable(otr_tests
   PatchTest.cpp
   FhogTest.cpp
   ColorNamesTest.cpp
+  FftTest.cpp
   CorrelationFilterTest.cpp
   ScaleEstimatorTest.cpp
   SegmentationTest.cpp

@@ -6,29 +6,6 @@
 
 namespace rgbdbench::otr {
 
-cv::Mat Fft(const cv::Mat& real) {
-    CV_Assert(real.type() == CV_32F);
-    cv::Mat spectrum;
-    cv::dft(real, spectrum, cv::DFT_COMPLEX_OUTPUT);
-    return spectrum;
-}
-
-std::vector<cv::Mat> Fft(const std::vector<cv::Mat>& real) {
-    std::vector<cv::Mat> out(real.size());
-    for (size_t i = 0; i < real.size(); ++i) out[i] = Fft(real[i]);
-    return out;
-}
-
-cv::Mat InverseFftReal(const cv::Mat& spectrum) {
-    CV_Assert(spectrum.type() == CV_32FC2);
-    // Every spectrum here is (up to rounding) conjugate-symmetric, the transform of a real
-    // map; OpenCV's complex-to-real inverse reads half of it and is about twice as fast as
-    // the full complex inverse followed by taking the real part.
-    cv::Mat real;
-    cv::idft(spectrum, real, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
-    return real;
-}
-
 cv::Mat GaussianLabel(cv::Size size, double sigma) {
     cv::Mat g(size, CV_32F);
     for (int y = 0; y < size.height; ++y) {

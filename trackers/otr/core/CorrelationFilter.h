@@ -2,13 +2,15 @@
 // the Fourier domain by ADMM under a spatial-reliability mask, channel reliability weights, and
 // localisation by the channel-weighted response with a sub-pixel peak.
 //
-// Conventions: spectra are CV_32FC2 full complex DFTs (cv::dft, unscaled forward, scaled
+// Conventions: spectra are CV_32FC2 full complex DFTs (Fft.h: unscaled forward, scaled
 // inverse); the desired output g has its peak at (0, 0) (wrap-around), so the response peak
 // index is the displacement of the target from the patch centre, in cells.
 #pragma once
 
 #include <opencv2/core.hpp>
 #include <vector>
+
+#include "Fft.h"
 
 namespace rgbdbench::otr {
 
@@ -19,12 +21,6 @@ struct AdmmOptions {
     float mu_max = 20.0f;  // penalty cap
     int iterations = 4;
 };
-
-// Forward DFTs of real CV_32F maps.
-cv::Mat Fft(const cv::Mat& real);
-std::vector<cv::Mat> Fft(const std::vector<cv::Mat>& real);
-// Real part of the scaled inverse DFT.
-cv::Mat InverseFftReal(const cv::Mat& spectrum);
 
 // Gaussian desired output of size, sigma in cells, peak 1 at (0, 0) with wrap-around.
 cv::Mat GaussianLabel(cv::Size size, double sigma);
