@@ -4,6 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace rgbdbench::otr {
 
 namespace {
@@ -14,13 +18,56 @@ namespace {
 inline float FastAngle(float y, float x) {
     const float ax = std::abs(x), ay = std::abs(y);
     const float lo = std::min(ax, ay), hi = std::max(ax, ay);
-    const float z = hi > 0 ? lo / hi : 0.0f, z2 = z * z;
+    // Branch-free (selects, no division by zero: lo = 0 where hi = 0), so that a row of
+    // pixels is computed in vector registers.
+    const float z = lo / (hi > 0 ? hi : 1.0f), z2 = z * z;
     float a = z * (0.9998660f +
                    z2 * (-0.3302995f + z2 * (0.1801410f + z2 * (-0.0851330f + z2 * 0.0208351f))));
-    if (ay > ax) a = 1.57079633f - a;
-    if (x < 0) a = 3.14159265f - a;
-    if (y < 0) a = 6.28318531f - a;
+    a = ay > ax ? 1.57079633f - a : a;
+    a = x < 0 ? 3.14159265f - a : a;
+    a = y < 0 ? 6.28318531f - a : a;
     return a >= 6.28318531f ? 0.0f : a;
+}
+
+// magnitude = sqrt(gx^2 + gy^2) and bin = FastAngle(gy, gx) * bins_per_rad over n pixels; with
+// SSE2, four pixels at a time by the same operations in the same order (the same results).
+void MagnitudeAndBin(const float* gx, const float* gy, int n, float bins_per_rad, float* magnitude,
+                     float* bin) {
+    int x = 0;
+#if defined(__SSE2__)
+    const __m128 sign = _mm_set1_ps(-0.0f), zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+    const __m128 c0 = _mm_set1_ps(0.9998660f), c1 = _mm_set1_ps(-0.3302995f),
+                 c2 = _mm_set1_ps(0.1801410f), c3 = _mm_set1_ps(-0.0851330f),
+                 c4 = _mm_set1_ps(0.0208351f);
+    const __m128 half_pi = _mm_set1_ps(1.57079633f), pi = _mm_set1_ps(3.14159265f),
+                 two_pi = _mm_set1_ps(6.28318531f), scale = _mm_set1_ps(bins_per_rad);
+    auto select = [](__m128 mask, __m128 a, __m128 b) {  // mask ? a : b
+        return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
+    };
+    for (; x + 4 <= n; x += 4) {
+        const __m128 vx = _mm_loadu_ps(gx + x), vy = _mm_loadu_ps(gy + x);
+        _mm_storeu_ps(magnitude + x,
+                      _mm_sqrt_ps(_mm_add_ps(_mm_mul_ps(vx, vx), _mm_mul_ps(vy, vy))));
+        const __m128 ax = _mm_andnot_ps(sign, vx), ay = _mm_andnot_ps(sign, vy);
+        const __m128 lo = _mm_min_ps(ay, ax), hi = _mm_max_ps(ay, ax);  // std::min / max
+        const __m128 z = _mm_div_ps(lo, select(_mm_cmpgt_ps(hi, zero), hi, one));
+        const __m128 z2 = _mm_mul_ps(z, z);
+        __m128 p = _mm_add_ps(c3, _mm_mul_ps(z2, c4));
+        p = _mm_add_ps(c2, _mm_mul_ps(z2, p));
+        p = _mm_add_ps(c1, _mm_mul_ps(z2, p));
+        p = _mm_add_ps(c0, _mm_mul_ps(z2, p));
+        __m128 a = _mm_mul_ps(z, p);
+        a = select(_mm_cmpgt_ps(ay, ax), _mm_sub_ps(half_pi, a), a);
+        a = select(_mm_cmplt_ps(vx, zero), _mm_sub_ps(pi, a), a);
+        a = select(_mm_cmplt_ps(vy, zero), _mm_sub_ps(two_pi, a), a);
+        a = _mm_andnot_ps(_mm_cmpge_ps(a, two_pi), a);
+        _mm_storeu_ps(bin + x, _mm_mul_ps(a, scale));
+    }
+#endif
+    for (; x < n; ++x) {
+        magnitude[x] = std::sqrt(gx[x] * gx[x] + gy[x] * gy[x]);
+        bin[x] = FastAngle(gy[x], gx[x]) * bins_per_rad;
+    }
 }
 
 }  // namespace
@@ -46,6 +93,19 @@ std::vector<cv::Mat> ComputeFhog(const cv::Mat& image, const FhogOptions& option
         return &padded[(static_cast<size_t>(cy + 1) * pcols + (cx + 1)) * bins];
     };
     const int h = rows * cell, w = cols * cell;
+    // Per column: the cell to its left and its weight in the bilinear interpolation.
+    std::vector<int> cell_x(static_cast<size_t>(w));
+    std::vector<float> weight_x(static_cast<size_t>(w));
+    for (int x = 0; x < w; ++x) {
+        const float fx = (x + 0.5f) / cell - 0.5f;
+        cell_x[x] = static_cast<int>(std::floor(fx));
+        weight_x[x] = fx - cell_x[x];
+    }
+    // One row at a time, in passes the compiler vectorises: the strongest channel's gradient
+    // (central differences, replicated border), its magnitude and orientation bin, then the
+    // scatter into the histograms.
+    std::vector<float> gx(static_cast<size_t>(w)), gy(static_cast<size_t>(w)),
+        magnitude(static_cast<size_t>(w)), bin(static_cast<size_t>(w));
     for (int y = 0; y < h; ++y) {
         const uchar* up = image.ptr<uchar>(std::max(y - 1, 0));
         const uchar* dn = image.ptr<uchar>(std::min(y + 1, image.rows - 1));
@@ -53,24 +113,57 @@ std::vector<cv::Mat> ComputeFhog(const cv::Mat& image, const FhogOptions& option
         const float fy = (y + 0.5f) / cell - 0.5f;
         const int iy = static_cast<int>(std::floor(fy));
         const float wy = fy - iy;
-        for (int x = 0; x < w; ++x) {
-            const int xl = std::max(x - 1, 0), xr = std::min(x + 1, image.cols - 1);
-            float best = -1.0f, gx = 0.0f, gy = 0.0f;
+        auto gradient = [&](int x, int xl, int xr) {
+            float best = -1.0f, bx = 0.0f, by = 0.0f;
             for (int c = 0; c < ch; ++c) {
                 const float dx = static_cast<float>(row[xr * ch + c]) - row[xl * ch + c];
                 const float dy = static_cast<float>(dn[x * ch + c]) - up[x * ch + c];
                 const float m = dx * dx + dy * dy;
-                if (m > best) best = m, gx = dx, gy = dy;
+                if (m > best) best = m, bx = dx, by = dy;
             }
-            const float mag = std::sqrt(best);
+            gx[x] = bx;
+            gy[x] = by;
+        };
+        gradient(0, 0, std::min(1, image.cols - 1));
+        const int interior_end = std::min(w, image.cols - 1);
+        if (ch == 3) {
+            for (int x = 1; x < interior_end; ++x) {
+                const uchar* l = row + (x - 1) * 3;
+                const uchar* r = row + (x + 1) * 3;
+                const uchar* u = up + x * 3;
+                const uchar* d = dn + x * 3;
+                const float dx0 = static_cast<float>(r[0]) - l[0],
+                            dy0 = static_cast<float>(d[0]) - u[0];
+                const float dx1 = static_cast<float>(r[1]) - l[1],
+                            dy1 = static_cast<float>(d[1]) - u[1];
+                const float dx2 = static_cast<float>(r[2]) - l[2],
+                            dy2 = static_cast<float>(d[2]) - u[2];
+                const float m0 = dx0 * dx0 + dy0 * dy0, m1 = dx1 * dx1 + dy1 * dy1,
+                            m2 = dx2 * dx2 + dy2 * dy2;
+                // The first strongest channel, as the generic loop picks it.
+                const bool one = m1 > m0;
+                const float m01 = one ? m1 : m0;
+                const bool two = m2 > m01;
+                gx[x] = two ? dx2 : (one ? dx1 : dx0);
+                gy[x] = two ? dy2 : (one ? dy1 : dy0);
+            }
+        } else {
+            for (int x = 1; x < interior_end; ++x) gradient(x, x - 1, x + 1);
+        }
+        for (int x = std::max(1, interior_end); x < w; ++x)
+            gradient(x, x - 1, std::min(x + 1, image.cols - 1));
+        MagnitudeAndBin(gx.data(), gy.data(), w, kBinPerRad, magnitude.data(), bin.data());
+        for (int x = 0; x < w; ++x) {
+            const float mag = magnitude[x];
             if (mag == 0.0f) continue;
-            const float fb = FastAngle(gy, gx) * kBinPerRad;
-            const int b0 = static_cast<int>(fb) % bins;
-            const int b1 = (b0 + 1) % bins;
-            const float wb = fb - std::floor(fb);
-            const float fx = (x + 0.5f) / cell - 0.5f;
-            const int ix = static_cast<int>(std::floor(fx));
-            const float wx = fx - ix;
+            const float fb = bin[x];
+            // fb is in [0, bins] (bins itself by rounding): truncation is the floor.
+            const int whole = static_cast<int>(fb);
+            const int b0 = whole >= bins ? whole - bins : whole;
+            const int b1 = b0 + 1 == bins ? 0 : b0 + 1;
+            const float wb = fb - static_cast<float>(whole);
+            const int ix = cell_x[x];
+            const float wx = weight_x[x];
             const float w00 = (1 - wy) * (1 - wx), w01 = (1 - wy) * wx, w10 = wy * (1 - wx),
                         w11 = wy * wx;
             float* c00 = cell_at(iy, ix);
@@ -87,40 +180,43 @@ std::vector<cv::Mat> ComputeFhog(const cv::Mat& image, const FhogOptions& option
         }
     }
 
-    std::vector<float> hist(static_cast<size_t>(rows) * cols * bins);
-    for (int y = 0; y < rows; ++y)
-        std::copy_n(cell_at(y, 0), static_cast<size_t>(cols) * bins,
-                    &hist[static_cast<size_t>(y) * cols * bins]);
-
     // Energy of each cell's contrast-insensitive histogram.
     std::vector<float> energy(static_cast<size_t>(rows) * cols, 0.0f);
-    for (int i = 0; i < rows * cols; ++i) {
-        const float* hc = &hist[static_cast<size_t>(i) * bins];
-        float e = 0.0f;
-        for (int o = 0; o < half; ++o) e += (hc[o] + hc[o + half]) * (hc[o] + hc[o + half]);
-        energy[i] = e;
-    }
+    for (int y = 0; y < rows; ++y)
+        for (int x = 0; x < cols; ++x) {
+            const float* hc = cell_at(y, x);
+            float e = 0.0f;
+            for (int o = 0; o < half; ++o) e += (hc[o] + hc[o + half]) * (hc[o] + hc[o + half]);
+            energy[static_cast<size_t>(y) * cols + x] = e;
+        }
     auto E = [&](int y, int x) {
         y = std::clamp(y, 0, rows - 1);
         x = std::clamp(x, 0, cols - 1);
         return energy[static_cast<size_t>(y) * cols + x];
     };
+    // 1 / norm of every 2x2 block of cells, the block with top-left cell (by, bx) for by in
+    // -1 .. rows - 1 and bx in -1 .. cols - 1 (the energy replicated beyond the border).
+    const float kEps = 1e-4f;
+    const int bcols = cols + 1;
+    std::vector<float> inverse_norm(static_cast<size_t>(rows + 1) * bcols);
+    for (int by = -1; by < rows; ++by)
+        for (int bx = -1; bx < cols; ++bx)
+            inverse_norm[static_cast<size_t>(by + 1) * bcols + (bx + 1)] =
+                1.0f /
+                std::sqrt(E(by, bx) + E(by + 1, bx) + E(by, bx + 1) + E(by + 1, bx + 1) + kEps);
 
     const bool full = options.insensitive_and_texture;
     std::vector<cv::Mat> out(full ? bins + half + 4 : bins);
     for (auto& m : out) m.create(rows, cols, CV_32F);
-    const float kEps = 1e-4f;
+    std::vector<float*> out_row(out.size());
     for (int y = 0; y < rows; ++y) {
+        for (size_t i = 0; i < out.size(); ++i) out_row[i] = out[i].ptr<float>(y);
+        const float* above = &inverse_norm[static_cast<size_t>(y) * bcols];
+        const float* below = above + bcols;
         for (int x = 0; x < cols; ++x) {
-            // The four 2x2 blocks containing the cell.
-            float n[4];
-            int k = 0;
-            for (int dy = -1; dy <= 0; ++dy)
-                for (int dx = -1; dx <= 0; ++dx)
-                    n[k++] =
-                        1.0f / std::sqrt(E(y + dy, x + dx) + E(y + dy + 1, x + dx) +
-                                         E(y + dy, x + dx + 1) + E(y + dy + 1, x + dx + 1) + kEps);
-            const float* hc = &hist[(static_cast<size_t>(y) * cols + x) * bins];
+            // The four 2x2 blocks containing the cell: up-left, up-right, down-left, down-right.
+            const float n[4] = {above[x], above[x + 1], below[x], below[x + 1]};
+            const float* hc = cell_at(y, x);
             float texture[4] = {0, 0, 0, 0};
             for (int o = 0; o < bins; ++o) {
                 float s = 0.0f;
@@ -129,15 +225,15 @@ std::vector<cv::Mat> ComputeFhog(const cv::Mat& image, const FhogOptions& option
                     s += v;
                     texture[j] += v;
                 }
-                out[o].at<float>(y, x) = 0.5f * s;
+                out_row[o][x] = 0.5f * s;
             }
             if (!full) continue;
             for (int o = 0; o < half; ++o) {
                 float s = 0.0f;
                 for (float nk : n) s += std::min((hc[o] + hc[o + half]) * nk, options.truncation);
-                out[bins + o].at<float>(y, x) = 0.5f * s;
+                out_row[bins + o][x] = 0.5f * s;
             }
-            for (int j = 0; j < 4; ++j) out[bins + half + j].at<float>(y, x) = 0.2357f * texture[j];
+            for (int j = 0; j < 4; ++j) out_row[bins + half + j][x] = 0.2357f * texture[j];
         }
     }
     return out;
