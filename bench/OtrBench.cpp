@@ -4,6 +4,8 @@
 //
 //   BM_Features       fHOG + colour names + gray of one template patch
 //   BM_Fhog           fHOG alone
+//   BM_Fft / BM_FftOpenCv  a forward and an inverse DFT of one 50x50 map with core/Fft.h
+//                     (FFTW) and with cv::dft (what core/Fft.h replaced), for the ratio
 //   BM_Learning       ADMM filter learning + channel reliability (29 channels)
 //   BM_Localisation   feature FFTs + channel-weighted response + sub-pixel peak
 //   BM_Scale          DSST estimate (33 scales)
@@ -81,6 +83,25 @@ void BM_Fhog(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(ComputeFhog(patch, FhogOptions{}));
 }
 BENCHMARK(BM_Fhog)->Unit(benchmark::kMicrosecond);
+
+void BM_Fft(benchmark::State& state) {
+    cv::Mat map(50, 50, CV_32F);
+    cv::randu(map, -1.0f, 1.0f);
+    for (auto _ : state) benchmark::DoNotOptimize(InverseFftReal(Fft(map)));
+}
+BENCHMARK(BM_Fft)->Unit(benchmark::kMicrosecond);
+
+void BM_FftOpenCv(benchmark::State& state) {
+    cv::Mat map(50, 50, CV_32F);
+    cv::randu(map, -1.0f, 1.0f);
+    cv::Mat spectrum, back;
+    for (auto _ : state) {
+        cv::dft(map, spectrum, cv::DFT_COMPLEX_OUTPUT);
+        cv::idft(spectrum, back, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
+        benchmark::DoNotOptimize(back.data);
+    }
+}
+BENCHMARK(BM_FftOpenCv)->Unit(benchmark::kMicrosecond);
 
 void BM_Features(benchmark::State& state) {
     const cv::Mat patch = Noise(kTemplate, CV_8UC3, 3, 2.0);
