@@ -23,6 +23,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -271,6 +274,15 @@ BENCHMARK(BM_PreimageStep)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 int main(int argc, char** argv) {
     cv::setNumThreads(0);  // this process only: every figure is single-threaded
+#if defined(__GLIBC__)
+    // The benchmarks run on the main thread, whose heap glibc trims: each iteration's
+    // temporaries (29 spectra of 20 KB in a localisation) would go back to the kernel and be
+    // faulted in again, and page faults would be half of some figures (localisation 1.17 ms
+    // instead of 0.32). The harness's jobs run on worker threads, whose heaps keep freed memory
+    // (its fps do not change with this setting), so the bench keeps it too.
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+#endif
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::RunSpecifiedBenchmarks();
