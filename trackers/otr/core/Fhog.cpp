@@ -101,9 +101,9 @@ std::vector<cv::Mat> ComputeFhog(const cv::Mat& image, const FhogOptions& option
         cell_x[x] = static_cast<int>(std::floor(fx));
         weight_x[x] = fx - cell_x[x];
     }
-    // One row at a time, in passes the compiler vectorises: the strongest channel's gradient
-    // (central differences, replicated border), its magnitude and orientation bin, then the
-    // scatter into the histograms.
+    // One row at a time, in passes: the strongest channel's gradient (central differences,
+    // replicated border; selects, no branches), its magnitude and orientation bin (SSE2,
+    // MagnitudeAndBin), then the scatter into the histograms.
     std::vector<float> gx(static_cast<size_t>(w)), gy(static_cast<size_t>(w)),
         magnitude(static_cast<size_t>(w)), bin(static_cast<size_t>(w));
     for (int y = 0; y < h; ++y) {
