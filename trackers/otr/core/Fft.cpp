@@ -34,13 +34,14 @@ public:
             Free();
             throw std::bad_alloc();
         }
-        std::lock_guard<std::mutex> lock(PlannerMutex());
-        plan_ = direction == Direction::kForward
-                    ? fftwf_plan_dft_r2c_2d(rows, cols, real_, half_, FFTW_ESTIMATE)
-                    : fftwf_plan_dft_c2r_2d(rows, cols, half_, real_, FFTW_ESTIMATE);
+        {
+            std::lock_guard<std::mutex> lock(PlannerMutex());
+            plan_ = direction == Direction::kForward
+                        ? fftwf_plan_dft_r2c_2d(rows, cols, real_, half_, FFTW_ESTIMATE)
+                        : fftwf_plan_dft_c2r_2d(rows, cols, half_, real_, FFTW_ESTIMATE);
+        }
         if (plan_ == nullptr) {
-            fftwf_free(real_);
-            fftwf_free(half_);
+            Free();
             throw std::runtime_error("Fft: FFTW could not plan a " + std::to_string(rows) + " x " +
                                      std::to_string(cols) + " transform");
         }
