@@ -304,7 +304,9 @@ ParameterTable<P> BuildTable() {
             {"icp_convergence_rad", icp(&IcpOptions::convergence_rad), "... and this rotation, rad",
              non_negative},
             {"icp_degenerate_eigenvalue_ratio", icp(&IcpOptions::degenerate_eigenvalue_ratio),
-             "weak 6x6 directions keep the prediction; 0: plain LDLT", Range::RightOpen(0, 1)},
+             "directions of the ICP system (about the inliers' centroid) weaker than this times "
+             "the strongest keep the prediction, e.g. along a flat face (ours); 0: plain LDLT",
+             Range::RightOpen(0, 1)},
             {"surfel_max_splat_px", icp(&IcpOptions::max_splat_px),
              "largest rendered surfel radius (ICP and fusion), px", Range::Closed(0, 8)},
             {"preimage_keep_failed_icp_pose", pre(&PreimageOptions::keep_failed_icp_pose),

@@ -39,23 +39,34 @@ Eigen::Isometry3f Exp(const Vector6& xi) {
 struct Accumulated {
     Matrix6 A = Matrix6::Zero();
     Vector6 b = Vector6::Zero();
-    double geometric_sq = 0, depth_sum = 0;
+    double geometric_sq = 0;
+    Eigen::Vector3d point_sum = Eigen::Vector3d::Zero();  // of the geometric inliers
+    double point_sq_sum = 0;                              // of their squared norms
     double photometric_sum = 0;  // of I_model - I_frame over the photometric pairs
     int inliers = 0, associated = 0, photometric_pairs = 0;
 };
 
 // The step along the directions the data constrains. A plane constrains only 3 of the 6
 // degrees of freedom; LDLT would still return a step in the other 3, driven by noise, and the
-// model slides over the face. Directions whose eigenvalue is below ratio * the largest (on the
-// system with rotations scaled by the data's depth, so that both are metres) keep the
-// prediction (the 2D tracker's position, the previous rotation) instead.
+// model slides over the face. The twist is judged in coordinates where its parts are alike:
+// translation of the inliers' centroid c and rotation about c, scaled by the inliers' RMS
+// distance rho from c (so both are metres of motion over the object). About the camera's
+// origin, as the system is built, a rotation of a small far object is mostly a translation,
+// and every rotation would look weak. Directions whose eigenvalue is below ratio * the largest
+// keep the prediction (the 2D tracker's position, the previous rotation) instead.
 Vector6 ConstrainedStep(const Accumulated& acc, double ratio) {
     if (ratio <= 0) return acc.A.ldlt().solve(-acc.b);
-    const double depth = std::max(1e-3, acc.depth_sum / acc.inliers);
-    Vector6 s;
-    s << 1, 1, 1, 1 / depth, 1 / depth, 1 / depth;
-    const Matrix6 A = s.asDiagonal() * acc.A * s.asDiagonal();
-    const Vector6 b = s.asDiagonal() * acc.b;
+    const double n = std::max(1, acc.inliers);
+    const Eigen::Vector3d c = acc.point_sum / n;
+    const double rho = std::sqrt(std::max(1e-6, acc.point_sq_sum / n - c.squaredNorm()));
+    // xi = T xi' with xi' = (translation at c, rotation * rho): t = v + c x w, w = w' / rho.
+    Matrix6 T = Matrix6::Zero();
+    T.topLeftCorner<3, 3>().setIdentity();
+    T.topRightCorner<3, 3>() << 0, -c.z(), c.y(), c.z(), 0, -c.x(), -c.y(), c.x(), 0;
+    T.topRightCorner<3, 3>() /= rho;
+    T.bottomRightCorner<3, 3>() = Eigen::Matrix3d::Identity() / rho;
+    const Matrix6 A = T.transpose() * acc.A * T;
+    const Vector6 b = T.transpose() * acc.b;
     const Eigen::SelfAdjointEigenSolver<Matrix6> eig(A);
     const Vector6 lambda = eig.eigenvalues();
     const double floor = ratio * lambda.maxCoeff();
@@ -65,7 +76,7 @@ Vector6 ConstrainedStep(const Accumulated& acc, double ratio) {
         const Vector6 v = eig.eigenvectors().col(i);
         step -= v * (v.dot(b) / lambda(i));
     }
-    return s.asDiagonal() * step;
+    return T * step;
 }
 
 // One association pass: every stride-th pixel of the frame level, moved by inc, is looked up
@@ -107,7 +118,8 @@ Accumulated Accumulate(const FrameLevel& f, const ModelView& view, const Eigen::
             acc.A.noalias() += wg2 * J * J.transpose();
             acc.b.noalias() += wg2 * J * r;
             acc.geometric_sq += r * r;
-            acc.depth_sum += p.z();
+            acc.point_sum += p.cast<double>();
+            acc.point_sq_sum += p.cast<double>().squaredNorm();
             Eigen::Vector2f g;
             if (o.use_photometric && IntensityGradient(view, iu, iv, g)) {
                 // d(I_model(pi(p')))/dp' = grad * dpi/dp'.

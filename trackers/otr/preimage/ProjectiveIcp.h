@@ -34,8 +34,12 @@ struct IcpOptions {
     int min_inliers = 50;                 // fewer: the fit fails whatever its error (ours)
     float min_inlier_ratio = 0.5f;        // inliers / frame points that found a model pixel (ours)
     float min_confidence = 0;             // model surfels below are not used
-    // Directions of the 6x6 system weaker than this times its strongest are not stepped along
-    // (they keep the prediction); 0 = plain LDLT on all six (ours, see ConstrainedStep).
+    // Directions of the 6x6 system (translation of the inliers' centroid, rotation about it,
+    // both in metres over the object) weaker than this times its strongest are not stepped
+    // along (they keep the prediction); 0 = plain LDLT on all six (ours, see ConstrainedStep;
+    // measured in docs/preimage.md, "Degenerate ICP directions": 0.01 makes the learning mask
+    // better on the rendered suite, but a turning box's pose lags where a face turns edge-on,
+    // so it is not the default).
     double degenerate_eigenvalue_ratio = 0;
     int max_splat_px = 2;           // see RenderOptions
     int fine_stride_px = 2;         // every k-th pixel (and row) at the finest level

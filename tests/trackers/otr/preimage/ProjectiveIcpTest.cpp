@@ -1,9 +1,10 @@
 // ICP on exactly rendered views, by every backend (ours with and without the photometric term,
-// PCL's point-to-plane and GICP): a known 6-DoF motion is recovered; another object is rejected.
+// with and without the degenerate-direction rule, PCL's point-to-plane and GICP): a known 6-DoF motion is recovered; another object is rejected.
 #include "preimage/ProjectiveIcp.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <string>
 
@@ -36,12 +37,14 @@ struct Backend {
     const char* name;
     IcpBackend backend;
     bool photometric;
+    double degenerate_ratio;  // ours: IcpOptions::degenerate_eigenvalue_ratio
 };
 
 PreimageOptions OptionsFor(const Backend& b) {
     PreimageOptions options;
     options.icp.backend = b.backend;
     options.icp.use_photometric = b.photometric;
+    options.icp.degenerate_eigenvalue_ratio = b.degenerate_ratio;
     options.icp.geometric_weight = b.photometric ? 100.0f : options.icp.geometric_weight;
     return options;
 }
@@ -103,12 +106,71 @@ TEST_P(ProjectiveIcpTest, RejectsAnotherObject) {
     EXPECT_EQ(preimage.Model().surfels.size(), before);
 }
 
+// A face seen head-on is a plane: depth constrains its distance and its two tilts, not where it
+// is along the plane nor how it turns about its normal. Those directions must keep the prediction
+// (the 2D tracker's position, the previous rotation) rather than slide to wherever the solve of
+// a near-singular system takes them; the directions depth does constrain are still recovered.
+TEST(ProjectiveIcpDegenerateDirections, AFaceSeenHeadOnKeepsThePredictionAlongItself) {
+    const auto box = TexturedBox();
+    const Eigen::Isometry3f a = PoseAt(0.0f, 0.0f, 0.8f, 0, 0);
+    const RenderedView first = Render(box, a);
+    PreimageOptions options;
+    options.icp.degenerate_eigenvalue_ratio = 0.01;
+    Preimage preimage(options);
+    ASSERT_TRUE(preimage.Init(first.rgb, first.depth_mm, Camera(), first.mask, 0));
+    const Eigen::Isometry3f mesh_from_model = a.inverse() * preimage.Model().camera_from_object;
+
+    // The object 1 cm farther, tilted by 3 degrees about x, and 1.5 cm along its face.
+    Eigen::Isometry3f b = a;
+    b.linear() =
+        Eigen::AngleAxisf(3.0f * static_cast<float>(M_PI) / 180.0f, Eigen::Vector3f::UnitX())
+            .toRotationMatrix();
+    b.translation() += Eigen::Vector3f(0.015f, 0.0f, 0.01f);
+    const RenderedView second = Render(box, b);
+    const FramePyramid frame = PreprocessDepth(second.depth_mm, second.rgb, second.mask, Camera(),
+                                               Around(second.mask, 16), options.depth);
+    const Eigen::Isometry3f start = preimage.Model().camera_from_object;
+    const Eigen::Isometry3f truth = b * mesh_from_model;
+    const IcpResult r = AlignModel(frame, preimage.Model(), start, options.icp);
+    const Eigen::Vector3f t = r.camera_from_object.translation();
+    // Depth and tilt: recovered (the model's origin is behind the face, so the tilt moves it).
+    EXPECT_NEAR(t.z(), truth.translation().z(), 0.002f);
+    EXPECT_LT(AngleDeg(r.camera_from_object, truth), 0.5f);
+    // Along the face: the prediction, not the truth 1.5 cm away nor anywhere else.
+    EXPECT_NEAR(t.x(), start.translation().x(), 0.002f);
+    EXPECT_GT(std::abs(t.x() - truth.translation().x()), 0.01f);
+}
+
+// The same rule on a box seen with three faces: no direction is weak, and the known motion of
+// RecoversAKnownMotionOfARenderedBox is recovered as fully as by the plain solve.
+TEST(ProjectiveIcpDegenerateDirections, ThreeFacesConstrainEveryDirection) {
+    const auto box = TexturedBox();
+    const Eigen::Isometry3f a = PoseAt(0.02f, -0.01f, 0.8f, 35, 25);
+    const RenderedView first = Render(box, a);
+    PreimageOptions options;
+    options.icp.degenerate_eigenvalue_ratio = 0.01;
+    Preimage preimage(options);
+    ASSERT_TRUE(preimage.Init(first.rgb, first.depth_mm, Camera(), first.mask, 0));
+    const Eigen::Isometry3f mesh_from_model = a.inverse() * preimage.Model().camera_from_object;
+    const Eigen::Isometry3f b = Moved(a);
+    const RenderedView second = Render(box, b);
+    const FramePyramid frame = PreprocessDepth(second.depth_mm, second.rgb, second.mask, Camera(),
+                                               Around(second.mask, 16), options.depth);
+    const Eigen::Isometry3f truth = b * mesh_from_model;
+    const IcpResult r =
+        AlignModel(frame, preimage.Model(), preimage.Model().camera_from_object, options.icp);
+    EXPECT_TRUE(r.passed);
+    EXPECT_LT(DistanceM(r.camera_from_object, truth), 0.002f);
+    EXPECT_LT(AngleDeg(r.camera_from_object, truth), 1.0f);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Backends, ProjectiveIcpTest,
-    ::testing::Values(Backend{"Geometric", IcpBackend::kProjective, false},
-                      Backend{"WithPhotometric", IcpBackend::kProjective, true},
-                      Backend{"PclPointToPlane", IcpBackend::kPclPointToPlane, false},
-                      Backend{"PclGicp", IcpBackend::kPclGicp, false}),
+    ::testing::Values(Backend{"Geometric", IcpBackend::kProjective, false, 0.0},
+                      Backend{"GeometricDegenerateRule", IcpBackend::kProjective, false, 0.01},
+                      Backend{"WithPhotometric", IcpBackend::kProjective, true, 0.0},
+                      Backend{"PclPointToPlane", IcpBackend::kPclPointToPlane, false, 0.0},
+                      Backend{"PclGicp", IcpBackend::kPclGicp, false, 0.0}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
