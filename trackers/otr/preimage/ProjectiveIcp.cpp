@@ -118,8 +118,9 @@ Accumulated Accumulate(const FrameLevel& f, const ModelView& view, const Eigen::
             acc.A.noalias() += wg2 * J * J.transpose();
             acc.b.noalias() += wg2 * J * r;
             acc.geometric_sq += r * r;
-            acc.point_sum += p.cast<double>();
-            acc.point_sq_sum += p.cast<double>().squaredNorm();
+            const Eigen::Vector3d pd = p.cast<double>();
+            acc.point_sum += pd;
+            acc.point_sq_sum += pd.squaredNorm();
             Eigen::Vector2f g;
             if (o.use_photometric && IntensityGradient(view, iu, iv, g)) {
                 // d(I_model(pi(p')))/dp' = grad * dpi/dp'.

@@ -1,5 +1,7 @@
 // ICP on exactly rendered views, by every backend (ours with and without the photometric term,
-// with and without the degenerate-direction rule, PCL's point-to-plane and GICP): a known 6-DoF motion is recovered; another object is rejected.
+// with and without the degenerate-direction rule, PCL's point-to-plane and GICP): a known 6-DoF
+// motion is recovered; another object is rejected. A face seen head-on keeps the prediction
+// along itself under the degenerate-direction rule.
 #include "preimage/ProjectiveIcp.h"
 
 #include <gtest/gtest.h>
@@ -33,6 +35,33 @@ Eigen::Isometry3f Moved(const Eigen::Isometry3f& pose) {
     return moved;
 }
 
+// The box's model made from its view at a, aligned by options' ICP to its view at b, starting
+// from the model's pose at a.
+struct Alignment {
+    bool initialised = false;  // the model could be made from the view at a
+    IcpResult result;
+    Eigen::Isometry3f start, truth;  // the model's pose at a and at b
+};
+
+Alignment AlignBoxMotion(const Eigen::Isometry3f& a, const Eigen::Isometry3f& b,
+                         const PreimageOptions& options) {
+    const auto box = TexturedBox();
+    const RenderedView first = Render(box, a);
+    Preimage preimage(options);
+    Alignment out;
+    out.initialised = preimage.Init(first.rgb, first.depth_mm, Camera(), first.mask, 0);
+    if (!out.initialised) return out;
+    // The model's object frame, seen from the mesh's.
+    const Eigen::Isometry3f mesh_from_model = a.inverse() * preimage.Model().camera_from_object;
+    const RenderedView second = Render(box, b);
+    const FramePyramid frame = PreprocessDepth(second.depth_mm, second.rgb, second.mask, Camera(),
+                                               Around(second.mask, 16), options.depth);
+    out.start = preimage.Model().camera_from_object;
+    out.truth = b * mesh_from_model;
+    out.result = AlignModel(frame, preimage.Model(), out.start, options.icp);
+    return out;
+}
+
 struct Backend {
     const char* name;
     IcpBackend backend;
@@ -52,26 +81,15 @@ PreimageOptions OptionsFor(const Backend& b) {
 class ProjectiveIcpTest : public ::testing::TestWithParam<Backend> {};
 
 TEST_P(ProjectiveIcpTest, RecoversAKnownMotionOfARenderedBox) {
-    const auto box = TexturedBox();
     const Eigen::Isometry3f a = PoseAt(0.02f, -0.01f, 0.8f, 35, 25);
-    const RenderedView first = Render(box, a);
     const PreimageOptions options = OptionsFor(GetParam());
-    Preimage preimage(options);
-    ASSERT_TRUE(preimage.Init(first.rgb, first.depth_mm, Camera(), first.mask, 0));
-    // The model's object frame, seen from the mesh's.
-    const Eigen::Isometry3f mesh_from_model = a.inverse() * preimage.Model().camera_from_object;
-
-    const Eigen::Isometry3f b = Moved(a);
-    const RenderedView second = Render(box, b);
-    const FramePyramid frame = PreprocessDepth(second.depth_mm, second.rgb, second.mask, Camera(),
-                                               Around(second.mask, 16), options.depth);
-    const Eigen::Isometry3f start = preimage.Model().camera_from_object;
-    const Eigen::Isometry3f truth = b * mesh_from_model;
-    ASSERT_GT(DistanceM(start, truth), 0.015f);  // the motion is not negligible
-    const IcpResult r = AlignModel(frame, preimage.Model(), start, options.icp);
+    const Alignment x = AlignBoxMotion(a, Moved(a), options);
+    ASSERT_TRUE(x.initialised);
+    ASSERT_GT(DistanceM(x.start, x.truth), 0.015f);  // the motion is not negligible
+    const IcpResult& r = x.result;
     EXPECT_TRUE(r.passed);
-    EXPECT_LT(DistanceM(r.camera_from_object, truth), 0.002f);
-    EXPECT_LT(AngleDeg(r.camera_from_object, truth), 1.0f);
+    EXPECT_LT(DistanceM(r.camera_from_object, x.truth), 0.002f);
+    EXPECT_LT(AngleDeg(r.camera_from_object, x.truth), 1.0f);
     EXPECT_LT(r.icp_error, options.icp.error_threshold);
     EXPECT_LT(r.rms_m, 0.002);
     EXPECT_GT(r.inliers, 1000);
@@ -111,62 +129,31 @@ TEST_P(ProjectiveIcpTest, RejectsAnotherObject) {
 // (the 2D tracker's position, the previous rotation) rather than slide to wherever the solve of
 // a near-singular system takes them; the directions depth does constrain are still recovered.
 TEST(ProjectiveIcpDegenerateDirections, AFaceSeenHeadOnKeepsThePredictionAlongItself) {
-    const auto box = TexturedBox();
     const Eigen::Isometry3f a = PoseAt(0.0f, 0.0f, 0.8f, 0, 0);
-    const RenderedView first = Render(box, a);
-    PreimageOptions options;
-    options.icp.degenerate_eigenvalue_ratio = 0.01;
-    Preimage preimage(options);
-    ASSERT_TRUE(preimage.Init(first.rgb, first.depth_mm, Camera(), first.mask, 0));
-    const Eigen::Isometry3f mesh_from_model = a.inverse() * preimage.Model().camera_from_object;
-
     // The object 1 cm farther, tilted by 3 degrees about x, and 1.5 cm along its face.
     Eigen::Isometry3f b = a;
     b.linear() =
         Eigen::AngleAxisf(3.0f * static_cast<float>(M_PI) / 180.0f, Eigen::Vector3f::UnitX())
             .toRotationMatrix();
     b.translation() += Eigen::Vector3f(0.015f, 0.0f, 0.01f);
-    const RenderedView second = Render(box, b);
-    const FramePyramid frame = PreprocessDepth(second.depth_mm, second.rgb, second.mask, Camera(),
-                                               Around(second.mask, 16), options.depth);
-    const Eigen::Isometry3f start = preimage.Model().camera_from_object;
-    const Eigen::Isometry3f truth = b * mesh_from_model;
-    const IcpResult r = AlignModel(frame, preimage.Model(), start, options.icp);
-    const Eigen::Vector3f t = r.camera_from_object.translation();
-    // Depth and tilt: recovered (the model's origin is behind the face, so the tilt moves it).
-    EXPECT_NEAR(t.z(), truth.translation().z(), 0.002f);
-    EXPECT_LT(AngleDeg(r.camera_from_object, truth), 0.5f);
-    // Along the face: the prediction, not the truth 1.5 cm away nor anywhere else.
-    EXPECT_NEAR(t.x(), start.translation().x(), 0.002f);
-    EXPECT_GT(std::abs(t.x() - truth.translation().x()), 0.01f);
-}
-
-// The same rule on a box seen with three faces: no direction is weak, and the known motion of
-// RecoversAKnownMotionOfARenderedBox is recovered as fully as by the plain solve.
-TEST(ProjectiveIcpDegenerateDirections, ThreeFacesConstrainEveryDirection) {
-    const auto box = TexturedBox();
-    const Eigen::Isometry3f a = PoseAt(0.02f, -0.01f, 0.8f, 35, 25);
-    const RenderedView first = Render(box, a);
     PreimageOptions options;
     options.icp.degenerate_eigenvalue_ratio = 0.01;
-    Preimage preimage(options);
-    ASSERT_TRUE(preimage.Init(first.rgb, first.depth_mm, Camera(), first.mask, 0));
-    const Eigen::Isometry3f mesh_from_model = a.inverse() * preimage.Model().camera_from_object;
-    const Eigen::Isometry3f b = Moved(a);
-    const RenderedView second = Render(box, b);
-    const FramePyramid frame = PreprocessDepth(second.depth_mm, second.rgb, second.mask, Camera(),
-                                               Around(second.mask, 16), options.depth);
-    const Eigen::Isometry3f truth = b * mesh_from_model;
-    const IcpResult r =
-        AlignModel(frame, preimage.Model(), preimage.Model().camera_from_object, options.icp);
-    EXPECT_TRUE(r.passed);
-    EXPECT_LT(DistanceM(r.camera_from_object, truth), 0.002f);
-    EXPECT_LT(AngleDeg(r.camera_from_object, truth), 1.0f);
+    const Alignment x = AlignBoxMotion(a, b, options);
+    ASSERT_TRUE(x.initialised);
+    const Eigen::Vector3f t = x.result.camera_from_object.translation();
+    // Depth and tilt: recovered (the model's origin is behind the face, so the tilt moves it).
+    EXPECT_NEAR(t.z(), x.truth.translation().z(), 0.002f);
+    EXPECT_LT(AngleDeg(x.result.camera_from_object, x.truth), 0.5f);
+    // Along the face: the prediction, not the truth 1.5 cm away nor anywhere else.
+    EXPECT_NEAR(t.x(), x.start.translation().x(), 0.002f);
+    EXPECT_GT(std::abs(t.x() - x.truth.translation().x()), 0.01f);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Backends, ProjectiveIcpTest,
     ::testing::Values(Backend{"Geometric", IcpBackend::kProjective, false, 0.0},
+                      // the rule judged rotations about the camera before 5c3d9e1, and this
+                      // box's 5-degree turn was left undone
                       Backend{"GeometricDegenerateRule", IcpBackend::kProjective, false, 0.01},
                       Backend{"WithPhotometric", IcpBackend::kProjective, true, 0.0},
                       Backend{"PclPointToPlane", IcpBackend::kPclPointToPlane, false, 0.0},
