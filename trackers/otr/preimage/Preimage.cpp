@@ -93,9 +93,10 @@ cv::Rect Grown(const cv::Rect& r, int margin) {
 }  // namespace
 
 IcpResult AlignModel(const FramePyramid& frame, const SurfelModel& model,
-                     const Eigen::Isometry3f& predicted, const IcpOptions& options) {
+                     const Eigen::Isometry3f& predicted, const IcpOptions& options,
+                     const Eigen::Isometry3f* weak_prior) {
     return options.backend == IcpBackend::kProjective
-               ? AlignProjectiveIcp(frame, model, predicted, options)
+               ? AlignProjectiveIcp(frame, model, predicted, options, weak_prior)
                : AlignWithPcl(frame, model, predicted, options);
 }
 
@@ -156,26 +157,52 @@ Eigen::Isometry3f Preimage::PredictPose(const cv::Mat& depth_mm, const PinholeCa
                          centre);
 }
 
-Eigen::Isometry3f Preimage::PredictPoseAt(const PinholeCamera& camera, float z,
-                                          cv::Point2f centre) const {
+Eigen::Isometry3f Preimage::PredictPoseAt(const PinholeCamera& camera, float z, cv::Point2f centre,
+                                          bool pixel_weighted) const {
     Eigen::Isometry3f pose = model_.camera_from_object;
     if (!(z > 0)) return pose;
     // The visible surfels at the previous pose: their centre, and how far behind their median
-    // depth that centre lies (the measured median depth is of the visible surface too).
+    // depth that centre lies (the measured median depth is of the visible surface too). Each
+    // counts 1, or its image area r^2 cos(theta) / z^2 when pixel_weighted.
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    std::vector<float> depths;
+    double weight_sum = 0;
+    std::vector<std::pair<float, double>> depths;  // depth, weight
     for (const Surfel& s : model_.surfels) {
         const Eigen::Vector3f p = pose * s.position;
-        if (p.z() > 0 && (pose.linear() * s.normal).dot(p) < 0) {
-            sum += s.position.cast<double>();
-            depths.push_back(p.z());
+        const float facing = -(pose.linear() * s.normal).dot(p);
+        if (p.z() > 0 && facing > 0) {
+            const double w = pixel_weighted ? static_cast<double>(s.radius_m) * s.radius_m *
+                                                  facing / (p.norm() * p.z() * p.z())
+                                            : 1.0;
+            sum += w * s.position.cast<double>();
+            weight_sum += w;
+            depths.emplace_back(p.z(), w);
         }
     }
-    if (depths.empty()) return pose;
-    const Eigen::Vector3f visible_centre = (sum / static_cast<double>(depths.size())).cast<float>();
-    auto mid = depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 2);
-    std::nth_element(depths.begin(), mid, depths.end());
-    const float behind = (pose * visible_centre).z() - *mid;
+    if (depths.empty() || !(weight_sum > 0)) return pose;
+    const Eigen::Vector3f visible_centre = (sum / weight_sum).cast<float>();
+    // The (weighted) median depth: quickselect halving the range towards half the weight.
+    const auto by_depth = [](const auto& a, const auto& b) { return a.first < b.first; };
+    auto first = depths.begin(), last = depths.end();
+    double need = 0.5 * weight_sum;
+    while (last - first > 1) {
+        const auto mid = first + (last - first) / 2;
+        std::nth_element(first, mid, last, by_depth);
+        if (!pixel_weighted) {  // the plain median: the middle element
+            first = mid;
+            break;
+        }
+        double left = 0;
+        for (auto it = first; it != mid; ++it) left += it->second;
+        if (left >= need) {
+            last = mid;
+        } else {
+            need -= left;
+            first = mid;
+        }
+    }
+    const float median = first->first;
+    const float behind = (pose * visible_centre).z() - median;
     pose.translation() =
         camera.BackProject(centre.x, centre.y, z + behind) - pose.linear() * visible_centre;
     return pose;
@@ -208,7 +235,13 @@ PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
     step.ms.prediction = Lap(t);
     const FramePyramid frame = PreprocessDepth(depth_mm, rgb, layer, camera, roi, options_.depth);
     step.ms.preprocessing = Lap(t);
-    step.icp = AlignModel(frame, model_, predicted, options_.icp);
+    if (options_.icp.degenerate_eigenvalue_ratio > 0 &&
+        options_.icp.degenerate_prior_pixel_weighted) {
+        const Eigen::Isometry3f prior = PredictPoseAt(camera, z, centre, true);
+        step.icp = AlignModel(frame, model_, predicted, options_.icp, &prior);
+    } else {
+        step.icp = AlignModel(frame, model_, predicted, options_.icp);
+    }
     step.ms.icp = Lap(t);
     step.fitted = step.icp.passed;
     model_.camera_from_object =  // the prediction when it failed, unless keep_failed_icp_pose

@@ -73,8 +73,10 @@ struct PreimageStep {
 };
 
 // model aligned to frame from predicted by options.backend (ours or PCL's, PclBackends.h).
+// weak_prior: see AlignProjectiveIcp (PCL's backends do not use it).
 IcpResult AlignModel(const FramePyramid& frame, const SurfelModel& model,
-                     const Eigen::Isometry3f& predicted, const IcpOptions& options);
+                     const Eigen::Isometry3f& predicted, const IcpOptions& options,
+                     const Eigen::Isometry3f* weak_prior = nullptr);
 
 class Preimage {
 public:
@@ -112,8 +114,10 @@ private:
     void Prune(const cv::Mat& depth_mm, const cv::Mat& target, const cv::Rect& support,
                const PinholeCamera& camera, PruningStats& stats);
     // PredictPose with the masked pixels' median depth z_m already known (0: none measured).
+    // pixel_weighted: the visible centre weighs each surfel by its image area (the prior of the
+    // ICP's weak directions, IcpOptions::degenerate_prior_pixel_weighted).
     Eigen::Isometry3f PredictPoseAt(const PinholeCamera& camera, float z_m,
-                                    cv::Point2f dcf_centre_px) const;
+                                    cv::Point2f dcf_centre_px, bool pixel_weighted = false) const;
 
     // The projection's options with this frame's confidence threshold.
     ProjectionOptions ProjectionNow() const;

@@ -36,6 +36,15 @@ Eigen::Isometry3f Exp(const Vector6& xi) {
     return T;
 }
 
+// The twist xi with Exp(xi) = T (the inverse of Exp).
+Vector6 Log(const Eigen::Isometry3f& T) {
+    const Eigen::AngleAxisf aa(T.linear());
+    Vector6 xi;
+    xi.head<3>() = T.translation().cast<double>();
+    xi.tail<3>() = (aa.angle() * aa.axis()).cast<double>();
+    return xi;
+}
+
 struct Accumulated {
     Matrix6 A = Matrix6::Zero();
     Vector6 b = Vector6::Zero();
@@ -53,8 +62,9 @@ struct Accumulated {
 // distance rho from c (so both are metres of motion over the object). About the camera's
 // origin, as the system is built, a rotation of a small far object is mostly a translation,
 // and every rotation would look weak. Directions whose eigenvalue is below ratio * the largest
-// keep the prediction (the 2D tracker's position, the previous rotation) instead.
-Vector6 ConstrainedStep(const Accumulated& acc, double ratio) {
+// keep the prediction (the 2D tracker's position, the previous rotation) instead, or move by
+// their part of to_prior (the twist from the current pose to a prior pose) when one is given.
+Vector6 ConstrainedStep(const Accumulated& acc, double ratio, const Vector6* to_prior) {
     if (ratio <= 0) return acc.A.ldlt().solve(-acc.b);
     const double n = std::max(1, acc.inliers);
     const Eigen::Vector3d c = acc.point_sum / n;
@@ -70,11 +80,17 @@ Vector6 ConstrainedStep(const Accumulated& acc, double ratio) {
     const Eigen::SelfAdjointEigenSolver<Matrix6> eig(A);
     const Vector6 lambda = eig.eigenvalues();
     const double floor = ratio * lambda.maxCoeff();
+    // to_prior in the scaled coordinates: T^-1 (T is block upper triangular).
+    Vector6 prior = Vector6::Zero();
+    if (to_prior != nullptr) {
+        prior.tail<3>() = rho * to_prior->tail<3>();
+        prior.head<3>() = to_prior->head<3>() - T.topRightCorner<3, 3>() * prior.tail<3>();
+    }
     Vector6 step = Vector6::Zero();
     for (int i = 0; i < 6; ++i) {
-        if (!(lambda(i) > floor)) continue;
         const Vector6 v = eig.eigenvectors().col(i);
-        step -= v * (v.dot(b) / lambda(i));
+        if (lambda(i) > floor) step -= v * (v.dot(b) / lambda(i));
+        else step += v * v.dot(prior);
     }
     return T * step;
 }
@@ -163,7 +179,8 @@ IcpResult Result(const Accumulated& acc, bool finite, const Eigen::Isometry3f& i
 }  // namespace
 
 IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model,
-                             const Eigen::Isometry3f& predicted, const IcpOptions& o) {
+                             const Eigen::Isometry3f& predicted, const IcpOptions& o,
+                             const Eigen::Isometry3f* weak_prior) {
     IcpResult result;
     result.camera_from_object = result.aligned = predicted;
     if (frame.levels.empty() || model.Empty()) return result;
@@ -203,7 +220,13 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
             if (acc.photometric_pairs > 0)
                 brightness_offset = acc.photometric_sum / acc.photometric_pairs;
             if (acc.inliers < 6) break;
-            const Vector6 xi = ConstrainedStep(acc, o.degenerate_eigenvalue_ratio);
+            // inc at the prior: predicted * prior^-1; the twist from inc to it, applied on the
+            // left as the steps are.
+            Vector6 to_prior = Vector6::Zero();
+            if (weak_prior != nullptr)
+                to_prior = Log(predicted * weak_prior->inverse() * inc.inverse());
+            const Vector6 xi = ConstrainedStep(acc, o.degenerate_eigenvalue_ratio,
+                                               weak_prior != nullptr ? &to_prior : nullptr);
             if (!xi.allFinite()) {
                 finite = false;
                 break;

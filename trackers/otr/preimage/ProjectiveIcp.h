@@ -36,11 +36,16 @@ struct IcpOptions {
     float min_confidence = 0;             // model surfels below are not used
     // Directions of the 6x6 system (translation of the inliers' centroid, rotation about it,
     // both in metres over the object) weaker than this times its strongest are not stepped
-    // along (they keep the prediction); 0 = plain LDLT on all six (ours, see ConstrainedStep;
-    // measured in docs/preimage.md, "Degenerate ICP directions": 0.01 makes the learning mask
-    // better on the rendered suite, but a turning box's pose lags where a face turns edge-on,
-    // so it is not the default).
-    double degenerate_eigenvalue_ratio = 0;
+    // along; they move to the weak prior instead (ours, see ConstrainedStep; measured in
+    // docs/preimage.md, "Degenerate ICP directions"). 0 = plain LDLT on all six. 0.001: a face
+    // seen head-on no longer slides along itself (the learning mask gains on the books and
+    // boxes) while a face turning edge-on is still fitted.
+    double degenerate_eigenvalue_ratio = 0.001;
+    // The prior those weak directions move to places the model's visible centre at the 2D
+    // tracker's centre. false: that centre counts every visible surfel alike (the prediction
+    // ICP starts from); true: each surfel by its image area, r^2 cos(theta) / z^2, so a face
+    // turned edge-on, with all its surfels and few pixels, does not pull it (ours).
+    bool degenerate_prior_pixel_weighted = true;
     int max_splat_px = 2;           // see RenderOptions
     int fine_stride_px = 2;         // every k-th pixel (and row) at the finest level
     float convergence_m = 1e-5f;    // a level stops when a step moves less than this
@@ -64,9 +69,11 @@ struct IcpResult {
 };
 
 // Aligns model (its surfels in object coordinates) to frame starting at predicted
-// (camera_from_object). The model's own pose is not read.
+// (camera_from_object). The model's own pose is not read. With the degenerate-direction rule
+// on, the weak directions move towards weak_prior (a pose) instead of keeping predicted.
 IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model,
-                             const Eigen::Isometry3f& predicted, const IcpOptions& options);
+                             const Eigen::Isometry3f& predicted, const IcpOptions& options,
+                             const Eigen::Isometry3f* weak_prior = nullptr);
 
 // Judges an alignment found by another method exactly as AlignProjectiveIcp judges its own: inc
 // maps the frame's camera to the predicted one (the new pose is inc^-1 * predicted); one

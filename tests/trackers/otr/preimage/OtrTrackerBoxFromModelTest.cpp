@@ -1,6 +1,6 @@
 // box_from_model: while the pre-image's fit passes, the reported box takes the model's size (or
 // its box), so a box turning from its wide face to its narrow one is followed by a box that
-// narrows with it.
+// narrows with it. And the tracker's pre-image follows that turn.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,6 +27,9 @@ double Iou(const RgbdbenchBox& a, const RgbdbenchBox& b) {
 struct TurnRun {
     double mean_iou_late = 0;     // over the last 15 frames, when the box is narrowest
     double last_width_ratio = 0;  // reported width / true width on the last frame
+    // The pre-image's rotation against the true turn (its model frame seen from the mesh's as
+    // at Init), degrees: the mean and the largest over the frames.
+    double model_angle_mean_deg = 0, model_angle_max_deg = 0;
 };
 
 TurnRun TrackTheTurn(const std::string& parameters) {
@@ -35,6 +38,8 @@ TurnRun TrackTheTurn(const std::string& parameters) {
     otr::OtrTracker tracker(parameters);
     RenderedView view = Render(box, Turn(0));
     tracker.Init(FrameOf(view, 0), BoxOf(view.mask));
+    const auto model_pose = [&] { return tracker.GetPreimage()->Model().camera_from_object; };
+    const Eigen::Isometry3f mesh_from_model = Turn(0).inverse() * model_pose();
     TurnRun run;
     for (int i = 1; i <= kFrames; ++i) {
         view = Render(box, Turn(i));
@@ -42,6 +47,9 @@ TurnRun TrackTheTurn(const std::string& parameters) {
         const RgbdbenchBox truth = BoxOf(view.mask);
         if (i > kFrames - kLate) run.mean_iou_late += (r.present ? Iou(r.box, truth) : 0) / kLate;
         if (i == kFrames) run.last_width_ratio = r.present ? r.box.w / truth.w : 0;
+        const double angle = AngleDeg(model_pose(), Turn(i) * mesh_from_model);
+        run.model_angle_mean_deg += angle / kFrames;
+        run.model_angle_max_deg = std::max(run.model_angle_max_deg, angle);
     }
     return run;
 }
@@ -58,6 +66,18 @@ TEST(OtrTrackerBoxFromModel, TheBoxNarrowsWithATurningTarget) {
     EXPECT_NEAR(model.last_width_ratio, 0.9, 0.15);
     // The model's own box also sits where the target is; the filter's centre lags behind it.
     EXPECT_GT(model.mean_iou_late, fixed.mean_iou_late + 0.1);
+}
+
+// The tracker's own model, driven by the filter's centre, through the same turn. At the start
+// only the front face and a sliver of the top are seen: the turn about the front face's normal
+// and the sideways position are barely constrained, and plain LDLT turns the model by 11 degrees
+// within two frames (4.6 on average over the turn); the degenerate-direction rule keeps them.
+TEST(OtrTrackerBoxFromModel, ThePreimageFollowsTheTurnWithoutSpinningAboutAFaceSeenHeadOn) {
+    const TurnRun rule = TrackTheTurn("{}");
+    EXPECT_LT(rule.model_angle_mean_deg, 1.0);
+    EXPECT_LT(rule.model_angle_max_deg, 2.0);
+    const TurnRun plain = TrackTheTurn(R"({"icp_degenerate_eigenvalue_ratio": 0})");
+    EXPECT_GT(plain.model_angle_max_deg, 5.0);
 }
 
 }  // namespace

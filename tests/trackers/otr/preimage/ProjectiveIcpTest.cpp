@@ -1,7 +1,7 @@
 // ICP on exactly rendered views, by every backend (ours with and without the photometric term,
 // with and without the degenerate-direction rule, PCL's point-to-plane and GICP): a known 6-DoF
 // motion is recovered; another object is rejected. A face seen head-on keeps the prediction
-// along itself under the degenerate-direction rule.
+// (or moves to the weak prior) along itself under the degenerate-direction rule.
 #include "preimage/ProjectiveIcp.h"
 
 #include <gtest/gtest.h>
@@ -43,8 +43,11 @@ struct Alignment {
     Eigen::Isometry3f start, truth;  // the model's pose at a and at b
 };
 
+// weak_prior(start, truth), when given: the pose the rule's weak directions move to.
+using WeakPrior = Eigen::Isometry3f (*)(const Eigen::Isometry3f&, const Eigen::Isometry3f&);
+
 Alignment AlignBoxMotion(const Eigen::Isometry3f& a, const Eigen::Isometry3f& b,
-                         const PreimageOptions& options) {
+                         const PreimageOptions& options, WeakPrior weak_prior = nullptr) {
     const auto box = TexturedBox();
     const RenderedView first = Render(box, a);
     Preimage preimage(options);
@@ -58,7 +61,9 @@ Alignment AlignBoxMotion(const Eigen::Isometry3f& a, const Eigen::Isometry3f& b,
                                                Around(second.mask, 16), options.depth);
     out.start = preimage.Model().camera_from_object;
     out.truth = b * mesh_from_model;
-    out.result = AlignModel(frame, preimage.Model(), out.start, options.icp);
+    const Eigen::Isometry3f prior = weak_prior ? weak_prior(out.start, out.truth) : out.start;
+    out.result =
+        AlignModel(frame, preimage.Model(), out.start, options.icp, weak_prior ? &prior : nullptr);
     return out;
 }
 
@@ -149,9 +154,36 @@ TEST(ProjectiveIcpDegenerateDirections, AFaceSeenHeadOnKeepsThePredictionAlongIt
     EXPECT_GT(std::abs(t.x() - x.truth.translation().x()), 0.01f);
 }
 
+// With a prior, the weak directions go to it instead: here a prior that has the true position
+// along the face (and the start's depth and rotation, which the data corrects).
+TEST(ProjectiveIcpDegenerateDirections, AFaceSeenHeadOnMovesToTheWeakPriorAlongItself) {
+    const Eigen::Isometry3f a = PoseAt(0.0f, 0.0f, 0.8f, 0, 0);
+    Eigen::Isometry3f b = a;
+    b.linear() =
+        Eigen::AngleAxisf(3.0f * static_cast<float>(M_PI) / 180.0f, Eigen::Vector3f::UnitX())
+            .toRotationMatrix();
+    b.translation() += Eigen::Vector3f(0.015f, 0.0f, 0.01f);
+    PreimageOptions options;
+    options.icp.degenerate_eigenvalue_ratio = 0.01;
+    const WeakPrior along_the_face_at_the_truth = [](const Eigen::Isometry3f& start,
+                                                     const Eigen::Isometry3f& truth) {
+        Eigen::Isometry3f prior = start;
+        prior.translation().x() = truth.translation().x();
+        return prior;
+    };
+    const Alignment x = AlignBoxMotion(a, b, options, along_the_face_at_the_truth);
+    ASSERT_TRUE(x.initialised);
+    const Eigen::Vector3f t = x.result.camera_from_object.translation();
+    EXPECT_NEAR(t.z(), x.truth.translation().z(), 0.002f);
+    EXPECT_LT(AngleDeg(x.result.camera_from_object, x.truth), 0.5f);
+    EXPECT_NEAR(t.x(), x.truth.translation().x(), 0.002f);  // the prior's, 1.5 cm from the start
+    EXPECT_TRUE(x.result.passed);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Backends, ProjectiveIcpTest,
-    ::testing::Values(Backend{"Geometric", IcpBackend::kProjective, false, 0.0},
+    ::testing::Values(Backend{"Geometric", IcpBackend::kProjective, false, 0.001},  // default
+                      Backend{"GeometricPlainLdlt", IcpBackend::kProjective, false, 0.0},
                       // the rule judged rotations about the camera before 5c3d9e1, and this
                       // box's 5-degree turn was left undone
                       Backend{"GeometricDegenerateRule", IcpBackend::kProjective, false, 0.01},
