@@ -13,13 +13,13 @@
 //   BM_TrackerUpdate  one whole OtrTracker::Update with the plugin's default parameters (the
 //                     full OTR), on the synthetic frame (a flat target)
 //   BM_PreimageStep   the pre-image step (Preimage::Track: prediction, pre-processing, ICP,
-//                     /1 the defaults, /0 with the ICP's degenerate-direction rule off;
 //                     fusion, projection) per frame over a real sequence, PTB bag1 from
 //                     ${RGBDBENCH_SHARED_DATA_DIR}/ptb/bag1 (skipped without it): the masks and
 //                     centres come from an OTR-3D-VS run over the sequence, done once before
 //                     timing; reports the per-frame median and 95th percentile (ms of thread
 //                     CPU time) as counters, the fraction of frames whose fit passed and the
-//                     final surfel count, and the median wall-clock ms of each stage
+//                     final surfel count, and the median wall-clock ms of each stage; /0 with
+//                     the defaults, /1 with the ICP's degenerate-direction rule at 0.001
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -241,11 +241,11 @@ void BM_PreimageStep(benchmark::State& state) {
     int passed = 0;
     size_t surfels = 0;
     for (auto _ : state) {
-        // The tracker's own mapping of its parameters would be the same defaults; argument 0
-        // turns the ICP's degenerate-direction rule off (its cost: an eigen solve per
-        // iteration and a second, area-weighted prediction per frame).
+        // The tracker's own mapping of its parameters would be the same defaults; argument 1
+        // turns the ICP's degenerate-direction rule on (its cost: an eigen solve per iteration
+        // and a second, area-weighted prediction per frame).
         rgbdbench::preimage::PreimageOptions options;
-        if (state.range(0) == 0) options.icp.degenerate_eigenvalue_ratio = 0;
+        if (state.range(0) == 1) options.icp.degenerate_eigenvalue_ratio = 0.001;
         rgbdbench::preimage::Preimage preimage(options);
         preimage.Init(seq->frames[0].rgb, seq->frames[0].depth, camera, seq->masks[0], 0);
         for (size_t i = 1; i < seq->frames.size(); ++i) {
@@ -273,7 +273,7 @@ void BM_PreimageStep(benchmark::State& state) {
         state.counters[names[k]] = stages[k][stages[k].size() / 2];  // median, wall clock
     }
 }
-BENCHMARK(BM_PreimageStep)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_PreimageStep)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

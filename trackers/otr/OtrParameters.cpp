@@ -305,12 +305,12 @@ ParameterTable<P> BuildTable() {
              non_negative},
             {"icp_degenerate_eigenvalue_ratio", icp(&IcpOptions::degenerate_eigenvalue_ratio),
              "directions of the ICP system (about the inliers' centroid) weaker than this times "
-             "the strongest keep a prediction, e.g. along a flat face (ours); 0: plain LDLT",
+             "the strongest move to a prediction, e.g. along a flat face (ours); 0: plain LDLT",
              Range::RightOpen(0, 1)},
             {"icp_degenerate_prior_pixel_weighted",
              icp(&IcpOptions::degenerate_prior_pixel_weighted),
-             "that prediction centres the visible surfels weighed by image area; false: counted "
-             "alike, the prediction ICP starts from (ours)"},
+             "those weak directions move to the prediction with the visible surfels weighted by "
+             "image area (ours); false: they take no step (the unweighted start)"},
             {"surfel_max_splat_px", icp(&IcpOptions::max_splat_px),
              "largest rendered surfel radius (ICP and fusion), px", Range::Closed(0, 8)},
             {"preimage_keep_failed_icp_pose", pre(&PreimageOptions::keep_failed_icp_pose),

@@ -100,6 +100,37 @@ IcpResult AlignModel(const FramePyramid& frame, const SurfelModel& model,
                : AlignWithPcl(frame, model, predicted, options);
 }
 
+float PlainMedian(std::vector<std::pair<float, double>>& values) {
+    if (values.empty()) return 0;
+    const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+    std::nth_element(values.begin(), mid, values.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    return mid->first;
+}
+
+float WeightedMedian(std::vector<std::pair<float, double>>& values) {
+    if (values.empty()) return 0;
+    const auto by_value = [](const auto& a, const auto& b) { return a.first < b.first; };
+    double need = 0;
+    for (const auto& v : values) need += v.second;
+    need *= 0.5;
+    // Quickselect: halve the range towards the element where the weight reaches half.
+    auto first = values.begin(), last = values.end();
+    while (last - first > 1) {
+        const auto mid = first + (last - first) / 2;
+        std::nth_element(first, mid, last, by_value);
+        double left = 0;
+        for (auto it = first; it != mid; ++it) left += it->second;
+        if (left >= need) {
+            last = mid;
+        } else {
+            need -= left;
+            first = mid;
+        }
+    }
+    return first->first;
+}
+
 Preimage::Preimage(PreimageOptions options) : options_(std::move(options)) {}
 
 ProjectionOptions Preimage::ProjectionNow() const {
@@ -163,17 +194,19 @@ Eigen::Isometry3f Preimage::PredictPoseAt(const PinholeCamera& camera, float z, 
     if (!(z > 0)) return pose;
     // The visible surfels at the previous pose: their centre, and how far behind their median
     // depth that centre lies (the measured median depth is of the visible surface too). Each
-    // counts 1, or its image area r^2 cos(theta) / z^2 when pixel_weighted.
+    // counts 1, or (when pixel_weighted) its image area, f^2 pi r^2 cos(theta) |p| / z^3 for a
+    // disc of radius r at p whose normal is at theta from the ray: r^2 facing / z^3.
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     double weight_sum = 0;
-    std::vector<std::pair<float, double>> depths;  // depth, weight
+    std::vector<std::pair<float, double>> depths;  // depth, weight (1 unless pixel_weighted)
     for (const Surfel& s : model_.surfels) {
         const Eigen::Vector3f p = pose * s.position;
         const float facing = -(pose.linear() * s.normal).dot(p);
         if (p.z() > 0 && facing > 0) {
-            const double w = pixel_weighted ? static_cast<double>(s.radius_m) * s.radius_m *
-                                                  facing / (p.norm() * p.z() * p.z())
-                                            : 1.0;
+            const double w = pixel_weighted
+                                 ? static_cast<double>(s.radius_m) * s.radius_m * facing /
+                                       (static_cast<double>(p.z()) * p.z() * p.z())
+                                 : 1.0;
             sum += w * s.position.cast<double>();
             weight_sum += w;
             depths.emplace_back(p.z(), w);
@@ -181,27 +214,7 @@ Eigen::Isometry3f Preimage::PredictPoseAt(const PinholeCamera& camera, float z, 
     }
     if (depths.empty() || !(weight_sum > 0)) return pose;
     const Eigen::Vector3f visible_centre = (sum / weight_sum).cast<float>();
-    // The (weighted) median depth: quickselect halving the range towards half the weight.
-    const auto by_depth = [](const auto& a, const auto& b) { return a.first < b.first; };
-    auto first = depths.begin(), last = depths.end();
-    double need = 0.5 * weight_sum;
-    while (last - first > 1) {
-        const auto mid = first + (last - first) / 2;
-        std::nth_element(first, mid, last, by_depth);
-        if (!pixel_weighted) {  // the plain median: the middle element
-            first = mid;
-            break;
-        }
-        double left = 0;
-        for (auto it = first; it != mid; ++it) left += it->second;
-        if (left >= need) {
-            last = mid;
-        } else {
-            need -= left;
-            first = mid;
-        }
-    }
-    const float median = first->first;
+    const float median = pixel_weighted ? WeightedMedian(depths) : PlainMedian(depths);
     const float behind = (pose * visible_centre).z() - median;
     pose.translation() =
         camera.BackProject(centre.x, centre.y, z + behind) - pose.linear() * visible_centre;
@@ -235,7 +248,8 @@ PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
     step.ms.prediction = Lap(t);
     const FramePyramid frame = PreprocessDepth(depth_mm, rgb, layer, camera, roi, options_.depth);
     step.ms.preprocessing = Lap(t);
-    if (options_.icp.degenerate_eigenvalue_ratio > 0 &&
+    if (options_.icp.backend == IcpBackend::kProjective &&
+        options_.icp.degenerate_eigenvalue_ratio > 0 &&
         options_.icp.degenerate_prior_pixel_weighted) {
         const Eigen::Isometry3f prior = PredictPoseAt(camera, z, centre, true);
         step.icp = AlignModel(frame, model_, predicted, options_.icp, &prior);

@@ -4,6 +4,9 @@
 // back to a mask (for filter learning) and an aspect ratio (for view-specific snapshots).
 #pragma once
 
+#include <utility>
+#include <vector>
+
 #include <opencv2/core.hpp>
 
 #include "DepthPreprocessing.h"
@@ -73,6 +76,12 @@ struct PreimageStep {
 };
 
 // model aligned to frame from predicted by options.backend (ours or PCL's, PclBackends.h).
+// The median of values' first members (reordered in place; 0 when empty): PlainMedian the
+// element at index n / 2 in order, WeightedMedian the first element, in order, at which the
+// running sum of the second members (the weights) reaches half their total. Expected O(n).
+float PlainMedian(std::vector<std::pair<float, double>>& values);
+float WeightedMedian(std::vector<std::pair<float, double>>& values);
+
 // weak_prior: see AlignProjectiveIcp (PCL's backends do not use it).
 IcpResult AlignModel(const FramePyramid& frame, const SurfelModel& model,
                      const Eigen::Isometry3f& predicted, const IcpOptions& options,

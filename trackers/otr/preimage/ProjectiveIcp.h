@@ -1,7 +1,7 @@
 // Aligning the surfel model to a frame: projective data association against the model rendered
 // at the predicted pose, point-to-plane ICP with an optional photometric term, coarse to fine
 // over the frame's pyramid, each step a 6x6 normal-equation solve (Eigen LDLT, or an eigen
-// decomposition that leaves unconstrained directions at the prediction).
+// decomposition that moves the unconstrained directions to a prior instead).
 #pragma once
 
 #include <array>
@@ -36,15 +36,17 @@ struct IcpOptions {
     float min_confidence = 0;             // model surfels below are not used
     // Directions of the 6x6 system (translation of the inliers' centroid, rotation about it,
     // both in metres over the object) weaker than this times its strongest are not stepped
-    // along; they move to the weak prior instead (ours, see ConstrainedStep; measured in
-    // docs/preimage.md, "Degenerate ICP directions"). 0 = plain LDLT on all six. 0.001: a face
-    // seen head-on no longer slides along itself (the learning mask gains on the books and
-    // boxes) while a face turning edge-on is still fitted.
-    double degenerate_eigenvalue_ratio = 0.001;
-    // The prior those weak directions move to places the model's visible centre at the 2D
-    // tracker's centre. false: that centre counts every visible surfel alike (the prediction
-    // ICP starts from); true: each surfel by its image area, r^2 cos(theta) / z^2, so a face
-    // turned edge-on, with all its surfels and few pixels, does not pull it (ours).
+    // along; they move to the weak prior instead (ours, see ConstrainedStep). 0 = plain LDLT on
+    // all six. Measured in docs/preimage.md, "Degenerate ICP directions" and "The weak
+    // directions' prior": 0.001 keeps a face seen head-on from sliding along itself (the
+    // learning mask gains on the books and boxes), but the tracker as shipped then loses an
+    // occluded mug on two seeds (a fit that cannot slide passes on the occluder), so it is off.
+    double degenerate_eigenvalue_ratio = 0;
+    // true: the prior those weak directions move to is the prediction with the model's visible
+    // centre weighted by image area (each surfel r^2 cos(theta) |p| / z^3), so a face turned
+    // edge-on, with all its surfels and few pixels, does not pull it (ours). false: they take
+    // no step, staying where the fit is (at the prediction ICP starts from, whose visible
+    // centre counts every surfel alike, unless the weak directions turn between iterations).
     bool degenerate_prior_pixel_weighted = true;
     int max_splat_px = 2;           // see RenderOptions
     int fine_stride_px = 2;         // every k-th pixel (and row) at the finest level

@@ -1,6 +1,7 @@
 // box_from_model: while the pre-image's fit passes, the reported box takes the model's size (or
 // its box), so a box turning from its wide face to its narrow one is followed by a box that
-// narrows with it. And the tracker's pre-image follows that turn.
+// narrows with it. And the tracker's pre-image follows that turn without spinning about the
+// face it first sees head-on.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -66,18 +67,14 @@ TEST(OtrTrackerBoxFromModel, TheBoxNarrowsWithATurningTarget) {
     EXPECT_NEAR(model.last_width_ratio, 0.9, 0.15);
     // The model's own box also sits where the target is; the filter's centre lags behind it.
     EXPECT_GT(model.mean_iou_late, fixed.mean_iou_late + 0.1);
-}
-
-// The tracker's own model, driven by the filter's centre, through the same turn. At the start
-// only the front face and a sliver of the top are seen: the turn about the front face's normal
-// and the sideways position are barely constrained, and plain LDLT turns the model by 11 degrees
-// within two frames (4.6 on average over the turn); the degenerate-direction rule keeps them.
-TEST(OtrTrackerBoxFromModel, ThePreimageFollowsTheTurnWithoutSpinningAboutAFaceSeenHeadOn) {
-    const TurnRun rule = TrackTheTurn("{}");
+    // The tracker's own model, driven by the filter's centre, through the turn. At the start
+    // only the front face and a sliver of the top are seen, so the turn about the front face's
+    // normal is barely constrained: plain LDLT (the default) turns the model by 11 degrees
+    // within two frames (4.6 on average); the degenerate-direction rule keeps it (0.8 at worst).
+    EXPECT_GT(fixed.model_angle_max_deg, 5.0);
+    const TurnRun rule = TrackTheTurn(R"({"icp_degenerate_eigenvalue_ratio": 0.001})");
     EXPECT_LT(rule.model_angle_mean_deg, 1.0);
     EXPECT_LT(rule.model_angle_max_deg, 2.0);
-    const TurnRun plain = TrackTheTurn(R"({"icp_degenerate_eigenvalue_ratio": 0})");
-    EXPECT_GT(plain.model_angle_max_deg, 5.0);
 }
 
 }  // namespace

@@ -1,9 +1,14 @@
 // The per-frame step's restart rules: a model that keeps failing while the target's data has
 // outgrown it (a target first seen small and far), or while its projection no longer agrees with
-// the segmentation (a lost model), is started again from the frame.
+// the segmentation (a lost model), is started again from the frame. And the medians of the
+// prediction's depths.
 #include "preimage/Preimage.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <utility>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -101,6 +106,36 @@ TEST(Preimage, KeepsALostModelWhenTheAgreementRuleIsOff) {
     options.restart_below_segmentation_agreement = 0;
     Preimage preimage(options);
     EXPECT_EQ(FirstLostRestart(preimage, 6), -1);
+}
+
+TEST(PredictionMedians, ThePlainMedianIsTheMiddleElementInOrder) {
+    std::vector<std::pair<float, double>> v = {{3, 1}, {1, 1}, {4, 1}, {2, 1}};
+    EXPECT_EQ(PlainMedian(v), 3.0f);  // index n / 2 of 1, 2, 3, 4
+    v = {{5, 9}};
+    EXPECT_EQ(PlainMedian(v), 5.0f);
+    v.clear();
+    EXPECT_EQ(PlainMedian(v), 0.0f);
+}
+
+TEST(PredictionMedians, TheWeightedMedianIsWhereTheRunningWeightReachesHalf) {
+    // Ordered 1, 2, 3 with weights 1, 1, 10: half of 12 is reached only at 3.
+    std::vector<std::pair<float, double>> v = {{2, 1}, {3, 10}, {1, 1}};
+    EXPECT_EQ(WeightedMedian(v), 3.0f);
+    // Weights 10, 1, 1: at 1 already.
+    v = {{3, 1}, {1, 10}, {2, 1}};
+    EXPECT_EQ(WeightedMedian(v), 1.0f);
+    // Exactly half at 2 (1 + 1 of 4): the first element where it is reached.
+    v = {{4, 1}, {2, 1}, {3, 1}, {1, 1}};
+    EXPECT_EQ(WeightedMedian(v), 2.0f);
+    // Ties and a single element.
+    v = {{7, 1}, {7, 1}, {1, 1}, {7, 1}, {1, 1}};
+    EXPECT_EQ(WeightedMedian(v), 7.0f);
+    v = {{5, 0.3}};
+    EXPECT_EQ(WeightedMedian(v), 5.0f);
+    // Many: the weights of a uniform ramp put half of the weight at 1/sqrt(2) of the way.
+    std::vector<std::pair<float, double>> ramp;
+    for (int i = 999; i >= 0; --i) ramp.emplace_back(static_cast<float>(i), i + 0.5);
+    EXPECT_NEAR(WeightedMedian(ramp), 1000.0 / std::sqrt(2.0), 1.0);
 }
 
 TEST(Preimage, RefusesDepthAndMasksOfTheWrongKind) {

@@ -155,7 +155,8 @@ TEST(ProjectiveIcpDegenerateDirections, AFaceSeenHeadOnKeepsThePredictionAlongIt
 }
 
 // With a prior, the weak directions go to it instead: here a prior that has the true position
-// along the face (and the start's depth and rotation, which the data corrects).
+// along the face and a turn about the face's normal (and the start's depth and tilt, which the
+// data corrects), at two ratios.
 TEST(ProjectiveIcpDegenerateDirections, AFaceSeenHeadOnMovesToTheWeakPriorAlongItself) {
     const Eigen::Isometry3f a = PoseAt(0.0f, 0.0f, 0.8f, 0, 0);
     Eigen::Isometry3f b = a;
@@ -163,27 +164,43 @@ TEST(ProjectiveIcpDegenerateDirections, AFaceSeenHeadOnMovesToTheWeakPriorAlongI
         Eigen::AngleAxisf(3.0f * static_cast<float>(M_PI) / 180.0f, Eigen::Vector3f::UnitX())
             .toRotationMatrix();
     b.translation() += Eigen::Vector3f(0.015f, 0.0f, 0.01f);
-    PreimageOptions options;
-    options.icp.degenerate_eigenvalue_ratio = 0.01;
-    const WeakPrior along_the_face_at_the_truth = [](const Eigen::Isometry3f& start,
-                                                     const Eigen::Isometry3f& truth) {
+    const WeakPrior along_the_face_at_the_truth_and_turned = [](const Eigen::Isometry3f& start,
+                                                                const Eigen::Isometry3f& truth) {
         Eigen::Isometry3f prior = start;
         prior.translation().x() = truth.translation().x();
+        prior.linear() =
+            Eigen::AngleAxisf(4.0f * static_cast<float>(M_PI) / 180.0f, Eigen::Vector3f::UnitZ())
+                .toRotationMatrix() *
+            start.linear();
         return prior;
     };
-    const Alignment x = AlignBoxMotion(a, b, options, along_the_face_at_the_truth);
-    ASSERT_TRUE(x.initialised);
-    const Eigen::Vector3f t = x.result.camera_from_object.translation();
-    EXPECT_NEAR(t.z(), x.truth.translation().z(), 0.002f);
-    EXPECT_LT(AngleDeg(x.result.camera_from_object, x.truth), 0.5f);
-    EXPECT_NEAR(t.x(), x.truth.translation().x(), 0.002f);  // the prior's, 1.5 cm from the start
-    EXPECT_TRUE(x.result.passed);
+    for (const double ratio : {0.001, 0.01}) {
+        SCOPED_TRACE(ratio);
+        PreimageOptions options;
+        options.icp.degenerate_eigenvalue_ratio = ratio;
+        const Alignment x = AlignBoxMotion(a, b, options, along_the_face_at_the_truth_and_turned);
+        ASSERT_TRUE(x.initialised);
+        const Eigen::Isometry3f& r = x.result.camera_from_object;
+        EXPECT_TRUE(x.result.passed);
+        // Depth: the data's. Along the face: the prior's, 1.5 cm from the start (x), and the
+        // start's (y, which the prior keeps).
+        EXPECT_NEAR(r.translation().z(), x.truth.translation().z(), 0.002f);
+        EXPECT_NEAR(r.translation().x(), x.truth.translation().x(), 0.002f);
+        EXPECT_NEAR(r.translation().y(), x.start.translation().y(), 0.002f);
+        // Rotation: the data's tilt about x, the prior's 4 degrees about the normal (z).
+        Eigen::Isometry3f expected = x.truth;
+        expected.linear() =
+            Eigen::AngleAxisf(4.0f * static_cast<float>(M_PI) / 180.0f, Eigen::Vector3f::UnitZ())
+                .toRotationMatrix() *
+            x.truth.linear();
+        EXPECT_LT(AngleDeg(r, expected), 0.5f);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Backends, ProjectiveIcpTest,
-    ::testing::Values(Backend{"Geometric", IcpBackend::kProjective, false, 0.001},  // default
-                      Backend{"GeometricPlainLdlt", IcpBackend::kProjective, false, 0.0},
+    ::testing::Values(Backend{"Geometric", IcpBackend::kProjective, false, 0.0},
+                      Backend{"GeometricRuleAtAThousandth", IcpBackend::kProjective, false, 0.001},
                       // the rule judged rotations about the camera before 5c3d9e1, and this
                       // box's 5-degree turn was left undone
                       Backend{"GeometricDegenerateRule", IcpBackend::kProjective, false, 0.01},

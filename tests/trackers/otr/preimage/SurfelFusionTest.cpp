@@ -63,11 +63,8 @@ TEST(SurfelFusion, ATurningBoxGrowsTheModelAndProjectsToItsMask) {
             preimage.Track(view.rgb, view.depth_mm, Camera(), view.mask, Centroid(view.mask), i);
         fitted += step.fitted ? 1 : 0;
         const Eigen::Isometry3f truth = Turning(i) * mesh_from_model;
-        // Looser while a face turns edge-on (fewer constraints along the remaining faces; the
-        // degenerate-direction rule then holds the sideways direction at the 2D centre, where
-        // the face not yet fused pulls the prior: 1.2 cm at worst with the default rule, 0.4 cm
-        // with plain LDLT; docs/preimage.md, "Degenerate ICP directions").
-        ASSERT_LT(DistanceM(preimage.Model().camera_from_object, truth), 0.015f) << "frame " << i;
+        // Looser while a face turns edge-on (fewer constraints along the remaining faces).
+        ASSERT_LT(DistanceM(preimage.Model().camera_from_object, truth), 0.01f) << "frame " << i;
         ASSERT_LT(AngleDeg(preimage.Model().camera_from_object, truth), 2.0f) << "frame " << i;
     }
     EXPECT_EQ(fitted, kFrames);
