@@ -248,14 +248,13 @@ PreimageStep Preimage::Track(const cv::Mat& rgb, const cv::Mat& depth_mm,
     step.ms.prediction = Lap(t);
     const FramePyramid frame = PreprocessDepth(depth_mm, rgb, layer, camera, roi, options_.depth);
     step.ms.preprocessing = Lap(t);
-    if (options_.icp.backend == IcpBackend::kProjective &&
-        options_.icp.degenerate_eigenvalue_ratio > 0 &&
-        options_.icp.degenerate_prior_pixel_weighted) {
-        const Eigen::Isometry3f prior = PredictPoseAt(camera, z, centre, true);
-        step.icp = AlignModel(frame, model_, predicted, options_.icp, &prior);
-    } else {
-        step.icp = AlignModel(frame, model_, predicted, options_.icp);
-    }
+    const bool weighted_prior = options_.icp.backend == IcpBackend::kProjective &&
+                                options_.icp.degenerate_eigenvalue_ratio > 0 &&
+                                options_.icp.degenerate_prior_pixel_weighted;
+    const Eigen::Isometry3f prior =
+        weighted_prior ? PredictPoseAt(camera, z, centre, true) : predicted;
+    step.icp =
+        AlignModel(frame, model_, predicted, options_.icp, weighted_prior ? &prior : nullptr);
     step.ms.icp = Lap(t);
     step.fitted = step.icp.passed;
     model_.camera_from_object =  // the prediction when it failed, unless keep_failed_icp_pose

@@ -75,13 +75,13 @@ struct PreimageStep {
     size_t surfel_count = 0;
 };
 
-// model aligned to frame from predicted by options.backend (ours or PCL's, PclBackends.h).
 // The median of values' first members (reordered in place; 0 when empty): PlainMedian the
 // element at index n / 2 in order, WeightedMedian the first element, in order, at which the
 // running sum of the second members (the weights) reaches half their total. Expected O(n).
 float PlainMedian(std::vector<std::pair<float, double>>& values);
 float WeightedMedian(std::vector<std::pair<float, double>>& values);
 
+// model aligned to frame from predicted by options.backend (ours or PCL's, PclBackends.h);
 // weak_prior: see AlignProjectiveIcp (PCL's backends do not use it).
 IcpResult AlignModel(const FramePyramid& frame, const SurfelModel& model,
                      const Eigen::Isometry3f& predicted, const IcpOptions& options,

@@ -189,6 +189,9 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
     // inc maps the frame's camera to the predicted camera: p' = inc * p lands on the model as
     // rendered at the predicted pose, so the new pose is inc^-1 * predicted.
     Eigen::Isometry3f inc = Eigen::Isometry3f::Identity();
+    // inc where the pose is the weak prior (the pose is inc^-1 * predicted).
+    const Eigen::Isometry3f inc_at_prior =
+        weak_prior != nullptr ? predicted * weak_prior->inverse() : inc;
     const int levels = static_cast<int>(frame.levels.size());
     bool finite = true;
     Accumulated last;
@@ -220,11 +223,9 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
             if (acc.photometric_pairs > 0)
                 brightness_offset = acc.photometric_sum / acc.photometric_pairs;
             if (acc.inliers < 6) break;
-            // inc at the prior: predicted * prior^-1; the twist from inc to it, applied on the
-            // left as the steps are.
+            // The twist from inc to inc_at_prior, applied on the left as the steps are.
             Vector6 to_prior = Vector6::Zero();
-            if (weak_prior != nullptr)
-                to_prior = Log(predicted * weak_prior->inverse() * inc.inverse());
+            if (weak_prior != nullptr) to_prior = Log(inc_at_prior * inc.inverse());
             const Vector6 xi = ConstrainedStep(acc, o.degenerate_eigenvalue_ratio,
                                                weak_prior != nullptr ? &to_prior : nullptr);
             if (!xi.allFinite()) {

@@ -133,17 +133,29 @@ TEST_P(ProjectiveIcpTest, RejectsAnotherObject) {
 // is along the plane nor how it turns about its normal. Those directions must keep the prediction
 // (the 2D tracker's position, the previous rotation) rather than slide to wherever the solve of
 // a near-singular system takes them; the directions depth does constrain are still recovered.
+// A rotation of deg degrees about axis.
+Eigen::Matrix3f Turned(float deg, const Eigen::Vector3f& axis) {
+    return Eigen::AngleAxisf(deg * static_cast<float>(M_PI) / 180.0f, axis).toRotationMatrix();
+}
+
+// The box's front face head-on at 0.8 m (a), then the object 1 cm farther, tilted by 3 degrees
+// about x, and 1.5 cm along its face (b).
+struct HeadOnFaceMotion {
+    Eigen::Isometry3f a = PoseAt(0.0f, 0.0f, 0.8f, 0, 0);
+    Eigen::Isometry3f b = Moved();
+    Eigen::Isometry3f Moved() const {
+        Eigen::Isometry3f m = a;
+        m.linear() = Turned(3.0f, Eigen::Vector3f::UnitX());
+        m.translation() += Eigen::Vector3f(0.015f, 0.0f, 0.01f);
+        return m;
+    }
+};
+
 TEST(ProjectiveIcpDegenerateDirections, AFaceSeenHeadOnKeepsThePredictionAlongItself) {
-    const Eigen::Isometry3f a = PoseAt(0.0f, 0.0f, 0.8f, 0, 0);
-    // The object 1 cm farther, tilted by 3 degrees about x, and 1.5 cm along its face.
-    Eigen::Isometry3f b = a;
-    b.linear() =
-        Eigen::AngleAxisf(3.0f * static_cast<float>(M_PI) / 180.0f, Eigen::Vector3f::UnitX())
-            .toRotationMatrix();
-    b.translation() += Eigen::Vector3f(0.015f, 0.0f, 0.01f);
+    const HeadOnFaceMotion motion;
     PreimageOptions options;
     options.icp.degenerate_eigenvalue_ratio = 0.01;
-    const Alignment x = AlignBoxMotion(a, b, options);
+    const Alignment x = AlignBoxMotion(motion.a, motion.b, options);
     ASSERT_TRUE(x.initialised);
     const Eigen::Vector3f t = x.result.camera_from_object.translation();
     // Depth and tilt: recovered (the model's origin is behind the face, so the tilt moves it).
@@ -158,27 +170,20 @@ TEST(ProjectiveIcpDegenerateDirections, AFaceSeenHeadOnKeepsThePredictionAlongIt
 // along the face and a turn about the face's normal (and the start's depth and tilt, which the
 // data corrects), at two ratios.
 TEST(ProjectiveIcpDegenerateDirections, AFaceSeenHeadOnMovesToTheWeakPriorAlongItself) {
-    const Eigen::Isometry3f a = PoseAt(0.0f, 0.0f, 0.8f, 0, 0);
-    Eigen::Isometry3f b = a;
-    b.linear() =
-        Eigen::AngleAxisf(3.0f * static_cast<float>(M_PI) / 180.0f, Eigen::Vector3f::UnitX())
-            .toRotationMatrix();
-    b.translation() += Eigen::Vector3f(0.015f, 0.0f, 0.01f);
+    const HeadOnFaceMotion motion;
     const WeakPrior along_the_face_at_the_truth_and_turned = [](const Eigen::Isometry3f& start,
                                                                 const Eigen::Isometry3f& truth) {
         Eigen::Isometry3f prior = start;
         prior.translation().x() = truth.translation().x();
-        prior.linear() =
-            Eigen::AngleAxisf(4.0f * static_cast<float>(M_PI) / 180.0f, Eigen::Vector3f::UnitZ())
-                .toRotationMatrix() *
-            start.linear();
+        prior.linear() = Turned(4.0f, Eigen::Vector3f::UnitZ()) * start.linear();
         return prior;
     };
     for (const double ratio : {0.001, 0.01}) {
         SCOPED_TRACE(ratio);
         PreimageOptions options;
         options.icp.degenerate_eigenvalue_ratio = ratio;
-        const Alignment x = AlignBoxMotion(a, b, options, along_the_face_at_the_truth_and_turned);
+        const Alignment x =
+            AlignBoxMotion(motion.a, motion.b, options, along_the_face_at_the_truth_and_turned);
         ASSERT_TRUE(x.initialised);
         const Eigen::Isometry3f& r = x.result.camera_from_object;
         EXPECT_TRUE(x.result.passed);
@@ -189,10 +194,7 @@ TEST(ProjectiveIcpDegenerateDirections, AFaceSeenHeadOnMovesToTheWeakPriorAlongI
         EXPECT_NEAR(r.translation().y(), x.start.translation().y(), 0.002f);
         // Rotation: the data's tilt about x, the prior's 4 degrees about the normal (z).
         Eigen::Isometry3f expected = x.truth;
-        expected.linear() =
-            Eigen::AngleAxisf(4.0f * static_cast<float>(M_PI) / 180.0f, Eigen::Vector3f::UnitZ())
-                .toRotationMatrix() *
-            x.truth.linear();
+        expected.linear() = Turned(4.0f, Eigen::Vector3f::UnitZ()) * x.truth.linear();
         EXPECT_LT(AngleDeg(r, expected), 0.5f);
     }
 }
