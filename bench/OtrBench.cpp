@@ -19,7 +19,8 @@
 //                     timing; reports the per-frame median and 95th percentile (ms of thread
 //                     CPU time) as counters, the fraction of frames whose fit passed and the
 //                     final surfel count, and the median wall-clock ms of each stage; /0 with
-//                     the defaults, /1 with the ICP's degenerate-direction rule at 0.001
+//                     the defaults, /1 with plain LDLT (no degenerate-direction rule, no
+//                     coverage test)
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -242,10 +243,14 @@ void BM_PreimageStep(benchmark::State& state) {
     size_t surfels = 0;
     for (auto _ : state) {
         // The tracker's own mapping of its parameters would be the same defaults; argument 1
-        // turns the ICP's degenerate-direction rule on (its cost: an eigen solve per iteration
-        // and a second, area-weighted prediction per frame).
+        // turns the ICP's degenerate-direction rule and the coverage test off (plain LDLT; the
+        // rule costs an eigen solve per iteration and a second, area-weighted prediction per
+        // frame).
         rgbdbench::preimage::PreimageOptions options;
-        if (state.range(0) == 1) options.icp.degenerate_eigenvalue_ratio = 0.001;
+        if (state.range(0) == 1) {
+            options.icp.degenerate_eigenvalue_ratio = 0;
+            options.icp.min_model_coverage = 0;
+        }
         rgbdbench::preimage::Preimage preimage(options);
         preimage.Init(seq->frames[0].rgb, seq->frames[0].depth, camera, seq->masks[0], 0);
         for (size_t i = 1; i < seq->frames.size(); ++i) {

@@ -195,11 +195,11 @@ int main(int argc, char** argv) {
                     }
                     std::fprintf(
                         stderr,
-                        "%s %d err %.3g rms %.4f inliers %.0f passed %.0f used %d "
+                        "%s %d err %.3g rms %.4f inliers %.0f coverage %.3f passed %.0f used %d "
                         "agreement %.3f seg_agreement %.3f iou_pre %.3f iou_seg %.3f\n",
                         seq.name.c_str(), i, Diagnostic(r, "icp_error"), Diagnostic(r, "icp_rms_m"),
-                        Diagnostic(r, "icp_inliers"), Diagnostic(r, "preimage_passed"),
-                        masks.used_preimage ? 1 : 0, agreement,
+                        Diagnostic(r, "icp_inliers"), Diagnostic(r, "icp_model_coverage"),
+                        Diagnostic(r, "preimage_passed"), masks.used_preimage ? 1 : 0, agreement,
                         preimage::SegmentationAgreement(masks.preimage, masks.segmentation),
                         masks.preimage.empty() ? 0.0 : MaskIou(masks.preimage & box, truth), seg);
                 }

@@ -295,6 +295,10 @@ ParameterTable<P> BuildTable() {
              "fewer ICP inliers fail the fit (a pose has 6 unknowns)", Range::AtLeast(6)},
             {"icp_min_inlier_ratio", icp(&IcpOptions::min_inlier_ratio),
              "inliers / associated points below fail the fit", rate},
+            {"icp_min_model_coverage", icp(&IcpOptions::min_model_coverage),
+             "inliers / the model's drawn pixels below fail the fit, e.g. a model held on an "
+             "occluder (ours); 0: no test",
+             rate},
             {"icp_min_inliers_kept", icp(&IcpOptions::min_inliers_kept),
              "a step keeping fewer of the inliers is undone", rate},
             {"icp_fine_stride_px", icp(&IcpOptions::fine_stride_px),

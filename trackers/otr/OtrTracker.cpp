@@ -488,6 +488,7 @@ TrackResult OtrTracker::Report(const FrameVerdict& verdict, const FrameEvidence&
             {{"icp_error", ran ? pstep.icp.icp_error : nan},
              {"icp_rms_m", ran ? pstep.icp.rms_m : nan},
              {"icp_inliers", pstep.icp.inliers},
+             {"icp_model_coverage", ran ? pstep.icp.model_coverage : nan},
              {"preimage_passed", preimage_state_.passed ? 1.0 : 0.0},
              {"surfel_count",
               preimage_ ? static_cast<double>(preimage_->Model().surfels.size()) : 0.0},

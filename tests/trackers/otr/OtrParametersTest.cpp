@@ -35,6 +35,8 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_FLOAT_EQ(p.preimage_options.icp.max_distance_m, 0.10f);
     EXPECT_FLOAT_EQ(p.preimage_options.icp.max_normal_angle_deg, 20.0f);
     EXPECT_FLOAT_EQ(p.preimage_options.icp.error_threshold, 5e-4f);
+    EXPECT_DOUBLE_EQ(p.preimage_options.icp.degenerate_eigenvalue_ratio, 0.001);
+    EXPECT_FLOAT_EQ(p.preimage_options.icp.min_model_coverage, 0.4f);
     EXPECT_EQ(p.preimage_options.projection.dilation_px, 7);
     EXPECT_EQ(p.preimage_options.min_mask_area_px, 500);
     EXPECT_FLOAT_EQ(p.preimage_options.projection.depth_tolerance_m, 0.03f);
@@ -92,10 +94,10 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
     EXPECT_EQ(defaults.size(),
-              150u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6 +
+              151u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6 +
                       // issue 17's learning mask 4, snapshots 2, item 5's 3 and the rest's 11
-                      // + issue 16's lost-model restart 1, projection closing 1 and the ICP's
-                      // weak-direction prior 1
+                      // + issue 16's lost-model restart 1, projection closing 1, the ICP's
+                      // weak-direction prior 1 and its model coverage 1
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 
@@ -137,12 +139,14 @@ TEST(OtrParameters, BackendNamesReachThePreimage) {
 TEST(OtrParameters, NestedKeysSetTheirComponentsFields) {
     const OtrParameters p = ParseOtrParameters(
         R"({"icp_iterations_coarse": 7, "icp_iterations_fine": 12, "occluder_margin_mm": 150,
-            "icp_degenerate_eigenvalue_ratio": 0.25, "redetection_needs_both_cues": false})");
+            "icp_degenerate_eigenvalue_ratio": 0.25, "icp_min_model_coverage": 0.3,
+            "redetection_needs_both_cues": false})");
     EXPECT_EQ(p.preimage_options.icp.iterations[2], 7);
     EXPECT_EQ(p.preimage_options.icp.iterations[1], 5);
     EXPECT_EQ(p.preimage_options.icp.iterations[0], 12);
     EXPECT_FLOAT_EQ(p.occluder.margin_mm, 150.0f);
     EXPECT_DOUBLE_EQ(p.preimage_options.icp.degenerate_eigenvalue_ratio, 0.25);
+    EXPECT_FLOAT_EQ(p.preimage_options.icp.min_model_coverage, 0.3f);
     EXPECT_FALSE(p.presence.recovery_needs_both_cues);
     EXPECT_TRUE(p.presence.lost_needs_both_cues);
     const OtrParameters reference = ParseOtrParameters(

@@ -158,20 +158,35 @@ Accumulated Accumulate(const FrameLevel& f, const ModelView& view, const Eigen::
     return acc;
 }
 
+// The model's drawn pixels on the grid of every stride-th pixel and row, as the frame's points
+// are sampled.
+int DrawnSamples(const ModelView& view, int stride) {
+    int drawn = 0;
+    for (int y = 0; y < view.index.rows; y += stride) {
+        const int* row = view.index[y];
+        for (int x = 0; x < view.index.cols; x += stride) drawn += row[x] >= 0 ? 1 : 0;
+    }
+    return drawn;
+}
+
 // The result of the alignment inc (frame camera -> predicted camera) whose finest-level pass
-// accumulated acc: Co-Fusion's error, the RMS, and the pass test (the prediction when it fails).
-IcpResult Result(const Accumulated& acc, bool finite, const Eigen::Isometry3f& inc,
-                 const Eigen::Isometry3f& predicted, const IcpOptions& o) {
+// accumulated acc against a view with drawn_samples model pixels on its grid: Co-Fusion's
+// error, the RMS, the coverage and the pass test (the prediction when it fails).
+IcpResult Result(const Accumulated& acc, int drawn_samples, bool finite,
+                 const Eigen::Isometry3f& inc, const Eigen::Isometry3f& predicted,
+                 const IcpOptions& o) {
     IcpResult result;
     const int n = acc.inliers;
     result.inliers = n;
     result.inlier_ratio = acc.associated > 0 ? static_cast<float>(n) / acc.associated : 0.0f;
+    result.model_coverage = drawn_samples > 0 ? static_cast<float>(n) / drawn_samples : 0.0f;
     result.icp_error = n > 0 ? std::sqrt(acc.geometric_sq) / n : INFINITY;
     result.rms_m = n > 0 ? std::sqrt(acc.geometric_sq / n) : INFINITY;
     result.camera_from_object = inc.inverse() * predicted;
     result.aligned = result.camera_from_object;
     result.passed = finite && n >= o.min_inliers && result.inlier_ratio >= o.min_inlier_ratio &&
-                    result.icp_error < o.error_threshold;
+                    result.icp_error < o.error_threshold &&
+                    result.model_coverage >= o.min_model_coverage;
     if (!result.passed) result.camera_from_object = predicted;
     return result;
 }
@@ -240,7 +255,8 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
         }
         if (!finite) break;
     }
-    return Result(last, finite, inc, predicted, o);
+    const int stride = std::max(1, o.fine_stride_px);
+    return Result(last, DrawnSamples(views[0], stride), finite, inc, predicted, o);
 }
 
 IcpResult ScoreAlignment(const FramePyramid& frame, const SurfelModel& model,
@@ -254,8 +270,10 @@ IcpResult ScoreAlignment(const FramePyramid& frame, const SurfelModel& model,
     const FrameLevel& f = frame.levels[0];
     const ModelView view = RenderModel(model, predicted, f.camera, f.vertices.size(),
                                        RenderOptions{o.min_confidence, o.max_splat_px});
-    const Accumulated acc = Accumulate(f, view, inc, std::max(1, o.fine_stride_px), o, 0.0);
-    return Result(acc, finite && inc.matrix().allFinite(), inc, predicted, o);
+    const int stride = std::max(1, o.fine_stride_px);
+    const Accumulated acc = Accumulate(f, view, inc, stride, o, 0.0);
+    return Result(acc, DrawnSamples(view, stride), finite && inc.matrix().allFinite(), inc,
+                  predicted, o);
 }
 
 }  // namespace rgbdbench::preimage

@@ -33,15 +33,20 @@ struct IcpOptions {
     float error_threshold = 5e-4f;        // tau_ICP on the Co-Fusion error
     int min_inliers = 50;                 // fewer: the fit fails whatever its error (ours)
     float min_inlier_ratio = 0.5f;        // inliers / frame points that found a model pixel (ours)
-    float min_confidence = 0;             // model surfels below are not used
+    // inliers / the model's drawn pixels (both on the finest level's stride grid) below this
+    // fail the fit (ours): a model held on a surface that is not its own (an occluder) finds
+    // inliers on a part of its pixels only, while the inlier ratio counts only the frame points
+    // that found a model pixel. 0 = no test. 0.3-0.45 measured alike (docs/preimage.md).
+    float min_model_coverage = 0.4f;
+    float min_confidence = 0;  // model surfels below are not used
     // Directions of the 6x6 system (translation of the inliers' centroid, rotation about it,
     // both in metres over the object) weaker than this times its strongest are not stepped
     // along; they move to the weak prior instead (ours, see ConstrainedStep). 0 = plain LDLT on
-    // all six. Measured in docs/preimage.md, "Degenerate ICP directions" and "The weak
-    // directions' prior": 0.001 keeps a face seen head-on from sliding along itself (the
-    // learning mask gains on the books and boxes), but the tracker as shipped then loses an
-    // occluded mug on two seeds (a fit that cannot slide passes on the occluder), so it is off.
-    double degenerate_eigenvalue_ratio = 0;
+    // all six. Measured in docs/preimage.md, "Degenerate ICP directions", "The weak
+    // directions' prior" and "The model's coverage": 0.001 keeps a face seen head-on from
+    // sliding along itself (the learning mask gains on the books and boxes); a fit that cannot
+    // slide also passes on an occluder, which min_model_coverage fails.
+    double degenerate_eigenvalue_ratio = 0.001;
     // true: the prior those weak directions move to is the prediction with the model's visible
     // centre weighted by image area (each surfel r^2 cos(theta) |p| / z^3), so a face turned
     // edge-on, with all its surfels and few pixels, does not pull it (ours). false: they take
@@ -64,7 +69,12 @@ struct IcpResult {
     double rms_m = 0;  // sqrt(sum r_i^2 / N_inliers), same residuals
     int inliers = 0;
     float inlier_ratio = 0;  // inliers / associated frame points
-    bool passed = false;     // icp_error < threshold, enough inliers, a finite solve
+    // inliers / the model's pixels drawn at the predicted pose, on the same sampling grid as
+    // the frame's points (the finest level, every fine_stride_px-th pixel and row); in [0, 1]
+    // up to rounding where the fit moved the model
+    float model_coverage = 0;
+    bool passed = false;  // icp_error < threshold, enough inliers (and model_coverage), a
+                          // finite solve
     // Where the alignment ended, passed or not (camera_from_object is the prediction when it
     // failed).
     Eigen::Isometry3f aligned = Eigen::Isometry3f::Identity();

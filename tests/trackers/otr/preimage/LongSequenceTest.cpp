@@ -51,7 +51,8 @@ TEST(LongSequence, TurningBackAndForthKeepsTheModelTheSizeOfTheObject) {
             preimage.Track(view.rgb, view.depth_mm, Camera(), view.mask, Centroid(view.mask), i);
         fitted += step.fitted ? 1 : 0;
         const Eigen::Isometry3f truth = BackAndForth(i) * mesh_from_model;
-        ASSERT_LT(DistanceM(preimage.Model().camera_from_object, truth), 0.01f) << "frame " << i;
+        // 1.2 cm at worst where a face turns edge-on: see SurfelFusionTest's turning box.
+        ASSERT_LT(DistanceM(preimage.Model().camera_from_object, truth), 0.015f) << "frame " << i;
         ASSERT_LT(AngleDeg(preimage.Model().camera_from_object, truth), 2.0f) << "frame " << i;
         largest = std::max(largest, preimage.Model().surfels.size());
         if (i % kPassFrames == 0) after_pass.push_back(preimage.Model().surfels.size());

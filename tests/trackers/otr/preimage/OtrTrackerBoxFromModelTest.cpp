@@ -69,12 +69,13 @@ TEST(OtrTrackerBoxFromModel, TheBoxNarrowsWithATurningTarget) {
     EXPECT_GT(model.mean_iou_late, fixed.mean_iou_late + 0.1);
     // The tracker's own model, driven by the filter's centre, through the turn. At the start
     // only the front face and a sliver of the top are seen, so the turn about the front face's
-    // normal is barely constrained: plain LDLT (the default) turns the model by 11 degrees
-    // within two frames (4.6 on average); the degenerate-direction rule keeps it (0.8 at worst).
-    EXPECT_GT(fixed.model_angle_max_deg, 5.0);
-    const TurnRun rule = TrackTheTurn(R"({"icp_degenerate_eigenvalue_ratio": 0.001})");
-    EXPECT_LT(rule.model_angle_mean_deg, 1.0);
-    EXPECT_LT(rule.model_angle_max_deg, 2.0);
+    // normal is barely constrained: the degenerate-direction rule (the default) keeps it (0.8
+    // degrees at worst), plain LDLT turns the model by 11 degrees within two frames (4.6 on
+    // average).
+    EXPECT_LT(fixed.model_angle_mean_deg, 1.0);
+    EXPECT_LT(fixed.model_angle_max_deg, 2.0);
+    const TurnRun plain = TrackTheTurn(R"({"icp_degenerate_eigenvalue_ratio": 0})");
+    EXPECT_GT(plain.model_angle_max_deg, 5.0);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // ICP on exactly rendered views, by every backend (ours with and without the photometric term,
 // with and without the degenerate-direction rule, PCL's point-to-plane and GICP): a known 6-DoF
 // motion is recovered; another object is rejected. A face seen head-on keeps the prediction
-// (or moves to the weak prior) along itself under the degenerate-direction rule.
+// (or moves to the weak prior) along itself under the degenerate-direction rule. A fit on a
+// fragment of the model fails the coverage test.
 #include "preimage/ProjectiveIcp.h"
 
 #include <gtest/gtest.h>
@@ -199,9 +200,55 @@ TEST(ProjectiveIcpDegenerateDirections, AFaceSeenHeadOnMovesToTheWeakPriorAlongI
     }
 }
 
+// The data covers a fragment of where the model is drawn: a board lying exactly on a part of
+// the box's front face, nothing else within reach (the wall is far behind). Every board point
+// is an inlier of the model at its true pose, so the error and the inlier ratio pass; only the
+// share of the model's pixels that found an inlier shows that the rest of the model has no
+// support. That is the fit held on an occluder that covers the target (issue 16).
+TEST(ProjectiveIcpModelCoverage, AFragmentOfTheModelIsNoEvidenceOfItsPose) {
+    const Eigen::Isometry3f a = PoseAt(0.02f, -0.01f, 0.8f, 35, 25);
+    const RenderedView whole = Render(TexturedBox(), a);
+    PreimageOptions options;
+    options.icp.degenerate_eigenvalue_ratio = 0.001;  // (the default) it cannot slide off it
+    Preimage preimage(options);
+    ASSERT_TRUE(preimage.Init(whole.rgb, whole.depth_mm, Camera(), whole.mask, 0));
+    const Eigen::Isometry3f& pose = preimage.Model().camera_from_object;
+    // The board's back on the box's front face (object z = -0.05 m), over a corner of it.
+    Eigen::Isometry3f on_the_face = Eigen::Isometry3f::Identity();
+    on_the_face.translation() = Eigen::Vector3f(-0.05f, 0.035f, -0.048f);
+    const RenderedView fragment = Render(TexturedBoard(0.08f, 0.06f), a * on_the_face);
+    const auto align = [&](const RenderedView& view, float min_coverage) {
+        IcpOptions icp = options.icp;
+        icp.min_model_coverage = min_coverage;
+        const FramePyramid frame = PreprocessDepth(view.depth_mm, view.rgb, view.mask, Camera(),
+                                                   Around(whole.mask, 16), options.depth);
+        return AlignModel(frame, preimage.Model(), pose, icp);
+    };
+    const IcpResult blind = align(fragment, 0);
+    EXPECT_TRUE(blind.passed);  // without the coverage test: an exact fit
+    EXPECT_GT(blind.inlier_ratio, 0.9f);
+    EXPECT_LT(blind.model_coverage, 0.2f);
+    EXPECT_FALSE(align(fragment, 0.4f).passed);
+    // The whole box, and the box with its left 30 % unmeasured (an occluder nearer than the
+    // depth layer reaches), pass the same test.
+    const IcpResult full = align(whole, 0.4f);
+    EXPECT_TRUE(full.passed);
+    EXPECT_GT(full.model_coverage, 0.8f);
+    EXPECT_LE(full.model_coverage, 1.0f);
+    RenderedView occluded = whole;
+    occluded.mask = whole.mask.clone();
+    const cv::Rect r = cv::boundingRect(whole.mask);
+    occluded.mask(cv::Rect(r.x, r.y, r.width * 3 / 10, r.height)).setTo(0);
+    const IcpResult part = align(occluded, 0.4f);
+    EXPECT_TRUE(part.passed);
+    EXPECT_GT(part.model_coverage, 0.5f);
+    EXPECT_LT(part.model_coverage, full.model_coverage);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Backends, ProjectiveIcpTest,
-    ::testing::Values(Backend{"Geometric", IcpBackend::kProjective, false, 0.0},
+    ::testing::Values(Backend{"GeometricPlainLdlt", IcpBackend::kProjective, false, 0.0},
+                      // the default
                       Backend{"GeometricRuleAtAThousandth", IcpBackend::kProjective, false, 0.001},
                       // the rule judged rotations about the camera before 5c3d9e1, and this
                       // box's 5-degree turn was left undone

@@ -35,6 +35,12 @@ synth::MeshPtr TexturedBox() {
         6));
 }
 
+synth::MeshPtr TexturedBoard(float width_m, float height_m) {
+    const synth::Material m = Noise({120, 160, 200}, 8);
+    return std::make_shared<const synth::Mesh>(
+        synth::MakeBox(Eigen::Vector3f(width_m, height_m, 0.004f), {m, m, m, m, m, m}, 6));
+}
+
 synth::MeshPtr TexturedSphere(float radius_m) {
     return std::make_shared<const synth::Mesh>(
         synth::MakeSphere(radius_m, Noise({180, 120, 60}, 7), 48));

@@ -20,6 +20,8 @@ struct RenderedView {
 
 // A 20 x 15 x 10 cm box with a different noise texture on each face.
 synth::MeshPtr TexturedBox();
+// A flat board (width_m x height_m, 4 mm thick, its faces along x and y) with a noise texture.
+synth::MeshPtr TexturedBoard(float width_m, float height_m);
 // A sphere of radius_m with a noise texture.
 synth::MeshPtr TexturedSphere(float radius_m);
 

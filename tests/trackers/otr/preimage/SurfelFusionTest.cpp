@@ -63,8 +63,11 @@ TEST(SurfelFusion, ATurningBoxGrowsTheModelAndProjectsToItsMask) {
             preimage.Track(view.rgb, view.depth_mm, Camera(), view.mask, Centroid(view.mask), i);
         fitted += step.fitted ? 1 : 0;
         const Eigen::Isometry3f truth = Turning(i) * mesh_from_model;
-        // Looser while a face turns edge-on (fewer constraints along the remaining faces).
-        ASSERT_LT(DistanceM(preimage.Model().camera_from_object, truth), 0.01f) << "frame " << i;
+        // Looser while a face turns edge-on (fewer constraints along the remaining faces). With
+        // the degenerate-direction rule (the default), the weak directions go to a prior that
+        // centres the model's visible surfels on the mask's centroid, which the face not yet
+        // fused pulls ahead: 1.2 cm at the worst frame (0.4 cm with plain LDLT).
+        ASSERT_LT(DistanceM(preimage.Model().camera_from_object, truth), 0.015f) << "frame " << i;
         ASSERT_LT(AngleDeg(preimage.Model().camera_from_object, truth), 2.0f) << "frame " << i;
     }
     EXPECT_EQ(fitted, kFrames);
