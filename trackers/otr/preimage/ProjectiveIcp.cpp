@@ -208,8 +208,10 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
     const Eigen::Isometry3f inc_at_prior =
         weak_prior != nullptr ? predicted * weak_prior->inverse() : inc;
     const int levels = static_cast<int>(frame.levels.size());
+    const int fine_stride = std::max(1, o.fine_stride_px);
     bool finite = true;
-    Accumulated last;
+    Accumulated last;  // the finest level's last pass (a coarser one's if a solve diverged)
+    int last_level = levels;
     // The frame's brightness offset from the model's colours (the mean photometric residual of
     // the previous iteration): a global illumination change is not a motion.
     double brightness_offset = 0;
@@ -221,7 +223,7 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
     for (int level = levels - 1; level >= 0; --level) {
         const FrameLevel& f = frame.levels[level];
         const ModelView& view = views[static_cast<size_t>(level)];
-        const int stride = level == 0 ? std::max(1, o.fine_stride_px) : 1;
+        const int stride = level == 0 ? fine_stride : 1;
         const int iterations = o.iterations[std::min(level, 2)];
         Accumulated previous;
         Eigen::Isometry3f before_step = inc;
@@ -235,6 +237,7 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
                 break;
             }
             last = previous = acc;
+            last_level = level;
             if (acc.photometric_pairs > 0)
                 brightness_offset = acc.photometric_sum / acc.photometric_pairs;
             if (acc.inliers < 6) break;
@@ -255,8 +258,9 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
         }
         if (!finite) break;
     }
-    const int stride = std::max(1, o.fine_stride_px);
-    return Result(last, DrawnSamples(views[0], stride), finite, inc, predicted, o);
+    // The coverage compares like with like only at the finest level (its grid, its view).
+    return Result(last, last_level == 0 ? DrawnSamples(views[0], fine_stride) : 0, finite, inc,
+                  predicted, o);
 }
 
 IcpResult ScoreAlignment(const FramePyramid& frame, const SurfelModel& model,

@@ -69,9 +69,12 @@ struct IcpResult {
     double rms_m = 0;  // sqrt(sum r_i^2 / N_inliers), same residuals
     int inliers = 0;
     float inlier_ratio = 0;  // inliers / associated frame points
-    // inliers / the model's pixels drawn at the predicted pose, on the same sampling grid as
-    // the frame's points (the finest level, every fine_stride_px-th pixel and row); in [0, 1]
-    // up to rounding where the fit moved the model
+    // inliers / the model's pixels drawn at the predicted pose inside the frame's crop (the
+    // depth layer's box and the model's, grown: Preimage::Track), on the same sampling grid as
+    // the frame's points (the finest level, every fine_stride_px-th pixel and row). Usually in
+    // [0, 1]; above 1 can happen, since several frame points may find one model pixel (a
+    // prediction too far away draws the model small). 0 when the last pass was not the finest
+    // level's (a diverged solve, which fails anyway).
     float model_coverage = 0;
     bool passed = false;  // icp_error < threshold, enough inliers (and model_coverage), a
                           // finite solve

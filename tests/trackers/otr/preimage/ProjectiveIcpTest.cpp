@@ -200,11 +200,14 @@ TEST(ProjectiveIcpDegenerateDirections, AFaceSeenHeadOnMovesToTheWeakPriorAlongI
     }
 }
 
-// The data covers a fragment of where the model is drawn: a board lying exactly on a part of
-// the box's front face, nothing else within reach (the wall is far behind). Every board point
+// The data covers a fragment of where the model is drawn: a board flush with a part of the
+// box's front face, near one corner, nothing else within reach (the wall is far behind). Every board point
 // is an inlier of the model at its true pose, so the error and the inlier ratio pass; only the
 // share of the model's pixels that found an inlier shows that the rest of the model has no
-// support. That is the fit held on an occluder that covers the target (issue 16).
+// support. That is the fit held on an occluder that covers the target (issue 16). The frame's
+// crop here holds the whole model; Preimage::Track crops to the depth layer's box (grown by
+// the bilateral filter's radius), so there the same board is judged within its own box: its
+// coverage is 0.41-0.43 and it passes (docs/preimage.md, "The model's coverage").
 TEST(ProjectiveIcpModelCoverage, AFragmentOfTheModelIsNoEvidenceOfItsPose) {
     const Eigen::Isometry3f a = PoseAt(0.02f, -0.01f, 0.8f, 35, 25);
     const RenderedView whole = Render(TexturedBox(), a);
@@ -213,7 +216,8 @@ TEST(ProjectiveIcpModelCoverage, AFragmentOfTheModelIsNoEvidenceOfItsPose) {
     Preimage preimage(options);
     ASSERT_TRUE(preimage.Init(whole.rgb, whole.depth_mm, Camera(), whole.mask, 0));
     const Eigen::Isometry3f& pose = preimage.Model().camera_from_object;
-    // The board's back on the box's front face (object z = -0.05 m), over a corner of it.
+    // The board's front flush with the box's front face (object z = -0.05 m, the face towards
+    // the camera), 8 x 6 cm near its (-x, +y) corner.
     Eigen::Isometry3f on_the_face = Eigen::Isometry3f::Identity();
     on_the_face.translation() = Eigen::Vector3f(-0.05f, 0.035f, -0.048f);
     const RenderedView fragment = Render(TexturedBoard(0.08f, 0.06f), a * on_the_face);
@@ -243,6 +247,46 @@ TEST(ProjectiveIcpModelCoverage, AFragmentOfTheModelIsNoEvidenceOfItsPose) {
     EXPECT_TRUE(part.passed);
     EXPECT_GT(part.model_coverage, 0.5f);
     EXPECT_LT(part.model_coverage, full.model_coverage);
+}
+
+// Through Preimage::Track, as the tracker runs it (its prediction, its crop): a ball, then a
+// board across it 3 cm in front, that the segmentation takes for the target (the mask is the
+// board where the ball was). Depth pulls the model onto the board with a small error, and the
+// ball's surfels that agree with it (normals within 20 degrees of the board's) are a small cap:
+// the coverage test alone fails the fit, as does the inlier ratio here.
+TEST(ProjectiveIcpModelCoverage, ABallHeldOnABoardAcrossItFailsInTheTracker) {
+    const Eigen::Isometry3f at = PoseAt(0.0f, 0.0f, 0.8f, 0, 0);
+    const auto ball = TexturedSphere(0.09f);
+    const RenderedView first = Render(ball, at);
+    Eigen::Isometry3f in_front = at;
+    in_front.translation().z() -= 0.09f + 0.03f;
+    const RenderedView board = Render(TexturedBoard(0.4f, 0.4f), in_front);
+    RenderedView occluded = board;
+    occluded.mask = cv::Mat::zeros(board.mask.size(), CV_8U);
+    occluded.mask(Around(first.mask, 0)).setTo(255);
+    occluded.mask &= board.mask;
+    const cv::Moments m = cv::moments(first.mask, true);
+    const cv::Point2f centre(static_cast<float>(m.m10 / m.m00), static_cast<float>(m.m01 / m.m00));
+    const auto track = [&](const RenderedView& view, float min_coverage, float min_ratio) {
+        PreimageOptions options;
+        options.icp.min_model_coverage = min_coverage;
+        options.icp.min_inlier_ratio = min_ratio;
+        Preimage preimage(options);
+        EXPECT_TRUE(preimage.Init(first.rgb, first.depth_mm, Camera(), first.mask, 0));
+        return preimage.Track(view.rgb, view.depth_mm, Camera(), view.mask, centre, 1);
+    };
+    const IcpOptions defaults;
+    // Error and inlier count alone pass it.
+    EXPECT_TRUE(track(occluded, 0, 0).fitted);
+    const PreimageStep on_board = track(occluded, defaults.min_model_coverage, 0);
+    EXPECT_FALSE(on_board.fitted);
+    EXPECT_LT(on_board.icp.model_coverage, 0.25f);
+    EXPECT_FALSE(track(occluded, defaults.min_model_coverage, defaults.min_inlier_ratio).fitted);
+    // The ball itself, moved, passes with the defaults.
+    const PreimageStep on_ball =
+        track(Render(ball, Moved(at)), defaults.min_model_coverage, defaults.min_inlier_ratio);
+    EXPECT_TRUE(on_ball.fitted);
+    EXPECT_GT(on_ball.icp.model_coverage, 0.8f);
 }
 
 INSTANTIATE_TEST_SUITE_P(
