@@ -158,6 +158,9 @@ Accumulated Accumulate(const FrameLevel& f, const ModelView& view, const Eigen::
     return acc;
 }
 
+// The finest level's sampling stride (every k-th pixel and row), as Accumulate is called there.
+int FineStride(const IcpOptions& o) { return std::max(1, o.fine_stride_px); }
+
 // The model's drawn pixels on the grid of every stride-th pixel and row, as the frame's points
 // are sampled.
 int DrawnSamples(const ModelView& view, int stride) {
@@ -208,7 +211,7 @@ IcpResult AlignProjectiveIcp(const FramePyramid& frame, const SurfelModel& model
     const Eigen::Isometry3f inc_at_prior =
         weak_prior != nullptr ? predicted * weak_prior->inverse() : inc;
     const int levels = static_cast<int>(frame.levels.size());
-    const int fine_stride = std::max(1, o.fine_stride_px);
+    const int fine_stride = FineStride(o);
     bool finite = true;
     Accumulated last;  // the finest level's last pass (a coarser one's if a solve diverged)
     int last_level = levels;
@@ -274,7 +277,7 @@ IcpResult ScoreAlignment(const FramePyramid& frame, const SurfelModel& model,
     const FrameLevel& f = frame.levels[0];
     const ModelView view = RenderModel(model, predicted, f.camera, f.vertices.size(),
                                        RenderOptions{o.min_confidence, o.max_splat_px});
-    const int stride = std::max(1, o.fine_stride_px);
+    const int stride = FineStride(o);
     const Accumulated acc = Accumulate(f, view, inc, stride, o, 0.0);
     return Result(acc, DrawnSamples(view, stride), finite && inc.matrix().allFinite(), inc,
                   predicted, o);

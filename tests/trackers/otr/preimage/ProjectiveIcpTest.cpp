@@ -228,14 +228,15 @@ TEST(ProjectiveIcpModelCoverage, AFragmentOfTheModelIsNoEvidenceOfItsPose) {
                                                    Around(whole.mask, 16), options.depth);
         return AlignModel(frame, preimage.Model(), pose, icp);
     };
+    const float at_default = IcpOptions{}.min_model_coverage;  // 0.4
     const IcpResult blind = align(fragment, 0);
     EXPECT_TRUE(blind.passed);  // without the coverage test: an exact fit
     EXPECT_GT(blind.inlier_ratio, 0.9f);
     EXPECT_LT(blind.model_coverage, 0.2f);
-    EXPECT_FALSE(align(fragment, 0.4f).passed);
+    EXPECT_FALSE(align(fragment, at_default).passed);
     // The whole box, and the box with its left 30 % unmeasured (an occluder nearer than the
     // depth layer reaches), pass the same test.
-    const IcpResult full = align(whole, 0.4f);
+    const IcpResult full = align(whole, at_default);
     EXPECT_TRUE(full.passed);
     EXPECT_GT(full.model_coverage, 0.8f);
     EXPECT_LE(full.model_coverage, 1.0f);
@@ -243,7 +244,7 @@ TEST(ProjectiveIcpModelCoverage, AFragmentOfTheModelIsNoEvidenceOfItsPose) {
     occluded.mask = whole.mask.clone();
     const cv::Rect r = cv::boundingRect(whole.mask);
     occluded.mask(cv::Rect(r.x, r.y, r.width * 3 / 10, r.height)).setTo(0);
-    const IcpResult part = align(occluded, 0.4f);
+    const IcpResult part = align(occluded, at_default);
     EXPECT_TRUE(part.passed);
     EXPECT_GT(part.model_coverage, 0.5f);
     EXPECT_LT(part.model_coverage, full.model_coverage);
