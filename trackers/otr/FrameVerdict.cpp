@@ -14,7 +14,9 @@ FrameVerdict JudgeFrame(const FrameEvidence& evidence, const PresenceOptions& pr
         cues.response_cue = cues.area_cue = false;
         v.present = true;
     } else {
-        v.present = TargetPresent(cues, evidence.was_lost, v.hidden, presence);
+        const bool behind =
+            rules.redetection_needs_target_depth && evidence.was_lost && evidence.behind;
+        v.present = !behind && TargetPresent(cues, evidence.was_lost, v.hidden, presence);
     }
     if (!v.present) return v;
 

@@ -6,10 +6,14 @@
 // The rules, in the order they apply:
 //   hidden   = the occluder cue says more than occluder_hidden_ratio of the box is in front of
 //              the target: it is out of sight whatever the other cues say;
+//   behind   = with redetection_needs_target_depth, a lost target's re-detected place lies
+//              farther than the target's reference depth by more than the occluder cue's
+//              margin (OccluderCue::Behind): it is background, whatever the other cues say;
 //   present  = PresenceTest's rule on the two cues (core/PresenceTest.h: a tracked target is
 //              lost when both fire, or either, per lost_needs_both_cues; a lost one is found
 //              again when the response cue passes, and the area cue too per
-//              recovery_needs_both_cues) and not hidden; always true without the presence test;
+//              recovery_needs_both_cues) and neither hidden nor behind; always true without
+//              the presence test;
 //   covered  = more than occluder_ratio_threshold of the box is in front of the target;
 //   doubtful = the response cue fired and freeze_learning_on_response_cue;
 //   learn the filter (its channel weights and the scale model): present, not doubtful, not
@@ -42,6 +46,12 @@ struct FrameRules {
     bool use_occluder_cue = true;
     float occluder_ratio_threshold = 0.3f;
     float occluder_hidden_ratio = 0.5f;
+    // A lost target is not found again where depth puts it behind itself (ours): farther than
+    // the occluder cue's reference by more than its margin (200 mm, growing 30 mm per frame
+    // without a refresh). The hidden rule bounds how much nearer a re-acquired target can be;
+    // this bounds how much farther, so that a background patch the filter answers on is not
+    // taken for the target (and its depth for the target's).
+    bool redetection_needs_target_depth = false;
 };
 
 // What was measured on the frame.
@@ -49,6 +59,7 @@ struct FrameEvidence {
     bool was_lost = false;     // the target was lost before this frame (re-detection ran)
     PresenceDecision cues;     // q and the two presence cues (its `present` is not read)
     float occluder_ratio = 0;  // share of the box in front of the target, in [0, 1]
+    bool behind = false;       // the box's centre is behind the target's reference depth
 };
 
 struct FrameVerdict {

@@ -239,6 +239,9 @@ ParameterTable<P> BuildTable() {
              "a tracked target lost: the current filter joins the snapshots (reference, adopted)"},
             {"snapshot_at_loss_after_frames", &P::snapshot_at_loss_after_frames,
              "snapshot_at_loss only this many frames after a re-acquisition", non_negative},
+            {"redetection_needs_target_depth", rules(&FrameRules::redetection_needs_target_depth),
+             "a lost target is not found again farther than its reference depth plus the "
+             "occluder margin (ours)"},
             {"redetection_needs_both_cues", presence(&PresenceOptions::recovery_needs_both_cues),
              "re-acquire only when both presence cues pass"},
             {"preimage_bilateral_sigma_space_px",

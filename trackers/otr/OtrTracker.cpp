@@ -294,6 +294,8 @@ FrameEvidence OtrTracker::Measure(const Localisation& at, const SegmentationResu
     const cv::Rect2f box(at.centre.x - size.width / 2, at.centre.y - size.height / 2, size.width,
                          size.height);
     if (params_.rules.use_occluder_cue) e.occluder_ratio = occluder_.Measure(depth, box);
+    if (params_.rules.redetection_needs_target_depth && at.redetected)
+        e.behind = occluder_.Behind(depth, box);
     return e;
 }
 

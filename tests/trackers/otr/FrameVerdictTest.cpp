@@ -107,6 +107,27 @@ TEST(FrameVerdict, ALostTargetNeedsItsResponseBackAndTheAreaCueAloneNeverRecover
     EXPECT_TRUE(Judge(Cues(true, false)).present);
 }
 
+TEST(FrameVerdict, WithTheDepthGateALostTargetIsNotFoundBehindItself) {
+    FrameEvidence behind = Cues(false, false, 0, true);  // both cues pass: found again
+    behind.behind = true;
+    FrameRules gate;
+    gate.redetection_needs_target_depth = true;
+    EXPECT_TRUE(Judge(behind).present) << "off: the depth is not read";
+    const FrameVerdict v = Judge(behind, gate);
+    EXPECT_FALSE(v.present);
+    EXPECT_FALSE(v.learn_filter);
+    EXPECT_FALSE(v.learn_histograms);
+    EXPECT_FALSE(v.confident);
+    // Only a re-detection is gated: a tracked target stays present.
+    FrameEvidence tracked = behind;
+    tracked.was_lost = false;
+    EXPECT_TRUE(Judge(tracked, gate).present);
+    // Not behind: the presence cues decide as before.
+    FrameEvidence there = Cues(false, false, 0, true);
+    EXPECT_TRUE(Judge(there, gate).present);
+    EXPECT_FALSE(Judge(Cues(true, false, 0, true), gate).present);
+}
+
 TEST(FrameVerdict, WithoutThePresenceTestTheTargetIsAlwaysPresent) {
     FrameRules off;
     off.use_presence_test = false;

@@ -46,6 +46,27 @@ TEST(OccluderCue, ATargetApproachingTheCameraIsNotItsOwnOccluder) {
     EXPECT_NEAR(*cue.ReferenceMm(), 1200.0f, 1.0f);
 }
 
+TEST(OccluderCue, BehindIsFartherThanTheReferenceByMoreThanTheMargin) {
+    OccluderCue cue;  // margin 200 mm + 30 mm per stale frame
+    EXPECT_FALSE(cue.Behind(Scene(3000), kBox)) << "no reference yet";
+    cue.Reset(Scene(1200), kBox);
+    EXPECT_TRUE(cue.Behind(Scene(3000), kBox)) << "the background";
+    EXPECT_FALSE(cue.Behind(Scene(1350), kBox)) << "within the margin";
+    EXPECT_FALSE(cue.Behind(Scene(1200), kBox));
+    EXPECT_FALSE(cue.Behind(Scene(700), kBox)) << "nearer is the occluder's business";
+    EXPECT_FALSE(cue.Behind(cv::Mat(), kBox)) << "no depth";
+    EXPECT_FALSE(cue.Behind(Scene(0), kBox)) << "missing depth at the centre";
+    // 1450 mm is 250 mm farther: behind when fresh, not after two stale frames (260 mm).
+    EXPECT_TRUE(cue.Behind(Scene(1450), kBox));
+    cue.Advance(Scene(1200), kBox, false);
+    cue.Advance(Scene(1200), kBox, false);
+    EXPECT_FALSE(cue.Behind(Scene(1450), kBox));
+    // Only the box's centre is read: a target in front of far background is not behind.
+    cv::Mat ring = Scene(3000);
+    ring(cv::Rect(70, 45, 20, 30)).setTo(1200);
+    EXPECT_FALSE(cue.Behind(ring, kBox));
+}
+
 TEST(OccluderCue, TheMarginGrowsWhileTheReferenceIsStale) {
     OccluderCue cue;  // margin 200 mm + 30 mm per stale frame
     cue.Reset(Scene(1200), kBox);

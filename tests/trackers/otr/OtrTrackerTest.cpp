@@ -262,6 +262,56 @@ TEST(OtrTracker, ATwinPassingInFrontHidesTheTargetAndIsNotFollowed) {
     EXPECT_GT(pausing_only.present_elsewhere, 10);
 }
 
+// The target (at 1200 mm) vanishes, and a lookalike (the same print) stands farther away, at
+// 2400 mm, beside where it was. Counts the frames reported present on the lookalike while the
+// target is gone (12 frames), and returns the frames from the target's return (beside the
+// lookalike) to its re-acquisition (-1: none in 15).
+int ALookalikeBehind(const std::string& parameters, int* present_on_lookalike) {
+    OtrTracker tracker(parameters);
+    const cv::Point2d at(110, 90), lookalike(190, 100);
+    const RgbdbenchBox truth{at.x, at.y, kSide, kSide},
+        decoy{lookalike.x, lookalike.y, kSide, kSide};
+    int frame = TrackAJitteringSquare(tracker, kSize, at, 20);
+    *present_on_lookalike = 0;
+    for (int k = 0; k < 12; ++k, ++frame) {
+        Scene s = RenderSquare(kSize, at.x, at.y, kSide, false);
+        testing::PaintSquare(s, lookalike.x, lookalike.y, kSide, 2400);
+        const TrackResult r = tracker.Update(MakeFrame(s.rgb, s.depth, frame));
+        if (r.present && Iou(r.box, decoy) > 0.3) ++*present_on_lookalike;
+    }
+    for (int k = 0; k < 15; ++k, ++frame) {
+        Scene s = RenderSquare(kSize, at.x, at.y, kSide, true);
+        testing::PaintSquare(s, lookalike.x, lookalike.y, kSide, 2400);
+        const TrackResult r = tracker.Update(MakeFrame(s.rgb, s.depth, frame));
+        if (r.present && Iou(r.box, truth) > 0.5) return k;
+    }
+    return -1;
+}
+
+TEST(OtrTracker, WithTheDepthGateALookalikeBehindTheLostTargetIsNotTakenForIt) {
+    // The lookalike is drawn as large as the target though it is twice as far (a larger twin),
+    // and the re-detected scale is the last one, so that the filter answers it as it would the
+    // target and only depth tells them apart.
+    for (const char* variant :
+         {"", "\"view_specific\": false", "\"preimage\": false, \"view_specific\": false"}) {
+        SCOPED_TRACE(variant);
+        const std::string base =
+            WithKey(*variant ? WithKey(ParametersWithTable(), variant) : ParametersWithTable(),
+                    "\"redetection_depth_scale\": false");
+        int on_lookalike = 0;
+        const int gated = ALookalikeBehind(
+            WithKey(base, "\"redetection_needs_target_depth\": true"), &on_lookalike);
+        EXPECT_EQ(on_lookalike, 0);
+        EXPECT_GE(gated, 0) << "the target was not re-acquired";
+        EXPECT_LE(gated, 2);
+        // Without the gate the tracker takes the lookalike and stays on it.
+        const int ungated = ALookalikeBehind(
+            WithKey(base, "\"redetection_needs_target_depth\": false"), &on_lookalike);
+        EXPECT_GE(on_lookalike, 8);
+        EXPECT_EQ(ungated, -1);
+    }
+}
+
 TEST(OtrTracker, WorksWithoutDepth) {
     OtrTracker tracker("{}");
     Scene s = RenderSquare(kSize, Path(0).x, Path(0).y, kSide, true);

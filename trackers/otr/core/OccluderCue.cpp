@@ -28,13 +28,22 @@ void OccluderCue::Reset(const cv::Mat& depth, const cv::Rect2f& box) {
     stale_frames_ = 0;
 }
 
+float OccluderCue::MarginMm() const {
+    return options_.margin_mm + options_.margin_growth_mm * static_cast<float>(stale_frames_);
+}
+
+bool OccluderCue::Behind(const cv::Mat& depth, const cv::Rect2f& box) const {
+    if (depth.empty() || !reference_mm_) return false;
+    const std::optional<float> d = CentreDepthMm(depth, box);
+    return d && *d > *reference_mm_ + MarginMm();
+}
+
 float OccluderCue::Measure(const cv::Mat& depth, const cv::Rect2f& box) const {
     if (depth.empty() || !reference_mm_) return 0.0f;
     CV_Assert(depth.type() == CV_16UC1);
     const cv::Rect r = BoxPixels(box, depth.size());
     if (r.area() <= 0) return 0.0f;
-    const float limit =
-        *reference_mm_ - options_.margin_mm - options_.margin_growth_mm * stale_frames_;
+    const float limit = *reference_mm_ - MarginMm();
     int nearer = 0;
     for (int y = r.y; y < r.br().y; ++y) {
         const uint16_t* d = depth.ptr<uint16_t>(y);

@@ -31,6 +31,10 @@ public:
     void Reset(const cv::Mat& depth, const cv::Rect2f& box);
     // The fraction of box's area in front of the target, in [0, 1].
     float Measure(const cv::Mat& depth, const cv::Rect2f& box) const;
+    // Whether box's centre (the reference's region) lies farther than the reference by more
+    // than the margin, grown as Measure's while stale: a place behind where the target can be.
+    // False without a reference or without depth there.
+    bool Behind(const cv::Mat& depth, const cv::Rect2f& box) const;
     // Ends a frame: refresh (the target seen at box with nothing in front) takes the reference
     // from there, from the pixels of mask (CV_8U of depth's size, nonzero = target) inside
     // the box when it has any, else from the box's centre; otherwise the reference grows one
@@ -42,6 +46,7 @@ public:
     int StaleFrames() const { return stale_frames_; }
 
 private:
+    float MarginMm() const;
     std::optional<float> CentreDepthMm(const cv::Mat& depth, const cv::Rect2f& box) const;
 
     OccluderOptions options_;
