@@ -50,8 +50,10 @@ struct FrameRules {
     // the occluder cue's reference by more than its margin (200 mm, growing 30 mm per frame
     // without a refresh). The hidden rule bounds how much nearer a re-acquired target can be;
     // this bounds how much farther, so that a background patch the filter answers on is not
-    // taken for the target (and its depth for the target's).
-    bool redetection_needs_target_depth = false;
+    // taken for the target (and its depth for the target's). Measured on seven renderings of
+    // the suite: seeds 4-5 +0.028 success for full OTR (ball_handheld, both seeds), seeds 1-3
+    // and 6-7 unchanged (docs/results.md, "The re-detection's depth gate").
+    bool redetection_needs_target_depth = true;
 };
 
 // What was measured on the frame.

@@ -110,9 +110,11 @@ TEST(FrameVerdict, ALostTargetNeedsItsResponseBackAndTheAreaCueAloneNeverRecover
 TEST(FrameVerdict, WithTheDepthGateALostTargetIsNotFoundBehindItself) {
     FrameEvidence behind = Cues(false, false, 0, true);  // both cues pass: found again
     behind.behind = true;
-    FrameRules gate;
-    gate.redetection_needs_target_depth = true;
-    EXPECT_TRUE(Judge(behind).present) << "off: the depth is not read";
+    const FrameRules gate;  // the default
+    ASSERT_TRUE(gate.redetection_needs_target_depth);
+    FrameRules off;
+    off.redetection_needs_target_depth = false;
+    EXPECT_TRUE(Judge(behind, off).present) << "off: the depth is not read";
     const FrameVerdict v = Judge(behind, gate);
     EXPECT_FALSE(v.present);
     EXPECT_FALSE(v.learn_filter);
