@@ -50,9 +50,13 @@ struct FrameRules {
     // the occluder cue's reference by more than its margin (200 mm, growing 30 mm per frame
     // without a refresh). The hidden rule bounds how much nearer a re-acquired target can be;
     // this bounds how much farther, so that a background patch the filter answers on is not
-    // taken for the target (and its depth for the target's). Measured on seven renderings of
-    // the suite: seeds 4-5 +0.028 success for full OTR (ball_handheld, both seeds), seeds 1-3
-    // and 6-7 unchanged (docs/results.md, "The re-detection's depth gate").
+    // taken for the target (and its depth for the target's). The reference is kept with
+    // use_occluder_cue false too, so the gate still applies. Its margin grows while the
+    // reference is stale, so after about (distance to the background - 200 mm) / 30 mm lost
+    // frames the background passes it again. Measured on seven renderings of the suite: seeds
+    // 4-5 +0.028 success for full OTR (ball_handheld, both seeds; s4/ball_fast in every
+    // variant), seeds 1-3 +0.001 (two sequences change), seeds 6-7 unchanged (docs/results.md,
+    // "Seven seeds at 8899057").
     bool redetection_needs_target_depth = true;
 };
 
@@ -61,7 +65,7 @@ struct FrameEvidence {
     bool was_lost = false;     // the target was lost before this frame (re-detection ran)
     PresenceDecision cues;     // q and the two presence cues (its `present` is not read)
     float occluder_ratio = 0;  // share of the box in front of the target, in [0, 1]
-    bool behind = false;       // the box's centre is behind the target's reference depth
+    bool behind = false;       // the box's centre is farther than the reference depth + the margin
 };
 
 struct FrameVerdict {

@@ -304,10 +304,12 @@ TEST(OtrTracker, WithTheDepthGateALookalikeBehindTheLostTargetIsNotTakenForIt) {
         EXPECT_EQ(on_lookalike, 0);
         EXPECT_GE(gated, 0) << "the target was not re-acquired";
         EXPECT_LE(gated, 2);
-        // Without the gate the tracker takes the lookalike and stays on it.
+        // Without the gate the tracker takes the lookalike and stays on it (if a later change
+        // to re-detection tells them apart by itself, this scene no longer tests the gate).
         const int ungated = ALookalikeBehind(
             WithKey(base, "\"redetection_needs_target_depth\": false"), &on_lookalike);
-        EXPECT_GE(on_lookalike, 8);
+        EXPECT_GE(on_lookalike, 8) << "without the gate the lookalike is not taken: the scene "
+                                      "shows nothing";
         EXPECT_EQ(ungated, -1);
     }
 }

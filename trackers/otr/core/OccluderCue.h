@@ -5,7 +5,9 @@
 // while it is not refreshed (the target hidden, lost or covered) the margin grows per frame,
 // since the target may have come nearer meanwhile. A target approaching the camera moves its
 // own reference along (a few cm per frame), so only a surface that appears in front of it
-// fires the cue.
+// fires the cue. The same reference and margin also say where the target cannot be: a place
+// farther than the reference by more than the margin is behind it (Behind, the re-detection's
+// depth gate, FrameVerdict.h).
 //
 // Depth images are CV_16UC1 in mm, 0 = missing; boxes in the same image's pixels. Missing
 // depth (0, or below min_depth_mm) is never in front and never the reference.
