@@ -176,6 +176,7 @@ int FramesToReacquireFarAway(const std::string& parameters, int* present_hidden,
 }
 
 std::string WithKey(std::string json, const std::string& key_value) {
+    if (key_value.empty()) return json;
     json.insert(1, key_value + (json.size() > 2 ? ", " : ""));
     return json;
 }
@@ -296,8 +297,7 @@ TEST(OtrTracker, WithTheDepthGateALookalikeBehindTheLostTargetIsNotTakenForIt) {
          {"", "\"view_specific\": false", "\"preimage\": false, \"view_specific\": false"}) {
         SCOPED_TRACE(variant);
         const std::string base =
-            WithKey(*variant ? WithKey(ParametersWithTable(), variant) : ParametersWithTable(),
-                    "\"redetection_depth_scale\": false");
+            WithKey(WithKey(ParametersWithTable(), variant), "\"redetection_depth_scale\": false");
         int on_lookalike = 0;
         const int gated = ALookalikeBehind(
             WithKey(base, "\"redetection_needs_target_depth\": true"), &on_lookalike);

@@ -33,8 +33,8 @@ float OccluderCue::MarginMm() const {
 }
 
 bool OccluderCue::Behind(const cv::Mat& depth, const cv::Rect2f& box) const {
-    if (depth.empty() || !reference_mm_) return false;
-    const std::optional<float> d = CentreDepthMm(depth, box);
+    if (!reference_mm_) return false;
+    const std::optional<float> d = CentreDepthMm(depth, box);  // nullopt without depth there
     return d && *d > *reference_mm_ + MarginMm();
 }
 
