@@ -44,11 +44,25 @@ std::vector<metrics::MetricProfile> ResolveProfiles(const std::vector<std::strin
     return profiles;
 }
 
-// Scores the same tracked sequences under every profile.
+// The sequences of `tracked` that belong to `dataset` (dataset_of[i] is tracked[i]'s).
+std::vector<metrics::TrackedSequence> OfDataset(const std::vector<metrics::TrackedSequence>& tracked,
+                                                const std::vector<std::string>& dataset_of,
+                                                const std::string& dataset) {
+    std::vector<metrics::TrackedSequence> subset;
+    for (size_t i = 0; i < tracked.size(); ++i)
+        if (dataset_of[i] == dataset) subset.push_back(tracked[i]);
+    return subset;
+}
+
+// Scores the same tracked sequences under every profile. With `dataset_of` (for each variant,
+// the dataset of each tracked sequence) and two or more evaluation.datasets, each dataset is
+// scored alone too.
 void ScoreUnderProfiles(ExperimentEvaluation& evaluation,
                         const std::vector<metrics::MetricProfile>& profiles,
                         const std::vector<VariantEvaluation>& variants,
-                        const std::vector<std::vector<metrics::TrackedSequence>>& tracked) {
+                        const std::vector<std::vector<metrics::TrackedSequence>>& tracked,
+                        const std::vector<std::vector<std::string>>* dataset_of = nullptr) {
+    const bool per_dataset = dataset_of != nullptr && evaluation.datasets.size() > 1;
     for (const auto& profile : profiles) {
         ProfileEvaluation scored;
         scored.profile = profile;
@@ -56,6 +70,13 @@ void ScoreUnderProfiles(ExperimentEvaluation& evaluation,
             VariantEvaluation variant = variants[v];
             if (!tracked[v].empty())
                 variant.evaluation = metrics::EvaluateTracker(profile, tracked[v]);
+            for (const std::string& dataset :
+                 per_dataset ? evaluation.datasets : std::vector<std::string>{}) {
+                const auto subset = OfDataset(tracked[v], (*dataset_of)[v], dataset);
+                if (!subset.empty())
+                    variant.per_dataset[dataset] =
+                        metrics::EvaluateTracker(profile, subset).overall;
+            }
             scored.variants.push_back(std::move(variant));
         }
         evaluation.profiles.push_back(std::move(scored));
@@ -79,7 +100,6 @@ ExperimentEvaluation EvaluateRunFolder(const fs::path& run_folder,
     evaluation.name = manifest.experiment;
     std::vector<const ManifestSequence*> scored;
     std::vector<std::string> without_gt, notes;
-    std::set<std::string> datasets;
     int frames = 0;
     for (const auto& s : manifest.sequences) {
         if (s.ground_truth.empty()) {
@@ -87,7 +107,9 @@ ExperimentEvaluation EvaluateRunFolder(const fs::path& run_folder,
             continue;
         }
         scored.push_back(&s);
-        datasets.insert(s.dataset);
+        if (std::find(evaluation.datasets.begin(), evaluation.datasets.end(), s.dataset) ==
+            evaluation.datasets.end())
+            evaluation.datasets.push_back(s.dataset);
         frames += s.frames;
         if (!s.ground_truth_note.empty() &&
             std::find(notes.begin(), notes.end(), s.ground_truth_note) == notes.end())
@@ -100,7 +122,9 @@ ExperimentEvaluation EvaluateRunFolder(const fs::path& run_folder,
                     "folder of `rgbdbench report`; or give a reference with the dataset's "
                     "\"ground_truth\" key)");
     std::string description;
-    for (const auto& d : datasets) description += (description.empty() ? "" : ", ") + d;
+    for (const auto& d : std::set<std::string>(evaluation.datasets.begin(),
+                                               evaluation.datasets.end()))  // sorted, as before
+        description += (description.empty() ? "" : ", ") + d;
     evaluation.dataset_description = description + " (" + Plural(scored.size(), "sequence") + ", " +
                                      Plural(frames, "frame") + ")";
     for (const auto& note : notes)
@@ -116,6 +140,7 @@ ExperimentEvaluation EvaluateRunFolder(const fs::path& run_folder,
 
     std::vector<VariantEvaluation> variants;
     std::vector<std::vector<metrics::TrackedSequence>> tracked(manifest.variants.size());
+    std::vector<std::vector<std::string>> dataset_of(manifest.variants.size());
     for (size_t v = 0; v < manifest.variants.size(); ++v) {
         const ManifestVariant& mv = manifest.variants[v];
         VariantEvaluation variant;
@@ -130,6 +155,7 @@ ExperimentEvaluation EvaluateRunFolder(const fs::path& run_folder,
             if (!job || !job->ok || job->FrameCount() != s->frames) {
                 ++variant.jobs_failed;
                 variant.failed_sequences.push_back(SequenceLabel(*s, manifest));
+                ++variant.failed_per_dataset[s->dataset];
                 variant.failure_reasons.push_back(
                     !problem.empty() ? problem
                     : !job           ? std::string("not run")
@@ -144,12 +170,13 @@ ExperimentEvaluation EvaluateRunFolder(const fs::path& run_folder,
             update_frames += job->FrameCount() - 1;
             tracked[v].push_back({SequenceLabel(*s, manifest), s->ground_truth, job->boxes,
                                   job->confidence, s->categories, s->image_size});
+            dataset_of[v].push_back(s->dataset);
         }
         variant.fps = update_time > 0 ? update_frames / update_time : 0;
         variant.init_time_s = variant.jobs_done > 0 ? init_time / variant.jobs_done : 0;
         variants.push_back(std::move(variant));
     }
-    ScoreUnderProfiles(evaluation, profiles, variants, tracked);
+    ScoreUnderProfiles(evaluation, profiles, variants, tracked, &dataset_of);
     return evaluation;
 }
 

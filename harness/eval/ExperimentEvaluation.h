@@ -30,6 +30,12 @@ struct VariantEvaluation {
     // distinct reason once, with the sequences it holds for.
     std::vector<std::string> failure_reasons;
     metrics::TrackerEvaluation evaluation;
+    // With two or more datasets (e.g. one suite rendered at several seeds): each dataset's
+    // sequences scored alone, as a run over that dataset only would score them (the profile's
+    // pooling within it), keyed by dataset name; empty otherwise. A dataset where some of the
+    // variant's jobs failed is scored on the rest and counted in failed_per_dataset.
+    std::map<std::string, metrics::Scores> per_dataset;
+    std::map<std::string, int> failed_per_dataset;  // failed jobs per dataset, when any
 };
 
 // All variants scored under one metric profile.
@@ -47,6 +53,8 @@ struct ExperimentEvaluation {
     // Anything else a reader of the numbers must know (rows ignored, sequences left out, ...).
     std::vector<std::string> notes;
     std::vector<std::string> categories;  // category / attribute names in display order
+    // The datasets scored, in the order the run lists them (VariantEvaluation::per_dataset).
+    std::vector<std::string> datasets;
     std::vector<ProfileEvaluation> profiles;
 };
 

@@ -54,6 +54,19 @@ nlohmann::json ProfileToJson(const ProfileEvaluation& profile) {
             per_category[category] = ScoresToJson(variant, scores, long_term);
         }
         tracker["per_category"] = std::move(per_category);
+        if (!variant.per_dataset.empty() || !variant.failed_per_dataset.empty()) {
+            nlohmann::json per_dataset = nlohmann::json::object();
+            for (const auto& [dataset, scores] : variant.per_dataset) {
+                per_dataset[dataset] = ScoresToJson(variant, scores, long_term);
+                const auto failed = variant.failed_per_dataset.find(dataset);
+                per_dataset[dataset]["failed_jobs"] =
+                    failed == variant.failed_per_dataset.end() ? 0 : failed->second;
+            }
+            for (const auto& [dataset, failed] : variant.failed_per_dataset)
+                if (!per_dataset.contains(dataset))
+                    per_dataset[dataset] = {{"failed_jobs", failed}};
+            tracker["per_dataset"] = std::move(per_dataset);
+        }
         tracker["failed_jobs"] = variant.jobs_failed;
         tracker["published"] = variant.published;
         trackers[key] = std::move(tracker);

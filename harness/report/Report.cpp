@@ -80,6 +80,7 @@ std::vector<fs::path> WriteReport(const ExperimentEvaluation& experiment, const 
             (collapsed ? section.collapsed_tables : section.tables).push_back(table);
         };
         add_table(tables.overall, false);
+        if (tables.per_dataset) add_table(*tables.per_dataset, false);
         if (tables.per_category) add_table(*tables.per_category, false);
         if (tables.per_sequence) {
             add_table(*tables.per_sequence, tables.per_sequence->rows.size() > kOpenRowsMax);
@@ -120,7 +121,8 @@ void PrintReport(const ExperimentEvaluation& experiment, std::ostream& out) {
     bool first = true;
     for (const ProfileTables& tables : BuildReportTables(experiment)) {
         for (const Table* table :
-             {&tables.overall, tables.per_category ? &*tables.per_category : nullptr}) {
+             {&tables.overall, tables.per_dataset ? &*tables.per_dataset : nullptr,
+              tables.per_category ? &*tables.per_category : nullptr}) {
             if (!table) continue;
             out << (first ? "" : "\n") << console.Render(*table);
             first = false;

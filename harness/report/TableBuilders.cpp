@@ -1,6 +1,7 @@
 #include "harness/report/TableBuilders.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -361,11 +362,150 @@ std::optional<Table> BuildSequenceTable(const ExperimentEvaluation& experiment,
     return table;
 }
 
+namespace {
+
+double Mean(const std::vector<double>& values) {
+    double sum = 0;
+    for (double v : values) sum += v;
+    return sum / static_cast<double>(values.size());
+}
+
+// The sample standard deviation (n - 1); values has two or more entries.
+double SampleSd(const std::vector<double>& values) {
+    const double mean = Mean(values);
+    double sum = 0;
+    for (double v : values) sum += (v - mean) * (v - mean);
+    return std::sqrt(sum / static_cast<double>(values.size() - 1));
+}
+
+std::string SignedFixed(double value, int decimals) {
+    const std::string text = FormatFixed(value, decimals);
+    return DisplayedValue(value, decimals) > 0 ? "+" + text : text;
+}
+
+Cell NotAvailable() { return Cell{"n/a", std::nullopt, false}; }
+
+}  // namespace
+
+std::optional<Table> BuildDatasetTable(const ExperimentEvaluation& experiment,
+                                       const ProfileEvaluation& profile, TableScore score) {
+    const std::vector<std::string>& datasets = experiment.datasets;
+    if (datasets.size() < 2) return std::nullopt;
+    const ScoreField field = ScoreOf(score);
+
+    struct Shown {
+        const VariantEvaluation* variant;
+        std::vector<Cell> cells;                    // one per dataset
+        std::optional<std::vector<double>> scores;  // every dataset's, when all are complete
+    };
+    std::vector<Shown> shown;
+    int without_scores = 0;
+    for (const VariantEvaluation& variant : profile.variants) {
+        if (variant.per_dataset.empty() && variant.failed_per_dataset.empty()) {
+            ++without_scores;
+            continue;
+        }
+        Shown row{&variant, {}, std::vector<double>{}};
+        for (const std::string& dataset : datasets) {
+            const auto failed = variant.failed_per_dataset.find(dataset);
+            const auto found = variant.per_dataset.find(dataset);
+            if (failed != variant.failed_per_dataset.end())
+                row.cells.push_back(
+                    Cell{std::to_string(failed->second) + " failed", std::nullopt, false});
+            else if (found == variant.per_dataset.end()) row.cells.push_back(NotAvailable());
+            else row.cells.push_back(ScoreCell(variant, found->second, field(found->second)));
+            if (row.cells.back().value) row.scores->push_back(*row.cells.back().value);
+        }
+        if (row.scores->size() != datasets.size()) row.scores.reset();
+        shown.push_back(std::move(row));
+    }
+    if (shown.empty()) return std::nullopt;
+    const auto reference = std::find_if(shown.begin(), shown.end(),
+                                        [](const Shown& s) { return s.scores.has_value(); });
+    const bool differences =
+        reference != shown.end() &&
+        std::count_if(shown.begin(), shown.end(), [](const Shown& s) { return s.scores; }) > 1;
+
+    const std::string header = ScoreHeader(profile.profile, score);
+    Table table;
+    table.id = profile.profile.name + "_per_dataset";
+    table.title = header + " per dataset (profile " + profile.profile.name + ")";
+    table.columns.push_back(Column{"Variant", Better::kNone, false, 0});
+    for (const std::string& dataset : datasets) table.columns.push_back(ScoreColumn(dataset));
+    table.columns.push_back(ScoreColumn("Mean"));
+    table.columns.push_back(ScoreColumn("SD", Better::kNone));
+    std::string reference_name;
+    if (differences) {
+        reference_name = reference->variant->variant;
+        table.columns.push_back(ScoreColumn("Diff. vs " + reference_name, Better::kNone));
+        table.columns.push_back(ScoreColumn("SD of diff.", Better::kNone));
+        table.columns.push_back(Column{"Higher on", Better::kNone, true, 0});
+    }
+    for (Shown& s : shown) {
+        Row row = VariantRow(*s.variant);
+        for (Cell& cell : s.cells) row.cells.push_back(std::move(cell));
+        if (s.scores) {
+            const double mean = Mean(*s.scores), sd = SampleSd(*s.scores);
+            row.cells.push_back(Cell{FormatFixed(mean, kScoreDecimals), mean, false});
+            row.cells.push_back(Cell{FormatFixed(sd, kScoreDecimals), sd, false});
+        } else {
+            row.cells.push_back(NotAvailable());
+            row.cells.push_back(NotAvailable());
+        }
+        if (differences) {
+            if (&s == &*reference) {
+                for (int i = 0; i < 3; ++i)
+                    row.cells.push_back(Cell{"(ref.)", std::nullopt, false});
+            } else if (!s.scores) {
+                for (int i = 0; i < 3; ++i) row.cells.push_back(NotAvailable());
+            } else {
+                std::vector<double> diff;
+                int higher = 0;
+                for (size_t d = 0; d < datasets.size(); ++d) {
+                    diff.push_back((*s.scores)[d] - (*reference->scores)[d]);
+                    if (DisplayedValue((*s.scores)[d], kScoreDecimals) >
+                        DisplayedValue((*reference->scores)[d], kScoreDecimals))
+                        ++higher;
+                }
+                const double mean = Mean(diff), sd = SampleSd(diff);
+                row.cells.push_back(Cell{SignedFixed(mean, kScoreDecimals), mean, false});
+                row.cells.push_back(Cell{FormatFixed(sd, kScoreDecimals), sd, false});
+                row.cells.push_back(
+                    Cell{std::to_string(higher) + " of " + std::to_string(datasets.size()),
+                         static_cast<double>(higher), false});
+            }
+        }
+        table.rows.push_back(std::move(row));
+    }
+    table.notes = CommonNotes(experiment, profile);
+    if (without_scores > 0)
+        table.notes.push_back(std::to_string(without_scores) +
+                              " variant(s) without per-dataset scores (a paper's numbers) are not "
+                              "listed.");
+    std::string definition =
+        "Each dataset's " + header +
+        " is computed from its sequences alone, as a run over that dataset only would score "
+        "it. Mean and SD (sample standard deviation, n - 1): over the " +
+        std::to_string(datasets.size()) + " datasets, each weighted equally";
+    if (differences)
+        definition += "; Diff. vs " + reference_name + ": the variant's score minus " +
+                      reference_name +
+                      "'s on the same dataset, its mean and SD over the datasets; Higher on: "
+                      "the datasets where the variant's score, as shown, is above " +
+                      reference_name + "'s";
+    table.notes.push_back(definition +
+                          ". A dataset with failed jobs reads \"k failed\", and that variant's "
+                          "mean, SD and differences n/a.");
+    MarkBestInColumns(table);
+    return table;
+}
+
 std::vector<ProfileTables> BuildReportTables(const ExperimentEvaluation& experiment) {
     std::vector<ProfileTables> all;
     for (const ProfileEvaluation& profile : experiment.profiles) {
         const TableScore score = PrimaryScore(profile.profile);
         all.push_back(ProfileTables{profile.profile.name, BuildOverallTable(experiment, profile),
+                                    BuildDatasetTable(experiment, profile, score),
                                     BuildCategoryRankTable(experiment, profile, score),
                                     BuildSequenceTable(experiment, profile, score)});
     }

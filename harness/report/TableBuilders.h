@@ -42,9 +42,23 @@ std::optional<Table> BuildCategoryRankTable(const ExperimentEvaluation& experime
 std::optional<Table> BuildSequenceTable(const ExperimentEvaluation& experiment,
                                         const ProfileEvaluation& profile, TableScore score);
 
+// With two or more datasets (e.g. one suite rendered at several seeds): one row per variant,
+// one column per dataset (experiment.datasets, in order; VariantEvaluation::per_dataset), then
+// the mean and the sample standard deviation (n - 1) over the datasets, each weighted equally,
+// and, beside the first variant listed that has every dataset's score (the reference), each
+// other variant's paired difference from it per dataset: its mean, its standard deviation, and
+// on how many datasets the variant's score is higher than the reference's (as shown).
+// A dataset where some of a variant's jobs failed reads "k failed", and that variant's mean, SD
+// and differences read "n/a": a mean over fewer datasets would not be comparable. Variants
+// without per-dataset scores (a paper's row) are left out, with a note. nullopt with fewer than
+// two datasets or no variant to show.
+std::optional<Table> BuildDatasetTable(const ExperimentEvaluation& experiment,
+                                       const ProfileEvaluation& profile, TableScore score);
+
 struct ProfileTables {
     std::string profile;  // profile name
     Table overall;
+    std::optional<Table> per_dataset;
     std::optional<Table> per_category;
     std::optional<Table> per_sequence;
 };

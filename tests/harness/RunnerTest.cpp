@@ -181,6 +181,20 @@ TEST_F(RunnerTest, TwoDatasetsWithTheSameSequenceNamesAreScoredAndSubmittedApart
     std::set<std::string> names;
     for (const auto& [name, scores] : per_sequence) names.insert(name);
     EXPECT_EQ(names, (std::set<std::string>{"data/alpha", "data2/alpha", "beta"}));
+    // Each dataset scored alone: data2's one sequence is its whole score, data's two pool.
+    EXPECT_EQ(evaluation.datasets, (std::vector<std::string>{"data", "data2"}));
+    const VariantEvaluation& tm = evaluation.profiles[0].variants[0];
+    ASSERT_EQ(tm.per_dataset.size(), 2u);
+    const metrics::Scores& data2 = tm.per_dataset.at("data2");
+    EXPECT_EQ(data2.sequence_count, 1);
+    EXPECT_EQ(data2.frame_count, per_sequence.at("data2/alpha").frame_count);
+    EXPECT_DOUBLE_EQ(data2.success_rate, per_sequence.at("data2/alpha").success_rate);
+    EXPECT_DOUBLE_EQ(data2.average_overlap, per_sequence.at("data2/alpha").average_overlap);
+    const metrics::Scores& data = tm.per_dataset.at("data");
+    EXPECT_EQ(data.sequence_count, 2);
+    EXPECT_EQ(data.frame_count,
+              per_sequence.at("data/alpha").frame_count + per_sequence.at("beta").frame_count);
+    EXPECT_EQ(data.frame_count + data2.frame_count, tm.evaluation.overall.frame_count);
     // One submission file each, not one overwriting the other.
     EXPECT_EQ(WritePtbSubmissions(dir_.Path() / "out4", dir_.Path() / "sub4"), 3);
     EXPECT_TRUE(fs::exists(dir_.Path() / "sub4" / "TM" / "data" / "alpha.txt"));

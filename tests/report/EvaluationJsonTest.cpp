@@ -46,6 +46,20 @@ TEST(EvaluationJson, FailedVariantIsNullNotZero) {
     EXPECT_EQ(broken["failed_jobs"], 2);
 }
 
+TEST(EvaluationJson, PerDatasetScoresOnlyWithDatasetsAndFailedJobsCounted) {
+    ExperimentEvaluation experiment = report_test::SmallExperiment();
+    VariantEvaluation& otr = experiment.profiles[0].variants[0];
+    otr.per_dataset["s1"] = report_test::TestScores(0.75, 0.6, 0.9);
+    otr.failed_per_dataset["s2"] = 1;
+    const nlohmann::json trackers = ProfileToJson(experiment.profiles[0])["trackers"];
+    EXPECT_FALSE(trackers["csr&co"].contains("per_dataset"));
+    const nlohmann::json& per_dataset = trackers["otr_1"]["per_dataset"];
+    EXPECT_EQ(Keys(per_dataset), (std::set<std::string>{"s1", "s2"}));
+    EXPECT_DOUBLE_EQ(per_dataset["s1"]["success50"].get<double>(), 0.75);
+    EXPECT_EQ(per_dataset["s1"]["failed_jobs"], 0);
+    EXPECT_EQ(per_dataset["s2"], (nlohmann::json{{"failed_jobs", 1}}));
+}
+
 TEST(EvaluationJson, ExperimentListsEveryProfile) {
     ExperimentEvaluation experiment = report_test::SmallExperiment();
     experiment.profiles.push_back(experiment.profiles[0]);

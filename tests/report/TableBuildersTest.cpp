@@ -220,5 +220,84 @@ TEST(SequenceTable, FailedSequencesReadFailedAndTheBestOfEachSequenceIsMarked) {
     EXPECT_FALSE(table.rows[1].cells[2].best);
 }
 
+// Literal per-dataset success rates (three renderings of one suite):
+//          s1     s2      s3      mean   sd      diff. vs A (mean, sd)   higher on
+//   C      0.90   failed  0.90    (1 of its jobs on s2 failed: n/a)
+//   A      0.70   0.60    0.80    0.700  0.100   (reference)
+//   B      0.65   0.62    0.71    0.660  0.046   -0.05 +0.02 -0.09: -0.040, 0.056   1 of 3
+//   P      (a paper's row: no per-dataset scores, left out)
+ExperimentEvaluation ThreeSeeds() {
+    ExperimentEvaluation experiment;
+    experiment.datasets = {"s1", "s2", "s3"};
+    auto seeded = [](const std::string& name, std::vector<double> success) {
+        VariantEvaluation variant = TestVariant(name, 0.5, 0.5, 0.5, 10);
+        for (size_t d = 0; d < success.size(); ++d)
+            if (success[d] >= 0)
+                variant.per_dataset["s" + std::to_string(d + 1)] = TestScores(success[d], 0.5, 0.5);
+        return variant;
+    };
+    VariantEvaluation incomplete = seeded("C", {0.9, -1, 0.9});
+    incomplete.jobs_failed = 1;
+    incomplete.failed_sequences = {"s2/x"};
+    incomplete.failed_per_dataset["s2"] = 1;
+    VariantEvaluation paper = TestVariant("P", 0.9, 0.9, 0.9, 0);
+    paper.published = true;
+    experiment.profiles.push_back(ProfileEvaluation{
+        TestProfile(),
+        {incomplete, seeded("A", {0.7, 0.6, 0.8}), seeded("B", {0.65, 0.62, 0.71}), paper}});
+    return experiment;
+}
+
+TEST(DatasetTable, MeanSpreadAndPairedDifferencesOverDatasets) {
+    const ExperimentEvaluation experiment = ThreeSeeds();
+    const auto table =
+        BuildDatasetTable(experiment, experiment.profiles[0], TableScore::kSuccessRate);
+    ASSERT_TRUE(table);
+    EXPECT_EQ(table->id, "ptb_per_dataset");
+    EXPECT_EQ(Headers(*table),
+              (std::vector<std::string>{"Variant", "s1", "s2", "s3", "Mean", "SD", "Diff. vs A",
+                                        "SD of diff.", "Higher on"}));
+    ASSERT_EQ(table->rows.size(), 3u);  // the paper's row is left out
+    EXPECT_EQ(Texts(table->rows[0]),
+              (std::vector<std::string>{std::string("C") + kIncompleteMarker, "0.900", "1 failed",
+                                        "0.900", "n/a", "n/a", "n/a", "n/a", "n/a"}));
+    EXPECT_EQ(Texts(table->rows[1]),
+              (std::vector<std::string>{"A", "0.700", "0.600", "0.800", "0.700", "0.100", "(ref.)",
+                                        "(ref.)", "(ref.)"}));
+    EXPECT_EQ(Texts(table->rows[2]),
+              (std::vector<std::string>{"B", "0.650", "0.620", "0.710", "0.660", "0.046", "-0.040",
+                                        "0.056", "1 of 3"}));
+    // The incomplete row is never best; A has the best mean and s1, s3; B the best s2.
+    EXPECT_FALSE(table->rows[0].cells[1].best);
+    EXPECT_TRUE(table->rows[1].cells[4].best);
+    EXPECT_TRUE(table->rows[2].cells[2].best);
+    const auto& notes = table->notes;
+    EXPECT_NE(std::find(notes.begin(), notes.end(),
+                        "1 variant(s) without per-dataset scores (a paper's numbers) are not "
+                        "listed."),
+              notes.end());
+}
+
+TEST(DatasetTable, APositiveDifferenceIsSignedAndTiesAreNotHigher) {
+    ExperimentEvaluation experiment = ThreeSeeds();
+    auto& variants = experiment.profiles[0].variants;
+    variants.erase(variants.begin());                     // A is first and the reference either way
+    variants[1].per_dataset["s1"].success_rate = 0.7002;  // ties A's 0.700 as shown
+    variants[1].per_dataset["s2"].success_rate = 0.9;
+    variants[1].per_dataset["s3"].success_rate = 0.9;
+    const auto table =
+        BuildDatasetTable(experiment, experiment.profiles[0], TableScore::kSuccessRate);
+    ASSERT_TRUE(table);
+    EXPECT_EQ(table->rows[1].cells[6].text, "+0.133");
+    EXPECT_EQ(table->rows[1].cells[8].text, "2 of 3");
+}
+
+TEST(DatasetTable, NoneWithOneDataset) {
+    ExperimentEvaluation experiment = ThreeSeeds();
+    experiment.datasets = {"s1"};
+    EXPECT_FALSE(BuildDatasetTable(experiment, experiment.profiles[0], TableScore::kSuccessRate));
+    EXPECT_FALSE(BuildReportTables(report_test::SmallExperiment())[0].per_dataset);
+}
+
 }  // namespace
 }  // namespace rgbdbench::harness
