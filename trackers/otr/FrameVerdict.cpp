@@ -24,7 +24,7 @@ FrameVerdict JudgeFrame(const FrameEvidence& evidence, const PresenceOptions& pr
     const bool frozen =
         doubtful || v.covered || (rules.freeze_learning_on_area_cue && cues.area_cue);
     v.learn_filter = !frozen;
-    v.learn_histograms = !doubtful && !v.covered;
+    v.learn_histograms = !(doubtful && rules.response_cue_freezes_histograms) && !v.covered;
     v.confident = !v.covered && !cues.response_cue && !cues.area_cue;
     return v;
 }

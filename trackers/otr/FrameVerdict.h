@@ -18,7 +18,8 @@
 //   doubtful = the response cue fired and freeze_learning_on_response_cue;
 //   learn the filter (its channel weights and the scale model): present, not doubtful, not
 //              covered, and not (the area cue fired and freeze_learning_on_area_cue);
-//   learn the histograms (colour and depth): present, not doubtful, not covered;
+//   learn the histograms (colour and depth): present, not covered, and not doubtful (unless
+//              response_cue_freezes_histograms is false);
 //   confident = present and no cue fired (neither presence cue, not covered): only then
 //              is a view kept (a view-specific snapshot may be stored; ViewSnapshots decides on
 //              the aspect and the novelty, the tracker on the pre-image's fit), may a snapshot
@@ -40,6 +41,9 @@ struct FrameRules {
     // regains its mask). The response cue (ours): the histograms pause too.
     bool freeze_learning_on_area_cue = true;
     bool freeze_learning_on_response_cue = false;
+    // With freeze_learning_on_response_cue: the histograms pause too (false: only what the
+    // area cue freezes, the filter, its weights and the scale model).
+    bool response_cue_freezes_histograms = true;
     // The occluder cue (ours, core/OccluderCue.h): above occluder_ratio_threshold of the box
     // in front of the target nothing learns from the frame (histograms included); above
     // occluder_hidden_ratio the target is hidden (1 turns hiding off).

@@ -178,6 +178,8 @@ ParameterTable<P> BuildTable() {
              "no model update while the area cue fires"},
             {"freeze_learning_on_response_cue", rules(&FrameRules::freeze_learning_on_response_cue),
              "no model update while the response cue fires (ours)"},
+            {"response_cue_freezes_histograms", rules(&FrameRules::response_cue_freezes_histograms),
+             "with freeze_learning_on_response_cue: the histograms pause too (ours)"},
             {"use_occluder_cue", rules(&FrameRules::use_occluder_cue),
              "depth cue: something in front (ours)"},
             {"occluder_margin_mm", occluder(&OccluderOptions::margin_mm),

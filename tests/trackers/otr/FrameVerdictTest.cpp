@@ -68,6 +68,15 @@ TEST(FrameVerdict, TheResponseCueFreezesEverythingOnlyWhenAskedTo) {
     EXPECT_FALSE(v.learn_filter);
     EXPECT_FALSE(v.learn_histograms);
     EXPECT_FALSE(v.confident);
+    // Freezing what the area cue freezes: the filter only, the histograms go on learning.
+    strict.response_cue_freezes_histograms = false;
+    const FrameVerdict filter_only = Judge(Cues(true, false), strict);
+    EXPECT_TRUE(filter_only.present);
+    EXPECT_FALSE(filter_only.learn_filter);
+    EXPECT_TRUE(filter_only.learn_histograms);
+    EXPECT_FALSE(filter_only.confident);
+    EXPECT_TRUE(Judge(Cues(false, false), strict).learn_filter) << "no cue: everything learns";
+    EXPECT_FALSE(Judge(Cues(true, false, 0.4f), strict).learn_histograms) << "covered still wins";
 }
 
 TEST(FrameVerdict, ACoveredBoxLearnsNothingAndAHiddenTargetIsAbsent) {
