@@ -68,6 +68,7 @@ void ScoreUnderProfiles(ExperimentEvaluation& evaluation,
         scored.profile = profile;
         for (size_t v = 0; v < variants.size(); ++v) {
             VariantEvaluation variant = variants[v];
+            if (!per_dataset) variant.failed_per_dataset.clear();  // one dataset: no such table
             if (!tracked[v].empty())
                 variant.evaluation = metrics::EvaluateTracker(profile, tracked[v]);
             for (const std::string& dataset :

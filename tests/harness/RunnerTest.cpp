@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -133,8 +134,32 @@ TEST_F(RunnerTest, FailingJobsAreRecordedAndTheRestGoesOn) {
     EXPECT_EQ(variants[0].jobs_failed, 0);
     EXPECT_EQ(variants[1].jobs_failed, 2);
     EXPECT_EQ(variants[1].jobs_done, 0);
+    // One dataset: no per-dataset scores, and no per-dataset failure counts either.
+    EXPECT_TRUE(variants[1].per_dataset.empty());
+    EXPECT_TRUE(variants[1].failed_per_dataset.empty());
     // Failed jobs run again next time (they may have failed for a passing reason).
     EXPECT_EQ(Run(config).jobs_run, 4);
+}
+
+TEST_F(RunnerTest, FailedJobsAreCountedPerDataset) {
+    SyntheticSequenceSpec again;
+    again.name = "alpha";
+    testing::WritePtbSequence(dir_.Path() / "data2", again);
+    testing::WriteText(dir_.Path() / "exp3.json",
+                       R"({"name": "e3", "output": "out5", "profiles": ["ptb"],
+                           "datasets": [{"path": "data"}, {"path": "data2"}],
+                           "trackers": [{"name": "TM", "plugin": "example", "type": "template_matcher"},
+                                        {"name": "Throws", "plugin": ")" +
+                           std::string(RGBDBENCH_MISBEHAVING_PLUGIN) +
+                           R"(", "type": "throw_at_3"}]})");
+    EXPECT_EQ(Run(ReadExperimentConfig(dir_.Path() / "exp3.json")).jobs_failed, 3);
+    const ExperimentEvaluation evaluation = EvaluateRunFolder(dir_.Path() / "out5", {"ptb"});
+    const VariantEvaluation& tm = evaluation.profiles[0].variants[0];
+    const VariantEvaluation& throws = evaluation.profiles[0].variants[1];
+    EXPECT_EQ(tm.per_dataset.size(), 2u);
+    EXPECT_TRUE(tm.failed_per_dataset.empty());
+    EXPECT_TRUE(throws.per_dataset.empty());
+    EXPECT_EQ(throws.failed_per_dataset, (std::map<std::string, int>{{"data", 2}, {"data2", 1}}));
 }
 
 TEST_F(RunnerTest, DatasetOverrideAndPtbSubmission) {
@@ -173,7 +198,7 @@ TEST_F(RunnerTest, TwoDatasetsWithTheSameSequenceNamesAreScoredAndSubmittedApart
     testing::WritePtbSequence(dir_.Path() / "data2", again);
     testing::WriteText(dir_.Path() / "exp2.json",
                        R"({"name": "e2", "output": "out4", "profiles": ["ptb"],
-                           "datasets": [{"path": "data"}, {"path": "data2"}],
+                           "datasets": [{"path": "data2"}, {"path": "data"}],
                            "trackers": [{"name": "TM", "plugin": "example", "type": "template_matcher"}]})");
     EXPECT_EQ(Run(ReadExperimentConfig(dir_.Path() / "exp2.json")).jobs_run, 3);
     const ExperimentEvaluation evaluation = EvaluateRunFolder(dir_.Path() / "out4", {"ptb"});
@@ -181,8 +206,9 @@ TEST_F(RunnerTest, TwoDatasetsWithTheSameSequenceNamesAreScoredAndSubmittedApart
     std::set<std::string> names;
     for (const auto& [name, scores] : per_sequence) names.insert(name);
     EXPECT_EQ(names, (std::set<std::string>{"data/alpha", "data2/alpha", "beta"}));
-    // Each dataset scored alone: data2's one sequence is its whole score, data's two pool.
-    EXPECT_EQ(evaluation.datasets, (std::vector<std::string>{"data", "data2"}));
+    // Each dataset scored alone, in the config's order: data2's one sequence is its whole
+    // score, data's two pool.
+    EXPECT_EQ(evaluation.datasets, (std::vector<std::string>{"data2", "data"}));
     const VariantEvaluation& tm = evaluation.profiles[0].variants[0];
     ASSERT_EQ(tm.per_dataset.size(), 2u);
     const metrics::Scores& data2 = tm.per_dataset.at("data2");

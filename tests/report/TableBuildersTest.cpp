@@ -292,6 +292,24 @@ TEST(DatasetTable, APositiveDifferenceIsSignedAndTiesAreNotHigher) {
     EXPECT_EQ(table->rows[1].cells[8].text, "2 of 3");
 }
 
+TEST(DatasetTable, AFailedVariantReadsFailedAndOneCompleteVariantHasNoDifferences) {
+    ExperimentEvaluation experiment = ThreeSeeds();
+    auto& variants = experiment.profiles[0].variants;
+    VariantEvaluation broken;
+    broken.variant = "broken";
+    broken.jobs_failed = 3;
+    broken.failed_per_dataset = {{"s1", 1}, {"s2", 1}, {"s3", 1}};
+    variants = {variants[1], broken};  // A, and a variant whose every job failed
+    const auto table =
+        BuildDatasetTable(experiment, experiment.profiles[0], TableScore::kSuccessRate);
+    ASSERT_TRUE(table);
+    EXPECT_EQ(Headers(*table),
+              (std::vector<std::string>{"Variant", "s1", "s2", "s3", "Mean", "SD"}));
+    EXPECT_EQ(Texts(table->rows[1]), (std::vector<std::string>{"broken", "1 failed", "1 failed",
+                                                               "1 failed", "n/a", "n/a"}));
+    EXPECT_TRUE(table->rows[0].cells[4].best);
+}
+
 TEST(DatasetTable, NoneWithOneDataset) {
     ExperimentEvaluation experiment = ThreeSeeds();
     experiment.datasets = {"s1"};

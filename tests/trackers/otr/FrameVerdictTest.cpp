@@ -75,8 +75,11 @@ TEST(FrameVerdict, TheResponseCueFreezesEverythingOnlyWhenAskedTo) {
     EXPECT_FALSE(filter_only.learn_filter);
     EXPECT_TRUE(filter_only.learn_histograms);
     EXPECT_FALSE(filter_only.confident);
-    EXPECT_TRUE(Judge(Cues(false, false), strict).learn_filter) << "no cue: everything learns";
-    EXPECT_FALSE(Judge(Cues(true, false, 0.4f), strict).learn_histograms) << "covered still wins";
+    const FrameVerdict clean = Judge(Cues(false, false), strict);
+    EXPECT_TRUE(clean.learn_filter && clean.learn_histograms) << "no cue: everything learns";
+    const FrameVerdict covered = Judge(Cues(true, false, 0.4f), strict);
+    EXPECT_TRUE(covered.present);
+    EXPECT_FALSE(covered.learn_histograms) << "a covered box still learns nothing";
 }
 
 TEST(FrameVerdict, ACoveredBoxLearnsNothingAndAHiddenTargetIsAbsent) {
