@@ -68,15 +68,15 @@ void ScoreUnderProfiles(ExperimentEvaluation& evaluation,
         scored.profile = profile;
         for (size_t v = 0; v < variants.size(); ++v) {
             VariantEvaluation variant = variants[v];
-            if (!per_dataset) variant.failed_per_dataset.clear();  // one dataset: no such table
             if (!tracked[v].empty())
                 variant.evaluation = metrics::EvaluateTracker(profile, tracked[v]);
-            for (const std::string& dataset :
-                 per_dataset ? evaluation.datasets : std::vector<std::string>{}) {
-                const auto subset = OfDataset(tracked[v], (*dataset_of)[v], dataset);
-                if (!subset.empty())
-                    variant.per_dataset[dataset] =
-                        metrics::EvaluateTracker(profile, subset).overall;
+            if (per_dataset) {
+                for (const std::string& dataset : evaluation.datasets) {
+                    const auto subset = OfDataset(tracked[v], (*dataset_of)[v], dataset);
+                    if (!subset.empty())
+                        variant.per_dataset[dataset] =
+                            metrics::EvaluateTracker(profile, subset).overall;
+                }
             }
             scored.variants.push_back(std::move(variant));
         }
@@ -156,7 +156,7 @@ ExperimentEvaluation EvaluateRunFolder(const fs::path& run_folder,
             if (!job || !job->ok || job->FrameCount() != s->frames) {
                 ++variant.jobs_failed;
                 variant.failed_sequences.push_back(SequenceLabel(*s, manifest));
-                ++variant.failed_per_dataset[s->dataset];
+                if (evaluation.datasets.size() > 1) ++variant.failed_per_dataset[s->dataset];
                 variant.failure_reasons.push_back(
                     !problem.empty() ? problem
                     : !job           ? std::string("not run")
