@@ -123,6 +123,7 @@ DatasetConfig ReadDataset(JsonObjectReader reader, const fs::path& base, const s
         const int seed = synth.Optional<int>("seed", static_cast<int>(s.seed));
         if (seed < 0) throw Error(synth.ErrorPrefix("seed") + "must be >= 0");
         s.seed = static_cast<uint32_t>(seed);
+        s.exact_depth = synth.Optional<bool>("exact_depth", s.exact_depth);
         synth.Finish();
         config.synthesize = s;
     } else {

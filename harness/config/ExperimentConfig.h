@@ -30,6 +30,7 @@ constexpr std::size_t kMaxVariants = 10000;
 struct SynthesisConfig {
     std::string suite = "default";  // synth::SuiteNames()
     uint32_t seed = 1;
+    bool exact_depth = false;  // synth::ExactDepthParams(): no Kinect noise (`synth --exact-depth`)
 };
 
 struct DatasetConfig {

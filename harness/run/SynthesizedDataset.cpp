@@ -11,6 +11,7 @@ bool PrepareSynthesizedDataset(const DatasetConfig& dataset, std::ostream& log) 
     if (!dataset.synthesize) return false;
     synth::SynthParams params;
     params.seed = dataset.synthesize->seed;
+    if (dataset.synthesize->exact_depth) params.depth = synth::ExactDepthParams();
     try {
         return synth::EnsureSynthesizedSuite(dataset.options.path, dataset.synthesize->suite,
                                              params, log);

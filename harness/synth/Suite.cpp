@@ -275,29 +275,38 @@ SequenceScript BallHandheld(uint32_t seed, int frames) {
         });
 }
 
+// The default suite's 17 scripts with every frame count divided by `tempo`. Every script but
+// ball_fast places its motion by the fraction of the sequence elapsed, so a tempo above 1 plays
+// the same motion faster in fewer frames; ball_fast's motion is set per frame (a new knot every
+// four frames), so only its length changes.
+std::vector<SequenceScript> DefaultScripts(uint32_t seed, double tempo) {
+    const auto n = [tempo](int frames) { return static_cast<int>(std::lround(frames / tempo)); };
+    return {BookTurn(seed, 1.0, n(120), "book_turn"),
+            BoxOutOfPlane(seed, n(110)),
+            CupOcclusion(seed, 1.0, n(110), "cup_occlusion"),
+            BookOutOfView(seed, n(120)),
+            BoxDepthScale(seed, n(120)),
+            BallFast(seed, n(100)),
+            CupDistractor(seed, n(110)),
+            BoxMovingCamera(seed, 1.0, n(120), "box_moving_camera"),
+            BookIllumination(seed, n(110)),
+            CupEasy(seed, n(100)),
+            BoxEasy(seed, n(100)),
+            BallHandheld(seed, n(100)),
+            ToyTurntable(seed, n(200)),
+            CartonOrbit(seed, n(240)),
+            KettleRevisit(seed, n(300)),
+            MugOcclusions(seed, n(360)),
+            BottleTipping(seed, n(180))};
+}
+
 }  // namespace
 
-std::vector<std::string> SuiteNames() { return {"default", "smoke"}; }
+std::vector<std::string> SuiteNames() { return {"default", "brisk", "smoke"}; }
 
 std::vector<SequenceScript> MakeSuite(const std::string& suite, uint32_t seed) {
-    if (suite == "default")
-        return {BookTurn(seed, 1.0, 120, "book_turn"),
-                BoxOutOfPlane(seed, 110),
-                CupOcclusion(seed, 1.0, 110, "cup_occlusion"),
-                BookOutOfView(seed, 120),
-                BoxDepthScale(seed, 120),
-                BallFast(seed, 100),
-                CupDistractor(seed, 110),
-                BoxMovingCamera(seed, 1.0, 120, "box_moving_camera"),
-                BookIllumination(seed, 110),
-                CupEasy(seed, 100),
-                BoxEasy(seed, 100),
-                BallHandheld(seed, 100),
-                ToyTurntable(seed, 200),
-                CartonOrbit(seed, 240),
-                KettleRevisit(seed, 300),
-                MugOcclusions(seed, 360),
-                BottleTipping(seed, 180)};
+    if (suite == "default") return DefaultScripts(seed, 1.0);
+    if (suite == "brisk") return DefaultScripts(seed, kBriskTempo);
     if (suite == "smoke")
         return {BookTurn(seed, 0.5, 24, "smoke_turn"),
                 CupOcclusion(seed, 0.5, 30, "smoke_occlusion"),

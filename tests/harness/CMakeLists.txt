@@ -62,6 +62,7 @@ add_executable(synth_tests
   synth/KinectDepthModelTest.cpp
   synth/PlyMeshTest.cpp
   synth/RasterizerTest.cpp
+  synth/BriskSuiteTest.cpp
   synth/RevisitSequencesTest.cpp
   synth/SuiteCacheTest.cpp
   synth/SuiteWriterTest.cpp

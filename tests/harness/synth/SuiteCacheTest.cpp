@@ -135,6 +135,31 @@ TEST(SynthCache, ARenderRemovesTheTemporaryFoldersOfKilledRenders) {
         << log.str();
 }
 
+// `"exact_depth": true` in a config is `synth --exact-depth`: a Kinect-noise rendering of the
+// same suite and seed is stale for it and rendered again, stamped with the exact sensor.
+TEST(SynthCache, ExactDepthFromTheConfigRendersWithTheExactSensor) {
+    testing::TemporaryFolder tmp("synth-exact");
+    const fs::path path = tmp.Path() / "smoke";
+    fs::copy(testing::SmokeSuiteDir(), path, fs::copy_options::recursive);
+    const json document = {
+        {"name", "t"},
+        {"datasets",
+         {{{"path", path.string()},
+           {"synthesize", {{"suite", "smoke"}, {"seed", 1}, {"exact_depth", true}}}}}},
+        {"trackers", {{{"plugin", "opencv"}, {"type", "csrt"}}}}};
+    const harness::DatasetConfig dataset =
+        harness::ParseExperimentConfig(document, "/cfg/x.json").datasets.at(0);
+    ASSERT_TRUE(dataset.synthesize);
+    EXPECT_TRUE(dataset.synthesize->exact_depth);
+    std::ostringstream log;
+    EXPECT_TRUE(harness::PrepareSynthesizedDataset(dataset, log)) << log.str();
+    SynthParams exact;
+    exact.depth = ExactDepthParams();
+    EXPECT_TRUE(IsSuiteCurrent(path, "smoke", exact));
+    EXPECT_FALSE(IsSuiteCurrent(path, "smoke", SynthParams{}));
+    EXPECT_FALSE(harness::PrepareSynthesizedDataset(dataset, log));  // now current: reused
+}
+
 TEST(SynthCache, ConfigChecksTheSynthesizeEntry) {
     auto error = [](const json& synthesize) {
         const json document = {{"name", "t"},
@@ -147,12 +172,16 @@ TEST(SynthCache, ConfigChecksTheSynthesizeEntry) {
         }
         return std::string();
     };
-    EXPECT_NE(error({{"suite", "huge"}})
-                  .find("datasets[0].synthesize.suite: 'huge' is not one of: default, smoke"),
-              std::string::npos)
+    EXPECT_NE(
+        error({{"suite", "huge"}})
+            .find("datasets[0].synthesize.suite: 'huge' is not one of: default, brisk, smoke"),
+        std::string::npos)
         << error({{"suite", "huge"}});
     EXPECT_NE(error({{"seed", -1}}).find("synthesize.seed"), std::string::npos);
     EXPECT_NE(error({{"seeds", 1}}).find("unknown key"), std::string::npos);
+    EXPECT_NE(error({{"exact_depth", 1}}).find("datasets[0].synthesize.exact_depth"),
+              std::string::npos)
+        << error({{"exact_depth", 1}});
     EXPECT_EQ(error(json::object()), "");
     const json plain = {{"name", "t"},
                         {"datasets", {{{"path", "d"}}}},
