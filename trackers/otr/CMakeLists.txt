@@ -79,7 +79,8 @@ set_source_files_properties(preimage/PclBackends.cpp PROPERTIES COMPILE_OPTIONS 
 set_target_properties(rgbdbench_preimage PROPERTIES CXX_VISIBILITY_PRESET hidden
                                                     VISIBILITY_INLINES_HIDDEN ON)
 
-add_library(rgbdbench_otr_tracker STATIC FrameVerdict.cpp OtrParameters.cpp OtrTracker.cpp)
+add_library(rgbdbench_otr_tracker STATIC FrameVerdict.cpp ModelBoxShape.cpp OtrParameters.cpp
+                                          OtrTracker.cpp)
 target_include_directories(rgbdbench_otr_tracker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rgbdbench_otr_tracker PUBLIC rgbdbench_dcf rgbdbench_preimage
                                                    rgbdbench_tracker_common)

@@ -134,6 +134,10 @@ ParameterTable<P> BuildTable() {
              "fg depth EMA rate", rate},
             {"depth_bg_learning_rate", seg(&SegmentationOptions::depth_bg_learning_rate),
              "bg depth EMA rate", rate},
+            {"depth_fg_follows_motion", seg(&SegmentationOptions::depth_fg_follows_motion),
+             "the fg depth histogram is shifted by its peak's motion per update (ours)"},
+            {"depth_fg_max_motion_bins", seg(&SegmentationOptions::depth_fg_max_motion_bins),
+             "depth_fg_follows_motion: largest shift per update, bins", non_negative},
             {"histogram_regulariser", seg(&SegmentationOptions::histogram_regulariser),
              "added to normalised bins", non_negative},
             {"location_prior_min", seg(&SegmentationOptions::location_prior_min),
@@ -370,9 +374,12 @@ ParameterTable<P> BuildTable() {
              trackers::NamedChoice<P>{&P::box_from_model,
                                       {{"off", P::kBoxFromFilter},
                                        {"size", P::kBoxSizeFromModel},
-                                       {"box", P::kBoxFromModel}}},
+                                       {"box", P::kBoxFromModel},
+                                       {"shape", P::kBoxShapeFromModel}}},
              "reported box when the fit passed: \"off\" the filter's, \"size\" the projection's "
-             "size at the filter's centre, \"box\" the projection's box (ours)"},
+             "size at the filter's centre, \"box\" the projection's box, \"shape\" the filter's "
+             "box scaled per axis by the projection's change against the filter's scale change, "
+             "held while the fit fails (ours)"},
             {"projection_adaptive_confidence", projection(&ProjectionOptions::adaptive_confidence),
              "Co-Fusion's projection threshold, rising to the image-averaged confidence "
              "(reference: true); false: surfel_stable_confidence"},

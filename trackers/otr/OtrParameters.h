@@ -111,8 +111,15 @@ struct OtrParameters {
     // pre-image fit passed (the filter's own template and scale are never touched):
     //   kBoxFromFilter: nothing, the filter's box (it keeps the first box's aspect);
     //   kBoxSizeFromModel: the projection box's width and height, the filter's centre;
-    //   kBoxFromModel: the projection's box itself.
-    enum BoxSource { kBoxFromFilter = 0, kBoxSizeFromModel = 1, kBoxFromModel = 2 };
+    //   kBoxFromModel: the projection's box itself;
+    //   kBoxShapeFromModel: the filter's box, each axis scaled by the projection's change
+    //     relative to the filter's scale change (ModelBoxShape.h); held while the fit fails.
+    enum BoxSource {
+        kBoxFromFilter = 0,
+        kBoxSizeFromModel = 1,
+        kBoxFromModel = 2,
+        kBoxShapeFromModel = 3
+    };
     int box_from_model = kBoxFromFilter;
     // The authors' box lags the scale by a frame: tracker_process_frame.m reports the region at
     // the scale it started from and applies the new estimate to the next frame. false: the

@@ -171,6 +171,7 @@ void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
                                       base_size_.width, base_size_.height));
     lost_frames_ = 0;
     reacquired_frame_ = 0;
+    box_shape_.Reset();
 
     // The pre-image starts from the segmentation inside the initial box.
     preimage_.reset();
@@ -452,6 +453,14 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
             segmenter_.Update(here.rgb, here.depth, here.box,
                               from_projection ? cv::Mat(projected != 0) : seg.mask);
         }
+        if (params_.box_from_model == OtrParameters::kBoxShapeFromModel) {
+            // The re-detected target may be at another depth and the restarted model is another
+            // model: both change the projection without the target changing shape.
+            if (at.redetected || pstep.restarted) box_shape_.Rebase();
+            if (pstep.mask_usable)
+                box_shape_.Observe(pstep.projection.box.width, pstep.projection.box.height,
+                                   params_.box_previous_scale ? scale_before : scale_);
+        }
     } else {
         ++lost_frames_;
     }
@@ -464,7 +473,10 @@ TrackResult OtrTracker::Report(const FrameVerdict& verdict, const FrameEvidence&
                                const preimage::PreimageStep& pstep, float box_scale) const {
     // The model's box this frame (its projection's) when the fit passed.
     RgbdbenchBox box = BoxAt(box_scale);
-    if (verdict.present && pstep.mask_usable) {
+    if (params_.box_from_model == OtrParameters::kBoxShapeFromModel) {
+        const double w = box.w * box_shape_.WidthFactor(), h = box.h * box_shape_.HeightFactor();
+        box = RgbdbenchBox{centre_.x - w / 2, centre_.y - h / 2, w, h};
+    } else if (verdict.present && pstep.mask_usable) {
         const cv::Rect& m = pstep.projection.box;
         if (params_.box_from_model == OtrParameters::kBoxSizeFromModel)
             box = RgbdbenchBox{centre_.x - m.width / 2.0, centre_.y - m.height / 2.0,

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "FrameVerdict.h"
+#include "ModelBoxShape.h"
 #include "OtrParameters.h"
 #include "core/CorrelationFilter.h"
 #include "core/Features.h"
@@ -190,6 +191,7 @@ private:
     preimage::PinholeCamera camera_;
     PreimageState preimage_state_;
     LearningMasks last_masks_;
+    ModelBoxShape box_shape_;  // box_from_model "shape"
 };
 
 }  // namespace rgbdbench::otr

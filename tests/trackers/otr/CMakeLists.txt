@@ -9,6 +9,7 @@ add_executable(otr_tests
   CorrelationFilterTest.cpp
   ScaleEstimatorTest.cpp
   SegmentationTest.cpp
+  ModelBoxShapeTest.cpp
   LearningMaskTest.cpp
   PresenceTestTest.cpp
   FrameVerdictTest.cpp

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <opencv2/imgproc.hpp>
 #include <tuple>
 
@@ -274,6 +275,57 @@ TEST(Segmentation, AuthorsDepthRegularisersAreATriangleAndAnEvenFloor) {
     const auto& bg = s.DepthBackground();
     EXPECT_NEAR(bg[30], (1 + 0.2 / n) / 1.2, 1e-6);
     EXPECT_NEAR(bg[12], 0.2 / n / 1.2, 1e-7);
+}
+
+// depth_fg_follows_motion: a target nearing the camera by 1.5 bins (150 mm) a frame, learnt
+// from every frame. Followed, the foreground histogram peaks where the next frame's depth will
+// be; otherwise it lags behind where it was learnt. A still target is the same either way.
+int DepthPeakBin(const ColorDepthSegmenter& s) {
+    const std::vector<float>& h = s.DepthForeground();
+    return static_cast<int>(std::max_element(h.begin(), h.end()) - h.begin());
+}
+
+int PeakLagBins(bool follow, int mm_per_frame) {
+    SegmentationOptions o;
+    o.depth_fg_follows_motion = follow;
+    ColorDepthSegmenter s(o);
+    TwoRegions t = MakeTwoRegions(true, 5);
+    const auto depth_at = [&](int k) {
+        cv::Mat d(100, 100, CV_16UC1, cv::Scalar(4000));
+        d.setTo(cv::Scalar(2500 - mm_per_frame * k), t.truth);
+        return d;
+    };
+    s.Init(t.rgb, depth_at(0), t.box);
+    constexpr int kFrames = 10;
+    for (int k = 1; k <= kFrames; ++k) s.Update(t.rgb, depth_at(k), t.box);
+    const int next_bin = (2500 - mm_per_frame * (kFrames + 1)) / 100;
+    return DepthPeakBin(s) - next_bin;
+}
+
+TEST(Segmentation, TheForegroundDepthHistogramFollowsANearingTarget) {
+    EXPECT_LE(std::abs(PeakLagBins(true, 150)), 1);
+    EXPECT_GE(PeakLagBins(false, 150), 4);  // still nearer the depths it was learnt at
+    EXPECT_EQ(PeakLagBins(true, 0), PeakLagBins(false, 0));
+    EXPECT_EQ(PeakLagBins(true, 0), 0);
+}
+
+TEST(Segmentation, TheFollowedHistogramMovesAtMostTheLargestMotionAndKeepsItsMass) {
+    SegmentationOptions o;
+    o.depth_fg_follows_motion = true;
+    o.depth_fg_max_motion_bins = 1.0f;
+    ColorDepthSegmenter s(o);
+    TwoRegions t = MakeTwoRegions(true, 6);
+    cv::Mat near = t.depth.clone();
+    s.Init(t.rgb, t.depth, t.box);  // the target at 1200 mm: bin 12
+    s.Update(t.rgb, t.depth, t.box);
+    near.setTo(cv::Scalar(700), t.truth);  // five bins nearer in one frame
+    const std::vector<float> before = s.DepthForeground();
+    s.Update(t.rgb, near, t.box);
+    const std::vector<float>& after = s.DepthForeground();
+    EXPECT_NEAR(std::accumulate(after.begin(), after.end(), 0.0),
+                std::accumulate(before.begin(), before.end(), 0.0), 1e-4);
+    // Half the five-bin step is above the cap of one bin a frame: the old peak moves one bin.
+    EXPECT_EQ(DepthPeakBin(s), 11);
 }
 
 }  // namespace

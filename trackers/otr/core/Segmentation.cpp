@@ -100,6 +100,42 @@ cv::Mat ColorDepthSegmenter::ColorBins(const cv::Mat& rgb) const {
     return bins;
 }
 
+namespace {
+
+// Where a depth histogram peaks, in bins: the centroid of its mode's bin and the two beside it.
+float PeakCentroid(const std::vector<float>& h) {
+    const int mode = static_cast<int>(std::max_element(h.begin(), h.end()) - h.begin());
+    double sum = 0, moment = 0;
+    for (int i = std::max(0, mode - 1); i <= std::min(static_cast<int>(h.size()) - 1, mode + 1);
+         ++i) {
+        sum += h[i];
+        moment += h[i] * static_cast<double>(i);
+    }
+    return sum > 0 ? static_cast<float>(moment / sum) : static_cast<float>(mode);
+}
+
+// h moved by shift bins (linear interpolation; what moves past either end is dropped), its
+// total kept.
+void ShiftHistogram(std::vector<float>& h, float shift) {
+    if (shift == 0) return;
+    const int n = static_cast<int>(h.size());
+    std::vector<float> out(h.size(), 0.0f);
+    const int whole = static_cast<int>(std::floor(shift));
+    const float frac = shift - static_cast<float>(whole);
+    for (int i = 0; i < n; ++i) {
+        const int j = i + whole;
+        if (j >= 0 && j < n) out[j] += (1 - frac) * h[i];
+        if (j + 1 >= 0 && j + 1 < n) out[j + 1] += frac * h[i];
+    }
+    const double before = std::accumulate(h.begin(), h.end(), 0.0);
+    const double after = std::accumulate(out.begin(), out.end(), 0.0);
+    if (after > 0)
+        for (float& v : out) v = static_cast<float>(v * before / after);
+    h = std::move(out);
+}
+
+}  // namespace
+
 ColorDepthSegmenter::Histograms ColorDepthSegmenter::Extract(const cv::Mat& rgb,
                                                              const cv::Mat& depth,
                                                              const cv::Rect2f& box,
@@ -179,6 +215,8 @@ void ColorDepthSegmenter::Init(const cv::Mat& rgb, const cv::Mat& depth, const c
     depth_fg_ = std::move(h.depth_fg);
     depth_bg_ = std::move(h.depth_bg);
     has_depth_model_ = !depth.empty();
+    depth_peak_bins_ = -1;
+    depth_motion_bins_ = 0;
     if (!options_.foreground_from_mask) return;
     // As the authors' initialisation: segment with the box's histograms, then take the
     // foreground's again from the mask (the background's do not change).
@@ -195,6 +233,8 @@ void ColorDepthSegmenter::RestartDepth(const cv::Mat& rgb, const cv::Mat& depth,
     depth_fg_ = std::move(h.depth_fg);
     depth_bg_ = std::move(h.depth_bg);
     has_depth_model_ = !depth.empty();
+    depth_peak_bins_ = -1;
+    depth_motion_bins_ = 0;
 }
 
 void ColorDepthSegmenter::Update(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box,
@@ -211,6 +251,16 @@ void ColorDepthSegmenter::Update(const cv::Mat& rgb, const cv::Mat& depth, const
         if (has_depth_model_) {
             BlendInto(depth_fg_, h.depth_fg, options_.depth_fg_learning_rate);
             BlendInto(depth_bg_, h.depth_bg, options_.depth_bg_learning_rate);
+            if (options_.depth_fg_follows_motion) {
+                const float at = PeakCentroid(h.depth_fg);
+                if (depth_peak_bins_ >= 0) {
+                    const float m = options_.depth_fg_max_motion_bins;
+                    depth_motion_bins_ = std::clamp(
+                        0.5f * depth_motion_bins_ + 0.5f * (at - depth_peak_bins_), -m, m);
+                }
+                depth_peak_bins_ = at;
+                ShiftHistogram(depth_fg_, depth_motion_bins_);
+            }
         } else {
             depth_fg_ = h.depth_fg;
             depth_bg_ = h.depth_bg;

@@ -53,6 +53,17 @@ struct SegmentationOptions {
     // colour histograms [histogram_regulariser 0].
     float depth_fg_peak_regulariser = 0.0f;
     float depth_bg_total_regulariser = 0.0f;
+    // Ours: the foreground depth histogram moves with the target. Each update measures where
+    // the box's foreground depth peaks (the centroid of the mode's bin and its two neighbours)
+    // and its change since the last update, averaged half-and-half with the change before
+    // (at most depth_fg_max_motion_bins a frame); the blended histogram is then shifted by it,
+    // so the next frame's prior expects the target where its depth is heading. false (the
+    // default, the authors' rule): the histogram stays where it was learnt, and a target
+    // nearing the camera faster than the learning rate follows leaves it (the brisk suite's
+    // box_depth_scale: every variant 0.409 there, 1.000 with true; docs/results.md, "Off the
+    // renderings the defaults were chosen on").
+    bool depth_fg_follows_motion = false;
+    float depth_fg_max_motion_bins = 3.0f;
 };
 
 struct SegmentationResult {
@@ -111,6 +122,9 @@ private:
     SegmentationOptions options_;
     std::vector<float> color_fg_, color_bg_, depth_fg_, depth_bg_;
     bool has_depth_model_ = false;
+    // depth_fg_follows_motion: the last measured foreground peak (bins; < 0: none) and the
+    // peak's motion per update (bins).
+    float depth_peak_bins_ = -1, depth_motion_bins_ = 0;
 };
 
 }  // namespace rgbdbench::otr

@@ -1,0 +1,29 @@
+#include "ModelBoxShape.h"
+
+#include <algorithm>
+
+namespace rgbdbench::otr {
+
+void ModelBoxShape::Reset() {
+    has_reference_ = false;
+    width_factor_ = height_factor_ = 1;
+}
+
+void ModelBoxShape::Observe(double width, double height, double filter_scale) {
+    if (!(width > 0 && height > 0 && filter_scale > 0)) return;
+    if (!has_reference_) {
+        has_reference_ = true;
+        ref_width_ = width;
+        ref_height_ = height;
+        ref_scale_ = filter_scale;
+        ref_width_factor_ = width_factor_;
+        ref_height_factor_ = height_factor_;
+        return;
+    }
+    const double scale_change = filter_scale / ref_scale_;
+    const auto clamp = [this](double f) { return std::clamp(f, 1 / max_change_, max_change_); };
+    width_factor_ = clamp(ref_width_factor_ * width / ref_width_ / scale_change);
+    height_factor_ = clamp(ref_height_factor_ * height / ref_height_ / scale_change);
+}
+
+}  // namespace rgbdbench::otr
