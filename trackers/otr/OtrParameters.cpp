@@ -135,9 +135,12 @@ ParameterTable<P> BuildTable() {
             {"depth_bg_learning_rate", seg(&SegmentationOptions::depth_bg_learning_rate),
              "bg depth EMA rate", rate},
             {"depth_fg_follows_motion", seg(&SegmentationOptions::depth_fg_follows_motion),
-             "the fg depth histogram is shifted by its peak's motion per update (ours)"},
+             "the fg depth histogram is shifted by its peak's motion per update (ours; "
+             "reference: false)"},
             {"depth_fg_max_motion_bins", seg(&SegmentationOptions::depth_fg_max_motion_bins),
-             "depth_fg_follows_motion: largest shift per update, bins", non_negative},
+             "depth_fg_follows_motion: a larger change of the peak in one update is not the "
+             "target's motion and restarts it from zero, bins",
+             non_negative},
             {"histogram_regulariser", seg(&SegmentationOptions::histogram_regulariser),
              "added to normalised bins", non_negative},
             {"location_prior_min", seg(&SegmentationOptions::location_prior_min),

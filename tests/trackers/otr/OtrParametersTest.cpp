@@ -69,6 +69,10 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_FLOAT_EQ(p.segmentation.background_ring_box_sizes, 0.0f);
     EXPECT_FALSE(p.segmentation.foreground_from_mask);
     EXPECT_FLOAT_EQ(p.segmentation.depth_fg_peak_regulariser, 0.0f);
+    // Ours: the foreground depth histogram follows the target's depth (docs/results.md, "Off
+    // the renderings the defaults were chosen on").
+    EXPECT_TRUE(p.segmentation.depth_fg_follows_motion);
+    EXPECT_FLOAT_EQ(p.segmentation.depth_fg_max_motion_bins, 3.0f);
     // The learning mask (issue 17, item 1): the authors', adopted.
     EXPECT_FALSE(p.learning_mask.clip_projection_to_box);
     EXPECT_EQ(p.learning_mask.resampling, LearningMaskOptions::kNearest);

@@ -309,23 +309,42 @@ TEST(Segmentation, TheForegroundDepthHistogramFollowsANearingTarget) {
     EXPECT_EQ(PeakLagBins(true, 0), 0);
 }
 
-TEST(Segmentation, TheFollowedHistogramMovesAtMostTheLargestMotionAndKeepsItsMass) {
+// What is not the target's motion is not followed: a jump of the peak beyond
+// depth_fg_max_motion_bins in one update (the background where the target was, an occluder)
+// and an update whose box has no depth. A followed update keeps the histogram's mass.
+TEST(Segmentation, TheFollowedHistogramIgnoresJumpsAndMissingDepthAndKeepsItsMass) {
     SegmentationOptions o;
     o.depth_fg_follows_motion = true;
-    o.depth_fg_max_motion_bins = 1.0f;
-    ColorDepthSegmenter s(o);
-    TwoRegions t = MakeTwoRegions(true, 6);
-    cv::Mat near = t.depth.clone();
-    s.Init(t.rgb, t.depth, t.box);  // the target at 1200 mm: bin 12
-    s.Update(t.rgb, t.depth, t.box);
-    near.setTo(cv::Scalar(700), t.truth);  // five bins nearer in one frame
-    const std::vector<float> before = s.DepthForeground();
-    s.Update(t.rgb, near, t.box);
-    const std::vector<float>& after = s.DepthForeground();
-    EXPECT_NEAR(std::accumulate(after.begin(), after.end(), 0.0),
-                std::accumulate(before.begin(), before.end(), 0.0), 1e-4);
-    // Half the five-bin step is above the cap of one bin a frame: the old peak moves one bin.
-    EXPECT_EQ(DepthPeakBin(s), 11);
+    o.depth_fg_max_motion_bins = 3.0f;
+    TwoRegions t = MakeTwoRegions(true, 6);  // the target at 1200 mm: bin 12
+    const auto with_target_at = [&](int mm) {
+        cv::Mat d = t.depth.clone();
+        d.setTo(cv::Scalar(mm), t.truth);
+        return d;
+    };
+    {
+        ColorDepthSegmenter s(o);
+        s.Init(t.rgb, t.depth, t.box);
+        s.Update(t.rgb, t.depth, t.box);
+        s.Update(t.rgb, with_target_at(700), t.box);  // five bins nearer in one frame
+        EXPECT_EQ(DepthPeakBin(s), 12);
+        s.Update(t.rgb, with_target_at(700), t.box);  // and still there: no motion
+        EXPECT_EQ(DepthPeakBin(s), 12);
+    }
+    {
+        ColorDepthSegmenter s(o);
+        s.Init(t.rgb, t.depth, t.box);
+        s.Update(t.rgb, with_target_at(1100), t.box);
+        s.Update(t.rgb, with_target_at(1000), t.box);  // nearing a bin a frame
+        const std::vector<float> before = s.DepthForeground();
+        s.Update(t.rgb, cv::Mat(t.depth.size(), CV_16UC1, cv::Scalar(0)), t.box);  // no depth
+        const std::vector<float>& after = s.DepthForeground();
+        EXPECT_NEAR(std::accumulate(after.begin(), after.end(), 0.0),
+                    std::accumulate(before.begin(), before.end(), 0.0), 1e-4);
+        // Not shifted: the blend only (the missing frame adds no depth to any bin).
+        EXPECT_EQ(DepthPeakBin(s), static_cast<int>(std::max_element(before.begin(), before.end()) -
+                                                    before.begin()));
+    }
 }
 
 }  // namespace

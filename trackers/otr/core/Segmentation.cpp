@@ -166,6 +166,7 @@ ColorDepthSegmenter::Histograms ColorDepthSegmenter::Extract(const cv::Mat& rgb,
                     weight += Kernel(x + 0.5f, y + 0.5f, box);
         from_mask = weight > 0;
     }
+    long target_pixels = 0, target_depth_pixels = 0;
     for (int y = 0; y < rgb.rows; ++y) {
         const int* b = bins.ptr<int>(y);
         const uint16_t* d = with_depth ? depth.ptr<uint16_t>(y) : nullptr;
@@ -175,8 +176,11 @@ ColorDepthSegmenter::Histograms ColorDepthSegmenter::Extract(const cv::Mat& rgb,
             const bool inside = box.contains(centre);
             const bool target = inside && (m == nullptr || m[x] != 0);
             const float w = target ? Kernel(centre.x, centre.y, box) : 0.0f;
-            if (target) h.color_fg[b[x]] += w;
-            else if (!inside && outer.contains(centre)) h.color_bg[b[x]] += 1.0f;
+            if (target) {
+                h.color_fg[b[x]] += w;
+                ++target_pixels;
+                if (d != nullptr && d[x] >= options_.depth_min_mm) ++target_depth_pixels;
+            } else if (!inside && outer.contains(centre)) h.color_bg[b[x]] += 1.0f;
             // Missing depth goes into no bin at all (never into bin 0).
             if (d != nullptr && d[x] >= options_.depth_min_mm) {
                 const int db = std::min(options_.depth_bins - 1,
@@ -186,6 +190,8 @@ ColorDepthSegmenter::Histograms ColorDepthSegmenter::Extract(const cv::Mat& rgb,
             }
         }
     }
+    h.fg_depth_valid_fraction =
+        target_pixels > 0 ? static_cast<double>(target_depth_pixels) / target_pixels : 0.0;
     if (with_depth) {
         // Keep the foreground depth histogram to the mode near the previous foreground peak.
         const int peak =
@@ -252,13 +258,17 @@ void ColorDepthSegmenter::Update(const cv::Mat& rgb, const cv::Mat& depth, const
             BlendInto(depth_fg_, h.depth_fg, options_.depth_fg_learning_rate);
             BlendInto(depth_bg_, h.depth_bg, options_.depth_bg_learning_rate);
             if (options_.depth_fg_follows_motion) {
-                const float at = PeakCentroid(h.depth_fg);
-                if (depth_peak_bins_ >= 0) {
-                    const float m = options_.depth_fg_max_motion_bins;
-                    depth_motion_bins_ = std::clamp(
-                        0.5f * depth_motion_bins_ + 0.5f * (at - depth_peak_bins_), -m, m);
+                if (h.fg_depth_valid_fraction < 0.5) {
+                    depth_peak_bins_ = -1;  // no measurement: start again at the next one
+                    depth_motion_bins_ = 0;
+                } else {
+                    const float at = PeakCentroid(h.depth_fg);
+                    const float change = depth_peak_bins_ >= 0 ? at - depth_peak_bins_ : 0.0f;
+                    depth_motion_bins_ = std::abs(change) > options_.depth_fg_max_motion_bins
+                                             ? 0.0f
+                                             : 0.5f * depth_motion_bins_ + 0.5f * change;
+                    depth_peak_bins_ = at;
                 }
-                depth_peak_bins_ = at;
                 ShiftHistogram(depth_fg_, depth_motion_bins_);
             }
         } else {

@@ -55,14 +55,17 @@ struct SegmentationOptions {
     float depth_bg_total_regulariser = 0.0f;
     // Ours: the foreground depth histogram moves with the target. Each update measures where
     // the box's foreground depth peaks (the centroid of the mode's bin and its two neighbours)
-    // and its change since the last update, averaged half-and-half with the change before
-    // (at most depth_fg_max_motion_bins a frame); the blended histogram is then shifted by it,
-    // so the next frame's prior expects the target where its depth is heading. false (the
-    // default, the authors' rule): the histogram stays where it was learnt, and a target
-    // nearing the camera faster than the learning rate follows leaves it (the brisk suite's
-    // box_depth_scale: every variant 0.409 there, 1.000 with true; docs/results.md, "Off the
-    // renderings the defaults were chosen on").
-    bool depth_fg_follows_motion = false;
+    // and its change since the last update, averaged half-and-half with the change before;
+    // the blended histogram is then shifted by that motion, so the next frame's prior expects
+    // the target where its depth is heading. A change of more than depth_fg_max_motion_bins in
+    // one update is not the target's motion (an occluder, the background where the target
+    // was): the motion starts again from zero at the new peak. So does an update whose
+    // foreground has depth on fewer than half its pixels (the next measured peak is the new
+    // start). false (the authors' rule, ours before): the histogram stays where it was learnt,
+    // and a target nearing the camera faster than the learning rate follows leaves it (the
+    // brisk suite's box_depth_scale: every variant 0.409 with false, 1.000 with true;
+    // docs/results.md, "Off the renderings the defaults were chosen on").
+    bool depth_fg_follows_motion = true;
     float depth_fg_max_motion_bins = 3.0f;
 };
 
@@ -111,6 +114,7 @@ public:
 private:
     struct Histograms {
         std::vector<float> color_fg, color_bg, depth_fg, depth_bg;
+        double fg_depth_valid_fraction = 0;  // of the foreground's pixels, those with depth
     };
     Histograms Extract(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box,
                        int depth_peak_bin, const cv::Mat& mask) const;

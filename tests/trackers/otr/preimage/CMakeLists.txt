@@ -14,7 +14,8 @@ add_executable(preimage_tests
   ModelProjectionTest.cpp
   OtrTrackerPreimageTest.cpp
   OtrTrackerSnapshotsTest.cpp
-  OtrTrackerBoxFromModelTest.cpp)
+  OtrTrackerBoxFromModelTest.cpp
+  OtrTrackerApproachTest.cpp)
 target_include_directories(preimage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(preimage_tests PRIVATE
   rgbdbench_otr_tracker rgbdbench_preimage rgbdbench_synth GTest::gtest_main)
