@@ -278,7 +278,7 @@ SequenceScript BallHandheld(uint32_t seed, int frames) {
 // The default suite's 17 scripts with every frame count divided by `tempo`. Every script but
 // ball_fast places its motion by the fraction of the sequence elapsed, so a tempo above 1 plays
 // the same motion faster in fewer frames; ball_fast's motion is set per frame (a new knot every
-// four frames), so only its length changes.
+// four frames), so only its length changes, and ball_handheld's camera shake is drawn per frame.
 std::vector<SequenceScript> DefaultScripts(uint32_t seed, double tempo) {
     const auto n = [tempo](int frames) { return static_cast<int>(std::lround(frames / tempo)); };
     return {BookTurn(seed, 1.0, n(120), "book_turn"),

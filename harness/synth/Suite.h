@@ -1,6 +1,6 @@
 // The rendered benchmark's sequences as scripts: for every frame, the scene in front of the
-// camera. A suite ("default", "brisk", "smoke") is a list of scripts built from a seed; rendering and
-// writing them is SynthesizeSuite's job (SuiteWriter.h).
+// camera. A suite ("default", "brisk", "smoke") is a list of scripts built from a seed;
+// rendering and writing them is SynthesizeSuite's job (SuiteWriter.h).
 #pragma once
 
 #include <cstdint>
@@ -15,6 +15,8 @@ namespace rgbdbench::synth {
 constexpr uint8_t kTargetId = 1;
 // How much faster the "brisk" suite plays the default suite's motions.
 constexpr double kBriskTempo = 1.6;
+static_assert(kBriskTempo >= 1,
+              "brisk plays the default suite faster: every script keeps >= 2 frames");
 
 // Invariant: frame_count >= 1; frame_at(i) for 0 <= i < frame_count contains exactly one object
 // with id kTargetId whose mesh is target_mesh.
@@ -30,7 +32,8 @@ struct SequenceScript {
 // "default" (17 sequences of 100-360 frames at 640x480: 12 short ones and the 5 of
 // RevisitSequences.h), "brisk" (the default suite's sequences, same names, scenes and textures,
 // every motion played kBriskTempo times faster in proportionally fewer frames; ball_fast, whose
-// motion is set per frame, is only shorter; ball_handheld's camera shake stays per frame) and "smoke" (3 short 320x240 sequences).
+// motion is set per frame, is only shorter; ball_handheld's camera shake stays per frame) and
+// "smoke" (3 short 320x240 sequences).
 std::vector<std::string> SuiteNames();
 
 // Deterministic for (suite, seed): textures and scene layout draw from generators seeded by the

@@ -59,10 +59,10 @@ gtest_discover_tests(harness_tests TEST_PREFIX "harness." DISCOVERY_MODE PRE_TES
 add_executable(synth_tests
   TestData.cpp
   synth/SynthFixture.cpp
+  synth/BriskSuiteTest.cpp
   synth/KinectDepthModelTest.cpp
   synth/PlyMeshTest.cpp
   synth/RasterizerTest.cpp
-  synth/BriskSuiteTest.cpp
   synth/RevisitSequencesTest.cpp
   synth/SuiteCacheTest.cpp
   synth/SuiteWriterTest.cpp

@@ -1,8 +1,13 @@
 #include "ModelBoxShape.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace rgbdbench::otr {
+
+ModelBoxShape::ModelBoxShape(double max_change) : max_change_(max_change) {
+    if (!(max_change >= 1)) throw std::invalid_argument("ModelBoxShape: max_change must be >= 1");
+}
 
 void ModelBoxShape::Reset() {
     has_reference_ = false;

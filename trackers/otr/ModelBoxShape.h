@@ -11,8 +11,8 @@ namespace rgbdbench::otr {
 
 class ModelBoxShape {
 public:
-    // Each axis' correction stays within [1 / max_change, max_change].
-    explicit ModelBoxShape(double max_change = 4.0) : max_change_(max_change) {}
+    // Each axis' correction stays within [1 / max_change, max_change]; max_change >= 1.
+    explicit ModelBoxShape(double max_change = 4.0);
 
     // At Init: the correction is 1 and the next observation is the reference.
     void Reset();

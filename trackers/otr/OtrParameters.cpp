@@ -379,10 +379,10 @@ ParameterTable<P> BuildTable() {
                                        {"size", P::kBoxSizeFromModel},
                                        {"box", P::kBoxFromModel},
                                        {"shape", P::kBoxShapeFromModel}}},
-             "reported box when the fit passed: \"off\" the filter's, \"size\" the projection's "
-             "size at the filter's centre, \"box\" the projection's box, \"shape\" the filter's "
-             "box scaled per axis by the projection's change against the filter's scale change, "
-             "held while the fit fails (ours)"},
+             "reported box: \"off\" the filter's; when the fit passed \"size\" the projection's "
+             "size at the filter's centre, \"box\" the projection's box; \"shape\" on every "
+             "frame the filter's box scaled per axis by the projection's change against the "
+             "filter's scale change, updated when the fit passed (ours)"},
             {"projection_adaptive_confidence", projection(&ProjectionOptions::adaptive_confidence),
              "Co-Fusion's projection threshold, rising to the image-averaged confidence "
              "(reference: true); false: surfel_stable_confidence"},

@@ -447,6 +447,7 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
             scale_estimator_.Update(rgb, centre_, scale_,
                                     at.scale_kept ? &at.scale_samples : nullptr);
         }
+        if (!verdict.learn_histograms) segmenter_.ForgetDepthMotion();
         if (verdict.learn_histograms) {
             // The authors' histograms learn from the projection while it is the learning mask.
             const bool from_projection = params_.foreground_from_projection && !projected.empty();
@@ -463,6 +464,7 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
         }
     } else {
         ++lost_frames_;
+        segmenter_.ForgetDepthMotion();
     }
     return Report(verdict, x->evidence, at, seg, pstep,
                   params_.box_previous_scale ? scale_before : scale_);

@@ -31,6 +31,9 @@ TEST(BriskSuite, SameSequencesInProportionallyFewerFrames) {
     const std::vector<SequenceScript> normal = MakeSuite("default", 3);
     const std::vector<SequenceScript> brisk = MakeSuite("brisk", 3);
     ASSERT_EQ(brisk.size(), normal.size());
+    int total = 0;
+    for (const SequenceScript& b : brisk) total += b.frame_count;
+    EXPECT_EQ(total, 1629);  // docs/benchmark.md (the default suite: 2600)
     for (size_t k = 0; k < brisk.size(); ++k) {
         EXPECT_EQ(brisk[k].name, normal[k].name);
         EXPECT_EQ(brisk[k].categories, normal[k].categories);
@@ -60,11 +63,20 @@ TEST(BriskSuite, TheSameMotionFromTheSameFirstToTheSameLastPose) {
         // either side of that fraction.
         for (int i = 1; i + 1 < b.frame_count; ++i) {
             const double at = static_cast<double>(i) * (d.frame_count - 1) / (b.frame_count - 1);
-            const Eigen::Vector3d p = TargetPose(b, i).translation();
-            const Eigen::Vector3d lo =
-                TargetPose(d, static_cast<int>(std::floor(at))).translation();
-            const Eigen::Vector3d hi = TargetPose(d, static_cast<int>(std::ceil(at))).translation();
-            EXPECT_LE(std::min((p - lo).norm(), (p - hi).norm()), (hi - lo).norm() + 1e-3)
+            const Eigen::Isometry3d p = TargetPose(b, i);
+            const Eigen::Isometry3d lo = TargetPose(d, static_cast<int>(std::floor(at)));
+            const Eigen::Isometry3d hi = TargetPose(d, static_cast<int>(std::ceil(at)));
+            const auto moved = [](const Eigen::Isometry3d& a, const Eigen::Isometry3d& c) {
+                return (a.translation() - c.translation()).norm();
+            };
+            const auto turned = [](const Eigen::Isometry3d& a, const Eigen::Isometry3d& c) {
+                return Eigen::AngleAxisd(a.linear().transpose() * c.linear()).angle();
+            };
+            EXPECT_LE(std::min(moved(p, lo), moved(p, hi)), moved(lo, hi) + 1e-3)
+                << b.name << ", frame " << i;
+            // And its rotation (a turning book barely moves): within one default step's turn,
+            // and a tenth of a degree for the turning points.
+            EXPECT_LE(std::min(turned(p, lo), turned(p, hi)), turned(lo, hi) + 2e-3)
                 << b.name << ", frame " << i;
         }
     }

@@ -285,7 +285,7 @@ int DepthPeakBin(const ColorDepthSegmenter& s) {
     return static_cast<int>(std::max_element(h.begin(), h.end()) - h.begin());
 }
 
-int PeakLagBins(bool follow, int mm_per_frame) {
+int PeakLagBins(bool follow, int mm_per_frame, std::vector<float>* histogram = nullptr) {
     SegmentationOptions o;
     o.depth_fg_follows_motion = follow;
     ColorDepthSegmenter s(o);
@@ -299,14 +299,20 @@ int PeakLagBins(bool follow, int mm_per_frame) {
     constexpr int kFrames = 10;
     for (int k = 1; k <= kFrames; ++k) s.Update(t.rgb, depth_at(k), t.box);
     const int next_bin = (2500 - mm_per_frame * (kFrames + 1)) / 100;
+    if (histogram != nullptr) *histogram = s.DepthForeground();
     return DepthPeakBin(s) - next_bin;
 }
 
 TEST(Segmentation, TheForegroundDepthHistogramFollowsANearingTarget) {
-    EXPECT_LE(std::abs(PeakLagBins(true, 150)), 1);
+    std::vector<float> followed, learnt;
+    EXPECT_LE(std::abs(PeakLagBins(true, 150, &followed)), 1);
     EXPECT_GE(PeakLagBins(false, 150), 4);  // still nearer the depths it was learnt at
-    EXPECT_EQ(PeakLagBins(true, 0), PeakLagBins(false, 0));
-    EXPECT_EQ(PeakLagBins(true, 0), 0);
+    // Shifting keeps the histogram's mass (normalised: 1).
+    EXPECT_NEAR(std::accumulate(followed.begin(), followed.end(), 0.0), 1.0, 1e-4);
+    // A still target: the same histogram, bin for bin.
+    EXPECT_EQ(PeakLagBins(true, 0, &followed), 0);
+    PeakLagBins(false, 0, &learnt);
+    EXPECT_EQ(followed, learnt);
 }
 
 // What is not the target's motion is not followed: a jump of the peak beyond
@@ -332,18 +338,41 @@ TEST(Segmentation, TheFollowedHistogramIgnoresJumpsAndMissingDepthAndKeepsItsMas
         EXPECT_EQ(DepthPeakBin(s), 12);
     }
     {
-        ColorDepthSegmenter s(o);
-        s.Init(t.rgb, t.depth, t.box);
-        s.Update(t.rgb, with_target_at(1100), t.box);
-        s.Update(t.rgb, with_target_at(1000), t.box);  // nearing a bin a frame
-        const std::vector<float> before = s.DepthForeground();
-        s.Update(t.rgb, cv::Mat(t.depth.size(), CV_16UC1, cv::Scalar(0)), t.box);  // no depth
-        const std::vector<float>& after = s.DepthForeground();
-        EXPECT_NEAR(std::accumulate(after.begin(), after.end(), 0.0),
-                    std::accumulate(before.begin(), before.end(), 0.0), 1e-4);
-        // Not shifted: the blend only (the missing frame adds no depth to any bin).
-        EXPECT_EQ(DepthPeakBin(s), static_cast<int>(std::max_element(before.begin(), before.end()) -
-                                                    before.begin()));
+        // Nearing a bin a frame, then a frame whose box has depth on only 40% of its pixels
+        // (the target one bin nearer again there): no measurement, so no shift. The followed
+        // histogram is then the unfollowed blend of the same frames, shifted by what the two
+        // measured frames gave; with the third frame taken as a measurement it would move on.
+        const auto run = [&](bool follow, bool partial) {
+            SegmentationOptions q = o;
+            q.depth_fg_follows_motion = follow;
+            ColorDepthSegmenter s(q);
+            s.Init(t.rgb, t.depth, t.box);
+            s.Update(t.rgb, with_target_at(1100), t.box);
+            s.Update(t.rgb, with_target_at(1000), t.box);
+            cv::Mat third = with_target_at(900);
+            if (partial) {
+                const cv::Rect box(t.box);
+                third(cv::Rect(box.x, box.y, box.width * 6 / 10, box.height)).setTo(0);
+            }
+            s.Update(t.rgb, third, t.box);
+            return s;
+        };
+        const ColorDepthSegmenter gap = run(true, true), measured = run(true, false);
+        EXPECT_NEAR(
+            std::accumulate(gap.DepthForeground().begin(), gap.DepthForeground().end(), 0.0), 1.0,
+            1e-4);
+        // The partial frame moved the followed histogram less than a measured one: its mean
+        // bin stays farther (taken as a measurement it would be the same, the 40% with depth
+        // peaking where the whole box does).
+        const auto mean_bin = [](const std::vector<float>& h) {
+            double sum = 0, moment = 0;
+            for (size_t i = 0; i < h.size(); ++i) {
+                sum += h[i];
+                moment += h[i] * static_cast<double>(i);
+            }
+            return moment / sum;
+        };
+        EXPECT_GT(mean_bin(gap.DepthForeground()), mean_bin(measured.DepthForeground()) + 0.2);
     }
 }
 

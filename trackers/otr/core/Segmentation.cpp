@@ -66,6 +66,34 @@ void NormalisePair(cv::Mat& a, cv::Mat& b) {
     cv::divide(b, s, b);
 }
 
+// Where a depth histogram peaks, in bins: the centroid of its mode's bin and the two beside it.
+float PeakCentroid(const std::vector<float>& h) {
+    const int mode = static_cast<int>(std::max_element(h.begin(), h.end()) - h.begin());
+    double sum = 0, moment = 0;
+    for (int i = std::max(0, mode - 1); i <= std::min(static_cast<int>(h.size()) - 1, mode + 1);
+         ++i) {
+        sum += h[i];
+        moment += h[i] * static_cast<double>(i);
+    }
+    return sum > 0 ? static_cast<float>(moment / sum) : static_cast<float>(mode);
+}
+
+// h moved by shift bins (linear interpolation; what moves past either end stays in the end
+// bin, which holds everything beyond it), its total kept.
+void ShiftHistogram(std::vector<float>& h, float shift) {
+    if (shift == 0) return;
+    const int n = static_cast<int>(h.size());
+    std::vector<float> out(h.size(), 0.0f);
+    const int whole = static_cast<int>(std::floor(shift));
+    const float frac = shift - static_cast<float>(whole);
+    const auto at = [n](int j) { return std::clamp(j, 0, n - 1); };
+    for (int i = 0; i < n; ++i) {
+        out[at(i + whole)] += (1 - frac) * h[i];
+        out[at(i + whole + 1)] += frac * h[i];
+    }
+    h = std::move(out);
+}
+
 }  // namespace
 
 ColorDepthSegmenter::ColorDepthSegmenter(SegmentationOptions options) : options_(options) {
@@ -74,9 +102,11 @@ ColorDepthSegmenter::ColorDepthSegmenter(SegmentationOptions options) : options_
         throw std::invalid_argument("ColorDepthSegmenter: bad bin counts or area");
     if (!(options_.class_prior_object > 0) || !(options_.class_prior_background > 0) ||
         !(options_.kernel_radius_half_sizes > 0) || options_.background_ring_box_sizes < 0 ||
-        options_.depth_fg_peak_regulariser < 0 || options_.depth_bg_total_regulariser < 0)
+        options_.depth_fg_peak_regulariser < 0 || options_.depth_bg_total_regulariser < 0 ||
+        !(options_.depth_fg_max_motion_bins >= 0))
         throw std::invalid_argument("ColorDepthSegmenter: class priors and kernel radius must be "
-                                    "positive, ring and regularisers non-negative");
+                                    "positive, ring, regularisers and the largest depth motion "
+                                    "non-negative");
 }
 
 float ColorDepthSegmenter::Kernel(float x, float y, const cv::Rect2f& box) const {
@@ -99,42 +129,6 @@ cv::Mat ColorDepthSegmenter::ColorBins(const cv::Mat& rgb) const {
     }
     return bins;
 }
-
-namespace {
-
-// Where a depth histogram peaks, in bins: the centroid of its mode's bin and the two beside it.
-float PeakCentroid(const std::vector<float>& h) {
-    const int mode = static_cast<int>(std::max_element(h.begin(), h.end()) - h.begin());
-    double sum = 0, moment = 0;
-    for (int i = std::max(0, mode - 1); i <= std::min(static_cast<int>(h.size()) - 1, mode + 1);
-         ++i) {
-        sum += h[i];
-        moment += h[i] * static_cast<double>(i);
-    }
-    return sum > 0 ? static_cast<float>(moment / sum) : static_cast<float>(mode);
-}
-
-// h moved by shift bins (linear interpolation; what moves past either end is dropped), its
-// total kept.
-void ShiftHistogram(std::vector<float>& h, float shift) {
-    if (shift == 0) return;
-    const int n = static_cast<int>(h.size());
-    std::vector<float> out(h.size(), 0.0f);
-    const int whole = static_cast<int>(std::floor(shift));
-    const float frac = shift - static_cast<float>(whole);
-    for (int i = 0; i < n; ++i) {
-        const int j = i + whole;
-        if (j >= 0 && j < n) out[j] += (1 - frac) * h[i];
-        if (j + 1 >= 0 && j + 1 < n) out[j + 1] += frac * h[i];
-    }
-    const double before = std::accumulate(h.begin(), h.end(), 0.0);
-    const double after = std::accumulate(out.begin(), out.end(), 0.0);
-    if (after > 0)
-        for (float& v : out) v = static_cast<float>(v * before / after);
-    h = std::move(out);
-}
-
-}  // namespace
 
 ColorDepthSegmenter::Histograms ColorDepthSegmenter::Extract(const cv::Mat& rgb,
                                                              const cv::Mat& depth,
@@ -221,8 +215,7 @@ void ColorDepthSegmenter::Init(const cv::Mat& rgb, const cv::Mat& depth, const c
     depth_fg_ = std::move(h.depth_fg);
     depth_bg_ = std::move(h.depth_bg);
     has_depth_model_ = !depth.empty();
-    depth_peak_bins_ = -1;
-    depth_motion_bins_ = 0;
+    ForgetDepthMotion();
     if (!options_.foreground_from_mask) return;
     // As the authors' initialisation: segment with the box's histograms, then take the
     // foreground's again from the mask (the background's do not change).
@@ -239,8 +232,7 @@ void ColorDepthSegmenter::RestartDepth(const cv::Mat& rgb, const cv::Mat& depth,
     depth_fg_ = std::move(h.depth_fg);
     depth_bg_ = std::move(h.depth_bg);
     has_depth_model_ = !depth.empty();
-    depth_peak_bins_ = -1;
-    depth_motion_bins_ = 0;
+    ForgetDepthMotion();
 }
 
 void ColorDepthSegmenter::Update(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box,
@@ -258,18 +250,17 @@ void ColorDepthSegmenter::Update(const cv::Mat& rgb, const cv::Mat& depth, const
             BlendInto(depth_fg_, h.depth_fg, options_.depth_fg_learning_rate);
             BlendInto(depth_bg_, h.depth_bg, options_.depth_bg_learning_rate);
             if (options_.depth_fg_follows_motion) {
-                if (h.fg_depth_valid_fraction < 0.5) {
-                    depth_peak_bins_ = -1;  // no measurement: start again at the next one
-                    depth_motion_bins_ = 0;
+                if (h.fg_depth_valid_fraction < kMinFgDepthFraction) {
+                    ForgetDepthMotion();  // no measurement: start again at the next one
                 } else {
                     const float at = PeakCentroid(h.depth_fg);
-                    const float change = depth_peak_bins_ >= 0 ? at - depth_peak_bins_ : 0.0f;
-                    depth_motion_bins_ = std::abs(change) > options_.depth_fg_max_motion_bins
-                                             ? 0.0f
-                                             : 0.5f * depth_motion_bins_ + 0.5f * change;
-                    depth_peak_bins_ = at;
+                    const float change = fg_peak_bin_ >= 0 ? at - fg_peak_bin_ : 0.0f;
+                    fg_peak_motion_bins_ = std::abs(change) > options_.depth_fg_max_motion_bins
+                                               ? 0.0f
+                                               : 0.5f * fg_peak_motion_bins_ + 0.5f * change;
+                    fg_peak_bin_ = at;
                 }
-                ShiftHistogram(depth_fg_, depth_motion_bins_);
+                ShiftHistogram(depth_fg_, fg_peak_motion_bins_);
             }
         } else {
             depth_fg_ = h.depth_fg;

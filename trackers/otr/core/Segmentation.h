@@ -85,6 +85,13 @@ public:
     // The depth histograms only, from scratch at box (the colour ones are kept): the authors'
     // restart after re-detection (rgbd_plugin_process_frame.m 30-51). Before Init: Init.
     void RestartDepth(const cv::Mat& rgb, const cv::Mat& depth, const cv::Rect2f& box);
+    // depth_fg_follows_motion: the next update's measured peak starts the motion again from
+    // zero. For frames the histograms do not learn from (the target covered, lost, or a cue's
+    // freeze): the change over them is not one update's motion.
+    void ForgetDepthMotion() {
+        fg_peak_bin_ = -1;
+        fg_peak_motion_bins_ = 0;
+    }
     // Segments the patch with the current histograms.
     SegmentationResult Segment(const cv::Mat& rgb, const cv::Mat& depth,
                                const cv::Rect2f& box) const;
@@ -126,9 +133,10 @@ private:
     SegmentationOptions options_;
     std::vector<float> color_fg_, color_bg_, depth_fg_, depth_bg_;
     bool has_depth_model_ = false;
-    // depth_fg_follows_motion: the last measured foreground peak (bins; < 0: none) and the
-    // peak's motion per update (bins).
-    float depth_peak_bins_ = -1, depth_motion_bins_ = 0;
+    // depth_fg_follows_motion: where the foreground depth last peaked (a bin position; < 0:
+    // not measured since the last restart) and that peak's motion per update (bins).
+    static constexpr double kMinFgDepthFraction = 0.5;  // of the foreground's pixels with depth
+    float fg_peak_bin_ = -1, fg_peak_motion_bins_ = 0;
 };
 
 }  // namespace rgbdbench::otr

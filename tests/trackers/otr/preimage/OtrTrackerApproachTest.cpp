@@ -1,12 +1,11 @@
 // depth_fg_follows_motion (the default): a box that comes at the camera fast, from 2.2 m to
-// 0.7 m in front of a wall at 2.5 m, then goes back, stays tracked. The foreground depth
-// histogram, learnt at 0.15 a frame, would stay behind a target nearing by 100 mm a frame: its
-// mask collapses and the target reads as its own occluder (the brisk suite's box_depth_scale,
-// docs/results.md, "Off the renderings the defaults were chosen on").
+// 0.7 m over a floor that has every depth from 0.6 to 2.5 m, then goes back, stays tracked.
+// The foreground depth histogram, learnt at 0.15 a frame, would stay behind a target nearing
+// by 100 mm a frame: its mask collapses and the target reads as its own occluder (the brisk
+// suite's box_depth_scale, docs/results.md, "Off the renderings the defaults were chosen on").
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 
 #include "OtrTracker.h"
 #include "RenderedObject.h"

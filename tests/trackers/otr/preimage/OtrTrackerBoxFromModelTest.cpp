@@ -1,5 +1,5 @@
 // box_from_model: while the pre-image's fit passes, the reported box takes the model's size (or
-// its box), so a box turning from its wide face to its narrow one is followed by a box that
+// its box, or the filter's box scaled by the model's change: "shape"), so a box turning from its wide face to its narrow one is followed by a box that
 // narrows with it. And the tracker's pre-image follows that turn without spinning about the
 // face it first sees head-on.
 #include <gtest/gtest.h>
@@ -59,12 +59,16 @@ TEST(OtrTrackerBoxFromModel, TheBoxNarrowsWithATurningTarget) {
     const TurnRun fixed = TrackTheTurn("{}");
     const TurnRun size = TrackTheTurn(R"({"box_from_model": "size"})");
     const TurnRun model = TrackTheTurn(R"({"box_from_model": "box"})");
+    const TurnRun shape = TrackTheTurn(R"({"box_from_model": "shape"})");
     // The first box's width stays while the target narrows to about two thirds of it.
     EXPECT_GT(fixed.last_width_ratio, 1.3);
     // The projection follows the turn a little late (the new face joins the model as it is
     // seen), so it is somewhat narrower than the target.
     EXPECT_NEAR(size.last_width_ratio, 0.9, 0.15);
     EXPECT_NEAR(model.last_width_ratio, 0.9, 0.15);
+    // "shape": the filter's box narrowed by the projection's change since the first fit
+    // (measured 0.93), not the projection's own size.
+    EXPECT_NEAR(shape.last_width_ratio, 0.9, 0.15);
     // The model's own box also sits where the target is; the filter's centre lags behind it.
     EXPECT_GT(model.mean_iou_late, fixed.mean_iou_late + 0.1);
     // The tracker's own model, driven by the filter's centre, through the turn. At the start
