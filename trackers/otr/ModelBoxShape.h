@@ -12,7 +12,7 @@ namespace rgbdbench::otr {
 class ModelBoxShape {
 public:
     // Each axis' correction stays within [1 / max_change, max_change]; max_change >= 1.
-    explicit ModelBoxShape(double max_change = 4.0);
+    explicit ModelBoxShape(double max_change = 4.0);  // box_shape_max_change
 
     // At Init: the correction is 1 and the next observation is the reference.
     void Reset();

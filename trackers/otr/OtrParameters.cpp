@@ -141,6 +141,10 @@ ParameterTable<P> BuildTable() {
              "depth_fg_follows_motion: a larger change of the peak in one update is not the "
              "target's motion and restarts it from zero, bins",
              non_negative},
+            {"depth_fg_min_depth_fraction", seg(&SegmentationOptions::depth_fg_min_depth_fraction),
+             "depth_fg_follows_motion: an update whose fg has depth on fewer of its pixels "
+             "measures no motion and restarts it",
+             rate},
             {"histogram_regulariser", seg(&SegmentationOptions::histogram_regulariser),
              "added to normalised bins", non_negative},
             {"location_prior_min", seg(&SegmentationOptions::location_prior_min),
@@ -383,6 +387,9 @@ ParameterTable<P> BuildTable() {
              "size at the filter's centre, \"box\" the projection's box; \"shape\" on every "
              "frame the filter's box scaled per axis by the projection's change against the "
              "filter's scale change, updated when the fit passed (ours)"},
+            {"box_shape_max_change", &P::box_shape_max_change,
+             "box_from_model \"shape\": each axis' factor stays within [1/this, this]",
+             Range::AtLeast(1)},
             {"projection_adaptive_confidence", projection(&ProjectionOptions::adaptive_confidence),
              "Co-Fusion's projection threshold, rising to the image-averaged confidence "
              "(reference: true); false: surfel_stable_confidence"},

@@ -121,6 +121,7 @@ struct OtrParameters {
         kBoxShapeFromModel = 3
     };
     int box_from_model = kBoxFromFilter;
+    double box_shape_max_change = 4.0;  // kBoxShapeFromModel: each axis' factor in [1/x, x]
     // The authors' box lags the scale by a frame: tracker_process_frame.m reports the region at
     // the scale it started from and applies the new estimate to the next frame. false: the
     // box has this frame's scale (ours). The filter's own scale is the same either way.

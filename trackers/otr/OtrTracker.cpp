@@ -48,7 +48,8 @@ OtrTracker::OtrTracker(const OtrParameters& p)
       presence_(params_.presence),
       occluder_(params_.occluder),
       snapshots_(params_.snapshots),
-      redetector_(params_.redetection) {
+      redetector_(params_.redetection),
+      box_shape_(params_.box_shape_max_change) {
     if (params_.features.use_color_names) {
         if (params_.color_names_path.empty()) {
             table_ = ColorNamesTable::Embedded();
@@ -447,12 +448,13 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
             scale_estimator_.Update(rgb, centre_, scale_,
                                     at.scale_kept ? &at.scale_samples : nullptr);
         }
-        if (!verdict.learn_histograms) segmenter_.ForgetDepthMotion();
         if (verdict.learn_histograms) {
             // The authors' histograms learn from the projection while it is the learning mask.
             const bool from_projection = params_.foreground_from_projection && !projected.empty();
             segmenter_.Update(here.rgb, here.depth, here.box,
                               from_projection ? cv::Mat(projected != 0) : seg.mask);
+        } else {
+            segmenter_.ForgetDepthMotion();
         }
         if (params_.box_from_model == OtrParameters::kBoxShapeFromModel) {
             // The re-detected target may be at another depth and the restarted model is another

@@ -73,6 +73,7 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     // the renderings the defaults were chosen on").
     EXPECT_TRUE(p.segmentation.depth_fg_follows_motion);
     EXPECT_FLOAT_EQ(p.segmentation.depth_fg_max_motion_bins, 3.0f);
+    EXPECT_FLOAT_EQ(p.segmentation.depth_fg_min_depth_fraction, 0.5f);
     // The learning mask (issue 17, item 1): the authors', adopted.
     EXPECT_FALSE(p.learning_mask.clip_projection_to_box);
     EXPECT_EQ(p.learning_mask.resampling, LearningMaskOptions::kNearest);
@@ -98,12 +99,12 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
     EXPECT_EQ(defaults.size(),
-              155u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6 +
+              157u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6 +
                       // issue 17's learning mask 4, snapshots 2, item 5's 3 and the rest's 11
                       // + issue 16's lost-model restart 1, projection closing 1, the ICP's
                       // weak-direction prior 1 and its model coverage 1, the
                       // re-detection's depth gate 1, the response cue's histogram freeze 1,
-                      // and the foreground depth histogram's motion 2
+                      // the foreground depth histogram's motion 3 and the box shape's bound 1
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 

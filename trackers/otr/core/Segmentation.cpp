@@ -103,10 +103,11 @@ ColorDepthSegmenter::ColorDepthSegmenter(SegmentationOptions options) : options_
     if (!(options_.class_prior_object > 0) || !(options_.class_prior_background > 0) ||
         !(options_.kernel_radius_half_sizes > 0) || options_.background_ring_box_sizes < 0 ||
         options_.depth_fg_peak_regulariser < 0 || options_.depth_bg_total_regulariser < 0 ||
-        !(options_.depth_fg_max_motion_bins >= 0))
+        !(options_.depth_fg_max_motion_bins >= 0) ||
+        !(options_.depth_fg_min_depth_fraction >= 0 && options_.depth_fg_min_depth_fraction <= 1))
         throw std::invalid_argument("ColorDepthSegmenter: class priors and kernel radius must be "
                                     "positive, ring, regularisers and the largest depth motion "
-                                    "non-negative");
+                                    "non-negative, the depth fraction in [0, 1]");
 }
 
 float ColorDepthSegmenter::Kernel(float x, float y, const cv::Rect2f& box) const {
@@ -250,7 +251,7 @@ void ColorDepthSegmenter::Update(const cv::Mat& rgb, const cv::Mat& depth, const
             BlendInto(depth_fg_, h.depth_fg, options_.depth_fg_learning_rate);
             BlendInto(depth_bg_, h.depth_bg, options_.depth_bg_learning_rate);
             if (options_.depth_fg_follows_motion) {
-                if (h.fg_depth_valid_fraction < kMinFgDepthFraction) {
+                if (h.fg_depth_valid_fraction < options_.depth_fg_min_depth_fraction) {
                     ForgetDepthMotion();  // no measurement: start again at the next one
                 } else {
                     const float at = PeakCentroid(h.depth_fg);

@@ -60,13 +60,14 @@ struct SegmentationOptions {
     // the target where its depth is heading. A change of more than depth_fg_max_motion_bins in
     // one update is not the target's motion (an occluder, the background where the target
     // was): the motion starts again from zero at the new peak. So does an update whose
-    // foreground has depth on fewer than half its pixels (the next measured peak is the new
-    // start). false (the authors' rule, ours before): the histogram stays where it was learnt,
+    // foreground has depth on fewer than depth_fg_min_depth_fraction of its pixels (the next
+    // measured peak is the new start). false (the authors' rule, ours before): the histogram stays where it was learnt,
     // and a target nearing the camera faster than the learning rate follows leaves it (the
     // brisk suite's box_depth_scale: every variant 0.409 with false, 1.000 with true;
     // docs/results.md, "Off the renderings the defaults were chosen on").
     bool depth_fg_follows_motion = true;
     float depth_fg_max_motion_bins = 3.0f;
+    float depth_fg_min_depth_fraction = 0.5f;
 };
 
 struct SegmentationResult {
@@ -135,7 +136,6 @@ private:
     bool has_depth_model_ = false;
     // depth_fg_follows_motion: where the foreground depth last peaked (a bin position; < 0:
     // not measured since the last restart) and that peak's motion per update (bins).
-    static constexpr double kMinFgDepthFraction = 0.5;  // of the foreground's pixels with depth
     float fg_peak_bin_ = -1, fg_peak_motion_bins_ = 0;
 };
 
