@@ -15,7 +15,9 @@ FrameVerdict JudgeFrame(const FrameEvidence& evidence, const PresenceOptions& pr
         v.present = true;
     } else {
         const bool behind =
-            rules.redetection_needs_target_depth && evidence.was_lost && evidence.behind;
+            evidence.behind &&
+            (evidence.was_lost ? rules.redetection_needs_target_depth
+                               : rules.tracked_behind == FrameRules::kTrackedBehindLost);
         v.present = !behind && TargetPresent(cues, evidence.was_lost, v.hidden, presence);
     }
     if (!v.present) return v;
@@ -25,7 +27,11 @@ FrameVerdict JudgeFrame(const FrameEvidence& evidence, const PresenceOptions& pr
         doubtful || v.covered || (rules.freeze_learning_on_area_cue && cues.area_cue);
     v.learn_filter = !frozen;
     v.learn_histograms = !(doubtful && rules.response_cue_freezes_histograms) && !v.covered;
-    v.confident = !v.covered && !cues.response_cue && !cues.area_cue;
+    // (With "lost" and the presence test a tracked box behind is not present; without the
+    // presence test it is present, and then at least not confident.)
+    const bool doubted_depth = !evidence.was_lost && evidence.behind &&
+                               rules.tracked_behind != FrameRules::kTrackedBehindIgnored;
+    v.confident = !v.covered && !cues.response_cue && !cues.area_cue && !doubted_depth;
     return v;
 }
 

@@ -6,21 +6,24 @@
 // The rules, in the order they apply:
 //   hidden   = the occluder cue says more than occluder_hidden_ratio of the box is in front of
 //              the target: it is out of sight whatever the other cues say;
-//   behind   = with redetection_needs_target_depth, a lost target's re-detected place lies
-//              farther than the target's reference depth by more than the occluder cue's
-//              margin (OccluderCue::Behind): it is background, whatever the other cues say;
+//   behind   = the box's place lies farther than the target's reference depth by more than
+//              the occluder cue's margin (OccluderCue::Behind). For a lost target (with
+//              redetection_needs_target_depth) the re-detected place is background, whatever
+//              the other cues say; for a tracked one, tracked_behind says what it costs:
+//              nothing, the confidence, or the presence;
 //   present  = PresenceTest's rule on the two cues (core/PresenceTest.h: a tracked target is
 //              lost when both fire, or either, per lost_needs_both_cues; a lost one is found
 //              again when the response cue passes, and the area cue too per
-//              recovery_needs_both_cues) and neither hidden nor behind; always true without
-//              the presence test;
+//              recovery_needs_both_cues) and neither hidden nor behind (a tracked target:
+//              only with tracked_behind "lost"); always true without the presence test;
 //   covered  = more than occluder_ratio_threshold of the box is in front of the target;
 //   doubtful = the response cue fired and freeze_learning_on_response_cue;
 //   learn the filter (its channel weights and the scale model): present, not doubtful, not
 //              covered, and not (the area cue fired and freeze_learning_on_area_cue);
 //   learn the histograms (colour and depth): present, not covered, and not doubtful (unless
 //              response_cue_freezes_histograms is false);
-//   confident = present and no cue fired (neither presence cue, not covered): only then
+//   confident = present and no cue fired (neither presence cue, not covered, not behind
+//              with tracked_behind "not_confident"): only then
 //              is a view kept (a view-specific snapshot may be stored; ViewSnapshots decides on
 //              the aspect and the novelty, the tracker on the pre-image's fit), may a snapshot
 //              take over from the current filter, and is the occluder cue's reference depth
@@ -62,6 +65,25 @@ struct FrameRules {
     // variant), seeds 1-3 +0.001 (two sequences change), seeds 6-7 unchanged (docs/results.md,
     // "Seven seeds at 8899057").
     bool redetection_needs_target_depth = true;
+    // A tracked target's box whose place lies behind its reference depth (ours; the same test
+    // as redetection_needs_target_depth's, on frames that were not lost): the filter has
+    // slipped onto the background, which it may answer on with a confident peak. Confident,
+    // that frame would take the occluder cue's reference there, and the target, nearer, would
+    // then read as its own occluder until the margin has grown past the background's distance
+    // (traced on the default suite's s6/ball_handheld, docs/results.md). kTrackedBehindIgnored:
+    // nothing follows; kTrackedBehindNotConfident: the frame is not confident (it keeps no
+    // view, no snapshot takes over with snapshot_takeover_needs_confidence, the reference is
+    // not taken there) but learns as any present frame (the default). The reference's margin
+    // still grows on such frames, so a filter that stays on a background about d mm behind is
+    // confident again after about (d - 200) / 30 frames; kTrackedBehindLost: the target is lost, as a re-detection there
+    // would be. Over seven renderings "lost" gains 0.010 / 0.016 / 0.017 success on
+    // "not_confident" (carton_orbit, toy_turntable: a filter that drifted off the target is
+    // re-detected), but it loses a target whose box's centre falls on the background beside it
+    // while it is thin or edge-on (book_turn, bottle_tipping; the rendered turn of
+    // OtrTrackerSnapshots is lost on 15 of 45 frames), and it is level on the brisk and
+    // exact-depth suites and on bag1 (docs/results.md).
+    enum { kTrackedBehindIgnored = 0, kTrackedBehindNotConfident = 1, kTrackedBehindLost = 2 };
+    int tracked_behind = kTrackedBehindNotConfident;
 };
 
 // What was measured on the frame.

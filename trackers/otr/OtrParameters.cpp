@@ -252,9 +252,21 @@ ParameterTable<P> BuildTable() {
              "a tracked target lost: the current filter joins the snapshots (reference, adopted)"},
             {"snapshot_at_loss_after_frames", &P::snapshot_at_loss_after_frames,
              "snapshot_at_loss only this many frames after a re-acquisition", non_negative},
+            {"snapshot_min_history_frames", &P::snapshot_min_history_frames,
+             "no snapshot is kept while the presence history holds fewer frames than this (or "
+             "than presence_history_frames, if fewer) (ours)",
+             non_negative},
             {"redetection_needs_target_depth", rules(&FrameRules::redetection_needs_target_depth),
              "a lost target is not found again farther than its reference depth plus the "
              "occluder margin (ours)"},
+            {"tracked_behind",
+             trackers::NamedChoice<P>{rules(&FrameRules::tracked_behind),
+                                      {{"ignored", FrameRules::kTrackedBehindIgnored},
+                                       {"not_confident", FrameRules::kTrackedBehindNotConfident},
+                                       {"lost", FrameRules::kTrackedBehindLost}}},
+             "a tracked box farther than the target's reference depth plus the occluder margin: "
+             "\"ignored\", \"not_confident\" (keeps no view, no reference depth), or \"lost\" "
+             "(ours)"},
             {"redetection_needs_both_cues", presence(&PresenceOptions::recovery_needs_both_cues),
              "re-acquire only when both presence cues pass"},
             {"preimage_bilateral_sigma_space_px",

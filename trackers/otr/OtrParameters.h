@@ -98,6 +98,13 @@ struct OtrParameters {
     // ... unless the loss comes within this many frames of a re-acquisition (the authors'
     // occlusion_frame_recovery_limit; rgbd_plugin_init.m 37).
     int snapshot_at_loss_after_frames = 5;
+    // Ours: no snapshot is kept (by the aspect rule or at a loss) while the presence test's
+    // history holds fewer than this many frames: a snapshot's typical peak is that history's
+    // mean, and with own_reference an adopted snapshot rescales the history to it, so a mean
+    // over a frame or two would set every later q_t's scale (0: no such wait; a history
+    // shorter than this is waited for until full). Default: the presence history's length
+    // (30), measured on the rendered suite (docs/results.md).
+    int snapshot_min_history_frames = 30;
     RedetectionOptions redetection;  // while lost, every variant
     // Re-acquired: the color and depth histograms start again from the re-detected box (the
     // authors' code restarts the depth histograms only); false: they are kept.

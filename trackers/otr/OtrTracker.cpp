@@ -285,8 +285,8 @@ void OtrTracker::EstimateScale(const cv::Mat& rgb, Localisation& at) const {
     at.scale_kept = at.scale == scale_;
 }
 
-FrameEvidence OtrTracker::Measure(const Localisation& at, const SegmentationResult& seg,
-                                  const cv::Mat& depth) const {
+FrameEvidence OtrTracker::Measure(const Localisation& at, const Patch& here,
+                                  const SegmentationResult& seg, const cv::Mat& depth) const {
     FrameEvidence e;
     e.was_lost = at.redetected;
     if (params_.rules.use_presence_test)
@@ -296,8 +296,14 @@ FrameEvidence OtrTracker::Measure(const Localisation& at, const SegmentationResu
     const cv::Rect2f box(at.centre.x - size.width / 2, at.centre.y - size.height / 2, size.width,
                          size.height);
     if (params_.rules.use_occluder_cue) e.occluder_ratio = occluder_.Measure(depth, box);
-    if (params_.rules.redetection_needs_target_depth && at.redetected)
+    // A re-detected place: the depth at the box's centre. A tracked one: the depth of its
+    // segmented pixels where it has any (the reference's own rule, OccluderCue::Advance), so
+    // that the box of a turning or thin target, whose centre may fall on the background beside
+    // it, is not put behind it.
+    if (at.redetected && params_.rules.redetection_needs_target_depth)
         e.behind = occluder_.Behind(depth, box);
+    else if (!at.redetected && params_.rules.tracked_behind != FrameRules::kTrackedBehindIgnored)
+        e.behind = occluder_.Behind(here.depth, here.box, seg.mask);
     return e;
 }
 
@@ -309,7 +315,7 @@ OtrTracker::Examination OtrTracker::Examine(const cv::Mat& rgb, const cv::Mat& d
     if (!at.redetected) EstimateScale(rgb, at);
     x.here = Cut(rgb, depth, at.centre, at.scale);
     x.seg = segmenter_.Segment(x.here.rgb, x.here.depth, x.here.box);
-    x.evidence = Measure(at, x.seg, depth);
+    x.evidence = Measure(at, x.here, x.seg, depth);
     x.verdict = JudgeFrame(x.evidence, params_.presence, params_.rules);
     x.at = std::move(at);
     return x;
@@ -358,6 +364,13 @@ void OtrTracker::OfferSnapshot(const preimage::PreimageStep& step,
     // that the frame is confident.
     snapshots_.Offer(filter_, preimage_state_.aspect_ratio, true, step.mask_usable, view_fft,
                      presence_.HistoryMean());
+}
+
+bool OtrTracker::HistoryKnown() const {
+    // Without the presence test there is no history (and no typical peak to wait for); a
+    // history shorter than the wait is waited for until it is full.
+    const int wait = std::min(params_.snapshot_min_history_frames, params_.presence.history_frames);
+    return !params_.rules.use_presence_test || presence_.HistorySize() >= static_cast<size_t>(wait);
 }
 
 void OtrTracker::AdoptSnapshot(int index) {
@@ -413,7 +426,7 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     // The authors' snapshot at the loss of a target tracked (not just re-acquired) until now.
     const int after = params_.snapshot_at_loss_after_frames;
     if (!verdict.present && !at.redetected && params_.view_specific && params_.snapshot_at_loss &&
-        (frame_ - reacquired_frame_ > after || frame_ <= after)) {
+        (frame_ - reacquired_frame_ > after || frame_ <= after) && HistoryKnown()) {
         snapshots_.KeepAtLoss(filter_, preimage_state_.aspect_ratio, presence_.HistoryMean());
         redetector_.Forget();
     }
@@ -441,7 +454,7 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
             const std::vector<cv::Mat> spectra = FeatureSpectra(here);
             // A snapshot is offered before or after this frame's update: nothing the offer
             // reads but the filter changes in Learn, and a stored one is copied then.
-            const bool offer = params_.view_specific && verdict.confident;
+            const bool offer = params_.view_specific && verdict.confident && HistoryKnown();
             if (offer && params_.snapshot_before_update) OfferSnapshot(pstep, spectra);
             Learn(here, spectra, &seg, false, projected);
             if (offer && !params_.snapshot_before_update) OfferSnapshot(pstep, spectra);

@@ -130,7 +130,7 @@ private:
     // DSST at the localised centre.
     void EstimateScale(const cv::Mat& rgb, Localisation& at) const;
     // The presence cues and the occluder cue at the localised box.
-    FrameEvidence Measure(const Localisation& at, const SegmentationResult& seg,
+    FrameEvidence Measure(const Localisation& at, const Patch& here, const SegmentationResult& seg,
                           const cv::Mat& depth) const;
     // One localisation judged, without changing the tracker: clamped to the image, scaled
     // (EstimateScale unless re-detected), segmented, measured and given the frame's verdict.
@@ -152,6 +152,9 @@ private:
     // View-specific snapshots on a confident frame (the current filter, before or after this
     // frame's update: snapshot_before_update); view_fft: its training features.
     void OfferSnapshot(const preimage::PreimageStep& step, const std::vector<cv::Mat>& view_fft);
+    // Whether the presence history is long enough for a snapshot's typical peak
+    // (snapshot_min_history_frames).
+    bool HistoryKnown() const;
     // Makes snapshot index the current filter (ViewSnapshots::Adopt), carrying the presence
     // history over into its units with own_reference.
     void AdoptSnapshot(int index);

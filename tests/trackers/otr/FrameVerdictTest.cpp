@@ -142,6 +142,47 @@ TEST(FrameVerdict, WithTheDepthGateALostTargetIsNotFoundBehindItself) {
     EXPECT_FALSE(Judge(Cues(true, false, 0, true), gate).present);
 }
 
+TEST(FrameVerdict, ATrackedBoxBehindTheTargetCostsWhatTrackedBehindSays) {
+    FrameEvidence behind = Cues(false, false, 0);  // tracked, no cue fired: confident
+    behind.behind = true;
+    FrameRules rules;
+    EXPECT_EQ(rules.tracked_behind, FrameRules::kTrackedBehindNotConfident) << "the default";
+    rules.tracked_behind = FrameRules::kTrackedBehindIgnored;
+    const FrameVerdict ignored = Judge(behind, rules);
+    EXPECT_TRUE(ignored.present);
+    EXPECT_TRUE(ignored.confident);
+
+    rules.tracked_behind = FrameRules::kTrackedBehindNotConfident;
+    const FrameVerdict doubted = Judge(behind, rules);
+    EXPECT_TRUE(doubted.present);
+    EXPECT_TRUE(doubted.learn_filter) << "it learns as any present frame";
+    EXPECT_TRUE(doubted.learn_histograms);
+    EXPECT_FALSE(doubted.confident) << "it keeps no view and no reference depth";
+    FrameEvidence there = behind;
+    there.behind = false;
+    EXPECT_TRUE(Judge(there, rules).confident);
+
+    rules.tracked_behind = FrameRules::kTrackedBehindLost;
+    const FrameVerdict lost = Judge(behind, rules);
+    EXPECT_FALSE(lost.present);
+    EXPECT_FALSE(lost.learn_filter);
+    EXPECT_FALSE(lost.learn_histograms);
+    EXPECT_FALSE(lost.confident);
+    EXPECT_TRUE(Judge(there, rules).present);
+
+    // A lost target's re-detection is the depth gate's: tracked_behind does not read it.
+    FrameEvidence redetected = Cues(false, false, 0, true);
+    redetected.behind = true;
+    FrameRules no_gate;
+    no_gate.redetection_needs_target_depth = false;
+    for (const int rule :
+         {FrameRules::kTrackedBehindNotConfident, FrameRules::kTrackedBehindLost}) {
+        no_gate.tracked_behind = rule;
+        EXPECT_TRUE(Judge(redetected, no_gate).present);
+        EXPECT_TRUE(Judge(redetected, no_gate).confident);
+    }
+}
+
 TEST(FrameVerdict, WithoutThePresenceTestTheTargetIsAlwaysPresent) {
     FrameRules off;
     off.use_presence_test = false;

@@ -67,6 +67,24 @@ TEST(OccluderCue, BehindIsFartherThanTheReferenceByMoreThanTheMargin) {
     EXPECT_FALSE(cue.Behind(ring, kBox));
 }
 
+TEST(OccluderCue, WithAMaskBehindReadsTheTargetsPixelsNotTheBoxCentre) {
+    OccluderCue cue;
+    cue.Reset(Scene(1200), kBox);
+    // A thin target (a 6 px column at 1200 mm at the box's left edge) over the background: the
+    // box's centre is background, the target's own pixels are not.
+    cv::Mat thin = Scene(3000);
+    thin(cv::Rect(61, 30, 6, 60)).setTo(1200);
+    cv::Mat mask(thin.size(), CV_8U, cv::Scalar(0));
+    mask(cv::Rect(61, 30, 6, 60)).setTo(255);
+    EXPECT_TRUE(cue.Behind(thin, kBox)) << "by its centre, the box is on the background";
+    EXPECT_FALSE(cue.Behind(thin, kBox, mask));
+    // A box on the background whose segmentation fills it: behind by its pixels too.
+    const cv::Mat background = Scene(3000);
+    EXPECT_TRUE(cue.Behind(background, kBox, cv::Mat(background.size(), CV_8U, cv::Scalar(255))));
+    // A mask without depth inside the box falls back to the centre.
+    EXPECT_TRUE(cue.Behind(thin, kBox, cv::Mat(thin.size(), CV_8U, cv::Scalar(0))));
+}
+
 TEST(OccluderCue, TheMarginGrowsWhileTheReferenceIsStale) {
     OccluderCue cue;  // margin 200 mm + 30 mm per stale frame
     cue.Reset(Scene(1200), kBox);

@@ -183,7 +183,10 @@ std::string WithKey(std::string json, const std::string& key_value) {
 
 TEST(OtrTracker, AnUnboundedReDetectionReachesATargetFarFromWhereItWasLost) {
     int hidden = 0, elsewhere = 0;
-    const std::string unbounded = WithKey(ParametersWithTable(), "\"redetection_max_factor\": 100");
+    // (Snapshots from the first frames: the scene is shorter than the presence history.)
+    const std::string unbounded =
+        WithKey(ParametersWithTable(), "\"redetection_max_factor\": 100, "
+                                       "\"snapshot_min_history_frames\": 0");
     const int frames = FramesToReacquireFarAway(unbounded, &hidden, &elsewhere);
     EXPECT_GE(frames, 0) << "never re-acquired";
     // 480 px to the far target's centre needs the region's half side to grow from 96 px to
@@ -263,41 +266,61 @@ TEST(OtrTracker, ATwinPassingInFrontHidesTheTargetAndIsNotFollowed) {
     EXPECT_GT(pausing_only.present_elsewhere, 10);
 }
 
-// The target (at 1200 mm) vanishes, and a lookalike (the same print) stands farther away, at
-// 2400 mm, beside where it was. Counts the frames reported present on the lookalike while the
-// target is gone (12 frames), and returns the frames from the target's return (beside the
-// lookalike) to its re-acquisition (-1: none in 15).
-int ALookalikeBehind(const std::string& parameters, int* present_on_lookalike) {
+// The target (at 1200 mm) vanishes for gone_frames, and a lookalike (the same print) stands
+// farther away, at 2400 mm, at `lookalike`; then the target is back where it was (the lookalike
+// staying, or gone with the target jittering in place). Counts the frames reported present on
+// the lookalike while the target is gone, and returns the frames from the target's return to
+// its re-acquisition (-1: none in 15).
+struct LookalikeScene {
+    cv::Point2d at, lookalike;
+    int gone_frames = 12;
+    bool lookalike_stays = true;  // false: it goes when the target returns, jittering
+};
+
+int ReacquiredAfterALookalikeBehind(const std::string& parameters, const LookalikeScene& scene,
+                                    int* present_on_lookalike) {
     OtrTracker tracker(parameters);
-    const cv::Point2d at(110, 90), lookalike(190, 100);
+    const cv::Point2d at = scene.at, lookalike = scene.lookalike;
     const RgbdbenchBox truth{at.x, at.y, kSide, kSide},
         decoy{lookalike.x, lookalike.y, kSide, kSide};
     int frame = TrackAJitteringSquare(tracker, kSize, at, 20);
     *present_on_lookalike = 0;
-    for (int k = 0; k < 12; ++k, ++frame) {
+    for (int k = 0; k < scene.gone_frames; ++k, ++frame) {
         Scene s = RenderSquare(kSize, at.x, at.y, kSide, false);
         testing::PaintSquare(s, lookalike.x, lookalike.y, kSide, 2400);
         const TrackResult r = tracker.Update(MakeFrame(s.rgb, s.depth, frame));
         if (r.present && Iou(r.box, decoy) > 0.3) ++*present_on_lookalike;
     }
     for (int k = 0; k < 15; ++k, ++frame) {
-        Scene s = RenderSquare(kSize, at.x, at.y, kSide, true);
-        testing::PaintSquare(s, lookalike.x, lookalike.y, kSide, 2400);
+        const double x = scene.lookalike_stays ? at.x : at.x + (frame % 3);
+        Scene s = RenderSquare(kSize, x, at.y, kSide, true);
+        if (scene.lookalike_stays) testing::PaintSquare(s, lookalike.x, lookalike.y, kSide, 2400);
         const TrackResult r = tracker.Update(MakeFrame(s.rgb, s.depth, frame));
         if (r.present && Iou(r.box, truth) > 0.5) return k;
     }
     return -1;
 }
 
+// The three variants' parameters for the lookalike scenes. The lookalike is drawn as large as
+// the target though it is twice as far (a larger twin), and the re-detected scale is the last
+// one, so that the filter answers it as it would the target and only depth tells them apart;
+// snapshots are kept from the first frames (the scenes are shorter than the presence history).
+constexpr const char* kVariants[] = {"", "\"view_specific\": false",
+                                     "\"preimage\": false, \"view_specific\": false"};
+std::string LookalikeParameters(const char* variant) {
+    return WithKey(WithKey(ParametersWithTable(), variant),
+                   "\"redetection_depth_scale\": false, \"snapshot_min_history_frames\": 0");
+}
+
+int ALookalikeBehind(const std::string& parameters, int* present_on_lookalike) {
+    return ReacquiredAfterALookalikeBehind(parameters, {{110, 90}, {190, 100}},
+                                           present_on_lookalike);
+}
+
 TEST(OtrTracker, WithTheDepthGateALookalikeBehindTheLostTargetIsNotTakenForIt) {
-    // The lookalike is drawn as large as the target though it is twice as far (a larger twin),
-    // and the re-detected scale is the last one, so that the filter answers it as it would the
-    // target and only depth tells them apart.
-    for (const char* variant :
-         {"", "\"view_specific\": false", "\"preimage\": false, \"view_specific\": false"}) {
+    for (const char* variant : kVariants) {
         SCOPED_TRACE(variant);
-        const std::string base =
-            WithKey(WithKey(ParametersWithTable(), variant), "\"redetection_depth_scale\": false");
+        const std::string base = LookalikeParameters(variant);
         int on_lookalike = 0;
         const int gated = ALookalikeBehind(
             WithKey(base, "\"redetection_needs_target_depth\": true"), &on_lookalike);
@@ -311,6 +334,40 @@ TEST(OtrTracker, WithTheDepthGateALookalikeBehindTheLostTargetIsNotTakenForIt) {
         EXPECT_GE(on_lookalike, 8) << "without the gate the lookalike is not taken: the scene "
                                       "shows nothing";
         EXPECT_EQ(ungated, -1);
+    }
+}
+
+// The lookalike a few pixels beside the target for 8 frames, so that the tracker, not yet lost,
+// slips onto it; then it goes and the target is back where it was.
+int SlipsOntoALookalikeBehind(const std::string& parameters, int* present_on_lookalike) {
+    return ReacquiredAfterALookalikeBehind(parameters, {{120, 90}, {132, 94}, 8, false},
+                                           present_on_lookalike);
+}
+
+TEST(OtrTracker, ATargetWhoseBoxSlippedBehindItIsFoundAgainWhenItReturns) {
+    for (const char* variant : kVariants) {
+        SCOPED_TRACE(variant);
+        const std::string base = LookalikeParameters(variant);
+        const auto run = [&](const char* rule, int* on_lookalike) {
+            return SlipsOntoALookalikeBehind(
+                WithKey(base, std::string("\"tracked_behind\": \"") + rule + "\""), on_lookalike);
+        };
+        int on_lookalike = 0;
+        // Ignored: the tracker follows the lookalike with confidence, the occluder cue's
+        // reference depth goes with it, and the target, back and nearer, reads as its own
+        // occluder (if a later change tells them apart by itself, this scene shows nothing).
+        EXPECT_EQ(run("ignored", &on_lookalike), -1);
+        EXPECT_GE(on_lookalike, 6) << "the tracker did not slip onto the lookalike";
+        // Not confident: it still follows the lookalike, but the reference stays the target's.
+        const int not_confident = run("not_confident", &on_lookalike);
+        EXPECT_GE(not_confident, 0) << "the target was not re-acquired";
+        EXPECT_LE(not_confident, 2);
+        EXPECT_GE(on_lookalike, 6);
+        // Lost: the lookalike is never reported, and the target is found again.
+        const int lost = run("lost", &on_lookalike);
+        EXPECT_EQ(on_lookalike, 0);
+        EXPECT_GE(lost, 0);
+        EXPECT_LE(lost, 2);
     }
 }
 

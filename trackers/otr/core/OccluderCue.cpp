@@ -32,9 +32,11 @@ float OccluderCue::MarginMm() const {
     return options_.margin_mm + options_.margin_growth_mm * static_cast<float>(stale_frames_);
 }
 
-bool OccluderCue::Behind(const cv::Mat& depth, const cv::Rect2f& box) const {
+bool OccluderCue::Behind(const cv::Mat& depth, const cv::Rect2f& box, const cv::Mat& mask) const {
     if (!reference_mm_) return false;
-    const std::optional<float> d = CentreDepthMm(depth, box);  // nullopt without depth there
+    std::optional<float> d;  // nullopt without depth there
+    if (!mask.empty()) d = MedianDepthMm(depth, box, options_.min_depth_mm, mask);
+    if (!d) d = CentreDepthMm(depth, box);
     return d && *d > *reference_mm_ + MarginMm();
 }
 

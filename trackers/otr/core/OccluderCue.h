@@ -35,8 +35,10 @@ public:
     float Measure(const cv::Mat& depth, const cv::Rect2f& box) const;
     // Whether box's centre (the reference's region) lies farther than the reference by more
     // than the margin, grown as Measure's while stale: a place behind where the target can be.
-    // False without a reference or without depth there.
-    bool Behind(const cv::Mat& depth, const cv::Rect2f& box) const;
+    // False without a reference or without depth there. With a mask (CV_8U of depth's size,
+    // nonzero = target) that has depth inside the box, the place's depth is the median over
+    // those pixels instead, as Advance takes the reference.
+    bool Behind(const cv::Mat& depth, const cv::Rect2f& box, const cv::Mat& mask = cv::Mat()) const;
     // Ends a frame: refresh (the target seen at box with nothing in front) takes the reference
     // from there, from the pixels of mask (CV_8U of depth's size, nonzero = target) inside
     // the box when it has any, else from the box's centre; otherwise the reference grows one

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "OtrTracker.h"
 #include "RenderedObject.h"
@@ -51,8 +52,13 @@ TurnRun TrackTheTurn(const std::string& parameters) {
     return run;
 }
 
+// The tests of what a snapshot does keep views from the first frames (snapshot_min_history_frames
+// 0): their views, or their losses, come before the presence history is full. The wait has its
+// own test.
+constexpr const char* kNoWait = R"("snapshot_min_history_frames": 0)";
+
 TEST(OtrTrackerSnapshots, ATurningBoxStoresSnapshotsOnceItsAspectMovesBeyondTauRho) {
-    const TurnRun otr = TrackTheTurn("{}");
+    const TurnRun otr = TrackTheTurn(std::string("{") + kNoWait + "}");
     EXPECT_GE(otr.present, kFrames - 2);
     ASSERT_GT(std::abs(otr.last_aspect - otr.first_aspect), 0.2f) << "the turn is too small";
     ASSERT_GE(otr.snapshot_aspects.size(), 1u);
@@ -111,6 +117,36 @@ TEST(OtrTrackerSnapshots, BeforeUpdateStoresTheFilterThatHadNotLearntTheView) {
     }
 }
 
+// The frame the first snapshot of the turn is stored (-1: none in kFrames).
+int FirstSnapshotFrame(const std::string& parameters) {
+    otr::OtrTracker tracker(parameters);
+    const auto box = TexturedBox();
+    RenderedView view = Render(box, Turn(0));
+    tracker.Init(FrameOf(view, 0), BoxOf(view.mask));
+    for (int i = 1; i <= kFrames; ++i) {
+        view = Render(box, Turn(i));
+        tracker.Update(FrameOf(view, i));
+        if (tracker.Snapshots().Size() > 0) return i;
+    }
+    return -1;
+}
+
+TEST(OtrTrackerSnapshots, NoSnapshotIsKeptBeforeThePresenceHistoryIsLongEnough) {
+    // A snapshot's typical peak is the presence history's mean when it is stored; a mean over a
+    // frame or two would set the scale of every later q_t once the snapshot takes over.
+    const int at_once = FirstSnapshotFrame(R"({"snapshot_min_history_frames": 0})");
+    ASSERT_GT(at_once, 0);
+    ASSERT_LT(at_once, 30) << "the turn stores its first view late: the test shows nothing";
+    const int waiting = FirstSnapshotFrame(R"({"snapshot_min_history_frames": 30})");
+    EXPECT_GE(waiting, 30) << "stored with a history of fewer than 30 frames";
+    EXPECT_GT(waiting, 0) << "the view is still kept once the history is full";
+    // A presence history shorter than the wait is waited for until it is full, not forever.
+    const int short_history =
+        FirstSnapshotFrame(R"({"snapshot_min_history_frames": 30, "presence_history_frames": 10})");
+    EXPECT_GE(short_history, 10);
+    EXPECT_GT(short_history, 0) << "a 10-frame history never let a snapshot be kept";
+}
+
 TEST(OtrTrackerSnapshots, OtrVsStoresNone) {
     const TurnRun vs = TrackTheTurn(R"({"view_specific": false})");
     EXPECT_TRUE(vs.snapshot_aspects.empty());
@@ -142,7 +178,9 @@ TEST(OtrTrackerSnapshots, SnapshotsDoNotKeepAFastTurningTargetPresentOnceItIsGon
     // aspect or the 'ratio' fit (the defaults) this turn stores no snapshot in its 14 frames, and
     // the property needs some. (The snapshot at the loss, a default, is on.)
     otr::OtrTracker tracker(
-        R"({"snapshot_initial_aspect": "projection", "projection_ratio_aspect_fit": false})");
+        std::string(
+            R"({"snapshot_initial_aspect": "projection", "projection_ratio_aspect_fit": false, )") +
+        kNoWait + "}");
     RenderedView view = Render(box, FastTurn(0));
     tracker.Init(FrameOf(view, 0), BoxOf(view.mask));
     int tracked = 0, present_after = 0;
@@ -199,13 +237,20 @@ TEST(OtrTrackerSnapshots, TheAuthorsKeepTheFilterTheTargetWasLostWith) {
         }
         return out;
     };
-    const Run ours = run(R"({"snapshot_at_loss": false})"), theirs = run("{}");
+    const Run ours = run(std::string(R"({"snapshot_at_loss": false, )") + kNoWait + "}"),
+              theirs = run(std::string("{") + kNoWait + "}");
     ASSERT_EQ(ours.present_after, 0) << "the vanished box must be lost";
     ASSERT_EQ(theirs.present_after, 0);
     for (int i = 0; i < kTracked; ++i) ASSERT_EQ(theirs.counts[i], ours.counts[i]) << i;
     EXPECT_EQ(ours.counts.back(), ours.counts[kTracked - 1]);
     EXPECT_EQ(theirs.counts.back(), theirs.counts[kTracked - 1] + 1);
     EXPECT_TRUE(theirs.last_is_current);
+    // With the default wait (30 frames of presence history) a loss after 20 frames keeps
+    // nothing: the filter's typical peak is not known yet.
+    const Run waiting = run("{}");
+    ASSERT_EQ(waiting.present_after, 0);
+    EXPECT_EQ(waiting.counts.back(), waiting.counts[kTracked - 1]);
+    EXPECT_EQ(waiting.counts.back(), 0);
 }
 
 }  // namespace
