@@ -8,6 +8,9 @@ FrameVerdict JudgeFrame(const FrameEvidence& evidence, const PresenceOptions& pr
     const float occluder = rules.use_occluder_cue ? evidence.occluder_ratio : 0.0f;
     v.hidden = occluder > rules.occluder_hidden_ratio;
     v.covered = occluder > rules.occluder_ratio_threshold;
+    // A tracked box behind the target, under a rule that reads it.
+    const bool tracked_behind = !evidence.was_lost && evidence.behind &&
+                                rules.tracked_behind != FrameRules::kTrackedBehindIgnored;
 
     PresenceDecision cues = evidence.cues;
     if (!rules.use_presence_test) {
@@ -15,9 +18,9 @@ FrameVerdict JudgeFrame(const FrameEvidence& evidence, const PresenceOptions& pr
         v.present = true;
     } else {
         const bool behind =
-            evidence.behind &&
-            (evidence.was_lost ? rules.redetection_needs_target_depth
-                               : rules.tracked_behind == FrameRules::kTrackedBehindLost);
+            evidence.was_lost
+                ? evidence.behind && rules.redetection_needs_target_depth
+                : tracked_behind && rules.tracked_behind == FrameRules::kTrackedBehindLost;
         v.present = !behind && TargetPresent(cues, evidence.was_lost, v.hidden, presence);
     }
     if (!v.present) return v;
@@ -29,9 +32,7 @@ FrameVerdict JudgeFrame(const FrameEvidence& evidence, const PresenceOptions& pr
     v.learn_histograms = !(doubtful && rules.response_cue_freezes_histograms) && !v.covered;
     // (With "lost" and the presence test a tracked box behind is not present; without the
     // presence test it is present, and then at least not confident.)
-    const bool doubted_depth = !evidence.was_lost && evidence.behind &&
-                               rules.tracked_behind != FrameRules::kTrackedBehindIgnored;
-    v.confident = !v.covered && !cues.response_cue && !cues.area_cue && !doubted_depth;
+    v.confident = !v.covered && !cues.response_cue && !cues.area_cue && !tracked_behind;
     return v;
 }
 

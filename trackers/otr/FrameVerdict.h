@@ -65,23 +65,24 @@ struct FrameRules {
     // variant), seeds 1-3 +0.001 (two sequences change), seeds 6-7 unchanged (docs/results.md,
     // "Seven seeds at 8899057").
     bool redetection_needs_target_depth = true;
-    // A tracked target's box whose place lies behind its reference depth (ours; the same test
-    // as redetection_needs_target_depth's, on frames that were not lost): the filter has
-    // slipped onto the background, which it may answer on with a confident peak. Confident,
-    // that frame would take the occluder cue's reference there, and the target, nearer, would
-    // then read as its own occluder until the margin has grown past the background's distance
-    // (traced on the default suite's s6/ball_handheld, docs/results.md). kTrackedBehindIgnored:
-    // nothing follows; kTrackedBehindNotConfident: the frame is not confident (it keeps no
-    // view, no snapshot takes over with snapshot_takeover_needs_confidence, the reference is
-    // not taken there) but learns as any present frame (the default). The reference's margin
-    // still grows on such frames, so a filter that stays on a background about d mm behind is
-    // confident again after about (d - 200) / 30 frames; kTrackedBehindLost: the target is lost, as a re-detection there
-    // would be. Over seven renderings "lost" gains 0.010 / 0.016 / 0.017 success on
-    // "not_confident" (carton_orbit, toy_turntable: a filter that drifted off the target is
-    // re-detected), but it loses a target whose box's centre falls on the background beside it
-    // while it is thin or edge-on (book_turn, bottle_tipping; the rendered turn of
-    // OtrTrackerSnapshots is lost on 15 of 45 frames), and it is level on the brisk and
-    // exact-depth suites and on bag1 (docs/results.md).
+    // A tracked target's box whose place lies behind its reference depth (ours; the gate's
+    // test, with the depth of the box's segmented pixels, on frames that were not lost): the
+    // filter has slipped onto the background, which it may answer on with a confident peak.
+    // Confident, that frame would take the occluder cue's reference there, and the target,
+    // nearer, would then read as its own occluder until the margin has grown past the
+    // background's distance (traced on the default suite's s6/ball_handheld, docs/results.md).
+    //   kTrackedBehindIgnored: nothing follows.
+    //   kTrackedBehindNotConfident (the default): the frame is not confident (it keeps no view,
+    //     no snapshot takes over with snapshot_takeover_needs_confidence, the reference is not
+    //     taken there) but learns as any present frame. The margin still grows on such frames,
+    //     so a filter that stays on a background d mm behind is confident again after about
+    //     (d - 200) / 30 frames.
+    //   kTrackedBehindLost: the target is lost, as a re-detection there would be. Measured with
+    //     the box centre's depth, it gained 0.010 / 0.016 / 0.017 success over seven renderings
+    //     (carton_orbit, toy_turntable: a filter that drifted off the target is re-detected)
+    //     but lost thin or edge-on targets whose box centre falls on the background (book_turn,
+    //     bottle_tipping; the rendered turn of OtrTrackerSnapshots on 15 of 45 frames); with
+    //     the segmented pixels' depth it gains nothing (docs/results.md).
     enum { kTrackedBehindIgnored = 0, kTrackedBehindNotConfident = 1, kTrackedBehindLost = 2 };
     int tracked_behind = kTrackedBehindNotConfident;
 };

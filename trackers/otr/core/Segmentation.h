@@ -61,8 +61,9 @@ struct SegmentationOptions {
     // one update is not the target's motion (an occluder, the background where the target
     // was): the motion starts again from zero at the new peak. So does an update whose
     // foreground has depth on fewer than depth_fg_min_depth_fraction of its pixels (the next
-    // measured peak is the new start). false (the authors' rule, ours before): the histogram stays where it was learnt,
-    // and a target nearing the camera faster than the learning rate follows leaves it (the
+    // measured peak is the new start). false (the authors' rule, ours before): the histogram
+    // stays where it was learnt, and a target nearing the camera faster than the learning rate
+    // follows leaves it (the
     // brisk suite's box_depth_scale: every variant 0.409 with false, 1.000 with true;
     // docs/results.md, "Off the renderings the defaults were chosen on").
     bool depth_fg_follows_motion = true;

@@ -1,6 +1,6 @@
 // box_from_model: while the pre-image's fit passes, the reported box takes the model's size (or
-// its box, or the filter's box scaled by the model's change: "shape"), so a box turning from its wide face to its narrow one is followed by a box that
-// narrows with it. And the tracker's pre-image follows that turn without spinning about the
+// its box, or the filter's box scaled by the model's change: "shape"), so a box turning from
+// its wide face to its narrow one is followed by a box that narrows with it. And the tracker's pre-image follows that turn without spinning about the
 // face it first sees head-on.
 #include <gtest/gtest.h>
 
