@@ -10,6 +10,8 @@ ground truth from manifest.json):
     when that does not happen before the target disappears again or the sequence ends;
   - snapshots: the last value of the per-frame diagnostic snapshot_count (OTR), if reported;
   - redetecting: frames with the diagnostic redetecting = 1, if reported;
+  - adoptions: frames on which a snapshot took over from the current filter (the diagnostic
+    snapshot_adopted >= 0), if reported;
   - fps: updates per second of tracker time (init excluded).
 
 Usage: scripts/redetection_delay.py RUN_FOLDER [--iou 0.5] [--json]
@@ -68,15 +70,18 @@ def analyse(run, threshold):
         diagnostics = frames.get("diagnostics", {})
         snapshots = [v for v in diagnostics.get("snapshot_count", []) if v is not None]
         redetecting = [v for v in diagnostics.get("redetecting", []) if v is not None]
+        adopted = [v for v in diagnostics.get("snapshot_adopted", []) if v is not None]
         update_s = sum(frames["time_s"][1:])
         rows.append({
             "variant": job["variant"],
+            "dataset": key[0],
             "sequence": key[1],
             "frames": len(frames["box"]),
             "reappearances": [{"frame": f, "delay": d}
                               for f, d in delays(gt[key], frames["box"], threshold)],
             "snapshots": snapshots[-1] if snapshots else None,
             "redetecting_frames": int(sum(redetecting)) if redetecting else None,
+            "adoptions": sum(1 for v in adopted if v >= 0) if adopted else None,
             "fps": (len(frames["box"]) - 1) / update_s if update_s > 0 else None,
         })
     return rows
@@ -94,14 +99,17 @@ def main():
     if args.json:
         print(json.dumps(rows, indent=1))
         return
-    fmt = "{:<14} {:<20} {:>6} {:>9} {:>11} {:>6}  {}"
-    print(fmt.format("variant", "sequence", "frames", "snapshots", "redetecting", "fps",
-                     "re-appearance@frame: delay"))
+    several = len({r["dataset"] for r in rows}) > 1  # then a sequence is named dataset/sequence
+    fmt = "{:<14} {:<24} {:>6} {:>9} {:>9} {:>11} {:>6}  {}"
+    print(fmt.format("variant", "sequence", "frames", "snapshots", "adoptions", "redetecting",
+                     "fps", "re-appearance@frame: delay"))
     for r in rows:
         events = ", ".join(f"@{e['frame']}: {'never' if e['delay'] is None else e['delay']}"
                            for e in r["reappearances"]) or "-"
-        print(fmt.format(r["variant"], r["sequence"], r["frames"],
+        name = f"{r['dataset']}/{r['sequence']}" if several else r["sequence"]
+        print(fmt.format(r["variant"], name, r["frames"],
                          "-" if r["snapshots"] is None else f"{r['snapshots']:.0f}",
+                         "-" if r["adoptions"] is None else r["adoptions"],
                          "-" if r["redetecting_frames"] is None else r["redetecting_frames"],
                          "-" if r["fps"] is None else f"{r['fps']:.1f}", events))
     for variant in sorted({r["variant"] for r in rows}):
@@ -116,6 +124,9 @@ def main():
                      else "no snapshot_count")
         parts.append(f"| re-acquired {len(found)}/{events}" +
                      (f", mean delay {sum(found) / len(found):.1f} frames" if found else ""))
+        adoptions = [r["adoptions"] for r in mine if r["adoptions"] is not None]
+        if adoptions:
+            parts.append(f"| {sum(adoptions)} snapshot adoptions")
         if seconds > 0:
             parts.append(f"| {frames / seconds:.1f} fps over all updates")
         print(" ".join(parts))

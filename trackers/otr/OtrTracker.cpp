@@ -419,7 +419,7 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     if (verdict.present && params_.rules.use_presence_test) presence_.Remember(at.peak.value);
     occluder_.Advance(here.depth, here.box, verdict.confident, seg.mask);
     // Without confidence a winning snapshot still takes over here (the old rule), lost or not.
-    if (!verdict.present && at.snapshot >= 0 && !at.redetected) {
+    if (!verdict.present && SnapshotTakesOver(at, verdict)) {
         AdoptSnapshot(at.snapshot);
         redetector_.Forget();
     }
@@ -526,10 +526,15 @@ TrackResult OtrTracker::Report(const FrameVerdict& verdict, const FrameEvidence&
              {"aspect_ratio", preimage_state_.aspect_ratio},
              {"learning_mask", last_masks_.used_preimage && verdict.present ? 1.0 : 0.0}});
     }
-    if (params_.view_specific)
+    if (params_.view_specific) {
+        // Which snapshot took over from the current filter this frame (its index in the set as
+        // it was before), -1 when none did.
+        const bool adopted = SnapshotTakesOver(at, verdict);
         result.diagnostics.insert(result.diagnostics.end(),
                                   {{"snapshot_count", static_cast<double>(snapshots_.Size())},
-                                   {"redetecting", at.redetected ? 1.0 : 0.0}});
+                                   {"redetecting", at.redetected ? 1.0 : 0.0},
+                                   {"snapshot_adopted", adopted ? at.snapshot : -1.0}});
+    }
     return result;
 }
 

@@ -145,6 +145,12 @@ private:
     // The target is present: tracking goes on from where it was localised (after a
     // view-specific re-detection, with the filter that found it).
     void Accept(const Localisation& at);
+    // Whether the snapshot that localised the frame (if any) becomes the current filter: when
+    // the target is present (Accept), and, while it is being tracked, also when it is not (the
+    // old rule, without snapshot_takeover_needs_confidence); never for a failed re-detection.
+    static bool SnapshotTakesOver(const Localisation& at, const FrameVerdict& verdict) {
+        return at.snapshot >= 0 && (verdict.present || !at.redetected);
+    }
     // The pre-image step at the accepted position; returns its projected mask in patch
     // coordinates when it may be the learning mask (else empty).
     cv::Mat FitPreimage(const RgbdbenchFrame& frame, const cv::Mat& rgb, const cv::Mat& depth,

@@ -42,13 +42,14 @@ TEST(OtrTracker, TracksAMovingSquare) {
         s = RenderSquare(kSize, Path(i).x, Path(i).y, kSide, true);
         const TrackResult r = tracker.Update(MakeFrame(s.rgb, s.depth, i));
         ASSERT_TRUE(r.present) << "frame " << i;
-        // 6 of the 2D tracker, 8 of the pre-image, 2 of the snapshots.
-        ASSERT_EQ(r.diagnostics.size(), 16u);
+        // 6 of the 2D tracker, 8 of the pre-image, 3 of the snapshots.
+        ASSERT_EQ(r.diagnostics.size(), 17u);
         EXPECT_EQ(r.diagnostics[0].first, "peak_response");
         EXPECT_EQ(r.diagnostics[5].first, "learning");
         EXPECT_EQ(r.diagnostics[9].first, "icp_model_coverage");
         EXPECT_EQ(r.diagnostics[14].first, "snapshot_count");
         EXPECT_EQ(r.diagnostics[15].first, "redetecting");
+        EXPECT_EQ(r.diagnostics[16].first, "snapshot_adopted");
         min_iou = std::min(min_iou, Iou(r.box, RgbdbenchBox{Path(i).x, Path(i).y, kSide, kSide}));
     }
     EXPECT_GT(min_iou, 0.7);

@@ -203,6 +203,42 @@ TEST(OtrTrackerSnapshots, SnapshotsDoNotKeepAFastTurningTargetPresentOnceItIsGon
     EXPECT_EQ(present_after, 0) << "of " << kGone - 2 << " frames after it vanished";
 }
 
+TEST(OtrTrackerSnapshots, TheSnapshotThatTakesOverIsReportedOnItsFrame) {
+    // The turn, then back again to the first view: on the way back the earlier views' snapshots
+    // answer best and take over. snapshot_adopted names the one that did (its index in the set
+    // before the frame), while tracked only on the frames the snapshots are evaluated, and -1
+    // elsewhere.
+    constexpr int kInterval = 5;
+    struct Run {
+        int adoptions = 0, off_schedule = 0, out_of_range = 0;
+    };
+    auto run = [&](const std::string& parameters) {
+        Run out;
+        otr::OtrTracker tracker(parameters);
+        const auto box = TexturedBox();
+        RenderedView view = Render(box, Turn(0));
+        tracker.Init(FrameOf(view, 0), BoxOf(view.mask));
+        for (int i = 1; i <= 2 * kFrames; ++i) {
+            view = Render(box, Turn(i <= kFrames ? i : 2 * kFrames - i));
+            const double before = static_cast<double>(tracker.Snapshots().Size());
+            const TrackResult r = tracker.Update(FrameOf(view, i));
+            const double adopted = Diagnostic(r, "snapshot_adopted");
+            if (adopted < 0) continue;
+            ++out.adoptions;
+            out.off_schedule += i % kInterval != 0 ? 1 : 0;
+            out.out_of_range += adopted != std::floor(adopted) || adopted >= before ? 1 : 0;
+        }
+        return out;
+    };
+    const Run evaluated = run(std::string("{") + kNoWait + "}");
+    EXPECT_GE(evaluated.adoptions, 1) << "the way back must bring an earlier view's filter back";
+    EXPECT_EQ(evaluated.off_schedule, 0);
+    EXPECT_EQ(evaluated.out_of_range, 0);
+    const Run never =
+        run(std::string(R"({"snapshot_evaluation_interval_frames": 1000, )") + kNoWait + "}");
+    EXPECT_EQ(never.adoptions, 0) << "no evaluation, no take-over";
+}
+
 TEST(OtrTrackerSnapshots, TheAuthorsKeepTheFilterTheTargetWasLostWith) {
     // snapshot_at_loss (the default): the frame a tracked box vanishes, the current filter joins
     // the set, a bit-for-bit copy (nothing learns while lost), once; without it the set does not
