@@ -22,6 +22,11 @@ FrameVerdict JudgeFrame(const FrameEvidence& evidence, const PresenceOptions& pr
                 ? evidence.behind && rules.redetection_needs_target_depth
                 : tracked_behind && rules.tracked_behind == FrameRules::kTrackedBehindLost;
         v.present = !behind && TargetPresent(cues, evidence.was_lost, v.hidden, presence);
+        // A lost target at its own depth, answering weakly: found again (a view it turned to).
+        if (!v.present && evidence.was_lost && rules.recovery_ratio_at_target_depth > 0 &&
+            evidence.at_target_depth && !behind && !v.hidden && !v.covered && !cues.area_cue &&
+            cues.q >= rules.recovery_ratio_at_target_depth)
+            v.present = true;
     }
     if (!v.present) return v;
 

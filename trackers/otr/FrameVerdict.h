@@ -15,7 +15,9 @@
 //              lost when both fire, or either, per lost_needs_both_cues; a lost one is found
 //              again when the response cue passes, and the area cue too per
 //              recovery_needs_both_cues) and neither hidden nor behind (a tracked target:
-//              only with tracked_behind "lost"); always true without the presence test;
+//              only with tracked_behind "lost"); a lost one is also found again at its own
+//              depth with q >= recovery_ratio_at_target_depth (nothing covering it, the area
+//              cue passing); always true without the presence test;
 //   covered  = more than occluder_ratio_threshold of the box is in front of the target;
 //   doubtful = the response cue fired and freeze_learning_on_response_cue;
 //   learn the filter (its channel weights and the scale model): present, not doubtful, not
@@ -85,6 +87,21 @@ struct FrameRules {
     //     the segmented pixels' depth it gains nothing (docs/results.md).
     enum { kTrackedBehindIgnored = 0, kTrackedBehindNotConfident = 1, kTrackedBehindLost = 2 };
     int tracked_behind = kTrackedBehindNotConfident;
+    // A lost target is also found again where the re-detection's place lies at the target's
+    // reference depth (its segmented pixels' median, else the box centre's, within the occluder
+    // cue's base margin of 200 mm either way), nothing covers it, the area cue passes and q is
+    // at least this, below presence_ratio_threshold (ours; 0: off, the response alone decides).
+    // A target that turned while lost (a book showing its back, a kettle its other side)
+    // answers its filter at about half the typical peak, and the response alone waited for the
+    // first view to come back; at its own depth the place is the target far more often than a
+    // background patch. Once found it learns the new view (the frame is not confident: no
+    // snapshot, no new reference depth). A lookalike at the target's depth (mug_occlusions'
+    // bottle) is taken too. 0.45 against off, success (docs/results.md, "A lost target found
+    // again at its own depth"): seven renderings +0.011 / +0.017 / +0.013 (OTR / OTR-VS /
+    // OTR-3D-VS; book_turn +0.17 to +0.20, kettle_revisit, mug_occlusions -0.04 for the two
+    // without snapshots), brisk +0.017 / +0.017 / +0.008, exact depth +0.007 / +0.030 / +0.041,
+    // bag1 unchanged; 0.35 and 0.55 gain less on seeds 1-3.
+    float recovery_ratio_at_target_depth = 0.45f;
 };
 
 // What was measured on the frame.
@@ -93,6 +110,8 @@ struct FrameEvidence {
     PresenceDecision cues;     // q and the two presence cues (its `present` is not read)
     float occluder_ratio = 0;  // share of the box in front of the target, in [0, 1]
     bool behind = false;       // the box's centre is farther than the reference depth + the margin
+    // (re-detections only) the place's depth is the reference's within the base margin
+    bool at_target_depth = false;
 };
 
 struct FrameVerdict {

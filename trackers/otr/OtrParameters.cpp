@@ -256,6 +256,11 @@ ParameterTable<P> BuildTable() {
              "no snapshot is kept while the presence history holds fewer frames than this (or "
              "than presence_history_frames, if fewer) (ours)",
              non_negative},
+            {"recovery_ratio_at_target_depth", rules(&FrameRules::recovery_ratio_at_target_depth),
+             "a lost target is also found again where its place lies at its reference depth "
+             "(+- the occluder margin), uncovered, with the area cue passing and q at least "
+             "this (ours; 0: off)",
+             Range::Closed(0, 1)},
             {"redetection_needs_target_depth", rules(&FrameRules::redetection_needs_target_depth),
              "a lost target is not found again farther than its reference depth plus the "
              "occluder margin (ours)"},

@@ -300,6 +300,8 @@ FrameEvidence OtrTracker::Measure(const Localisation& at, const Patch& here,
     // segmented pixels where it has any (the reference's own rule, OccluderCue::Advance), so
     // that the box of a turning or thin target, whose centre may fall on the background beside
     // it, is not put behind it.
+    if (at.redetected && params_.rules.recovery_ratio_at_target_depth > 0)
+        e.at_target_depth = occluder_.AtReferenceDepth(here.depth, here.box, seg.mask);
     if (at.redetected && params_.rules.redetection_needs_target_depth)
         e.behind = occluder_.Behind(depth, box);
     else if (!at.redetected && params_.rules.tracked_behind != FrameRules::kTrackedBehindIgnored)

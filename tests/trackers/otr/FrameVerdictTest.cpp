@@ -142,6 +142,44 @@ TEST(FrameVerdict, WithTheDepthGateALostTargetIsNotFoundBehindItself) {
     EXPECT_FALSE(Judge(Cues(true, false, 0, true), gate).present);
 }
 
+TEST(FrameVerdict, ALostTargetAtItsOwnDepthIsFoundAgainWithAWeakerResponse) {
+    // A re-detection at the target's depth, q 0.5: below presence_ratio_threshold (0.67).
+    FrameEvidence weak = Cues(true, false, 0, true);
+    weak.cues.q = 0.5f;
+    weak.at_target_depth = true;
+    FrameRules off;
+    off.recovery_ratio_at_target_depth = 0;
+    EXPECT_FALSE(Judge(weak, off).present) << "off: the response alone decides";
+    const FrameRules rule;  // the default
+    ASSERT_EQ(rule.recovery_ratio_at_target_depth, 0.45f);
+    const FrameVerdict v = Judge(weak, rule);
+    EXPECT_TRUE(v.present);
+    EXPECT_TRUE(v.learn_filter) << "it learns the view it is found in";
+    EXPECT_TRUE(v.learn_histograms);
+    EXPECT_FALSE(v.confident) << "a fired response cue: no snapshot, no new reference depth";
+    // Every other condition is needed.
+    FrameEvidence weaker = weak;
+    weaker.cues.q = 0.4f;
+    EXPECT_FALSE(Judge(weaker, rule).present) << "q below the rule's ratio";
+    FrameEvidence elsewhere = weak;
+    elsewhere.at_target_depth = false;
+    EXPECT_FALSE(Judge(elsewhere, rule).present) << "not at the target's depth";
+    FrameEvidence empty = weak;
+    empty.cues.area_cue = true;
+    EXPECT_FALSE(Judge(empty, rule).present) << "the area cue fired";
+    FrameEvidence covered = weak;
+    covered.occluder_ratio = 0.35f;
+    EXPECT_FALSE(Judge(covered, rule).present) << "covered";
+    FrameEvidence behind = weak;
+    behind.behind = true;
+    EXPECT_FALSE(Judge(behind, rule).present) << "behind the target (the depth gate)";
+    // It is a recovery rule: a tracked target is judged as before.
+    FrameEvidence tracked = weak;
+    tracked.was_lost = false;
+    tracked.cues.area_cue = true;
+    EXPECT_FALSE(Judge(tracked, rule).present) << "both cues fired on a tracked target";
+}
+
 TEST(FrameVerdict, ATrackedBoxBehindTheTargetCostsWhatTrackedBehindSays) {
     FrameEvidence behind = Cues(false, false, 0);  // tracked, no cue fired: confident
     behind.behind = true;

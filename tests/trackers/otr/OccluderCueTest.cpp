@@ -85,6 +85,29 @@ TEST(OccluderCue, WithAMaskBehindReadsTheTargetsPixelsNotTheBoxCentre) {
     EXPECT_TRUE(cue.Behind(thin, kBox, cv::Mat(thin.size(), CV_8U, cv::Scalar(0))));
 }
 
+TEST(OccluderCue, AtTheReferenceDepthMeansWithinTheBaseMarginEitherWay) {
+    OccluderCue cue;  // margin 200 mm
+    EXPECT_FALSE(cue.AtReferenceDepth(Scene(1200), kBox)) << "no reference yet";
+    cue.Reset(Scene(1200), kBox);
+    EXPECT_TRUE(cue.AtReferenceDepth(Scene(1200), kBox));
+    EXPECT_TRUE(cue.AtReferenceDepth(Scene(1390), kBox)) << "190 mm farther";
+    EXPECT_TRUE(cue.AtReferenceDepth(Scene(1010), kBox)) << "190 mm nearer";
+    EXPECT_FALSE(cue.AtReferenceDepth(Scene(1450), kBox));
+    EXPECT_FALSE(cue.AtReferenceDepth(Scene(950), kBox));
+    // The margin does not grow while the reference is stale (Behind's does).
+    for (int k = 0; k < 10; ++k) cue.Advance(Scene(1450), kBox, false);
+    EXPECT_FALSE(cue.AtReferenceDepth(Scene(1450), kBox));
+    EXPECT_FALSE(cue.Behind(Scene(1450), kBox)) << "the grown margin admits it behind";
+    // With a mask, the target's own pixels: a thin one at 1200 mm before the background.
+    cv::Mat thin = Scene(3000);
+    thin(cv::Rect(61, 30, 6, 60)).setTo(1200);
+    cv::Mat mask(thin.size(), CV_8U, cv::Scalar(0));
+    mask(cv::Rect(61, 30, 6, 60)).setTo(255);
+    EXPECT_FALSE(cue.AtReferenceDepth(thin, kBox)) << "by its centre, the background";
+    EXPECT_TRUE(cue.AtReferenceDepth(thin, kBox, mask));
+    EXPECT_FALSE(cue.AtReferenceDepth(cv::Mat(), kBox)) << "no depth";
+}
+
 TEST(OccluderCue, TheMarginGrowsWhileTheReferenceIsStale) {
     OccluderCue cue;  // margin 200 mm + 30 mm per stale frame
     cue.Reset(Scene(1200), kBox);

@@ -32,12 +32,25 @@ float OccluderCue::MarginMm() const {
     return options_.margin_mm + options_.margin_growth_mm * static_cast<float>(stale_frames_);
 }
 
-bool OccluderCue::Behind(const cv::Mat& depth, const cv::Rect2f& box, const cv::Mat& mask) const {
-    if (!reference_mm_) return false;
-    std::optional<float> d;  // nullopt without depth there
+std::optional<float> OccluderCue::PlaceDepthMm(const cv::Mat& depth, const cv::Rect2f& box,
+                                               const cv::Mat& mask) const {
+    std::optional<float> d;
     if (!mask.empty()) d = MedianDepthMm(depth, box, options_.min_depth_mm, mask);
     if (!d) d = CentreDepthMm(depth, box);
+    return d;
+}
+
+bool OccluderCue::Behind(const cv::Mat& depth, const cv::Rect2f& box, const cv::Mat& mask) const {
+    if (!reference_mm_) return false;
+    const std::optional<float> d = PlaceDepthMm(depth, box, mask);
     return d && *d > *reference_mm_ + MarginMm();
+}
+
+bool OccluderCue::AtReferenceDepth(const cv::Mat& depth, const cv::Rect2f& box,
+                                   const cv::Mat& mask) const {
+    if (!reference_mm_) return false;
+    const std::optional<float> d = PlaceDepthMm(depth, box, mask);
+    return d && std::abs(*d - *reference_mm_) <= options_.margin_mm;
 }
 
 float OccluderCue::Measure(const cv::Mat& depth, const cv::Rect2f& box) const {

@@ -46,11 +46,21 @@ public:
     void Advance(const cv::Mat& depth, const cv::Rect2f& box, bool refresh,
                  const cv::Mat& mask = cv::Mat());
 
+    // Whether the place (its depth read as Behind reads it) lies within margin_mm of the
+    // reference, nearer or farther: the base margin, not grown while stale, so that after a
+    // long loss it still means "at the target's depth". False without a reference or depth.
+    bool AtReferenceDepth(const cv::Mat& depth, const cv::Rect2f& box,
+                          const cv::Mat& mask = cv::Mat()) const;
+
     std::optional<float> ReferenceMm() const { return reference_mm_; }
     int StaleFrames() const { return stale_frames_; }
 
 private:
     float MarginMm() const;
+    // The place's depth: the median over mask's pixels in box when it has any, else the box
+    // centre's (nullopt without depth there).
+    std::optional<float> PlaceDepthMm(const cv::Mat& depth, const cv::Rect2f& box,
+                                      const cv::Mat& mask) const;
     std::optional<float> CentreDepthMm(const cv::Mat& depth, const cv::Rect2f& box) const;
 
     OccluderOptions options_;

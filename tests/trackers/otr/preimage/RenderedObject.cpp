@@ -41,6 +41,15 @@ synth::MeshPtr TexturedBoard(float width_m, float height_m) {
         synth::MakeBox(Eigen::Vector3f(width_m, height_m, 0.004f), {m, m, m, m, m, m}, 6));
 }
 
+synth::MeshPtr TwoFacedBoard(float width_m, float height_m, float likeness) {
+    const cv::Vec3b base(120, 160, 200);
+    const synth::Material edge = Noise(base, 8), front = Noise(base, 9);
+    synth::Material back = Noise(base, 10);
+    cv::addWeighted(front.texture, likeness, back.texture, 1.0 - likeness, 0.0, back.texture);
+    return std::make_shared<const synth::Mesh>(synth::MakeBox(
+        Eigen::Vector3f(width_m, height_m, 0.004f), {edge, edge, edge, edge, front, back}, 6));
+}
+
 synth::MeshPtr TexturedSphere(float radius_m) {
     return std::make_shared<const synth::Mesh>(
         synth::MakeSphere(radius_m, Noise({180, 120, 60}, 7), 48));
