@@ -14,6 +14,8 @@ ground truth from manifest.json):
     snapshot_adopted >= 0), if reported;
   - fps: updates per second of tracker time (init excluded).
 
+With --json, one object per job with these fields (and variant, dataset, sequence, frames).
+
 Usage: scripts/redetection_delay.py RUN_FOLDER [--iou 0.5] [--json]
 """
 import argparse

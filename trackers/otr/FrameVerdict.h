@@ -94,13 +94,18 @@ struct FrameRules {
     // A target that turned while lost (a book showing its back, a kettle its other side)
     // answers its filter at about half the typical peak, and the response alone waited for the
     // first view to come back; at its own depth the place is the target far more often than a
-    // background patch. Once found it learns the new view (the frame is not confident: no
-    // snapshot, no new reference depth). A lookalike at the target's depth (mug_occlusions'
-    // bottle) is taken too. 0.45 against off, success (docs/results.md, "A lost target found
-    // again at its own depth"): seven renderings +0.011 / +0.017 / +0.013 (OTR / OTR-VS /
-    // OTR-3D-VS; book_turn +0.17 to +0.20, kettle_revisit, mug_occlusions -0.04 for the two
-    // without snapshots), brisk +0.017 / +0.017 / +0.008, exact depth +0.007 / +0.030 / +0.041,
-    // bag1 unchanged; 0.35 and 0.55 gain less on seeds 1-3.
+    // background patch. Once found it learns the new view; the frame is not confident (no
+    // snapshot is stored from it, no new reference depth), but as on every re-detection the
+    // filter that found it takes over (with redetection_snapshots_only, a snapshot). The depth
+    // read is of the segmented pixels, and the segmentation's depth prior favours the target's
+    // depth: a box holding a few pixels at that depth can pass it, which the area cue (0.11 of
+    // the box) bounds. A lookalike at the target's depth (mug_occlusions' bottle) is taken too.
+    // 0.45 against off, success (docs/results.md, "A lost target found again at its own
+    // depth"): seven renderings +0.011 / +0.017 / +0.013 (OTR / OTR-VS / OTR-3D-VS; book_turn
+    // +0.17 to +0.20, kettle_revisit, mug_occlusions -0.04 / -0.05 for the two without
+    // snapshots), brisk +0.017 / +0.017 / +0.008, exact depth +0.007 / +0.030 / +0.041, bag1
+    // unchanged. On seeds 1-3, 0.35 and 0.55 gain less for OTR and OTR-VS (0.35 as much for
+    // OTR-3D-VS) and 0.35 loses three times as much on mug_occlusions.
     float recovery_ratio_at_target_depth = 0.45f;
 };
 

@@ -257,9 +257,10 @@ ParameterTable<P> BuildTable() {
              "than presence_history_frames, if fewer) (ours)",
              non_negative},
             {"recovery_ratio_at_target_depth", rules(&FrameRules::recovery_ratio_at_target_depth),
-             "a lost target is also found again where its place lies at its reference depth "
-             "(+- the occluder margin), uncovered, with the area cue passing and q at least "
-             "this (ours; 0: off)",
+             "a lost target is also found again where its segmented pixels (else its box "
+             "centre) lie within the occluder's base margin (200 mm, not grown) of its reference "
+             "depth, uncovered, with the area cue passing and q at least this (below "
+             "presence_ratio_threshold; ours; 0: off)",
              Range::Closed(0, 1)},
             {"redetection_needs_target_depth", rules(&FrameRules::redetection_needs_target_depth),
              "a lost target is not found again farther than its reference depth plus the "

@@ -296,12 +296,14 @@ FrameEvidence OtrTracker::Measure(const Localisation& at, const Patch& here,
     const cv::Rect2f box(at.centre.x - size.width / 2, at.centre.y - size.height / 2, size.width,
                          size.height);
     if (params_.rules.use_occluder_cue) e.occluder_ratio = occluder_.Measure(depth, box);
-    // A re-detected place: the depth at the box's centre. A tracked one: the depth of its
-    // segmented pixels where it has any (the reference's own rule, OccluderCue::Advance), so
-    // that the box of a turning or thin target, whose centre may fall on the background beside
-    // it, is not put behind it.
+    // Whether a re-detected place is at the target's depth (recovery_ratio_at_target_depth):
+    // the depth of its segmented pixels, as the reference is taken.
     if (at.redetected && params_.rules.recovery_ratio_at_target_depth > 0)
         e.at_target_depth = occluder_.AtReferenceDepth(here.depth, here.box, seg.mask);
+    // Behind the target? A re-detected place: the depth at the box's centre (the gate's rule,
+    // with the margin grown while lost). A tracked one: the depth of its segmented pixels where
+    // it has any (the reference's own rule, OccluderCue::Advance), so that the box of a turning
+    // or thin target, whose centre may fall on the background beside it, is not put behind it.
     if (at.redetected && params_.rules.redetection_needs_target_depth)
         e.behind = occluder_.Behind(depth, box);
     else if (!at.redetected && params_.rules.tracked_behind != FrameRules::kTrackedBehindIgnored)

@@ -146,8 +146,10 @@ private:
     // view-specific re-detection, with the filter that found it).
     void Accept(const Localisation& at);
     // Whether the snapshot that localised the frame (if any) becomes the current filter: when
-    // the target is present (Accept), and, while it is being tracked, also when it is not (the
-    // old rule, without snapshot_takeover_needs_confidence); never for a failed re-detection.
+    // the target is present (Accept: a re-detection, or a tracked frame's evaluation, which
+    // Update has already discarded unless confident with snapshot_takeover_needs_confidence),
+    // and, while it is being tracked, also when it is not (possible only without
+    // snapshot_takeover_needs_confidence); never for a failed re-detection.
     static bool SnapshotTakesOver(const Localisation& at, const FrameVerdict& verdict) {
         return at.snapshot >= 0 && (verdict.present || !at.redetected);
     }

@@ -159,8 +159,11 @@ TEST(FrameVerdict, ALostTargetAtItsOwnDepthIsFoundAgainWithAWeakerResponse) {
     EXPECT_FALSE(v.confident) << "a fired response cue: no snapshot, no new reference depth";
     // Every other condition is needed.
     FrameEvidence weaker = weak;
-    weaker.cues.q = 0.4f;
+    weaker.cues.q = 0.44f;
     EXPECT_FALSE(Judge(weaker, rule).present) << "q below the rule's ratio";
+    FrameEvidence at_ratio = weak;
+    at_ratio.cues.q = 0.45f;
+    EXPECT_TRUE(Judge(at_ratio, rule).present) << "q at the ratio is enough";
     FrameEvidence elsewhere = weak;
     elsewhere.at_target_depth = false;
     EXPECT_FALSE(Judge(elsewhere, rule).present) << "not at the target's depth";
@@ -173,11 +176,14 @@ TEST(FrameVerdict, ALostTargetAtItsOwnDepthIsFoundAgainWithAWeakerResponse) {
     FrameEvidence behind = weak;
     behind.behind = true;
     EXPECT_FALSE(Judge(behind, rule).present) << "behind the target (the depth gate)";
-    // It is a recovery rule: a tracked target is judged as before.
+    // It is a recovery rule: a tracked target is judged as before. Under the paper's wording
+    // (lost when either cue fires) a tracked target with the response cue fired is lost, and
+    // the rule, whose every other condition holds, does not keep it.
     FrameEvidence tracked = weak;
     tracked.was_lost = false;
-    tracked.cues.area_cue = true;
-    EXPECT_FALSE(Judge(tracked, rule).present) << "both cues fired on a tracked target";
+    PresenceOptions either;
+    either.lost_needs_both_cues = false;
+    EXPECT_FALSE(Judge(tracked, rule, either).present);
 }
 
 TEST(FrameVerdict, ATrackedBoxBehindTheTargetCostsWhatTrackedBehindSays) {

@@ -72,10 +72,7 @@ float OccluderCue::Measure(const cv::Mat& depth, const cv::Rect2f& box) const {
 void OccluderCue::Advance(const cv::Mat& depth, const cv::Rect2f& box, bool refresh,
                           const cv::Mat& mask) {
     if (refresh) {
-        std::optional<float> d;
-        if (!mask.empty()) d = MedianDepthMm(depth, box, options_.min_depth_mm, mask);
-        if (!d) d = CentreDepthMm(depth, box);
-        if (d) {
+        if (const std::optional<float> d = PlaceDepthMm(depth, box, mask)) {
             reference_mm_ = d;
             stale_frames_ = 0;
             return;

@@ -207,10 +207,17 @@ TEST(OtrTrackerSnapshots, TheSnapshotThatTakesOverIsReportedOnItsFrame) {
     // The turn, then back again to the first view: on the way back the earlier views' snapshots
     // answer best and take over. snapshot_adopted names the one that did (its index in the set
     // before the frame), while tracked only on the frames the snapshots are evaluated, and -1
-    // elsewhere.
+    // elsewhere. A take-over keeps the filter it replaces in the set, so on each such frame the
+    // set holds, bit for bit, the filter that was current before it.
     constexpr int kInterval = 5;
     struct Run {
-        int adoptions = 0, off_schedule = 0, out_of_range = 0;
+        int adoptions = 0, off_schedule = 0, out_of_range = 0, replaced_not_kept = 0;
+    };
+    const auto same = [](const otr::FilterModel& a, const otr::FilterModel& b) {
+        if (a.weights != b.weights || a.spectra.size() != b.spectra.size()) return false;
+        for (size_t d = 0; d < a.spectra.size(); ++d)
+            if (cv::norm(a.spectra[d], b.spectra[d], cv::NORM_INF) != 0) return false;
+        return true;
     };
     auto run = [&](const std::string& parameters) {
         Run out;
@@ -221,12 +228,17 @@ TEST(OtrTrackerSnapshots, TheSnapshotThatTakesOverIsReportedOnItsFrame) {
         for (int i = 1; i <= 2 * kFrames; ++i) {
             view = Render(box, Turn(i <= kFrames ? i : 2 * kFrames - i));
             const double before = static_cast<double>(tracker.Snapshots().Size());
+            const otr::FilterModel current = tracker.CurrentFilter().Clone();
             const TrackResult r = tracker.Update(FrameOf(view, i));
             const double adopted = Diagnostic(r, "snapshot_adopted");
             if (adopted < 0) continue;
             ++out.adoptions;
             out.off_schedule += i % kInterval != 0 ? 1 : 0;
             out.out_of_range += adopted != std::floor(adopted) || adopted >= before ? 1 : 0;
+            bool kept = false;
+            for (size_t k = 0; k < tracker.Snapshots().Size(); ++k)
+                kept = kept || same(tracker.Snapshots()[k].model, current);
+            out.replaced_not_kept += kept ? 0 : 1;
         }
         return out;
     };
@@ -234,6 +246,7 @@ TEST(OtrTrackerSnapshots, TheSnapshotThatTakesOverIsReportedOnItsFrame) {
     EXPECT_GE(evaluated.adoptions, 1) << "the way back must bring an earlier view's filter back";
     EXPECT_EQ(evaluated.off_schedule, 0);
     EXPECT_EQ(evaluated.out_of_range, 0);
+    EXPECT_EQ(evaluated.replaced_not_kept, 0) << "a reported take-over that did not happen";
     const Run never =
         run(std::string(R"({"snapshot_evaluation_interval_frames": 1000, )") + kNoWait + "}");
     EXPECT_EQ(never.adoptions, 0) << "no evaluation, no take-over";

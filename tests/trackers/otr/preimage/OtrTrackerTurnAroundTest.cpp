@@ -1,8 +1,9 @@
-// recovery_ratio_at_target_depth: a board turning round in place shows its back, whose pattern
-// is only 30% its front's. The tracker loses it while it is edge-on, and the filter answers the
-// back at about half its typical peak (q 0.5, below the 0.67 the response alone needs). At the
-// board's own depth the rule finds it again and learns the back; without it the tracker waits
-// for a front that never comes (the suite's book_turn and kettle_revisit, docs/results.md).
+// recovery_ratio_at_target_depth: a board is hidden while it turns round in place, and comes
+// back showing its other face, whose pattern shares only part of the face it showed first
+// (TwoFacedBoard). The filter answers that face below the 0.67 the response alone needs. At the
+// board's own depth the rule finds it again and learns that face; without it the tracker waits
+// for the first face, which never comes back (the suite's book_turn and kettle_revisit,
+// docs/results.md).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -15,16 +16,9 @@ namespace {
 
 using namespace testing;
 
-constexpr int kFrames = 60;
-
-// 0 -> 90 degrees of yaw over frames 0-15, edge-on until frame 20, on to 180 by frame 35, then
-// the back held still, 1 m away in front of the wall 2.5 m away.
-float YawAt(int i) {
-    if (i <= 15) return 6.0f * static_cast<float>(i);
-    if (i <= 20) return 90.0f;
-    if (i <= 35) return 90.0f + 6.0f * static_cast<float>(i - 20);
-    return 180.0f;
-}
+// Shown (its first face) for 15 frames, hidden for 10 while it turns round, then its other face
+// for 30, 1 m away in front of the wall 2.5 m away.
+constexpr int kShown = 15, kHidden = 10, kFrames = 55;
 
 bool CentreInside(const RgbdbenchBox& b, const RgbdbenchBox& t) {
     const double cx = b.x + b.w / 2, cy = b.y + b.h / 2;
@@ -32,36 +26,52 @@ bool CentreInside(const RgbdbenchBox& b, const RgbdbenchBox& t) {
 }
 
 struct TurnRoundRun {
-    bool lost_edge_on = false;  // absent on some frame 16-20
-    int back_found = 0;         // frames 41-60 reported at the board
-    int misplaced = 0;          // frames reported with the box's centre off the board
+    int lost = 0;        // hidden frames reported absent
+    int back_found = 0;  // the last 20 frames reported at the board
+    int misplaced = 0;   // frames reported with the box's centre off the board
+    double q_back = 0;   // q_t on the first frame of the other face
 };
 
-TurnRoundRun TrackTheTurnRound(const std::string& parameters) {
-    const auto board = TwoFacedBoard(0.20f, 0.28f, 0.3f);
+// likeness: the other face's share of the first face's pattern (TwoFacedBoard).
+TurnRoundRun TrackTheTurnRound(const std::string& parameters, float likeness) {
+    const auto board = TwoFacedBoard(0.20f, 0.28f, likeness);
+    const auto pose = [](float yaw) { return PoseAt(0.0f, 0.0f, 1.0f, yaw, 0.0f); };
     otr::OtrTracker tracker(parameters);
-    RenderedView view = Render(board, PoseAt(0.0f, 0.0f, 1.0f, YawAt(0), 0.0f));
+    RenderedView view = Render(board, pose(0));
     tracker.Init(FrameOf(view, 0), BoxOf(view.mask));
     TurnRoundRun run;
     for (int i = 1; i <= kFrames; ++i) {
-        view = Render(board, PoseAt(0.0f, 0.0f, 1.0f, YawAt(i), 0.0f));
+        const bool hidden = i > kShown && i <= kShown + kHidden;
+        view = Render(hidden ? nullptr : board, pose(i <= kShown ? 0.0f : 180.0f));
         const TrackResult r = tracker.Update(FrameOf(view, i));
-        if (i >= 16 && i <= 20 && !r.present) run.lost_edge_on = true;
+        if (hidden) {
+            run.lost += r.present ? 0 : 1;
+            continue;
+        }
+        if (i == kShown + kHidden + 1)
+            for (const auto& [k, v] : r.diagnostics)
+                if (k == "q_t") run.q_back = v;
         const bool at_board = r.present && CentreInside(r.box, BoxOf(view.mask));
-        if (i > 40 && at_board) ++run.back_found;
-        if (r.present && !at_board && i > 20) ++run.misplaced;
+        if (i > kFrames - 20 && at_board) ++run.back_found;
+        if (r.present && !at_board) ++run.misplaced;
     }
     return run;
 }
 
 TEST(OtrTrackerTurnAround, AtItsOwnDepthATurnedTargetIsFoundAgainShowingItsBack) {
-    const TurnRoundRun off = TrackTheTurnRound(R"({"recovery_ratio_at_target_depth": 0})");
-    ASSERT_TRUE(off.lost_edge_on) << "the scene must lose the board while it is edge-on";
-    EXPECT_EQ(off.back_found, 0) << "the response alone never takes the back";
-    const TurnRoundRun on = TrackTheTurnRound("{}");  // the default, 0.45
-    ASSERT_TRUE(on.lost_edge_on);
-    EXPECT_EQ(on.back_found, kFrames - 40) << "found again and kept, learning the back";
+    // The other face 35% like the first: q about 0.5 on its first frame.
+    const TurnRoundRun off = TrackTheTurnRound(R"({"recovery_ratio_at_target_depth": 0})", 0.35f);
+    ASSERT_GE(off.lost, kHidden - 2) << "the scene must lose the board while it is hidden";
+    ASSERT_GT(off.q_back, 0.45);
+    ASSERT_LT(off.q_back, 0.67);
+    EXPECT_EQ(off.back_found, 0) << "the response alone never takes the other face";
+    const TurnRoundRun on = TrackTheTurnRound("{}", 0.35f);  // the default, 0.45
+    EXPECT_EQ(on.back_found, 20) << "found again and kept, learning the other face";
     EXPECT_EQ(on.misplaced, 0);
+    // Only 20% alike (q about 0.4): below the rule's ratio, it is not taken either.
+    const TurnRoundRun unlike = TrackTheTurnRound("{}", 0.2f);
+    ASSERT_LT(unlike.q_back, 0.45);
+    EXPECT_EQ(unlike.back_found, 0);
 }
 
 }  // namespace

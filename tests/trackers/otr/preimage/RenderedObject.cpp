@@ -43,11 +43,13 @@ synth::MeshPtr TexturedBoard(float width_m, float height_m) {
 
 synth::MeshPtr TwoFacedBoard(float width_m, float height_m, float likeness) {
     const cv::Vec3b base(120, 160, 200);
-    const synth::Material edge = Noise(base, 8), front = Noise(base, 9);
-    synth::Material back = Noise(base, 10);
-    cv::addWeighted(front.texture, likeness, back.texture, 1.0 - likeness, 0.0, back.texture);
+    // The faces' seeds are used by no other scene nor the wall (9); the edges are TexturedBoard's.
+    const synth::Material edge = Noise(base, 8), plus_z = Noise(base, 11);
+    synth::Material minus_z = Noise(base, 12);
+    cv::addWeighted(plus_z.texture, likeness, minus_z.texture, 1.0 - likeness, 0.0,
+                    minus_z.texture);
     return std::make_shared<const synth::Mesh>(synth::MakeBox(
-        Eigen::Vector3f(width_m, height_m, 0.004f), {edge, edge, edge, edge, front, back}, 6));
+        Eigen::Vector3f(width_m, height_m, 0.004f), {edge, edge, edge, edge, plus_z, minus_z}, 6));
 }
 
 synth::MeshPtr TexturedSphere(float radius_m) {

@@ -22,9 +22,10 @@ struct RenderedView {
 synth::MeshPtr TexturedBox();
 // A flat board (width_m x height_m, 4 mm thick, its faces along x and y) with a noise texture.
 synth::MeshPtr TexturedBoard(float width_m, float height_m);
-// The same board whose back (-z) is likeness x its front's (+z) noise pattern plus (1 -
-// likeness) x another one of the same base colour: turned round, it shows a view its front
-// never showed, alike in part (a book's back cover).
+// The same board with two faces of one base colour: the -z one (towards the camera at yaw 0,
+// which PoseAt's camera looks along +z at) is likeness x the +z one's noise pattern plus (1 -
+// likeness) x another's. Turned round, it shows a view it never showed before, alike in part
+// (a book's back cover).
 synth::MeshPtr TwoFacedBoard(float width_m, float height_m, float likeness);
 // A sphere of radius_m with a noise texture.
 synth::MeshPtr TexturedSphere(float radius_m);
