@@ -114,7 +114,9 @@ struct FrameEvidence {
     bool was_lost = false;     // the target was lost before this frame (re-detection ran)
     PresenceDecision cues;     // q and the two presence cues (its `present` is not read)
     float occluder_ratio = 0;  // share of the box in front of the target, in [0, 1]
-    bool behind = false;       // the box's centre is farther than the reference depth + the margin
+    // the box's place (a re-detection's centre, a tracked box's segmented pixels) is farther
+    // than the reference depth + the margin (OccluderCue::Behind)
+    bool behind = false;
     // (re-detections only) the place's depth is the reference's within the base margin
     bool at_target_depth = false;
 };

@@ -258,7 +258,7 @@ ParameterTable<P> BuildTable() {
              non_negative},
             {"recovery_ratio_at_target_depth", rules(&FrameRules::recovery_ratio_at_target_depth),
              "a lost target is also found again where its segmented pixels (else its box "
-             "centre) lie within the occluder's base margin (200 mm, not grown) of its reference "
+             "centre) lie within occluder_margin_mm (not grown while lost) of its reference "
              "depth, uncovered, with the area cue passing and q at least this (below "
              "presence_ratio_threshold; ours; 0: off)",
              Range::Closed(0, 1)},

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 namespace rgbdbench::otr {
 namespace {
 
@@ -67,15 +69,21 @@ TEST(OccluderCue, BehindIsFartherThanTheReferenceByMoreThanTheMargin) {
     EXPECT_FALSE(cue.Behind(ring, kBox));
 }
 
+// A thin target, a 6 px column at 1200 mm at kBox's left edge, over the background at 3000 mm,
+// and its mask.
+std::pair<cv::Mat, cv::Mat> ThinTarget() {
+    cv::Mat depth = Scene(3000);
+    depth(cv::Rect(61, 30, 6, 60)).setTo(1200);
+    cv::Mat mask(depth.size(), CV_8U, cv::Scalar(0));
+    mask(cv::Rect(61, 30, 6, 60)).setTo(255);
+    return {depth, mask};
+}
+
 TEST(OccluderCue, WithAMaskBehindReadsTheTargetsPixelsNotTheBoxCentre) {
     OccluderCue cue;
     cue.Reset(Scene(1200), kBox);
-    // A thin target (a 6 px column at 1200 mm at the box's left edge) over the background: the
-    // box's centre is background, the target's own pixels are not.
-    cv::Mat thin = Scene(3000);
-    thin(cv::Rect(61, 30, 6, 60)).setTo(1200);
-    cv::Mat mask(thin.size(), CV_8U, cv::Scalar(0));
-    mask(cv::Rect(61, 30, 6, 60)).setTo(255);
+    // The box's centre is background, the target's own pixels are not.
+    const auto [thin, mask] = ThinTarget();
     EXPECT_TRUE(cue.Behind(thin, kBox)) << "by its centre, the box is on the background";
     EXPECT_FALSE(cue.Behind(thin, kBox, mask));
     // A box on the background whose segmentation fills it: behind by its pixels too.
@@ -99,10 +107,7 @@ TEST(OccluderCue, AtTheReferenceDepthMeansWithinTheBaseMarginEitherWay) {
     EXPECT_FALSE(cue.AtReferenceDepth(Scene(1450), kBox));
     EXPECT_FALSE(cue.Behind(Scene(1450), kBox)) << "the grown margin admits it behind";
     // With a mask, the target's own pixels: a thin one at 1200 mm before the background.
-    cv::Mat thin = Scene(3000);
-    thin(cv::Rect(61, 30, 6, 60)).setTo(1200);
-    cv::Mat mask(thin.size(), CV_8U, cv::Scalar(0));
-    mask(cv::Rect(61, 30, 6, 60)).setTo(255);
+    const auto [thin, mask] = ThinTarget();
     EXPECT_FALSE(cue.AtReferenceDepth(thin, kBox)) << "by its centre, the background";
     EXPECT_TRUE(cue.AtReferenceDepth(thin, kBox, mask));
     EXPECT_FALSE(cue.AtReferenceDepth(cv::Mat(), kBox)) << "no depth";
