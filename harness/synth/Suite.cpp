@@ -6,6 +6,7 @@
 #include "harness/common/Error.h"
 #include "harness/synth/Props.h"
 #include "harness/synth/RevisitSequences.h"
+#include "harness/synth/Tempo.h"
 
 namespace rgbdbench::synth {
 
@@ -300,13 +301,33 @@ std::vector<SequenceScript> DefaultScripts(uint32_t seed, double tempo) {
             BottleTipping(seed, n(180))};
 }
 
+// The default suite's scripts at an uneven tempo (Tempo.h): each is built kUnevenSubsteps times
+// finer and shown at its own seeded sequence of frames. ball_fast, whose motion is set per
+// frame, is the default's.
+std::vector<SequenceScript> UnevenScripts(uint32_t seed) {
+    std::vector<SequenceScript> normal = DefaultScripts(seed, 1.0);
+    std::vector<SequenceScript> fine = DefaultScripts(seed, 1.0 / kUnevenSubsteps);
+    std::vector<SequenceScript> out;
+    for (size_t k = 0; k < normal.size(); ++k) {
+        if (normal[k].name == "ball_fast") {
+            out.push_back(std::move(normal[k]));
+            continue;
+        }
+        std::vector<int> frames =
+            UnevenSourceFrames(seed, normal[k].name, normal[k].frame_count, fine[k].frame_count);
+        out.push_back(Retimed(std::move(fine[k]), std::move(frames)));
+    }
+    return out;
+}
+
 }  // namespace
 
-std::vector<std::string> SuiteNames() { return {"default", "brisk", "smoke"}; }
+std::vector<std::string> SuiteNames() { return {"default", "brisk", "uneven", "smoke"}; }
 
 std::vector<SequenceScript> MakeSuite(const std::string& suite, uint32_t seed) {
     if (suite == "default") return DefaultScripts(seed, 1.0);
     if (suite == "brisk") return DefaultScripts(seed, kBriskTempo);
+    if (suite == "uneven") return UnevenScripts(seed);
     if (suite == "smoke")
         return {BookTurn(seed, 0.5, 24, "smoke_turn"),
                 CupOcclusion(seed, 0.5, 30, "smoke_occlusion"),

@@ -1,5 +1,5 @@
 // The rendered benchmark's sequences as scripts: for every frame, the scene in front of the
-// camera. A suite ("default", "brisk", "smoke") is a list of scripts built from a seed;
+// camera. A suite ("default", "brisk", "uneven", "smoke") is a list of scripts built from a seed;
 // rendering and writing them is SynthesizeSuite's job (SuiteWriter.h).
 #pragma once
 
@@ -32,8 +32,11 @@ struct SequenceScript {
 // "default" (17 sequences of 100-360 frames at 640x480: 12 short ones and the 5 of
 // RevisitSequences.h), "brisk" (the default suite's sequences, same names, scenes and textures,
 // every motion played kBriskTempo times faster in proportionally fewer frames; ball_fast, whose
-// motion is set per frame, is only shorter; ball_handheld's camera shake stays per frame) and
-// "smoke" (3 short 320x240 sequences).
+// motion is set per frame, is only shorter; ball_handheld's camera shake stays per frame),
+// "uneven" (the default suite's sequences, same names, scenes and textures, each motion along
+// the same path at a seeded speed that changes within the sequence and over 0.7-1.2 times the
+// default's frames, Tempo.h; ball_fast is the default's) and "smoke" (3 short 320x240
+// sequences).
 std::vector<std::string> SuiteNames();
 
 // Deterministic for (suite, seed): textures and scene layout draw from generators seeded by the

@@ -60,6 +60,7 @@ add_executable(synth_tests
   TestData.cpp
   synth/SynthFixture.cpp
   synth/BriskSuiteTest.cpp
+  synth/UnevenSuiteTest.cpp
   synth/KinectDepthModelTest.cpp
   synth/PlyMeshTest.cpp
   synth/RasterizerTest.cpp

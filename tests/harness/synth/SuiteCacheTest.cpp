@@ -174,7 +174,7 @@ TEST(SynthCache, ConfigChecksTheSynthesizeEntry) {
     };
     EXPECT_NE(
         error({{"suite", "huge"}})
-            .find("datasets[0].synthesize.suite: 'huge' is not one of: default, brisk, smoke"),
+            .find("datasets[0].synthesize.suite: 'huge' is not one of: default, brisk, uneven, smoke"),
         std::string::npos)
         << error({{"suite", "huge"}});
     EXPECT_NE(error({{"seed", -1}}).find("synthesize.seed"), std::string::npos);
