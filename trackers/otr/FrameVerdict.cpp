@@ -22,6 +22,10 @@ FrameVerdict JudgeFrame(const FrameEvidence& evidence, const PresenceOptions& pr
                 ? evidence.behind && rules.redetection_needs_target_depth
                 : tracked_behind && rules.tracked_behind == FrameRules::kTrackedBehindLost;
         v.present = !behind && TargetPresent(cues, evidence.was_lost, v.hidden, presence);
+        // A tracked target whose model no longer fits, answering weakly: lost.
+        if (v.present && !evidence.was_lost && rules.lost_after_failed_fits > 0 &&
+            cues.response_cue && evidence.failed_fits >= rules.lost_after_failed_fits)
+            v.present = false;
         // A lost target at its own depth, answering weakly: found again (a view it turned to).
         if (!v.present && evidence.was_lost && rules.recovery_ratio_at_target_depth > 0 &&
             evidence.at_target_depth && !behind && !v.hidden && !v.covered && !cues.area_cue &&

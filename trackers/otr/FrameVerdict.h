@@ -15,9 +15,11 @@
 //              lost when both fire, or either, per lost_needs_both_cues; a lost one is found
 //              again when the response cue passes, and the area cue too per
 //              recovery_needs_both_cues) and neither hidden nor behind (a tracked target:
-//              only with tracked_behind "lost"); a lost one is also found again at its own
-//              depth with q >= recovery_ratio_at_target_depth (nothing covering it, the area
-//              cue passing); always true without the presence test;
+//              only with tracked_behind "lost"); a tracked one is also lost when the response
+//              cue fires and the pre-image's fit failed on the last lost_after_failed_fits
+//              frames; a lost one is also found again at its own depth with q >=
+//              recovery_ratio_at_target_depth (nothing covering it, the area cue passing);
+//              always true without the presence test;
 //   covered  = more than occluder_ratio_threshold of the box is in front of the target;
 //   doubtful = the response cue fired and freeze_learning_on_response_cue;
 //   learn the filter (its channel weights and the scale model): present, not doubtful, not
@@ -107,6 +109,23 @@ struct FrameRules {
     // unchanged. On seeds 1-3, 0.35 and 0.55 gain less for OTR and OTR-VS (0.35 as much for
     // OTR-3D-VS) and 0.35 loses three times as much on mug_occlusions.
     float recovery_ratio_at_target_depth = 0.45f;
+    // A tracked target is also lost when the response cue fires and the pre-image's fit has
+    // failed on at least this many frames in a row (up to the last one, since the target was
+    // last found): the 3D model as the presence test's second witness beside the area cue
+    // (ours; 0: off; without the pre-image it never applies). The area cue asks the
+    // segmentation, which takes a surface of the target's colour just in front of it for the
+    // target: the mug of mug_occlusions passes behind a bottle 12 cm in front of it, well
+    // inside the occluder margin, and the box stays on the bottle for 200 frames, learning it
+    // at q 1.0-1.5; the model, a mug, fits the bottle on none of them. A box drifting off the
+    // target onto the background beside it (carton_orbit) is the same case. Measured at 1
+    // against off, success (docs/results.md, "The pre-image as the presence test's second
+    // witness"): OTR / OTR-VS +0.037 / +0.042 over seven renderings of the default suite,
+    // +0.037 / +0.027 on five of the uneven suite, +0.019 / +0.032 brisk, +0.077 / +0.082
+    // exact depth. Not the default: on PTB bag1 the bag's fit fails on 20 frames where the
+    // filter also answers weakly, the bag is lost on 19 of them, and average overlap falls
+    // from 0.813 to 0.774; a rigid model that fails on a real, deforming target loses it. A
+    // target turning faster than the fit follows is lost too (toy_turntable -0.07).
+    int lost_after_failed_fits = 0;
 };
 
 // What was measured on the frame.
@@ -119,6 +138,9 @@ struct FrameEvidence {
     bool behind = false;
     // (re-detections only) the place's depth is the reference's within the base margin
     bool at_target_depth = false;
+    // frames in a row, up to the last one and since the target was last found, on which the
+    // pre-image's fit failed (0 without a pre-image)
+    int failed_fits = 0;
 };
 
 struct FrameVerdict {

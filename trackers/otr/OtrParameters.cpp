@@ -262,6 +262,12 @@ ParameterTable<P> BuildTable() {
              "depth, uncovered, with the area cue passing and q at least this (below "
              "presence_ratio_threshold; ours; 0: off)",
              Range::Closed(0, 1)},
+            {"lost_after_failed_fits", rules(&FrameRules::lost_after_failed_fits),
+             "a tracked target is also lost when the response cue fires and the pre-image's "
+             "fit failed on this many frames in a row since it was found (the model as the "
+             "presence test's second witness beside the area cue; ours; 0: off; 1 gains on "
+             "the rendered suites and loses on PTB bag1)",
+             non_negative},
             {"redetection_needs_target_depth", rules(&FrameRules::redetection_needs_target_depth),
              "a lost target is not found again farther than its reference depth plus the "
              "occluder margin (ours)"},

@@ -201,6 +201,7 @@ void OtrTracker::Init(const RgbdbenchFrame& frame, const RgbdbenchBox& box) {
                                  base_size_.width, base_size_.height),
                       params_.segmentation.depth_min_mm);
     frame_ = 0;
+    failed_fits_ = 0;
     initialised_ = true;
 }
 
@@ -298,6 +299,7 @@ FrameEvidence OtrTracker::Measure(const Localisation& at, const Patch& here,
     if (params_.rules.use_occluder_cue) e.occluder_ratio = occluder_.Measure(depth, box);
     // Whether a re-detected place is at the target's depth (recovery_ratio_at_target_depth):
     // the depth of its segmented pixels, as the reference is taken.
+    e.failed_fits = failed_fits_;
     if (at.redetected && params_.rules.recovery_ratio_at_target_depth > 0)
         e.at_target_depth = occluder_.AtReferenceDepth(here.depth, here.box, seg.mask);
     // Behind the target? A re-detected place: the depth at the box's centre (the gate's rule,
@@ -453,6 +455,10 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
         }
         last_masks_.segmentation = SegmentationInImage(seg, here, centre_, scale_, rgb.size());
         const cv::Mat projected = FitPreimage(frame, rgb, depth, pstep);
+        // The fits failed in a row since the target was found (lost_after_failed_fits): a
+        // re-detection or a restarted model starts the count again.
+        if (at.redetected || pstep.fitted || pstep.restarted) failed_fits_ = 0;
+        else if (preimage_ != nullptr && preimage_->Initialised()) ++failed_fits_;
         redetector_.Forget();  // the current filter may change (and the snapshots)
         if (verdict.learn_filter) {
             const std::vector<cv::Mat> spectra = FeatureSpectra(here);

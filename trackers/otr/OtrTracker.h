@@ -195,6 +195,7 @@ private:
     float scale_ = 1, min_scale_ = 0, max_scale_ = 0;
     int lost_frames_ = 0;
     int reacquired_frame_ = 0;  // frame_ of the last re-acquisition (0: none yet)
+    int failed_fits_ = 0;       // the pre-image's failed fits in a row since (re)acquisition
     bool initialised_ = false;
 
     // Pre-image state (null when off or without depth).

@@ -186,6 +186,40 @@ TEST(FrameVerdict, ALostTargetAtItsOwnDepthIsFoundAgainWithAWeakerResponse) {
     EXPECT_FALSE(Judge(tracked, rule, either).present);
 }
 
+TEST(FrameVerdict, ATrackedTargetWhoseModelNoLongerFitsIsLostOnAWeakResponse) {
+    // Tracked, the response cue fired, the area cue passing: present by the cues alone.
+    FrameEvidence weak = Cues(true, false);
+    weak.failed_fits = 3;
+    FrameRules off;
+    off.lost_after_failed_fits = 0;
+    EXPECT_TRUE(Judge(weak, off).present) << "off: the two cues alone decide";
+    EXPECT_EQ(FrameRules{}.lost_after_failed_fits, 0) << "off by default (bag1)";
+    FrameRules rule;
+    rule.lost_after_failed_fits = 1;  // the last frame's fit failed
+    weak.failed_fits = 1;
+    EXPECT_FALSE(Judge(weak, rule).present);
+    weak.failed_fits = 3;
+    rule.lost_after_failed_fits = 3;
+    const FrameVerdict v = Judge(weak, rule);
+    EXPECT_FALSE(v.present) << "the model is the second witness, beside the area cue";
+    EXPECT_FALSE(v.learn_filter);
+    EXPECT_FALSE(v.learn_histograms);
+    EXPECT_FALSE(v.confident);
+    // Each condition is needed.
+    FrameEvidence fewer = weak;
+    fewer.failed_fits = 2;
+    EXPECT_TRUE(Judge(fewer, rule).present) << "fewer failed fits in a row than the rule's";
+    FrameEvidence strong = weak;
+    strong.cues.response_cue = false;
+    EXPECT_TRUE(Judge(strong, rule).present) << "the response cue did not fire";
+    EXPECT_TRUE(Judge(strong, rule).confident == !strong.cues.area_cue);
+    // A lost target is judged by the recovery rules, whatever the model's failures (it is not
+    // fitted while lost).
+    FrameEvidence found = Cues(false, false, 0, true);
+    found.failed_fits = 10;
+    EXPECT_TRUE(Judge(found, rule).present);
+}
+
 TEST(FrameVerdict, ATrackedBoxBehindTheTargetCostsWhatTrackedBehindSays) {
     FrameEvidence behind = Cues(false, false, 0);  // tracked, no cue fired: confident
     behind.behind = true;

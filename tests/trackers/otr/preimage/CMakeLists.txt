@@ -16,7 +16,8 @@ add_executable(preimage_tests
   OtrTrackerSnapshotsTest.cpp
   OtrTrackerBoxFromModelTest.cpp
   OtrTrackerApproachTest.cpp
-  OtrTrackerTurnAroundTest.cpp)
+  OtrTrackerTurnAroundTest.cpp
+  OtrTrackerNearOccluderTest.cpp)
 target_include_directories(preimage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(preimage_tests PRIVATE
   rgbdbench_otr_tracker rgbdbench_preimage rgbdbench_synth GTest::gtest_main)

@@ -36,7 +36,11 @@ synth::MeshPtr TexturedBox() {
 }
 
 synth::MeshPtr TexturedBoard(float width_m, float height_m) {
-    const synth::Material m = Noise({120, 160, 200}, 8);
+    return TexturedBoard(width_m, height_m, {120, 160, 200}, 8);
+}
+
+synth::MeshPtr TexturedBoard(float width_m, float height_m, const cv::Vec3b& base, int seed) {
+    const synth::Material m = Noise(base, seed);
     return std::make_shared<const synth::Mesh>(
         synth::MakeBox(Eigen::Vector3f(width_m, height_m, 0.004f), {m, m, m, m, m, m}, 6));
 }
@@ -54,7 +58,7 @@ synth::MeshPtr TwoFacedBoard(float width_m, float height_m, float likeness) {
 
 synth::MeshPtr TexturedSphere(float radius_m) {
     return std::make_shared<const synth::Mesh>(
-        synth::MakeSphere(radius_m, Noise({180, 120, 60}, 7), 48));
+        synth::MakeSphere(radius_m, Noise(kSphereColour, 7), 48));
 }
 
 PinholeCamera Camera() {
@@ -68,7 +72,9 @@ cv::Size ImageSize() { return {SynthCamera().width_px, SynthCamera().height_px};
 namespace {
 
 synth::RenderedFrame RenderFrame(const synth::MeshPtr& mesh,
-                                 const Eigen::Isometry3f& camera_from_object) {
+                                 const Eigen::Isometry3f& camera_from_object,
+                                 const synth::MeshPtr& other = nullptr,
+                                 const Eigen::Isometry3f& camera_from_other = {}) {
     synth::FrameScene scene;
     scene.camera = SynthCamera();  // camera frame = world frame
     static const synth::MeshPtr wall = std::make_shared<const synth::Mesh>(
@@ -83,18 +89,31 @@ synth::RenderedFrame RenderFrame(const synth::MeshPtr& mesh,
     target.id = kObjectId;
     scene.objects = {back};
     if (mesh != nullptr) scene.objects.push_back(target);
+    if (other != nullptr) {
+        synth::SceneObject second;
+        second.mesh = other;
+        second.world_from_object = camera_from_other.cast<double>();
+        second.id = 2;
+        scene.objects.push_back(second);
+    }
     return synth::RenderScene(scene);
 }
 
 }  // namespace
 
-RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object) {
-    const synth::RenderedFrame frame = RenderFrame(mesh, camera_from_object);
+RenderedView RenderWith(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object,
+                        const synth::MeshPtr& other, const Eigen::Isometry3f& camera_from_other) {
+    const synth::RenderedFrame frame =
+        RenderFrame(mesh, camera_from_object, other, camera_from_other);
     RenderedView view;
     view.rgb = frame.rgb;
     frame.depth_m.convertTo(view.depth_mm, CV_16U, 1000.0);
     view.mask = frame.object_id == kObjectId;
     return view;
+}
+
+RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object) {
+    return RenderWith(mesh, camera_from_object, nullptr, Eigen::Isometry3f::Identity());
 }
 
 RenderedView RenderWithSensorNoise(const synth::MeshPtr& mesh,

@@ -27,7 +27,10 @@ synth::MeshPtr TexturedBoard(float width_m, float height_m);
 // likeness) x another's. Turned round, it shows a view it never showed before, alike in part
 // (a book's back cover).
 synth::MeshPtr TwoFacedBoard(float width_m, float height_m, float likeness);
-// A sphere of radius_m with a noise texture.
+// ... of another base colour and noise seed (a lookalike of an object of that colour).
+synth::MeshPtr TexturedBoard(float width_m, float height_m, const cv::Vec3b& base, int seed);
+// A sphere of radius_m with a noise texture of base colour kSphereColour (R, G, B).
+inline const cv::Vec3b kSphereColour(180, 120, 60);
 synth::MeshPtr TexturedSphere(float radius_m);
 
 // The camera the views are drawn with (640 x 480, f = 575.8 px).
@@ -36,6 +39,9 @@ cv::Size ImageSize();
 
 // mesh at camera_from_object in front of a textured wall 2.5 m away (mesh null: the wall only).
 RenderedView Render(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object);
+// The same with a second object (other at camera_from_other; not the target, so not in mask).
+RenderedView RenderWith(const synth::MeshPtr& mesh, const Eigen::Isometry3f& camera_from_object,
+                        const synth::MeshPtr& other, const Eigen::Isometry3f& camera_from_other);
 // The same with the suite's Kinect v1 depth model (axial noise, edge loss, dropouts) from rng.
 RenderedView RenderWithSensorNoise(const synth::MeshPtr& mesh,
                                    const Eigen::Isometry3f& camera_from_object, std::mt19937& rng);
