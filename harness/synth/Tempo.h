@@ -14,15 +14,18 @@ namespace rgbdbench::synth {
 
 // The tempo's shape: the output is split into kUnevenSegments equal stretches of frames, each
 // played at its own speed drawn log-uniformly from [kUnevenSlowest, kUnevenFastest] (relative:
-// the speeds are then scaled so that the path ends on the last frame); the output has
-// default_frames * L frames, L uniform in [kUnevenShortest, kUnevenLongest].
+// the speeds are then scaled so that the path ends on the last frame, and two stretches may
+// differ by up to kUnevenFastest / kUnevenSlowest); the output has default_frames * L frames,
+// L uniform in [kUnevenShortest, kUnevenLongest]. Against the default's even speed a stretch
+// moves at 0.11-5.5 times it at the bounds.
 constexpr int kUnevenSegments = 6;
 constexpr double kUnevenSlowest = 1.0 / 3.0;
 constexpr double kUnevenFastest = 3.0;
 constexpr double kUnevenShortest = 0.7;
 constexpr double kUnevenLongest = 1.2;
-// The inner script is rendered this many times finer than the default, so that a slow stretch
-// still moves every frame.
+// The inner script is built this many times finer than the default, so that a slow stretch
+// moves on most frames; the slowest (below a quarter of the default's speed) show some poses
+// on two frames in a row.
 constexpr int kUnevenSubsteps = 4;
 
 // For each output frame, the frame of a script of source_frames frames shown there: starts at

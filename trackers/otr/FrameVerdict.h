@@ -110,14 +110,18 @@ struct FrameRules {
     // OTR-3D-VS) and 0.35 loses three times as much on mug_occlusions.
     float recovery_ratio_at_target_depth = 0.45f;
     // A tracked target is also lost when the response cue fires and the pre-image's fit has
-    // failed on at least this many frames in a row (up to the last one, since the target was
-    // last found): the 3D model as the presence test's second witness beside the area cue
-    // (ours; 0: off; without the pre-image it never applies). The area cue asks the
-    // segmentation, which takes a surface of the target's colour just in front of it for the
-    // target: the mug of mug_occlusions passes behind a bottle 12 cm in front of it, well
-    // inside the occluder margin, and the box stays on the bottle for 200 frames, learning it
-    // at q 1.0-1.5; the model, a mug, fits the bottle on none of them. A box drifting off the
-    // target onto the background beside it (carton_orbit) is the same case. Measured at 1
+    // failed on at least this many frames in a row (up to the last one, counted from the frame
+    // after the target was found; a restarted model, after preimage_restart_after_failures
+    // failed fits, starts the count again, so values from that on rarely fire): the 3D model
+    // as the presence test's second witness beside the area cue (ours; 0: off; without the
+    // pre-image it never applies). The area cue asks the segmentation, which takes a surface
+    // of the target's colour just in front of it for the target: the mug of mug_occlusions
+    // passes behind a bottle 12 cm in front of it, well inside the occluder margin, and the box
+    // stays on the bottle for 200 frames, learning it until it answers at q 1.0-1.5; the
+    // model, a mug, fits the bottle on none of them. The rule acts at the hand-over, while the
+    // filter has not yet learnt the bottle and answers below presence_ratio_threshold; once
+    // it has, nothing fires. A box drifting off the target onto the background beside it
+    // (carton_orbit) is the same case, caught as the drift starts. Measured at 1
     // against off, success (docs/results.md, "The pre-image as the presence test's second
     // witness"): OTR / OTR-VS +0.037 / +0.042 over seven renderings of the default suite,
     // +0.037 / +0.027 on five of the uneven suite, +0.019 / +0.032 brisk, +0.077 / +0.082

@@ -297,9 +297,9 @@ FrameEvidence OtrTracker::Measure(const Localisation& at, const Patch& here,
     const cv::Rect2f box(at.centre.x - size.width / 2, at.centre.y - size.height / 2, size.width,
                          size.height);
     if (params_.rules.use_occluder_cue) e.occluder_ratio = occluder_.Measure(depth, box);
+    e.failed_fits = failed_fits_;  // up to the last frame (this frame's fit comes after)
     // Whether a re-detected place is at the target's depth (recovery_ratio_at_target_depth):
     // the depth of its segmented pixels, as the reference is taken.
-    e.failed_fits = failed_fits_;
     if (at.redetected && params_.rules.recovery_ratio_at_target_depth > 0)
         e.at_target_depth = occluder_.AtReferenceDepth(here.depth, here.box, seg.mask);
     // Behind the target? A re-detected place: the depth at the box's centre (the gate's rule,
@@ -454,11 +454,14 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
             else segmenter_.Init(here.rgb, here.depth, here.box);
         }
         last_masks_.segmentation = SegmentationInImage(seg, here, centre_, scale_, rgb.size());
+        // Fits only: a model started on this frame (the first frame had no depth) was not fitted.
+        const bool had_model = preimage_ != nullptr && preimage_->Initialised();
         const cv::Mat projected = FitPreimage(frame, rgb, depth, pstep);
-        // The fits failed in a row since the target was found (lost_after_failed_fits): a
-        // re-detection or a restarted model starts the count again.
+        // The fits that failed in a row (lost_after_failed_fits), counted from the frame after
+        // the target was found: a re-detection, a passed fit or a restarted model starts the
+        // count again.
         if (at.redetected || pstep.fitted || pstep.restarted) failed_fits_ = 0;
-        else if (preimage_ != nullptr && preimage_->Initialised()) ++failed_fits_;
+        else if (had_model) ++failed_fits_;
         redetector_.Forget();  // the current filter may change (and the snapshots)
         if (verdict.learn_filter) {
             const std::vector<cv::Mat> spectra = FeatureSpectra(here);

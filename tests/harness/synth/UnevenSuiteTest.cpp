@@ -48,19 +48,20 @@ TEST(UnevenTempo, TheSpeedChangesWithinASequenceAndBetweenSeedsAndNames) {
     EXPECT_EQ(a, UnevenSourceFrames(1, "book_turn", 120, 480));  // deterministic
     EXPECT_NE(a, UnevenSourceFrames(2, "book_turn", 120, 480));
     EXPECT_NE(a, UnevenSourceFrames(1, "box_easy", 120, 480));
-    // Over many sequences: every stretch's speed is within the drawn range's bounds of the mean
-    // speed, and a typical sequence's fastest stretch is more than twice its slowest.
+    // Over many sequences: every stretch's speed, over the mean speed, lies between what the
+    // drawn range allows (one stretch at the slowest and five at the fastest, and the
+    // reverse), and a typical sequence's fastest stretch is more than twice its slowest.
+    const double k = kUnevenSegments, lo = kUnevenSlowest, hi = kUnevenFastest;
+    const double least = k * lo / (lo + (k - 1) * hi), most = k * hi / (hi + (k - 1) * lo);
     std::vector<double> ratios;
     for (uint32_t seed = 1; seed <= 40; ++seed) {
         const std::vector<int> f = UnevenSourceFrames(seed, "seq", 300, 1200);
         const double mean = 1199.0 / static_cast<double>(f.size() - 1);
         const std::vector<double> v = StretchSpeeds(f);
         ASSERT_EQ(v.size(), static_cast<size_t>(kUnevenSegments));
-        for (double s : v) {
-            // Relative to the mean the speed lies within [slowest / mean draw, fastest / mean
-            // draw], and the mean draw lies within the range itself.
-            EXPECT_GE(s / mean, kUnevenSlowest / kUnevenFastest * 0.95) << seed;
-            EXPECT_LE(s / mean, kUnevenFastest / kUnevenSlowest * 1.05) << seed;
+        for (double s : v) {  // 5% for the rounding to whole frames
+            EXPECT_GE(s / mean, least * 0.95) << seed;
+            EXPECT_LE(s / mean, most * 1.05) << seed;
         }
         ratios.push_back(*std::max_element(v.begin(), v.end()) /
                          *std::min_element(v.begin(), v.end()));

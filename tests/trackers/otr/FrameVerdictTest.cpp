@@ -212,10 +212,12 @@ TEST(FrameVerdict, ATrackedTargetWhoseModelNoLongerFitsIsLostOnAWeakResponse) {
     FrameEvidence strong = weak;
     strong.cues.response_cue = false;
     EXPECT_TRUE(Judge(strong, rule).present) << "the response cue did not fire";
-    EXPECT_TRUE(Judge(strong, rule).confident == !strong.cues.area_cue);
+    EXPECT_TRUE(Judge(strong, rule).confident);
     // A lost target is judged by the recovery rules, whatever the model's failures (it is not
-    // fitted while lost).
-    FrameEvidence found = Cues(false, false, 0, true);
+    // fitted while lost): found again at its own depth on a weak response.
+    FrameEvidence found = Cues(true, false, 0, true);
+    found.cues.q = 0.5f;
+    found.at_target_depth = true;
     found.failed_fits = 10;
     EXPECT_TRUE(Judge(found, rule).present);
 }

@@ -74,7 +74,7 @@ TEST(OtrTrackerNearOccluder, TheModelThatNoLongerFitsLosesTheTargetAtTheBoard) {
         << "the box's centre is on the ball only while the ball passes the board";
     EXPECT_GE(off.reported_back, 13) << "reported, but on the board";
     // With it the target is lost at the board and found again when the ball comes back.
-    for (const int k : {1, 3}) {  // the default, and three failed fits in a row
+    for (const int k : {1, 3}) {  // the last fit failed, and three in a row
         const NearOccluderRun on =
             TrackPastTheBoard(R"({"lost_after_failed_fits": )" + std::to_string(k) + "}");
         EXPECT_EQ(on.hidden, off.hidden);
