@@ -130,6 +130,16 @@ struct FrameRules {
     // from 0.813 to 0.774; a rigid model that fails on a real, deforming target loses it. A
     // target turning faster than the fit follows is lost too (toy_turntable -0.07).
     int lost_after_failed_fits = 0;
+    // With lost_after_failed_fits, the rule also needs depth's word: the tracked box's
+    // segmented pixels (their median depth, as the occluder cue's reference is taken) lie
+    // farther from the reference than this many mm, nearer or farther, plus
+    // lost_after_failed_fits_reach_growth_mm per frame since the reference was last refreshed
+    // (OccluderCue::WithinReach; 0: any depth, the rule as it was). DEFAULTDOC
+    float lost_after_failed_fits_depth_mm = 0;
+    // How far the target may move in depth per frame while its reference is not refreshed
+    // (the frames that fire a cue): a target coming nearer while its fit fails (PTB bag1:
+    // 190 mm over 26 frames) stays within reach, a surface appearing in front of it does not.
+    float lost_after_failed_fits_reach_growth_mm = 0;
 };
 
 // What was measured on the frame.
@@ -145,6 +155,9 @@ struct FrameEvidence {
     // frames in a row, up to the last one and since the target was last found, on which the
     // pre-image's fit failed (0 without a pre-image)
     int failed_fits = 0;
+    // (tracked frames, lost_after_failed_fits_depth_mm > 0) the box's segmented pixels lie
+    // beyond the target's reach in depth (OccluderCue::WithinReach)
+    bool out_of_reach = false;
 };
 
 struct FrameVerdict {

@@ -268,6 +268,16 @@ ParameterTable<P> BuildTable() {
              "presence test's second witness beside the area cue; ours; 0: off; 1 gains on "
              "the rendered suites and loses on PTB bag1)",
              non_negative},
+            {"lost_after_failed_fits_depth_mm", rules(&FrameRules::lost_after_failed_fits_depth_mm),
+             "with lost_after_failed_fits: lost only when the box's segmented pixels lie more "
+             "than this from the reference depth (plus the growth below per stale frame), mm; "
+             "0: at any depth",
+             non_negative},
+            {"lost_after_failed_fits_reach_growth_mm",
+             rules(&FrameRules::lost_after_failed_fits_reach_growth_mm),
+             "added to lost_after_failed_fits_depth_mm per frame since the reference depth was "
+             "last refreshed, mm",
+             non_negative},
             {"redetection_needs_target_depth", rules(&FrameRules::redetection_needs_target_depth),
              "a lost target is not found again farther than its reference depth plus the "
              "occluder margin (ours)"},

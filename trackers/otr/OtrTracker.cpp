@@ -300,6 +300,12 @@ FrameEvidence OtrTracker::Measure(const Localisation& at, const Patch& here,
     e.failed_fits = failed_fits_;  // up to the last frame (this frame's fit comes after)
     // Whether a re-detected place is at the target's depth (recovery_ratio_at_target_depth):
     // the depth of its segmented pixels, as the reference is taken.
+    // Whether a tracked box's segmented pixels lie beyond the target's reach in depth
+    // (lost_after_failed_fits_depth_mm).
+    if (!at.redetected && params_.rules.lost_after_failed_fits_depth_mm > 0)
+        e.out_of_reach = !occluder_.WithinReach(
+            here.depth, here.box, seg.mask, params_.rules.lost_after_failed_fits_depth_mm,
+            params_.rules.lost_after_failed_fits_reach_growth_mm);
     if (at.redetected && params_.rules.recovery_ratio_at_target_depth > 0)
         e.at_target_depth = occluder_.AtReferenceDepth(here.depth, here.box, seg.mask);
     // Behind the target? A re-detected place: the depth at the box's centre (the gate's rule,

@@ -222,6 +222,30 @@ TEST(FrameVerdict, ATrackedTargetWhoseModelNoLongerFitsIsLostOnAWeakResponse) {
     EXPECT_TRUE(Judge(found, rule).present);
 }
 
+TEST(FrameVerdict, WithADepthToleranceTheFailedFitRuleNeedsTheBoxOutOfTheTargetsReach) {
+    FrameEvidence weak = Cues(true, false);  // tracked, the response cue fired
+    weak.failed_fits = 1;
+    FrameRules rule;
+    rule.lost_after_failed_fits = 1;
+    rule.lost_after_failed_fits_depth_mm = 60;
+    weak.out_of_reach = false;
+    EXPECT_TRUE(Judge(weak, rule).present) << "at the target's depth: the fit's failure alone";
+    weak.out_of_reach = true;
+    EXPECT_FALSE(Judge(weak, rule).present) << "a surface nearer or farther than the target";
+    FrameEvidence strong = weak;
+    strong.cues.response_cue = false;
+    EXPECT_TRUE(Judge(strong, rule).present) << "out of reach alone does not lose it";
+    FrameEvidence fitted = weak;
+    fitted.failed_fits = 0;
+    EXPECT_TRUE(Judge(fitted, rule).present) << "nor with a fit that passed";
+    rule.lost_after_failed_fits = 0;
+    EXPECT_TRUE(Judge(weak, rule).present) << "the tolerance refines the rule, off without it";
+    rule.lost_after_failed_fits = 1;
+    rule.lost_after_failed_fits_depth_mm = 0;
+    weak.out_of_reach = false;
+    EXPECT_FALSE(Judge(weak, rule).present) << "tolerance 0: at any depth";
+}
+
 TEST(FrameVerdict, ATrackedBoxBehindTheTargetCostsWhatTrackedBehindSays) {
     FrameEvidence behind = Cues(false, false, 0);  // tracked, no cue fired: confident
     behind.behind = true;

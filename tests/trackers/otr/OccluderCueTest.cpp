@@ -113,6 +113,26 @@ TEST(OccluderCue, AtTheReferenceDepthMeansWithinTheBaseMarginEitherWay) {
     EXPECT_FALSE(cue.AtReferenceDepth(cv::Mat(), kBox)) << "no depth";
 }
 
+TEST(OccluderCue, WithinReachIsTheToleranceEitherWayGrownPerStaleFrame) {
+    OccluderCue cue;
+    EXPECT_TRUE(cue.WithinReach(Scene(500), kBox, cv::Mat(), 60, 10)) << "no reference: can't tell";
+    cue.Reset(Scene(1200), kBox);
+    EXPECT_TRUE(cue.WithinReach(Scene(1250), kBox, cv::Mat(), 60, 10)) << "50 mm farther";
+    EXPECT_TRUE(cue.WithinReach(Scene(1140), kBox, cv::Mat(), 60, 10)) << "60 mm nearer";
+    EXPECT_FALSE(cue.WithinReach(Scene(1270), kBox, cv::Mat(), 60, 10));
+    EXPECT_FALSE(cue.WithinReach(Scene(1100), kBox, cv::Mat(), 60, 10)) << "a surface in front";
+    // Three frames without a refresh: the target may have moved 60 + 3 * 10 = 90 mm.
+    for (int k = 0; k < 3; ++k) cue.Advance(Scene(1100), kBox, false);
+    EXPECT_TRUE(cue.WithinReach(Scene(1110), kBox, cv::Mat(), 60, 10)) << "90 mm nearer";
+    EXPECT_FALSE(cue.WithinReach(Scene(1100), kBox, cv::Mat(), 60, 10));
+    EXPECT_FALSE(cue.WithinReach(Scene(1110), kBox, cv::Mat(), 60, 0)) << "no growth";
+    // With a mask, the target's own pixels; without depth there, it cannot tell.
+    const auto [thin, mask] = ThinTarget();  // the target at 1200 mm
+    EXPECT_FALSE(cue.WithinReach(thin, kBox, cv::Mat(), 60, 0)) << "by its centre, the background";
+    EXPECT_TRUE(cue.WithinReach(thin, kBox, mask, 60, 0));
+    EXPECT_TRUE(cue.WithinReach(cv::Mat(), kBox, cv::Mat(), 60, 0)) << "no depth";
+}
+
 TEST(OccluderCue, TheMarginGrowsWhileTheReferenceIsStale) {
     OccluderCue cue;  // margin 200 mm + 30 mm per stale frame
     cue.Reset(Scene(1200), kBox);

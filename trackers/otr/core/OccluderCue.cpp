@@ -53,6 +53,14 @@ bool OccluderCue::AtReferenceDepth(const cv::Mat& depth, const cv::Rect2f& box,
     return d && std::abs(*d - *reference_mm_) <= options_.margin_mm;
 }
 
+bool OccluderCue::WithinReach(const cv::Mat& depth, const cv::Rect2f& box, const cv::Mat& mask,
+                              float tolerance_mm, float growth_mm) const {
+    if (!reference_mm_) return true;
+    const std::optional<float> d = PlaceDepthMm(depth, box, mask);
+    const float reach = tolerance_mm + growth_mm * static_cast<float>(stale_frames_);
+    return !d || std::abs(*d - *reference_mm_) <= reach;
+}
+
 float OccluderCue::Measure(const cv::Mat& depth, const cv::Rect2f& box) const {
     if (depth.empty() || !reference_mm_) return 0.0f;
     CV_Assert(depth.type() == CV_16UC1);

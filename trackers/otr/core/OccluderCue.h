@@ -51,6 +51,12 @@ public:
     // long loss it still means "at the target's depth". False without a reference or depth.
     bool AtReferenceDepth(const cv::Mat& depth, const cv::Rect2f& box,
                           const cv::Mat& mask = cv::Mat()) const;
+    // Whether the place (its depth read as Behind reads it) lies within reach of the target:
+    // within tolerance_mm of the reference, nearer or farther, plus growth_mm per frame since
+    // the reference was last refreshed (how far the target may have moved in depth meanwhile).
+    // True without a reference or without depth there: depth cannot tell.
+    bool WithinReach(const cv::Mat& depth, const cv::Rect2f& box, const cv::Mat& mask,
+                     float tolerance_mm, float growth_mm) const;
 
     std::optional<float> ReferenceMm() const { return reference_mm_; }
     int StaleFrames() const { return stale_frames_; }

@@ -17,8 +17,8 @@ namespace {
 using namespace testing;
 
 // The ball (8 cm radius, 1.2 m away) rolls right for 25 frames until it is behind the board
-// (centre 1.1 m away: 2 cm in front of the ball's nearest point), stays there 20 frames, and
-// rolls back out to where it started in 25.
+// (by default 1.1 m away: 2 cm in front of the ball's nearest point), stays there 20 frames,
+// and rolls back out to where it started in 25.
 constexpr int kIn = 25, kStay = 20, kFrames = 2 * kIn + kStay;
 constexpr float kLeft = -0.16f, kBehind = 0.10f;
 
@@ -36,10 +36,10 @@ struct NearOccluderRun {
     int reported_back = 0;  // the last 15 frames reported present
 };
 
-NearOccluderRun TrackPastTheBoard(const std::string& parameters) {
+NearOccluderRun TrackPastTheBoard(const std::string& parameters, float board_z = 1.1f) {
     const auto ball = TexturedSphere(0.08f);
     const auto board = TexturedBoard(0.26f, 0.30f, kSphereColour, 21);
-    const Eigen::Isometry3f board_pose = PoseAt(kBehind, 0.0f, 1.1f, 0.0f, 0.0f);
+    const Eigen::Isometry3f board_pose = PoseAt(kBehind, 0.0f, board_z, 0.0f, 0.0f);
     otr::OtrTracker tracker(parameters);
     RenderedView view = RenderWith(ball, PoseAt(BallX(0), 0.0f, 1.2f, 0, 0), board, board_pose);
     tracker.Init(FrameOf(view, 0), BoxOf(view.mask));
@@ -82,6 +82,32 @@ TEST(OtrTrackerNearOccluder, TheModelThatNoLongerFitsLosesTheTargetAtTheBoard) {
         EXPECT_GE(on.back, 13) << k;
         EXPECT_LE(on.reported_back - on.back, 2) << k << ": reported off the ball";
     }
+}
+
+TEST(OtrTrackerNearOccluder, WithADepthToleranceOnlyASurfaceOutOfTheTargetsReachLosesIt) {
+    // lost_after_failed_fits_depth_mm: the rule also needs the box's pixels out of the
+    // target's reach in depth. A board 1.03 m away, 9 cm in front of the ball's nearest point
+    // and about 12 cm in front of its segmented pixels' median depth (still inside the occluder
+    // cue's 200 mm margin, so not "in front"), is: lost at the board, found again after it.
+    // (At 1.05 m, 10 cm from the median, it is within the 60 mm + 10 mm per stale frame.)
+    const std::string depth_rule =
+        R"({"lost_after_failed_fits": 1, "lost_after_failed_fits_depth_mm": 60,
+            "lost_after_failed_fits_reach_growth_mm": 10})";
+    const NearOccluderRun off = TrackPastTheBoard(R"({"lost_after_failed_fits": 0})", 1.03f);
+    ASSERT_GE(off.hidden, 25);
+    EXPECT_GE(off.on_board, off.hidden - 2) << "without the rule, the board is the ball";
+    EXPECT_LE(off.back, 6);
+    const NearOccluderRun far = TrackPastTheBoard(depth_rule, 1.03f);
+    EXPECT_EQ(far.hidden, off.hidden);
+    EXPECT_LE(far.on_board, 4);
+    EXPECT_GE(far.back, 13);
+    EXPECT_LE(far.reported_back - far.back, 2) << "reported off the ball";
+    // The 2 cm board lies within reach: depth cannot tell it from the ball, and the rule
+    // leaves the box on it (the price of not losing a target whose fit fails at its own
+    // depth, such as PTB bag1's deforming bag).
+    const NearOccluderRun near = TrackPastTheBoard(depth_rule);
+    EXPECT_GE(near.on_board, near.hidden - 2);
+    EXPECT_LE(near.back, 6);
 }
 
 }  // namespace
