@@ -16,8 +16,9 @@
 //              again when the response cue passes, and the area cue too per
 //              recovery_needs_both_cues) and neither hidden nor behind (a tracked target:
 //              only with tracked_behind "lost"); a tracked one is also lost when the response
-//              cue fires and the pre-image's fit failed on the last lost_after_failed_fits
-//              frames; a lost one is also found again at its own depth with q >=
+//              cue fires, the pre-image's fit failed on the last lost_after_failed_fits
+//              frames and its box's pixels lie out of the target's reach in depth
+//              (lost_after_failed_fits_depth_mm); a lost one is also found again at its own depth with q >=
 //              recovery_ratio_at_target_depth (nothing covering it, the area cue passing);
 //              always true without the presence test;
 //   covered  = more than occluder_ratio_threshold of the box is in front of the target;
@@ -121,25 +122,34 @@ struct FrameRules {
     // model, a mug, fits the bottle on none of them. The rule acts at the hand-over, while the
     // filter has not yet learnt the bottle and answers below presence_ratio_threshold; once
     // it has, nothing fires. A box drifting off the target onto the background beside it
-    // (carton_orbit) is the same case, caught as the drift starts. Measured at 1
-    // against off, success (docs/results.md, "The pre-image as the presence test's second
-    // witness"): OTR / OTR-VS +0.037 / +0.042 over seven renderings of the default suite,
-    // +0.037 / +0.027 on five of the uneven suite, +0.019 / +0.032 brisk, +0.077 / +0.082
-    // exact depth. Not the default: on PTB bag1 the bag's fit fails on 20 frames where the
-    // filter also answers weakly, the bag is lost on 19 of them, and average overlap falls
-    // from 0.813 to 0.774; a rigid model that fails on a real, deforming target loses it. A
-    // target turning faster than the fit follows is lost too (toy_turntable -0.07).
-    int lost_after_failed_fits = 0;
+    // (carton_orbit) is often the same case. At 1 and at any depth (depth_mm 0) it gains on
+    // every rendered suite (OTR / OTR-VS +0.037 / +0.042 over seven renderings of the default
+    // suite, docs/results.md) but loses a real target: PTB bag1's bag, whose fit fails on 20
+    // frames where the filter also answers weakly, is lost on 19 of them (average overlap
+    // 0.813 -> 0.774), and a target turning faster than the fit follows is lost too
+    // (toy_turntable -0.07, ball_handheld -0.13). Hence the depth condition below, with which
+    // 1 is the default.
+    int lost_after_failed_fits = 1;
     // With lost_after_failed_fits, the rule also needs depth's word: the tracked box's
     // segmented pixels (their median depth, as the occluder cue's reference is taken) lie
     // farther from the reference than this many mm, nearer or farther, plus
     // lost_after_failed_fits_reach_growth_mm per frame since the reference was last refreshed
-    // (OccluderCue::WithinReach; 0: any depth, the rule as it was). DEFAULTDOC
-    float lost_after_failed_fits_depth_mm = 0;
+    // (OccluderCue::WithinReach; 0: at any depth). A surface that appears in front of the
+    // target, as the bottle does, is out of its reach; a target that deforms, swings or turns
+    // at its own depth is not. Against off, success (docs/results.md, "The failed fit and the
+    // depth together"), OTR / OTR-VS: seven renderings +0.007 / +0.007, uneven (five) +0.008 /
+    // +0.013, brisk +0.006 / +0.009, exact depth +0.048 / +0.034, bag1 unchanged; only
+    // mug_occlusions gains (+0.04 to +0.32) and bottle_tipping, which lands on 0.2 or 0.38
+    // whatever runs it, flips both ways. The gain on carton_orbit is lost: its box drifts
+    // while the carton comes nearer, within reach. 60 scored above 100 on seeds 1-3.
+    float lost_after_failed_fits_depth_mm = 60.0f;
     // How far the target may move in depth per frame while its reference is not refreshed
-    // (the frames that fire a cue): a target coming nearer while its fit fails (PTB bag1:
-    // 190 mm over 26 frames) stays within reach, a surface appearing in front of it does not.
-    float lost_after_failed_fits_reach_growth_mm = 0;
+    // (frames on which a cue fires). The window the data leave is narrow: PTB bag1's bag comes
+    // 190 mm nearer over 26 such frames and needs at least 8.3 mm per frame to stay within
+    // reach; mug_occlusions' bottle, 133 mm in front of the mug 4 frames after the last
+    // refresh, is out of reach only below 18 (at 20 the gain stays on brisk, a third of it on
+    // the default suite, and none on the uneven suite or with exact depth).
+    float lost_after_failed_fits_reach_growth_mm = 10.0f;
 };
 
 // What was measured on the frame.

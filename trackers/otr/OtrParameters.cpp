@@ -265,13 +265,14 @@ ParameterTable<P> BuildTable() {
             {"lost_after_failed_fits", rules(&FrameRules::lost_after_failed_fits),
              "a tracked target is also lost when the response cue fires and the pre-image's "
              "fit failed on this many frames in a row since it was found (the model as the "
-             "presence test's second witness beside the area cue; ours; 0: off; 1 gains on "
-             "the rendered suites and loses on PTB bag1)",
+             "presence test's second witness beside the area cue; ours; 0: off; at any depth "
+             "it loses PTB bag1's deforming bag, hence the depth condition below)",
              non_negative},
             {"lost_after_failed_fits_depth_mm", rules(&FrameRules::lost_after_failed_fits_depth_mm),
              "with lost_after_failed_fits: lost only when the box's segmented pixels lie more "
-             "than this from the reference depth (plus the growth below per stale frame), mm; "
-             "0: at any depth",
+             "than this from the reference depth (plus the growth below per stale frame): a "
+             "surface in front of or behind the target, not the target deforming at its own "
+             "depth, mm; 0: at any depth",
              non_negative},
             {"lost_after_failed_fits_reach_growth_mm",
              rules(&FrameRules::lost_after_failed_fits_reach_growth_mm),

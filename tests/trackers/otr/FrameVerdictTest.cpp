@@ -193,9 +193,11 @@ TEST(FrameVerdict, ATrackedTargetWhoseModelNoLongerFitsIsLostOnAWeakResponse) {
     FrameRules off;
     off.lost_after_failed_fits = 0;
     EXPECT_TRUE(Judge(weak, off).present) << "off: the two cues alone decide";
-    EXPECT_EQ(FrameRules{}.lost_after_failed_fits, 0) << "off by default (bag1)";
+    EXPECT_EQ(FrameRules{}.lost_after_failed_fits, 1) << "on by default, with depth's word";
+    EXPECT_GT(FrameRules{}.lost_after_failed_fits_depth_mm, 0) << "at any depth it loses bag1";
     FrameRules rule;
-    rule.lost_after_failed_fits = 1;  // the last frame's fit failed
+    rule.lost_after_failed_fits = 1;           // the last frame's fit failed
+    rule.lost_after_failed_fits_depth_mm = 0;  // at any depth
     weak.failed_fits = 1;
     EXPECT_FALSE(Judge(weak, rule).present);
     weak.failed_fits = 3;

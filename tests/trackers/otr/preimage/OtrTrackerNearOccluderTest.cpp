@@ -73,10 +73,12 @@ TEST(OtrTrackerNearOccluder, TheModelThatNoLongerFitsLosesTheTargetAtTheBoard) {
     EXPECT_LE(off.back, 6)
         << "the box's centre is on the ball only while the ball passes the board";
     EXPECT_GE(off.reported_back, 13) << "reported, but on the board";
-    // With it the target is lost at the board and found again when the ball comes back.
+    // With it, at any depth, the target is lost at the board and found again when the ball
+    // comes back.
     for (const int k : {1, 3}) {  // the last fit failed, and three in a row
-        const NearOccluderRun on =
-            TrackPastTheBoard(R"({"lost_after_failed_fits": )" + std::to_string(k) + "}");
+        const NearOccluderRun on = TrackPastTheBoard(
+            R"({"lost_after_failed_fits_depth_mm": 0, "lost_after_failed_fits": )" +
+            std::to_string(k) + "}");
         EXPECT_EQ(on.hidden, off.hidden);
         EXPECT_LE(on.on_board, 4) << k;
         EXPECT_GE(on.back, 13) << k;
@@ -85,14 +87,12 @@ TEST(OtrTrackerNearOccluder, TheModelThatNoLongerFitsLosesTheTargetAtTheBoard) {
 }
 
 TEST(OtrTrackerNearOccluder, WithADepthToleranceOnlyASurfaceOutOfTheTargetsReachLosesIt) {
-    // lost_after_failed_fits_depth_mm: the rule also needs the box's pixels out of the
+    // lost_after_failed_fits_depth_mm (the default): the rule also needs the box's pixels out of the
     // target's reach in depth. A board 1.03 m away, 9 cm in front of the ball's nearest point
     // and about 12 cm in front of its segmented pixels' median depth (still inside the occluder
     // cue's 200 mm margin, so not "in front"), is: lost at the board, found again after it.
     // (At 1.05 m, 10 cm from the median, it is within the 60 mm + 10 mm per stale frame.)
-    const std::string depth_rule =
-        R"({"lost_after_failed_fits": 1, "lost_after_failed_fits_depth_mm": 60,
-            "lost_after_failed_fits_reach_growth_mm": 10})";
+    const std::string depth_rule = "{}";  // the defaults: 1, 60 mm + 10 mm per stale frame
     const NearOccluderRun off = TrackPastTheBoard(R"({"lost_after_failed_fits": 0})", 1.03f);
     ASSERT_GE(off.hidden, 25);
     EXPECT_GE(off.on_board, off.hidden - 2) << "without the rule, the board is the ball";
