@@ -25,7 +25,7 @@ FrameVerdict JudgeFrame(const FrameEvidence& evidence, const PresenceOptions& pr
         // A tracked target whose model no longer fits, answering weakly: lost.
         if (v.present && !evidence.was_lost && rules.lost_after_failed_fits > 0 &&
             cues.response_cue && evidence.failed_fits >= rules.lost_after_failed_fits &&
-            (rules.lost_after_failed_fits_depth_mm <= 0 || evidence.out_of_reach))
+            (rules.lost_after_failed_fits_reach_mm <= 0 || evidence.out_of_reach))
             v.present = false;
         // A lost target at its own depth, answering weakly: found again (a view it turned to).
         if (!v.present && evidence.was_lost && rules.recovery_ratio_at_target_depth > 0 &&

@@ -18,8 +18,9 @@
 //              only with tracked_behind "lost"); a tracked one is also lost when the response
 //              cue fires, the pre-image's fit failed on the last lost_after_failed_fits
 //              frames and its box's pixels lie out of the target's reach in depth
-//              (lost_after_failed_fits_depth_mm); a lost one is also found again at its own depth with q >=
-//              recovery_ratio_at_target_depth (nothing covering it, the area cue passing);
+//              (lost_after_failed_fits_reach_mm); a lost one is also found again at its own
+//              depth with q >= recovery_ratio_at_target_depth (nothing covering it, the area
+//              cue passing);
 //              always true without the presence test;
 //   covered  = more than occluder_ratio_threshold of the box is in front of the target;
 //   doubtful = the response cue fired and freeze_learning_on_response_cue;
@@ -122,7 +123,7 @@ struct FrameRules {
     // model, a mug, fits the bottle on none of them. The rule acts at the hand-over, while the
     // filter has not yet learnt the bottle and answers below presence_ratio_threshold; once
     // it has, nothing fires. A box drifting off the target onto the background beside it
-    // (carton_orbit) is often the same case. At 1 and at any depth (depth_mm 0) it gains on
+    // (carton_orbit) is often the same case. At 1 and at any depth (reach 0) it gains on
     // every rendered suite (OTR / OTR-VS +0.037 / +0.042 over seven renderings of the default
     // suite, docs/results.md) but loses a real target: PTB bag1's bag, whose fit fails on 20
     // frames where the filter also answers weakly, is lost on 19 of them (average overlap
@@ -130,25 +131,25 @@ struct FrameRules {
     // (toy_turntable -0.07, ball_handheld -0.13). Hence the depth condition below, with which
     // 1 is the default.
     int lost_after_failed_fits = 1;
-    // With lost_after_failed_fits, the rule also needs depth's word: the tracked box's
-    // segmented pixels (their median depth, as the occluder cue's reference is taken) lie
-    // farther from the reference than this many mm, nearer or farther, plus
-    // lost_after_failed_fits_reach_growth_mm per frame since the reference was last refreshed
-    // (OccluderCue::WithinReach; 0: at any depth). A surface that appears in front of the
-    // target, as the bottle does, is out of its reach; a target that deforms, swings or turns
-    // at its own depth is not. Against off, success (docs/results.md, "The failed fit and the
-    // depth together"), OTR / OTR-VS: seven renderings +0.007 / +0.007, uneven (five) +0.008 /
-    // +0.013, brisk +0.006 / +0.009, exact depth +0.048 / +0.034, bag1 unchanged; only
-    // mug_occlusions gains (+0.04 to +0.32) and bottle_tipping, which lands on 0.2 or 0.38
-    // whatever runs it, flips both ways. The gain on carton_orbit is lost: its box drifts
-    // while the carton comes nearer, within reach. 60 scored above 100 on seeds 1-3.
-    float lost_after_failed_fits_depth_mm = 60.0f;
-    // How far the target may move in depth per frame while its reference is not refreshed
-    // (frames on which a cue fires). The window the data leave is narrow: PTB bag1's bag comes
-    // 190 mm nearer over 26 such frames and needs at least 8.3 mm per frame to stay within
-    // reach; mug_occlusions' bottle, 133 mm in front of the mug 4 frames after the last
-    // refresh, is out of reach only below 18 (at 20 the gain stays on brisk, a third of it on
-    // the default suite, and none on the uneven suite or with exact depth).
+    // With lost_after_failed_fits, the rule also needs depth's word: the median depth of the
+    // tracked box's segmented pixels (else its centre's; never without depth there) lies more
+    // than this many mm, nearer or farther, from the depth the target was followed to
+    // (OccluderCue::Follow: the reference depth, moved along on tracked frames by steps
+    // within reach; 0: at any depth). A surface that appears in front of the target, as the
+    // bottle does, is a step out of reach; a target that comes nearer, tips or turns a few cm
+    // per frame carries the followed depth along. Against off (docs/results.md, "The failed
+    // fit and the depth together"), success OTR / OTR-VS: seven renderings 0.714 / 0.698 ->
+    // 0.724 / 0.720, uneven (five) 0.719 / 0.710 -> 0.733 / 0.736, brisk +0.053 / +0.053,
+    // exact depth +0.050 / +0.048, bag1 unchanged; average overlap up on every suite
+    // (+0.009 to +0.044). mug_occlusions gains (+0.07 to +0.39), carton_orbit a little for
+    // OTR-VS; nothing loses. Compared with the reference alone, not followed (the occluder
+    // cue's, refreshed only on confident frames, with the reach grown per stale frame), the
+    // followed depth does not lose the tipping bottle of bottle_tipping (average overlap
+    // -0.03 to -0.17 there) and keeps more of mug_occlusions.
+    float lost_after_failed_fits_reach_mm = 60.0f;
+    // Added to the reach per frame on which the followed depth did not move (a cue-free frame
+    // refreshes it, a tracked frame within reach moves it): how far the target may have gone
+    // meanwhile; 10 mm per frame is 0.3 m/s at 30 fps.
     float lost_after_failed_fits_reach_growth_mm = 10.0f;
 };
 
@@ -165,8 +166,8 @@ struct FrameEvidence {
     // frames in a row, up to the last one and since the target was last found, on which the
     // pre-image's fit failed (0 without a pre-image)
     int failed_fits = 0;
-    // (tracked frames, lost_after_failed_fits_depth_mm > 0) the box's segmented pixels lie
-    // beyond the target's reach in depth (OccluderCue::WithinReach)
+    // (tracked frames, read only where the rest of lost_after_failed_fits holds) the box's
+    // segmented pixels lie out of the target's reach in depth (OccluderCue::WithinReach)
     bool out_of_reach = false;
 };
 

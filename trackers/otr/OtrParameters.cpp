@@ -268,16 +268,18 @@ ParameterTable<P> BuildTable() {
              "presence test's second witness beside the area cue; ours; 0: off; at any depth "
              "it loses PTB bag1's deforming bag, hence the depth condition below)",
              non_negative},
-            {"lost_after_failed_fits_depth_mm", rules(&FrameRules::lost_after_failed_fits_depth_mm),
-             "with lost_after_failed_fits: lost only when the box's segmented pixels lie more "
-             "than this from the reference depth (plus the growth below per stale frame): a "
-             "surface in front of or behind the target, not the target deforming at its own "
-             "depth, mm; 0: at any depth",
+            {"lost_after_failed_fits_reach_mm", rules(&FrameRules::lost_after_failed_fits_reach_mm),
+             "with lost_after_failed_fits: lost only when the median depth of the box's "
+             "segmented pixels (else its centre's) lies more than this many mm, nearer or "
+             "farther, from the depth the target was followed to (the reference depth, moved "
+             "along on tracked frames by steps within this reach): a surface that appears in "
+             "front of or behind the target, not the target moving in depth; never without "
+             "depth there (ours; 0: at any depth)",
              non_negative},
             {"lost_after_failed_fits_reach_growth_mm",
              rules(&FrameRules::lost_after_failed_fits_reach_growth_mm),
-             "added to lost_after_failed_fits_depth_mm per frame since the reference depth was "
-             "last refreshed, mm",
+             "added to lost_after_failed_fits_reach_mm per frame on which the followed depth did "
+             "not move, mm (unused when that is 0)",
              non_negative},
             {"redetection_needs_target_depth", rules(&FrameRules::redetection_needs_target_depth),
              "a lost target is not found again farther than its reference depth plus the "

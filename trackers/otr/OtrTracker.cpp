@@ -298,14 +298,17 @@ FrameEvidence OtrTracker::Measure(const Localisation& at, const Patch& here,
                          size.height);
     if (params_.rules.use_occluder_cue) e.occluder_ratio = occluder_.Measure(depth, box);
     e.failed_fits = failed_fits_;  // up to the last frame (this frame's fit comes after)
+    // Whether a tracked box's segmented pixels lie out of the target's reach in depth
+    // (lost_after_failed_fits_reach_mm), read only where the rest of that rule holds.
+    const FrameRules& rules = params_.rules;
+    if (!at.redetected && rules.use_presence_test && rules.lost_after_failed_fits > 0 &&
+        rules.lost_after_failed_fits_reach_mm > 0 && e.cues.response_cue &&
+        failed_fits_ >= rules.lost_after_failed_fits)
+        e.out_of_reach = !occluder_.WithinReach(here.depth, here.box, seg.mask,
+                                                rules.lost_after_failed_fits_reach_mm,
+                                                rules.lost_after_failed_fits_reach_growth_mm);
     // Whether a re-detected place is at the target's depth (recovery_ratio_at_target_depth):
     // the depth of its segmented pixels, as the reference is taken.
-    // Whether a tracked box's segmented pixels lie beyond the target's reach in depth
-    // (lost_after_failed_fits_depth_mm).
-    if (!at.redetected && params_.rules.lost_after_failed_fits_depth_mm > 0)
-        e.out_of_reach = !occluder_.WithinReach(
-            here.depth, here.box, seg.mask, params_.rules.lost_after_failed_fits_depth_mm,
-            params_.rules.lost_after_failed_fits_reach_growth_mm);
     if (at.redetected && params_.rules.recovery_ratio_at_target_depth > 0)
         e.at_target_depth = occluder_.AtReferenceDepth(here.depth, here.box, seg.mask);
     // Behind the target? A re-detected place: the depth at the box's centre (the gate's rule,
@@ -429,6 +432,11 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     const SegmentationResult& seg = x->seg;
     const FrameVerdict& verdict = x->verdict;
     if (verdict.present && params_.rules.use_presence_test) presence_.Remember(at.peak.value);
+    if (params_.rules.lost_after_failed_fits > 0 &&
+        params_.rules.lost_after_failed_fits_reach_mm > 0)
+        occluder_.Follow(here.depth, here.box, seg.mask, verdict.present && !at.redetected,
+                         params_.rules.lost_after_failed_fits_reach_mm,
+                         params_.rules.lost_after_failed_fits_reach_growth_mm);
     occluder_.Advance(here.depth, here.box, verdict.confident, seg.mask);
     // Without confidence a winning snapshot still takes over here (the old rule), lost or not.
     if (!verdict.present && SnapshotTakesOver(at, verdict)) {

@@ -194,10 +194,10 @@ TEST(FrameVerdict, ATrackedTargetWhoseModelNoLongerFitsIsLostOnAWeakResponse) {
     off.lost_after_failed_fits = 0;
     EXPECT_TRUE(Judge(weak, off).present) << "off: the two cues alone decide";
     EXPECT_EQ(FrameRules{}.lost_after_failed_fits, 1) << "on by default, with depth's word";
-    EXPECT_GT(FrameRules{}.lost_after_failed_fits_depth_mm, 0) << "at any depth it loses bag1";
+    EXPECT_GT(FrameRules{}.lost_after_failed_fits_reach_mm, 0) << "at any depth it loses bag1";
     FrameRules rule;
     rule.lost_after_failed_fits = 1;           // the last frame's fit failed
-    rule.lost_after_failed_fits_depth_mm = 0;  // at any depth
+    rule.lost_after_failed_fits_reach_mm = 0;  // at any depth
     weak.failed_fits = 1;
     EXPECT_FALSE(Judge(weak, rule).present);
     weak.failed_fits = 3;
@@ -229,9 +229,9 @@ TEST(FrameVerdict, WithADepthToleranceTheFailedFitRuleNeedsTheBoxOutOfTheTargets
     weak.failed_fits = 1;
     FrameRules rule;
     rule.lost_after_failed_fits = 1;
-    rule.lost_after_failed_fits_depth_mm = 60;
+    rule.lost_after_failed_fits_reach_mm = 60;
     weak.out_of_reach = false;
-    EXPECT_TRUE(Judge(weak, rule).present) << "at the target's depth: the fit's failure alone";
+    EXPECT_TRUE(Judge(weak, rule).present) << "within reach: the fit's failure alone is not enough";
     weak.out_of_reach = true;
     EXPECT_FALSE(Judge(weak, rule).present) << "a surface nearer or farther than the target";
     FrameEvidence strong = weak;
@@ -243,7 +243,7 @@ TEST(FrameVerdict, WithADepthToleranceTheFailedFitRuleNeedsTheBoxOutOfTheTargets
     rule.lost_after_failed_fits = 0;
     EXPECT_TRUE(Judge(weak, rule).present) << "the tolerance refines the rule, off without it";
     rule.lost_after_failed_fits = 1;
-    rule.lost_after_failed_fits_depth_mm = 0;
+    rule.lost_after_failed_fits_reach_mm = 0;
     weak.out_of_reach = false;
     EXPECT_FALSE(Judge(weak, rule).present) << "tolerance 0: at any depth";
 }

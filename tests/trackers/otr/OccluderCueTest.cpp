@@ -113,21 +113,43 @@ TEST(OccluderCue, AtTheReferenceDepthMeansWithinTheBaseMarginEitherWay) {
     EXPECT_FALSE(cue.AtReferenceDepth(cv::Mat(), kBox)) << "no depth";
 }
 
-TEST(OccluderCue, WithinReachIsTheToleranceEitherWayGrownPerStaleFrame) {
+TEST(OccluderCue, WithinReachIsTheToleranceEitherWayOfTheFollowedDepth) {
     OccluderCue cue;
     EXPECT_TRUE(cue.WithinReach(Scene(500), kBox, cv::Mat(), 60, 10)) << "no reference: can't tell";
-    cue.Reset(Scene(1200), kBox);
+    cue.Reset(Scene(1200), kBox);  // the followed depth starts as the reference
     EXPECT_TRUE(cue.WithinReach(Scene(1250), kBox, cv::Mat(), 60, 10)) << "50 mm farther";
     EXPECT_TRUE(cue.WithinReach(Scene(1140), kBox, cv::Mat(), 60, 10)) << "60 mm nearer";
     EXPECT_FALSE(cue.WithinReach(Scene(1270), kBox, cv::Mat(), 60, 10));
     EXPECT_FALSE(cue.WithinReach(Scene(1100), kBox, cv::Mat(), 60, 10)) << "a surface in front";
-    // Three frames without a refresh: the target may have moved 60 + 3 * 10 = 90 mm.
-    for (int k = 0; k < 3; ++k) cue.Advance(Scene(1100), kBox, false);
-    EXPECT_TRUE(cue.WithinReach(Scene(1110), kBox, cv::Mat(), 60, 10)) << "90 mm nearer";
-    EXPECT_FALSE(cue.WithinReach(Scene(1100), kBox, cv::Mat(), 60, 10));
-    EXPECT_FALSE(cue.WithinReach(Scene(1110), kBox, cv::Mat(), 60, 0)) << "no growth";
+    // A target coming nearer by 30 mm per frame, tracked but never refreshed (a cue fires):
+    // the followed depth goes along with it, 300 mm from the reference.
+    for (int k = 1; k <= 10; ++k) {
+        const cv::Mat place = Scene(1200 - 30 * k);
+        ASSERT_TRUE(cue.WithinReach(place, kBox, cv::Mat(), 60, 10)) << k;
+        cue.Follow(place, kBox, cv::Mat(), true, 60, 10);
+    }
+    EXPECT_FLOAT_EQ(*cue.ReferenceMm(), 1200.0f) << "not refreshed";
+    EXPECT_TRUE(cue.WithinReach(Scene(870), kBox, cv::Mat(), 60, 10));
+    EXPECT_FALSE(cue.WithinReach(Scene(1200), kBox, cv::Mat(), 60, 10)) << "where it was";
+    // A step 120 mm nearer (a surface in front of it) is out of reach and is not followed; the
+    // reach grows by 10 mm per frame on which it did not move, so after six such frames the
+    // surface is within 60 + 6 * 10 mm.
+    const cv::Mat occluder = Scene(780);
+    EXPECT_FALSE(cue.WithinReach(occluder, kBox, cv::Mat(), 60, 10));
+    for (int k = 1; k <= 5; ++k) {
+        cue.Follow(occluder, kBox, cv::Mat(), true, 60, 10);
+        ASSERT_FALSE(cue.WithinReach(occluder, kBox, cv::Mat(), 60, 10)) << k;
+    }
+    cue.Follow(occluder, kBox, cv::Mat(), false, 60, 10);  // not tracked: never followed
+    EXPECT_TRUE(cue.WithinReach(occluder, kBox, cv::Mat(), 60, 10));
+    EXPECT_FALSE(cue.WithinReach(occluder, kBox, cv::Mat(), 60, 0)) << "no growth";
+    // A refresh sets it with the reference.
+    cue.Advance(Scene(1000), kBox, true);
+    EXPECT_TRUE(cue.WithinReach(Scene(1050), kBox, cv::Mat(), 60, 0));
+    EXPECT_FALSE(cue.WithinReach(Scene(870), kBox, cv::Mat(), 60, 0));
     // With a mask, the target's own pixels; without depth there, it cannot tell.
     const auto [thin, mask] = ThinTarget();  // the target at 1200 mm
+    cue.Advance(thin, kBox, true, mask);
     EXPECT_FALSE(cue.WithinReach(thin, kBox, cv::Mat(), 60, 0)) << "by its centre, the background";
     EXPECT_TRUE(cue.WithinReach(thin, kBox, mask, 60, 0));
     EXPECT_TRUE(cue.WithinReach(cv::Mat(), kBox, cv::Mat(), 60, 0)) << "no depth";

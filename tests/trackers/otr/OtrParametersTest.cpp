@@ -107,7 +107,7 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
                       // the foreground depth histogram's motion 3, the box shape's bound 1, the
                       // tracked box's depth check 1, the snapshots' wait for the history 1
                       // the recovery at the target's depth 1 and the model's loss rule 1
-                      // and its depth tolerance 2
+                      // and its reach in depth and the reach's growth 2
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 

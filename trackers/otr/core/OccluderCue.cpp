@@ -24,8 +24,8 @@ std::optional<float> OccluderCue::CentreDepthMm(const cv::Mat& depth, const cv::
 }
 
 void OccluderCue::Reset(const cv::Mat& depth, const cv::Rect2f& box) {
-    reference_mm_ = CentreDepthMm(depth, box);
-    stale_frames_ = 0;
+    reference_mm_ = followed_mm_ = CentreDepthMm(depth, box);
+    stale_frames_ = unfollowed_frames_ = 0;
 }
 
 float OccluderCue::MarginMm() const {
@@ -55,10 +55,24 @@ bool OccluderCue::AtReferenceDepth(const cv::Mat& depth, const cv::Rect2f& box,
 
 bool OccluderCue::WithinReach(const cv::Mat& depth, const cv::Rect2f& box, const cv::Mat& mask,
                               float tolerance_mm, float growth_mm) const {
-    if (!reference_mm_) return true;
+    if (!followed_mm_) return true;
     const std::optional<float> d = PlaceDepthMm(depth, box, mask);
-    const float reach = tolerance_mm + growth_mm * static_cast<float>(stale_frames_);
-    return !d || std::abs(*d - *reference_mm_) <= reach;
+    const float reach = tolerance_mm + growth_mm * static_cast<float>(unfollowed_frames_);
+    return !d || std::abs(*d - *followed_mm_) <= reach;
+}
+
+void OccluderCue::Follow(const cv::Mat& depth, const cv::Rect2f& box, const cv::Mat& mask,
+                         bool tracked, float tolerance_mm, float growth_mm) {
+    if (tracked && followed_mm_) {
+        const std::optional<float> d = PlaceDepthMm(depth, box, mask);
+        const float reach = tolerance_mm + growth_mm * static_cast<float>(unfollowed_frames_);
+        if (d && std::abs(*d - *followed_mm_) <= reach) {
+            followed_mm_ = d;
+            unfollowed_frames_ = 0;
+            return;
+        }
+    }
+    ++unfollowed_frames_;
 }
 
 float OccluderCue::Measure(const cv::Mat& depth, const cv::Rect2f& box) const {
@@ -81,8 +95,8 @@ void OccluderCue::Advance(const cv::Mat& depth, const cv::Rect2f& box, bool refr
                           const cv::Mat& mask) {
     if (refresh) {
         if (const std::optional<float> d = PlaceDepthMm(depth, box, mask)) {
-            reference_mm_ = d;
-            stale_frames_ = 0;
+            reference_mm_ = followed_mm_ = d;
+            stale_frames_ = unfollowed_frames_ = 0;
             return;
         }
     }

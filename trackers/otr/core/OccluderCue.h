@@ -51,10 +51,19 @@ public:
     // long loss it still means "at the target's depth". False without a reference or depth.
     bool AtReferenceDepth(const cv::Mat& depth, const cv::Rect2f& box,
                           const cv::Mat& mask = cv::Mat()) const;
-    // Whether the place (its depth read as Behind reads it) lies within reach of the target:
-    // within tolerance_mm of the reference, nearer or farther, plus growth_mm per frame since
-    // the reference was last refreshed (how far the target may have moved in depth meanwhile).
-    // True without a reference or without depth there: depth cannot tell.
+    // The target's followed depth: where its depth has been followed to step by step. It starts
+    // as the reference and is set with it (Reset, a refreshing Advance); Follow, on a tracked
+    // frame whose place (its depth read as Behind reads it) lies within reach, moves it there.
+    // Within reach: within tolerance_mm of the followed depth, nearer or farther, plus
+    // growth_mm per frame on which it did not move (how far the target may have gone
+    // meanwhile). A target that comes nearer, tips or turns a few cm per frame carries it along,
+    // however far it goes while a cue fires and the reference is not refreshed; a surface that
+    // appears in front of the target, a step out of reach, does not. Follow is called before
+    // Advance, which ends the frame.
+    void Follow(const cv::Mat& depth, const cv::Rect2f& box, const cv::Mat& mask, bool tracked,
+                float tolerance_mm, float growth_mm);
+    // Whether the place lies within reach of the followed depth (as Follow reads it). True
+    // without a followed depth or without depth there: depth cannot tell.
     bool WithinReach(const cv::Mat& depth, const cv::Rect2f& box, const cv::Mat& mask,
                      float tolerance_mm, float growth_mm) const;
 
@@ -72,6 +81,8 @@ private:
     OccluderOptions options_;
     std::optional<float> reference_mm_;
     int stale_frames_ = 0;
+    std::optional<float> followed_mm_;  // see Follow
+    int unfollowed_frames_ = 0;         // frames since it last moved
 };
 
 }  // namespace rgbdbench::otr

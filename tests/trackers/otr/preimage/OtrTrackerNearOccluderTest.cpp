@@ -77,7 +77,7 @@ TEST(OtrTrackerNearOccluder, TheModelThatNoLongerFitsLosesTheTargetAtTheBoard) {
     // comes back.
     for (const int k : {1, 3}) {  // the last fit failed, and three in a row
         const NearOccluderRun on = TrackPastTheBoard(
-            R"({"lost_after_failed_fits_depth_mm": 0, "lost_after_failed_fits": )" +
+            R"({"lost_after_failed_fits_reach_mm": 0, "lost_after_failed_fits": )" +
             std::to_string(k) + "}");
         EXPECT_EQ(on.hidden, off.hidden);
         EXPECT_LE(on.on_board, 4) << k;
@@ -86,28 +86,32 @@ TEST(OtrTrackerNearOccluder, TheModelThatNoLongerFitsLosesTheTargetAtTheBoard) {
     }
 }
 
-TEST(OtrTrackerNearOccluder, WithADepthToleranceOnlyASurfaceOutOfTheTargetsReachLosesIt) {
-    // lost_after_failed_fits_depth_mm (the default): the rule also needs the box's pixels out of the
-    // target's reach in depth. A board 1.03 m away, 9 cm in front of the ball's nearest point
-    // and about 12 cm in front of its segmented pixels' median depth (still inside the occluder
-    // cue's 200 mm margin, so not "in front"), is: lost at the board, found again after it.
-    // (At 1.05 m, 10 cm from the median, it is within the 60 mm + 10 mm per stale frame.)
-    const std::string depth_rule = "{}";  // the defaults: 1, 60 mm + 10 mm per stale frame
-    const NearOccluderRun off = TrackPastTheBoard(R"({"lost_after_failed_fits": 0})", 1.03f);
+TEST(OtrTrackerNearOccluder, WithTheDefaultsOnlyASurfaceOutOfTheTargetsReachLosesIt) {
+    // The defaults ask depth too (lost_after_failed_fits_reach_mm): the box's pixels must have
+    // stepped out of the target's reach, more than 60 mm from the depth followed so far. A
+    // board 1.03 or 1.05 m away (9 or 7 cm in front of the ball's nearest point, still inside
+    // the occluder cue's 200 mm margin, so not "in front") is such a step: the ball is lost
+    // at the board and found again after it.
+    const NearOccluderRun off = TrackPastTheBoard(R"({"lost_after_failed_fits": 0})", 1.05f);
     ASSERT_GE(off.hidden, 25);
     EXPECT_GE(off.on_board, off.hidden - 2) << "without the rule, the board is the ball";
     EXPECT_LE(off.back, 6);
-    const NearOccluderRun far = TrackPastTheBoard(depth_rule, 1.03f);
-    EXPECT_EQ(far.hidden, off.hidden);
-    EXPECT_LE(far.on_board, 4);
-    EXPECT_GE(far.back, 13);
-    EXPECT_LE(far.reported_back - far.back, 2) << "reported off the ball";
-    // The 2 cm board lies within reach: depth cannot tell it from the ball, and the rule
-    // leaves the box on it (the price of not losing a target whose fit fails at its own
+    for (const float z : {1.03f, 1.05f}) {
+        const NearOccluderRun out_of_reach = TrackPastTheBoard("{}", z);
+        EXPECT_EQ(out_of_reach.hidden, off.hidden) << z;
+        EXPECT_LE(out_of_reach.on_board, 4) << z;
+        EXPECT_GE(out_of_reach.back, 13) << z;
+        EXPECT_LE(out_of_reach.reported_back - out_of_reach.back, 2)
+            << z << ": reported off the ball";
+    }
+    // A board 5 or 2 cm in front of it lies within reach: depth cannot tell it from the ball,
+    // and the box stays on it (the price of not losing a target whose fit fails at its own
     // depth, such as PTB bag1's deforming bag).
-    const NearOccluderRun near = TrackPastTheBoard(depth_rule);
-    EXPECT_GE(near.on_board, near.hidden - 2);
-    EXPECT_LE(near.back, 6);
+    for (const float z : {1.07f, 1.1f}) {
+        const NearOccluderRun within_reach = TrackPastTheBoard("{}", z);
+        EXPECT_GE(within_reach.on_board, within_reach.hidden - 2) << z;
+        EXPECT_LE(within_reach.back, 6) << z;
+    }
 }
 
 }  // namespace
