@@ -115,7 +115,8 @@ TEST(OccluderCue, AtTheReferenceDepthMeansWithinTheBaseMarginEitherWay) {
 
 TEST(OccluderCue, WithinReachIsTheToleranceEitherWayOfTheFollowedDepth) {
     OccluderCue cue;
-    EXPECT_TRUE(cue.WithinReach(Scene(500), kBox, cv::Mat(), 60, 10)) << "no reference: can't tell";
+    EXPECT_TRUE(cue.WithinReach(Scene(500), kBox, cv::Mat(), 60, 10))
+        << "no followed depth: can't tell";
     cue.Reset(Scene(1200), kBox);  // the followed depth starts as the reference
     EXPECT_TRUE(cue.WithinReach(Scene(1250), kBox, cv::Mat(), 60, 10)) << "50 mm farther";
     EXPECT_TRUE(cue.WithinReach(Scene(1140), kBox, cv::Mat(), 60, 10)) << "60 mm nearer";
@@ -141,12 +142,18 @@ TEST(OccluderCue, WithinReachIsTheToleranceEitherWayOfTheFollowedDepth) {
         ASSERT_FALSE(cue.WithinReach(occluder, kBox, cv::Mat(), 60, 10)) << k;
     }
     cue.Follow(occluder, kBox, cv::Mat(), false, 60, 10);  // not tracked: never followed
-    EXPECT_TRUE(cue.WithinReach(occluder, kBox, cv::Mat(), 60, 10));
-    EXPECT_FALSE(cue.WithinReach(occluder, kBox, cv::Mat(), 60, 0)) << "no growth";
-    // A refresh sets it with the reference.
+    EXPECT_TRUE(cue.WithinReach(occluder, kBox, cv::Mat(), 60, 10)) << "the reach grew to it";
+    EXPECT_FALSE(cue.WithinReach(occluder, kBox, cv::Mat(), 60, 0))
+        << "the followed depth is still 900 mm: the untracked frame did not move it";
+    // A refresh sets it with the reference, and the reach starts again from the tolerance.
     cue.Advance(Scene(1000), kBox, true);
-    EXPECT_TRUE(cue.WithinReach(Scene(1050), kBox, cv::Mat(), 60, 0));
-    EXPECT_FALSE(cue.WithinReach(Scene(870), kBox, cv::Mat(), 60, 0));
+    EXPECT_TRUE(cue.WithinReach(Scene(1050), kBox, cv::Mat(), 60, 10));
+    EXPECT_FALSE(cue.WithinReach(Scene(930), kBox, cv::Mat(), 60, 10)) << "70 mm: no growth left";
+    // Without depth at Reset there is no followed depth, and Follow does not start one.
+    OccluderCue blind;
+    blind.Reset(cv::Mat(), kBox);
+    blind.Follow(Scene(1200), kBox, cv::Mat(), true, 60, 10);
+    EXPECT_TRUE(blind.WithinReach(Scene(500), kBox, cv::Mat(), 60, 10)) << "only a refresh does";
     // With a mask, the target's own pixels; without depth there, it cannot tell.
     const auto [thin, mask] = ThinTarget();  // the target at 1200 mm
     cue.Advance(thin, kBox, true, mask);

@@ -58,12 +58,19 @@ public:
     // growth_mm per frame on which it did not move (how far the target may have gone
     // meanwhile). A target that comes nearer, tips or turns a few cm per frame carries it along,
     // however far it goes while a cue fires and the reference is not refreshed; a surface that
-    // appears in front of the target, a step out of reach, does not. Follow is called before
-    // Advance, which ends the frame.
+    // appears in front of the target, a step out of reach, does not; but since the reach grows
+    // on every frame it does not move, a surface that stays in the box is taken after
+    // (step - tolerance) / growth frames (7 for a 125 mm step at 60 + 10 mm), so the rule it
+    // serves has those frames to act. Follow is called on every frame, before Advance, which
+    // ends the frame; WithinReach means what it says only then. It never starts a followed
+    // depth: without one (no depth at Reset) only a refresh does. After a re-detection that is
+    // not confident the followed depth is still the one from before the loss.
     void Follow(const cv::Mat& depth, const cv::Rect2f& box, const cv::Mat& mask, bool tracked,
                 float tolerance_mm, float growth_mm);
     // Whether the place lies within reach of the followed depth (as Follow reads it). True
-    // without a followed depth or without depth there: depth cannot tell.
+    // without a followed depth or without depth there: depth cannot tell. (Reset takes the
+    // box centre's depth, so for a thin target the first followed depth may be the background
+    // until the first refresh.)
     bool WithinReach(const cv::Mat& depth, const cv::Rect2f& box, const cv::Mat& mask,
                      float tolerance_mm, float growth_mm) const;
 

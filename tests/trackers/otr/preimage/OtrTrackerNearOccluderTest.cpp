@@ -87,11 +87,12 @@ TEST(OtrTrackerNearOccluder, TheModelThatNoLongerFitsLosesTheTargetAtTheBoard) {
 }
 
 TEST(OtrTrackerNearOccluder, WithTheDefaultsOnlyASurfaceOutOfTheTargetsReachLosesIt) {
-    // The defaults ask depth too (lost_after_failed_fits_reach_mm): the box's pixels must have
-    // stepped out of the target's reach, more than 60 mm from the depth followed so far. A
-    // board 1.03 or 1.05 m away (9 or 7 cm in front of the ball's nearest point, still inside
-    // the occluder cue's 200 mm margin, so not "in front") is such a step: the ball is lost
-    // at the board and found again after it.
+    // The defaults ask depth too (lost_after_failed_fits_reach_mm): the median depth of the
+    // box's pixels must have stepped out of the target's reach, more than 60 mm (+ 10 per
+    // frame it did not move) from the depth followed so far, the ball's own median (about
+    // 1.14 m). A board 1.03 or 1.05 m away (9 or 7 cm in front of the ball's nearest point,
+    // still inside the occluder cue's 200 mm margin, so not "in front") is such a step: the
+    // ball is lost at the board and found again after it.
     const NearOccluderRun off = TrackPastTheBoard(R"({"lost_after_failed_fits": 0})", 1.05f);
     ASSERT_GE(off.hidden, 25);
     EXPECT_GE(off.on_board, off.hidden - 2) << "without the rule, the board is the ball";
@@ -104,9 +105,10 @@ TEST(OtrTrackerNearOccluder, WithTheDefaultsOnlyASurfaceOutOfTheTargetsReachLose
         EXPECT_LE(out_of_reach.reported_back - out_of_reach.back, 2)
             << z << ": reported off the ball";
     }
-    // A board 5 or 2 cm in front of it lies within reach: depth cannot tell it from the ball,
-    // and the box stays on it (the price of not losing a target whose fit fails at its own
-    // depth, such as PTB bag1's deforming bag).
+    // A board 5 or 2 cm in front of the nearest point is not caught (at 1.07 m it is some 70 mm
+    // from the ball's median, yet never a step out of reach on a frame where the rest of the
+    // rule holds): depth cannot tell it from the ball, and the box stays on it (the price of
+    // not losing a target whose fit fails at its own depth, such as PTB bag1's deforming bag).
     for (const float z : {1.07f, 1.1f}) {
         const NearOccluderRun within_reach = TrackPastTheBoard("{}", z);
         EXPECT_GE(within_reach.on_board, within_reach.hidden - 2) << z;
