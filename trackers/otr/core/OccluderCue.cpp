@@ -53,20 +53,22 @@ bool OccluderCue::AtReferenceDepth(const cv::Mat& depth, const cv::Rect2f& box,
     return d && std::abs(*d - *reference_mm_) <= options_.margin_mm;
 }
 
+float OccluderCue::ReachMm(float tolerance_mm, float growth_mm) const {
+    return tolerance_mm + growth_mm * static_cast<float>(unfollowed_frames_);
+}
+
 bool OccluderCue::WithinReach(const cv::Mat& depth, const cv::Rect2f& box, const cv::Mat& mask,
                               float tolerance_mm, float growth_mm) const {
     if (!followed_mm_) return true;
     const std::optional<float> d = PlaceDepthMm(depth, box, mask);
-    const float reach = tolerance_mm + growth_mm * static_cast<float>(unfollowed_frames_);
-    return !d || std::abs(*d - *followed_mm_) <= reach;
+    return !d || std::abs(*d - *followed_mm_) <= ReachMm(tolerance_mm, growth_mm);
 }
 
 void OccluderCue::Follow(const cv::Mat& depth, const cv::Rect2f& box, const cv::Mat& mask,
                          bool tracked, float tolerance_mm, float growth_mm) {
     if (tracked && followed_mm_) {
         const std::optional<float> d = PlaceDepthMm(depth, box, mask);
-        const float reach = tolerance_mm + growth_mm * static_cast<float>(unfollowed_frames_);
-        if (d && std::abs(*d - *followed_mm_) <= reach) {
+        if (d && std::abs(*d - *followed_mm_) <= ReachMm(tolerance_mm, growth_mm)) {
             followed_mm_ = d;
             unfollowed_frames_ = 0;
             return;

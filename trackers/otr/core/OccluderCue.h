@@ -79,6 +79,9 @@ public:
 
 private:
     float MarginMm() const;
+    // The reach of Follow and WithinReach: the tolerance grown per frame since the followed
+    // depth last moved (as MarginMm grows the margin while the reference is stale).
+    float ReachMm(float tolerance_mm, float growth_mm) const;
     // The place's depth: the median over mask's pixels in box when it has any, else the box
     // centre's (nullopt without depth there).
     std::optional<float> PlaceDepthMm(const cv::Mat& depth, const cv::Rect2f& box,
