@@ -113,6 +113,9 @@ void ResultStore::RefuseForeignFolder() const {
         // A run's first write is its manifest; jobs/ and a temporary manifest come from a run
         // interrupted around it (or from a sibling shard writing it at this moment).
         if (name == "jobs" || name.rfind("manifest.json.tmp.", 0) == 0) continue;
+        // A sibling shard renamed its manifest into place since the caller found none: the
+        // caller reads it again and compares it like any stored manifest.
+        if (name == "manifest.json" && entry.is_regular_file(ec)) continue;
         // scripts/slurm/submit.sh has Slurm write the shards' logs into slurm/ before any
         // shard writes the manifest.
         if (name == "slurm" && entry.is_directory(ec)) continue;
@@ -130,7 +133,10 @@ void ResultStore::WriteManifest(const RunManifest& manifest) const {
     const fs::path path = root_ / "manifest.json";
     const std::string text = ToJson(manifest).dump(1) + "\n";
     std::ifstream in(path, std::ios::binary);
-    if (!in) RefuseForeignFolder();
+    if (!in) {
+        RefuseForeignFolder();
+        in.open(path, std::ios::binary);  // written by a sibling shard meanwhile, or still none
+    }
     if (in) {
         const std::string stored{std::istreambuf_iterator<char>(in),
                                  std::istreambuf_iterator<char>()};

@@ -168,6 +168,24 @@ ino_t Inode(const fs::path& path) {
     return s.st_ino;
 }
 
+// The shards of one sweep, started together into a new folder: a shard that finds no manifest
+// and then looks for foreign files may find the manifest a sibling wrote in between. Each round
+// starts the writers a few microseconds apart, so that some look just as another renames its
+// manifest into place (the race CI's ThreadSanitizer timing once hit through the CLI).
+TEST(ResultStore, ShardsWritingTheFirstManifestTogetherAllSucceed) {
+    TemporaryFolder dir("manifest-together");
+    constexpr int kWriters = 6, kRounds = 40;
+    for (int round = 0; round < kRounds; ++round) {
+        const fs::path folder = dir.Path() / std::to_string(round);
+        const std::vector<int> codes = RunTogether(kWriters, [&](int k) {
+            usleep(static_cast<useconds_t>(((k * 37 + round * 11) % 23) * 20));
+            ResultStore(folder).WriteManifest(Manifest("sweep", 2));
+        });
+        ASSERT_EQ(codes, std::vector<int>(kWriters, 0)) << "round " << round;
+        EXPECT_EQ(ResultStore(folder).ReadManifest().variants.size(), 2u);
+    }
+}
+
 TEST(ResultStore, KeepsASiblingShardsManifestAndRefusesAnotherExperiments) {
     TemporaryFolder dir("manifest");
     const ResultStore store(dir.Path());
