@@ -20,7 +20,7 @@
 //              frames and its box's pixels lie out of the target's reach in depth
 //              (lost_after_failed_fits_reach_mm); a lost one is also found again at its own
 //              depth with q >= recovery_ratio_at_target_depth (nothing covering it, the area
-//              cue passing);
+//              cue passing, and with recovery_at_target_depth_needs_reach within its reach);
 //              always true without the presence test;
 //   covered  = more than occluder_ratio_threshold of the box is in front of the target;
 //   doubtful = the response cue fired and freeze_learning_on_response_cue;
@@ -151,7 +151,23 @@ struct FrameRules {
     // refreshes it, a tracked frame within reach moves it): how far the target may have gone
     // meanwhile; 10 mm per frame is 0.3 m/s at 30 fps.
     float lost_after_failed_fits_reach_growth_mm = 10.0f;
+    // With recovery_ratio_at_target_depth and a reach (lost_after_failed_fits_reach_mm > 0),
+    // that recovery also needs the re-detected place's segmented pixels within the target's
+    // reach of its followed depth (OccluderCue::WithinReach; the reach grows by
+    // lost_after_failed_fits_reach_growth_mm per frame while lost, so it binds only on the
+    // first frames after a loss). The base margin alone (200 mm) takes mug_occlusions' bottle
+    // back at q 0.45 a few frames after the rule above lost the mug at it: the bottle stands
+    // 12 cm in front. Off: the base margin alone.
+    bool recovery_at_target_depth_needs_reach = true;
 };
+
+// Whether a rule reads the target's reach in depth, so that the tracker must follow the
+// target's depth (OccluderCue::Follow) on every frame.
+inline bool ReadsTheTargetsReach(const FrameRules& rules) {
+    return rules.lost_after_failed_fits_reach_mm > 0 &&
+           (rules.lost_after_failed_fits > 0 || (rules.recovery_ratio_at_target_depth > 0 &&
+                                                 rules.recovery_at_target_depth_needs_reach));
+}
 
 // What was measured on the frame.
 struct FrameEvidence {
@@ -166,8 +182,10 @@ struct FrameEvidence {
     // frames in a row, up to the last one and since the target was last found, on which the
     // pre-image's fit failed (0 without a pre-image)
     int failed_fits = 0;
-    // (tracked frames, read only where the rest of lost_after_failed_fits holds) the box's
-    // segmented pixels lie out of the target's reach in depth (OccluderCue::WithinReach)
+    // the place's segmented pixels lie out of the target's reach in depth
+    // (OccluderCue::WithinReach); read only where a rule needs it: on a tracked frame where the
+    // rest of lost_after_failed_fits holds, on a re-detection at the target's depth with
+    // recovery_at_target_depth_needs_reach
     bool out_of_reach = false;
 };
 

@@ -311,6 +311,12 @@ FrameEvidence OtrTracker::Measure(const Localisation& at, const Patch& here,
     // the depth of its segmented pixels, as the reference is taken.
     if (at.redetected && params_.rules.recovery_ratio_at_target_depth > 0)
         e.at_target_depth = occluder_.AtReferenceDepth(here.depth, here.box, seg.mask);
+    // ... and, with recovery_at_target_depth_needs_reach, within the target's reach.
+    if (e.at_target_depth && rules.recovery_at_target_depth_needs_reach &&
+        rules.lost_after_failed_fits_reach_mm > 0)
+        e.out_of_reach = !occluder_.WithinReach(here.depth, here.box, seg.mask,
+                                                rules.lost_after_failed_fits_reach_mm,
+                                                rules.lost_after_failed_fits_reach_growth_mm);
     // Behind the target? A re-detected place: the depth at the box's centre (the gate's rule,
     // with the margin grown while lost). A tracked one: the depth of its segmented pixels where
     // it has any (the reference's own rule, OccluderCue::Advance), so that the box of a turning
@@ -432,8 +438,7 @@ TrackResult OtrTracker::Update(const RgbdbenchFrame& frame) {
     const SegmentationResult& seg = x->seg;
     const FrameVerdict& verdict = x->verdict;
     if (verdict.present && params_.rules.use_presence_test) presence_.Remember(at.peak.value);
-    if (params_.rules.lost_after_failed_fits > 0 &&
-        params_.rules.lost_after_failed_fits_reach_mm > 0)
+    if (ReadsTheTargetsReach(params_.rules))
         occluder_.Follow(here.depth, here.box, seg.mask, verdict.present && !at.redetected,
                          params_.rules.lost_after_failed_fits_reach_mm,
                          params_.rules.lost_after_failed_fits_reach_growth_mm);

@@ -248,6 +248,52 @@ TEST(FrameVerdict, WithADepthToleranceTheFailedFitRuleNeedsTheBoxOutOfTheTargets
     EXPECT_FALSE(Judge(weak, rule).present) << "tolerance 0: at any depth";
 }
 
+TEST(FrameVerdict, TheRecoveryAtTheTargetsDepthNeedsThePlaceWithinTheTargetsReach) {
+    // A re-detection at the target's depth on a weak response (q 0.5, below 0.67), but out of
+    // the reach of the depth the target was followed to: a lookalike standing just in front.
+    FrameEvidence lookalike = Cues(true, false, 0, true);
+    lookalike.cues.q = 0.5f;
+    lookalike.at_target_depth = true;
+    lookalike.out_of_reach = true;
+    const FrameRules rule;  // the default
+    ASSERT_TRUE(rule.recovery_at_target_depth_needs_reach);
+    ASSERT_GT(rule.lost_after_failed_fits_reach_mm, 0);
+    EXPECT_FALSE(Judge(lookalike, rule).present) << "at the reference's depth, not the target's";
+    FrameEvidence target = lookalike;
+    target.out_of_reach = false;
+    EXPECT_TRUE(Judge(target, rule).present) << "within reach: found again";
+    FrameRules off = rule;
+    off.recovery_at_target_depth_needs_reach = false;
+    EXPECT_TRUE(Judge(lookalike, off).present) << "off: the base margin alone";
+    FrameRules no_reach = rule;
+    no_reach.lost_after_failed_fits_reach_mm = 0;
+    EXPECT_TRUE(Judge(lookalike, no_reach).present) << "no reach, nothing to be out of";
+    // Only the weak-response recovery asks: a strong response (q above the presence ratio)
+    // is found again by the presence test itself, out of reach or not.
+    FrameEvidence strong = lookalike;
+    strong.cues.response_cue = false;
+    strong.cues.q = 0.9f;
+    EXPECT_TRUE(Judge(strong, rule).present);
+}
+
+TEST(FrameVerdict, TheTrackerFollowsTheTargetsDepthWhereARuleReadsItsReach) {
+    FrameRules rules;  // the default: both rules read it
+    EXPECT_TRUE(ReadsTheTargetsReach(rules));
+    rules.lost_after_failed_fits = 0;
+    EXPECT_TRUE(ReadsTheTargetsReach(rules)) << "the recovery's condition alone";
+    rules.recovery_at_target_depth_needs_reach = false;
+    EXPECT_FALSE(ReadsTheTargetsReach(rules));
+    rules.lost_after_failed_fits = 1;
+    EXPECT_TRUE(ReadsTheTargetsReach(rules)) << "the failed-fit rule alone";
+    rules.lost_after_failed_fits_reach_mm = 0;
+    rules.recovery_at_target_depth_needs_reach = true;
+    EXPECT_FALSE(ReadsTheTargetsReach(rules)) << "no reach: nothing to follow";
+    rules.lost_after_failed_fits_reach_mm = 60;
+    rules.lost_after_failed_fits = 0;
+    rules.recovery_ratio_at_target_depth = 0;
+    EXPECT_FALSE(ReadsTheTargetsReach(rules)) << "the recovery off, its condition unread";
+}
+
 TEST(FrameVerdict, ATrackedBoxBehindTheTargetCostsWhatTrackedBehindSays) {
     FrameEvidence behind = Cues(false, false, 0);  // tracked, no cue fired: confident
     behind.behind = true;

@@ -99,7 +99,7 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
     EXPECT_EQ(defaults.size(),
-              163u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6 +
+              164u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6 +
                       // issue 17's learning mask 4, snapshots 2, item 5's 3 and the rest's 11
                       // + issue 16's lost-model restart 1, projection closing 1, the ICP's
                       // weak-direction prior 1 and its model coverage 1, the
@@ -107,7 +107,8 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
                       // the foreground depth histogram's motion 3, the box shape's bound 1, the
                       // tracked box's depth check 1, the snapshots' wait for the history 1
                       // the recovery at the target's depth 1 and the model's loss rule 1
-                      // and its reach in depth and the reach's growth 2
+                      // and its reach in depth and the reach's growth 2, and the
+                      // recovery's need of that reach 1
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 
