@@ -16,17 +16,24 @@ FrameVerdict JudgeFrame(const FrameEvidence& evidence, const PresenceOptions& pr
     if (!rules.use_presence_test) {
         cues.response_cue = cues.area_cue = false;
         v.present = true;
+        v.rule = VerdictRule::kNoPresenceTest;
     } else {
         const bool behind =
             evidence.was_lost
                 ? evidence.behind && rules.redetection_needs_target_depth
                 : tracked_behind && rules.tracked_behind == FrameRules::kTrackedBehindLost;
         v.present = !behind && TargetPresent(cues, evidence.was_lost, v.hidden, presence);
+        if (v.present) v.rule = evidence.was_lost ? VerdictRule::kFound : VerdictRule::kTracked;
+        else if (behind) v.rule = VerdictRule::kBehind;
+        else if (v.hidden) v.rule = VerdictRule::kHidden;
+        else v.rule = evidence.was_lost ? VerdictRule::kStillLost : VerdictRule::kLostByCues;
         // A tracked target whose model no longer fits, answering weakly: lost.
         if (v.present && !evidence.was_lost && rules.lost_after_failed_fits > 0 &&
             cues.response_cue && evidence.failed_fits >= rules.lost_after_failed_fits &&
-            (rules.lost_after_failed_fits_reach_mm <= 0 || evidence.out_of_reach))
+            (rules.lost_after_failed_fits_reach_mm <= 0 || evidence.out_of_reach)) {
             v.present = false;
+            v.rule = VerdictRule::kLostByFailedFits;
+        }
         // A lost target at its own depth, answering weakly: found again (a view it turned to),
         // when it is within the target's reach (the rule and a reach on).
         const bool within_reach = !rules.recovery_at_target_depth_needs_reach ||
@@ -34,8 +41,10 @@ FrameVerdict JudgeFrame(const FrameEvidence& evidence, const PresenceOptions& pr
                                   !evidence.out_of_reach;
         if (!v.present && evidence.was_lost && rules.recovery_ratio_at_target_depth > 0 &&
             evidence.at_target_depth && within_reach && !behind && !v.hidden && !v.covered &&
-            !cues.area_cue && cues.q >= rules.recovery_ratio_at_target_depth)
+            !cues.area_cue && cues.q >= rules.recovery_ratio_at_target_depth) {
             v.present = true;
+            v.rule = VerdictRule::kFoundAtTargetDepth;
+        }
     }
     if (!v.present) return v;
 

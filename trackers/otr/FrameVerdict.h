@@ -157,7 +157,12 @@ struct FrameRules {
     // lost_after_failed_fits_reach_growth_mm per frame while lost, so it binds only on the
     // first frames after a loss). The base margin alone (200 mm) takes mug_occlusions' bottle
     // back at q 0.45 a few frames after the rule above lost the mug at it: the bottle stands
-    // 12 cm in front. Off: the base margin alone.
+    // 12 cm in front. Off: the base margin alone. On against off (docs/results.md, "The
+    // recovery at the target's depth asks the reach too"), success OTR / OTR-VS: seven
+    // renderings 0.724 / 0.720 -> 0.729 / 0.720, uneven (five) 0.733 / 0.736 -> 0.746 / 0.736,
+    // brisk -0.001 / 0, exact depth +0.011 / 0, bag1 unchanged; only mug_occlusions moves (full
+    // OTR -0.064 to +0.254 per rendering). It protects whatever depth was followed: where the
+    // box had followed the bottle, the mug is the one refused.
     bool recovery_at_target_depth_needs_reach = true;
 };
 
@@ -189,8 +194,24 @@ struct FrameEvidence {
     bool out_of_reach = false;
 };
 
+// Which rule decided the frame's presence, in the order JudgeFrame applies them; the tracker
+// reports it as the per-frame diagnostic `verdict_rule` (its number), so that a run says why a
+// target was lost or found on each frame.
+enum class VerdictRule {
+    kTracked = 0,             // tracked, kept by the presence test
+    kFound = 1,               // lost before, found again by the presence test
+    kFoundAtTargetDepth = 2,  // lost before, found again by recovery_ratio_at_target_depth
+    kLostByCues = 3,          // tracked, lost by the presence cues
+    kLostByFailedFits = 4,    // tracked, lost by lost_after_failed_fits
+    kHidden = 5,              // absent: the occluder cue hides it (tracked or lost before)
+    kBehind = 6,              // absent: the place lies behind the target's depth
+    kStillLost = 7,           // lost before and not found again by the presence cues
+    kNoPresenceTest = 8,      // present: use_presence_test is false
+};
+
 struct FrameVerdict {
     bool present = false;
+    VerdictRule rule = VerdictRule::kStillLost;
     bool hidden = false;
     bool covered = false;
     bool learn_filter = false;      // filter, channel weights, scale model

@@ -567,6 +567,8 @@ TrackResult OtrTracker::Report(const FrameVerdict& verdict, const FrameEvidence&
                                    {"redetecting", at.redetected ? 1.0 : 0.0},
                                    {"snapshot_adopted", adopted ? at.snapshot : -1.0}});
     }
+    // Last, so that every other diagnostic keeps its place in the list.
+    result.diagnostics.emplace_back("verdict_rule", static_cast<double>(verdict.rule));
     return result;
 }
 

@@ -294,6 +294,44 @@ TEST(FrameVerdict, TheTrackerFollowsTheTargetsDepthWhereARuleReadsItsReach) {
     EXPECT_FALSE(ReadsTheTargetsReach(rules)) << "the recovery off, its condition unread";
 }
 
+TEST(FrameVerdict, EachVerdictNamesTheRuleThatDecidedIt) {
+    // The rule named, and the presence it implies.
+    const auto decided = [](const FrameEvidence& e, const FrameRules& rules, VerdictRule rule) {
+        const FrameVerdict v = Judge(e, rules);
+        const bool present = rule == VerdictRule::kTracked || rule == VerdictRule::kFound ||
+                             rule == VerdictRule::kFoundAtTargetDepth ||
+                             rule == VerdictRule::kNoPresenceTest;
+        EXPECT_EQ(v.present, present) << static_cast<int>(rule);
+        return v.rule == rule;
+    };
+    const FrameRules rules;  // the defaults
+    EXPECT_TRUE(decided(Cues(false, false), rules, VerdictRule::kTracked));
+    EXPECT_TRUE(decided(Cues(true, false), rules, VerdictRule::kTracked)) << "one cue keeps it";
+    EXPECT_TRUE(decided(Cues(true, true), rules, VerdictRule::kLostByCues));
+    EXPECT_TRUE(decided(Cues(false, false, 0.9f), rules, VerdictRule::kHidden));
+    EXPECT_TRUE(decided(Cues(false, false, 0.9f, true), rules, VerdictRule::kHidden));
+    FrameEvidence failed = Cues(true, false);
+    failed.failed_fits = 1;
+    failed.out_of_reach = true;
+    EXPECT_TRUE(decided(failed, rules, VerdictRule::kLostByFailedFits));
+    failed.out_of_reach = false;
+    EXPECT_TRUE(decided(failed, rules, VerdictRule::kTracked)) << "within reach";
+    FrameEvidence behind = Cues(false, false, 0, true);
+    behind.behind = true;
+    EXPECT_TRUE(decided(behind, rules, VerdictRule::kBehind));
+    EXPECT_TRUE(decided(Cues(false, false, 0, true), rules, VerdictRule::kFound));
+    FrameEvidence weak = Cues(true, false, 0, true);
+    weak.cues.q = 0.5f;
+    EXPECT_TRUE(decided(weak, rules, VerdictRule::kStillLost));
+    weak.at_target_depth = true;
+    EXPECT_TRUE(decided(weak, rules, VerdictRule::kFoundAtTargetDepth));
+    weak.out_of_reach = true;
+    EXPECT_TRUE(decided(weak, rules, VerdictRule::kStillLost)) << "out of the target's reach";
+    FrameRules none;
+    none.use_presence_test = false;
+    EXPECT_TRUE(decided(Cues(true, true), none, VerdictRule::kNoPresenceTest));
+}
+
 TEST(FrameVerdict, ATrackedBoxBehindTheTargetCostsWhatTrackedBehindSays) {
     FrameEvidence behind = Cues(false, false, 0);  // tracked, no cue fired: confident
     behind.behind = true;

@@ -57,14 +57,16 @@ TEST(OtrPlugin, TracksAMovingSquareThroughTheAbi) {
         EXPECT_NEAR(r.box.x + r.box.w / 2, at(i).x + 20, 4.0) << "frame " << i;
         EXPECT_NEAR(r.box.y + r.box.h / 2, at(i).y + 20, 4.0) << "frame " << i;
     }
-    // 6 of the 2D tracker, 8 of the pre-image, 3 of the snapshots.
-    ASSERT_EQ(r.diagnostic_count, 17);
+    // 6 of the 2D tracker, 8 of the pre-image, 3 of the snapshots, the verdict's rule.
+    ASSERT_EQ(r.diagnostic_count, 18);
     EXPECT_STREQ(r.diagnostic_names[1], "q_t");
     EXPECT_STREQ(r.diagnostic_names[9], "icp_model_coverage");
     EXPECT_STREQ(r.diagnostic_names[14], "snapshot_count");
     EXPECT_STREQ(r.diagnostic_names[15], "redetecting");
     EXPECT_EQ(r.diagnostic_values[15], 0.0);
     EXPECT_STREQ(r.diagnostic_names[16], "snapshot_adopted");
+    EXPECT_STREQ(r.diagnostic_names[17], "verdict_rule");
+    EXPECT_EQ(r.diagnostic_values[17], 0.0) << "tracked";
     plugin->destroy(tracker);
 }
 

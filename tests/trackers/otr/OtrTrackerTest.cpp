@@ -42,14 +42,16 @@ TEST(OtrTracker, TracksAMovingSquare) {
         s = RenderSquare(kSize, Path(i).x, Path(i).y, kSide, true);
         const TrackResult r = tracker.Update(MakeFrame(s.rgb, s.depth, i));
         ASSERT_TRUE(r.present) << "frame " << i;
-        // 6 of the 2D tracker, 8 of the pre-image, 3 of the snapshots.
-        ASSERT_EQ(r.diagnostics.size(), 17u);
+        // 6 of the 2D tracker, 8 of the pre-image, 3 of the snapshots, the verdict's rule.
+        ASSERT_EQ(r.diagnostics.size(), 18u);
         EXPECT_EQ(r.diagnostics[0].first, "peak_response");
         EXPECT_EQ(r.diagnostics[5].first, "learning");
         EXPECT_EQ(r.diagnostics[9].first, "icp_model_coverage");
         EXPECT_EQ(r.diagnostics[14].first, "snapshot_count");
         EXPECT_EQ(r.diagnostics[15].first, "redetecting");
         EXPECT_EQ(r.diagnostics[16].first, "snapshot_adopted");
+        EXPECT_EQ(r.diagnostics[17].first, "verdict_rule");
+        EXPECT_EQ(r.diagnostics[17].second, static_cast<double>(VerdictRule::kTracked));
         min_iou = std::min(min_iou, Iou(r.box, RgbdbenchBox{Path(i).x, Path(i).y, kSide, kSide}));
     }
     EXPECT_GT(min_iou, 0.7);

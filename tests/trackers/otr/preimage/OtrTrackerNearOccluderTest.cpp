@@ -29,11 +29,12 @@ float BallX(int i) {
 }
 
 struct NearOccluderRun {
-    int hidden = 0;         // frames on which the ball is hidden
-    int on_board = 0;       // ... reported present (the box can only be on the board)
-    int back = 0;           // the last 15 frames, reported with the box's centre on the ball
-                            // (on where the whole ball is, hidden in part or not)
-    int reported_back = 0;  // the last 15 frames reported present
+    int hidden = 0;               // frames on which the ball is hidden
+    int on_board = 0;             // ... reported present (the box can only be on the board)
+    int back = 0;                 // the last 15 frames, reported with the box's centre on the ball
+                                  // (on where the whole ball is, hidden in part or not)
+    int reported_back = 0;        // the last 15 frames reported present
+    int lost_by_failed_fits = 0;  // frames whose verdict_rule says the failed-fit rule lost it
 };
 
 NearOccluderRun TrackPastTheBoard(const std::string& parameters, float board_z = 1.1f) {
@@ -48,6 +49,10 @@ NearOccluderRun TrackPastTheBoard(const std::string& parameters, float board_z =
         view = RenderWith(ball, PoseAt(BallX(i), 0.0f, 1.2f, 6.0f * i, 0), board, board_pose);
         const TrackResult r = tracker.Update(FrameOf(view, i));
         const int visible = cv::countNonZero(view.mask);
+        for (const auto& [name, value] : r.diagnostics)
+            if (name == "verdict_rule" &&
+                value == static_cast<double>(otr::VerdictRule::kLostByFailedFits))
+                ++run.lost_by_failed_fits;
         if (visible < 50) {
             ++run.hidden;
             run.on_board += r.present ? 1 : 0;
@@ -73,6 +78,7 @@ TEST(OtrTrackerNearOccluder, TheModelThatNoLongerFitsLosesTheTargetAtTheBoard) {
     EXPECT_LE(off.back, 6)
         << "the box's centre is on the ball only while the ball passes the board";
     EXPECT_GE(off.reported_back, 13) << "reported, but on the board";
+    EXPECT_EQ(off.lost_by_failed_fits, 0);
     // With it, at any depth, the target is lost at the board and found again when the ball
     // comes back.
     for (const int k : {1, 3}) {  // the last fit failed, and three in a row
@@ -101,6 +107,7 @@ TEST(OtrTrackerNearOccluder, WithTheDefaultsOnlyASurfaceOutOfTheTargetsReachLose
         const NearOccluderRun out_of_reach = TrackPastTheBoard("{}", z);
         EXPECT_EQ(out_of_reach.hidden, off.hidden) << z;
         EXPECT_LE(out_of_reach.on_board, 4) << z;
+        EXPECT_GE(out_of_reach.lost_by_failed_fits, 1) << z << ": the diagnostic names the rule";
         EXPECT_GE(out_of_reach.back, 13) << z;
         EXPECT_LE(out_of_reach.reported_back - out_of_reach.back, 2)
             << z << ": reported off the ball";
@@ -113,6 +120,7 @@ TEST(OtrTrackerNearOccluder, WithTheDefaultsOnlyASurfaceOutOfTheTargetsReachLose
         const NearOccluderRun within_reach = TrackPastTheBoard("{}", z);
         EXPECT_GE(within_reach.on_board, within_reach.hidden - 2) << z;
         EXPECT_LE(within_reach.back, 6) << z;
+        EXPECT_EQ(within_reach.lost_by_failed_fits, 0) << z;
     }
 }
 

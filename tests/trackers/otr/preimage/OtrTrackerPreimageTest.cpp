@@ -111,7 +111,7 @@ TEST(OtrTrackerPreimage, OffMeansNoPreimage) {
     tracker.Init(FrameOf(view, 0), BoxOf(view.mask));
     EXPECT_EQ(tracker.GetPreimage(), nullptr);
     const TrackResult r = tracker.Update(FrameOf(Render(TexturedBox(), Path(1)), 1));
-    EXPECT_EQ(r.diagnostics.size(), 6u);  // the 2D tracker's only
+    EXPECT_EQ(r.diagnostics.size(), 7u);  // the 2D tracker's 6 and the verdict's rule only
     EXPECT_FALSE(tracker.LastPreimage().passed);
     EXPECT_TRUE(tracker.LastMasks().preimage.empty());
 }
