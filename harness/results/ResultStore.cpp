@@ -1,5 +1,6 @@
 #include "harness/results/ResultStore.h"
 
+#include <cerrno>
 #include <fstream>
 #include <iterator>
 
@@ -113,9 +114,10 @@ void ResultStore::RefuseForeignFolder() const {
         // A run's first write is its manifest; jobs/ and a temporary manifest come from a run
         // interrupted around it (or from a sibling shard writing it at this moment).
         if (name == "jobs" || name.rfind("manifest.json.tmp.", 0) == 0) continue;
-        // A sibling shard renamed its manifest into place since the caller found none: the
-        // caller reads it again and compares it like any stored manifest.
-        if (name == "manifest.json" && entry.is_regular_file(ec)) continue;
+        // A sibling shard renamed its manifest into place since the caller found none (and may
+        // have written more since): the caller opens it again and compares it like any stored
+        // one, or refuses it when it cannot be opened.
+        if (name == "manifest.json") return;
         // scripts/slurm/submit.sh has Slurm write the shards' logs into slurm/ before any
         // shard writes the manifest.
         if (name == "slurm" && entry.is_directory(ec)) continue;
@@ -132,10 +134,28 @@ void ResultStore::RefuseForeignFolder() const {
 void ResultStore::WriteManifest(const RunManifest& manifest) const {
     const fs::path path = root_ / "manifest.json";
     const std::string text = ToJson(manifest).dump(1) + "\n";
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    // Opens the stored manifest: false when there is none, an Error when one is there but cannot
+    // be opened (permissions, a dangling link: whose folder this is cannot be told, so it is
+    // never replaced). Not there on opening but there just after: a sibling shard renamed its
+    // manifest into place in between, so it is opened again.
+    std::ifstream in;
+    const auto open_stored = [&] {
+        int why = 0;
+        for (int attempt = 0; attempt < 3; ++attempt) {
+            in.open(path, std::ios::binary);
+            if (in) return true;
+            why = errno;
+            std::error_code ec;
+            if (fs::symlink_status(path, ec).type() == fs::file_type::not_found) return false;
+            if (why != ENOENT) break;
+        }
+        throw Error(path.string() + ": cannot be read (" + ErrnoText(why) +
+                    "), so the run cannot tell whose folder this is; make it readable or give "
+                    "the run another output folder (--out)");
+    };
+    if (!open_stored()) {
         RefuseForeignFolder();
-        in.open(path, std::ios::binary);  // written by a sibling shard meanwhile, or still none
+        open_stored();  // written by a sibling shard meanwhile, or still none
     }
     if (in) {
         const std::string stored{std::istreambuf_iterator<char>(in),

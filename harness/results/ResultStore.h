@@ -40,7 +40,8 @@ public:
     // Every run and every shard writes the manifest; several shards may do so at once. A stored
     // manifest identical to `manifest` is left untouched; one of another experiment (name)
     // is refused with an Error naming both, so that two experiments never mix in one folder;
-    // any other is replaced. A folder without manifest is written into only when it is empty
+    // any other readable one is replaced; one that is there but cannot be opened is refused.
+    // A folder without manifest is written into only when it is empty
     // (or holds an interrupted run's jobs/, or a Slurm submission's slurm/ logs): else Error
     // naming what it holds, so that a run never overwrites files of a folder that is not a run
     // folder (its report/index.html, ...).

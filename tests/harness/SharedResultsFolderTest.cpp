@@ -171,7 +171,8 @@ ino_t Inode(const fs::path& path) {
 // The shards of one sweep, started together into a new folder: a shard that finds no manifest
 // and then looks for foreign files may find the manifest a sibling wrote in between. Each round
 // starts the writers a few microseconds apart, so that some look just as another renames its
-// manifest into place (the race CI's ThreadSanitizer timing once hit through the CLI).
+// manifest into place (the race CI's ThreadSanitizer timing once hit through the CLI). The test
+// depends on timing: before the fix it failed on round 1 in 3 of 3 runs on a 2-core VM.
 TEST(ResultStore, ShardsWritingTheFirstManifestTogetherAllSucceed) {
     TemporaryFolder dir("manifest-together");
     constexpr int kWriters = 6, kRounds = 40;
@@ -184,6 +185,21 @@ TEST(ResultStore, ShardsWritingTheFirstManifestTogetherAllSucceed) {
         ASSERT_EQ(codes, std::vector<int>(kWriters, 0)) << "round " << round;
         EXPECT_EQ(ResultStore(folder).ReadManifest().variants.size(), 2u);
     }
+}
+
+TEST(ResultStore, AManifestThatCannotBeReadIsRefusedNeverReplaced) {
+    TemporaryFolder dir("manifest-unreadable");
+    const fs::path path = dir.Path() / "manifest.json";
+    fs::create_symlink(dir.Path() / "gone.json", path);  // dangling: there, but cannot be opened
+    try {
+        ResultStore(dir.Path()).WriteManifest(Manifest("sweep", 2));
+        ADD_FAILURE() << "an unreadable manifest was replaced";
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(path.string() + ": cannot be read"), std::string::npos) << what;
+    }
+    EXPECT_TRUE(fs::is_symlink(path));
+    EXPECT_FALSE(fs::exists(dir.Path() / "gone.json"));
 }
 
 TEST(ResultStore, KeepsASiblingShardsManifestAndRefusesAnotherExperiments) {
