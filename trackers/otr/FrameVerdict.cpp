@@ -40,10 +40,10 @@ FrameVerdict JudgeFrame(const FrameEvidence& evidence, const PresenceOptions& pr
                                   rules.lost_after_failed_fits_reach_mm <= 0 ||
                                   !evidence.out_of_reach;
         if (!v.present && evidence.was_lost && rules.recovery_ratio_at_target_depth > 0 &&
-            evidence.at_target_depth && within_reach && !behind && !v.hidden && !v.covered &&
-            !cues.area_cue && cues.q >= rules.recovery_ratio_at_target_depth) {
-            v.present = true;
-            v.rule = VerdictRule::kFoundAtTargetDepth;
+            evidence.at_target_depth && !behind && !v.hidden && !v.covered && !cues.area_cue &&
+            cues.q >= rules.recovery_ratio_at_target_depth) {
+            v.present = within_reach;
+            v.rule = within_reach ? VerdictRule::kFoundAtTargetDepth : VerdictRule::kOutOfReach;
         }
     }
     if (!v.present) return v;

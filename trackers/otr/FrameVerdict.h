@@ -135,7 +135,9 @@ struct FrameRules {
     // tracked box's segmented pixels (else its centre's; never without depth there) lies more
     // than this many mm, nearer or farther, from the depth the target was followed to
     // (OccluderCue::Follow: the reference depth, moved along on tracked frames by steps
-    // within reach; 0: at any depth). A surface that appears in front of the target, as the
+    // within reach; 0: at any depth, and recovery_at_target_depth_needs_reach has nothing to
+    // ask; the reach and its growth serve that rule too). A surface that appears in front of the
+    // target, as the
     // bottle does, is a step out of reach; a target that comes nearer, tips or turns a few cm
     // per frame carries the followed depth along. Against off (docs/results.md, "The failed
     // fit and the depth together"), success OTR / OTR-VS: seven renderings 0.714 / 0.698 ->
@@ -194,9 +196,10 @@ struct FrameEvidence {
     bool out_of_reach = false;
 };
 
-// Which rule decided the frame's presence, in the order JudgeFrame applies them; the tracker
-// reports it as the per-frame diagnostic `verdict_rule` (its number), so that a run says why a
-// target was lost or found on each frame.
+// Which rule decided the frame's presence (the last one JudgeFrame applied that settled it);
+// the tracker reports it as the per-frame diagnostic `verdict_rule` (its number), so that a run
+// says why a target was lost or found on each frame. Behind is named before hidden when both
+// hold; new rules get new numbers, so that stored runs keep their meaning.
 enum class VerdictRule {
     kTracked = 0,             // tracked, kept by the presence test
     kFound = 1,               // lost before, found again by the presence test
@@ -207,6 +210,9 @@ enum class VerdictRule {
     kBehind = 6,              // absent: the place lies behind the target's depth
     kStillLost = 7,           // lost before and not found again by the presence cues
     kNoPresenceTest = 8,      // present: use_presence_test is false
+    // lost before; recovery_ratio_at_target_depth would have found it again, but the place
+    // lies out of the target's reach (recovery_at_target_depth_needs_reach)
+    kOutOfReach = 9,
 };
 
 struct FrameVerdict {

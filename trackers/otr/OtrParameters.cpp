@@ -274,19 +274,20 @@ ParameterTable<P> BuildTable() {
              "farther, from the depth the target was followed to (the reference depth, moved "
              "along on tracked frames by steps within this reach): a surface that appears in "
              "front of or behind the target, not the target moving in depth; never without "
-             "depth there (ours; 0: at any depth)",
+             "depth there (ours; 0: at any depth; the reach also serves "
+             "recovery_at_target_depth_needs_reach, which 0 turns off)",
              non_negative},
             {"lost_after_failed_fits_reach_growth_mm",
              rules(&FrameRules::lost_after_failed_fits_reach_growth_mm),
              "added to lost_after_failed_fits_reach_mm per frame on which the followed depth did "
-             "not move, mm (unused when that is 0)",
+             "not move (while lost, on every frame), mm (unused when that is 0)",
              non_negative},
             {"recovery_at_target_depth_needs_reach",
              rules(&FrameRules::recovery_at_target_depth_needs_reach),
              "with recovery_ratio_at_target_depth and lost_after_failed_fits_reach_mm > 0: that "
              "recovery also needs the place's segmented pixels within the target's reach of its "
              "followed depth (the reach growing by lost_after_failed_fits_reach_growth_mm per "
-             "frame while lost) (ours)"},
+             "frame while lost; ours)"},
             {"redetection_needs_target_depth", rules(&FrameRules::redetection_needs_target_depth),
              "a lost target is not found again farther than its reference depth plus the "
              "occluder margin (ours)"},

@@ -312,7 +312,7 @@ FrameEvidence OtrTracker::Measure(const Localisation& at, const Patch& here,
     if (at.redetected && params_.rules.recovery_ratio_at_target_depth > 0)
         e.at_target_depth = occluder_.AtReferenceDepth(here.depth, here.box, seg.mask);
     // ... and, with recovery_at_target_depth_needs_reach, within the target's reach.
-    if (e.at_target_depth && rules.recovery_at_target_depth_needs_reach &&
+    if (at.redetected && e.at_target_depth && rules.recovery_at_target_depth_needs_reach &&
         rules.lost_after_failed_fits_reach_mm > 0)
         e.out_of_reach = !occluder_.WithinReach(here.depth, here.box, seg.mask,
                                                 rules.lost_after_failed_fits_reach_mm,

@@ -274,9 +274,10 @@ TEST(FrameVerdict, TheRecoveryAtTheTargetsDepthNeedsThePlaceWithinTheTargetsReac
     strong.cues.response_cue = false;
     strong.cues.q = 0.9f;
     EXPECT_TRUE(Judge(strong, rule).present);
+    EXPECT_EQ(Judge(strong, rule).rule, VerdictRule::kFound);
 }
 
-TEST(FrameVerdict, TheTrackerFollowsTheTargetsDepthWhereARuleReadsItsReach) {
+TEST(FrameVerdict, ARuleReadsTheTargetsReachWhenOnWithAReach) {
     FrameRules rules;  // the default: both rules read it
     EXPECT_TRUE(ReadsTheTargetsReach(rules));
     rules.lost_after_failed_fits = 0;
@@ -302,6 +303,7 @@ TEST(FrameVerdict, EachVerdictNamesTheRuleThatDecidedIt) {
                              rule == VerdictRule::kFoundAtTargetDepth ||
                              rule == VerdictRule::kNoPresenceTest;
         EXPECT_EQ(v.present, present) << static_cast<int>(rule);
+        EXPECT_EQ(static_cast<int>(v.rule), static_cast<int>(rule));
         return v.rule == rule;
     };
     const FrameRules rules;  // the defaults
@@ -326,7 +328,16 @@ TEST(FrameVerdict, EachVerdictNamesTheRuleThatDecidedIt) {
     weak.at_target_depth = true;
     EXPECT_TRUE(decided(weak, rules, VerdictRule::kFoundAtTargetDepth));
     weak.out_of_reach = true;
-    EXPECT_TRUE(decided(weak, rules, VerdictRule::kStillLost)) << "out of the target's reach";
+    EXPECT_TRUE(decided(weak, rules, VerdictRule::kOutOfReach)) << "out of the target's reach";
+    FrameEvidence hidden_behind = behind;
+    hidden_behind.occluder_ratio = 0.9f;
+    EXPECT_TRUE(decided(hidden_behind, rules, VerdictRule::kBehind)) << "behind named first";
+    FrameEvidence tracked_behind = Cues(false, false);
+    tracked_behind.behind = true;
+    FrameRules lost_behind;
+    lost_behind.tracked_behind = FrameRules::kTrackedBehindLost;
+    EXPECT_TRUE(decided(tracked_behind, lost_behind, VerdictRule::kBehind));
+    EXPECT_TRUE(decided(tracked_behind, rules, VerdictRule::kTracked)) << "not_confident";
     FrameRules none;
     none.use_presence_test = false;
     EXPECT_TRUE(decided(Cues(true, true), none, VerdictRule::kNoPresenceTest));

@@ -60,9 +60,10 @@ public:
     // however far it goes while a cue fires and the reference is not refreshed; a surface that
     // appears in front of the target, a step out of reach, does not; but since the reach grows
     // on every frame it does not move, a surface that stays in the box is taken after
-    // (step - tolerance) / growth frames (7 for a 125 mm step at 60 + 10 mm), so the rule it
-    // serves has those frames to act. Follow is called on every frame, before Advance, which
-    // ends the frame; WithinReach means what it says only then. It never starts a followed
+    // (step - tolerance) / growth frames (7 for a 125 mm step at 60 + 10 mm), so the rules it
+    // serves (the failed-fit loss, the recovery at the target's depth) have those frames to
+    // act. The tracker calls Follow on every frame while a rule reads the reach
+    // (ReadsTheTargetsReach), before Advance, which ends the frame; WithinReach means what it says only then. It never starts a followed
     // depth: without one (no depth at Reset) only a refresh does. After a re-detection that is
     // not confident the followed depth is still the one from before the loss.
     void Follow(const cv::Mat& depth, const cv::Rect2f& box, const cv::Mat& mask, bool tracked,

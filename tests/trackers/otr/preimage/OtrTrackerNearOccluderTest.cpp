@@ -87,6 +87,7 @@ TEST(OtrTrackerNearOccluder, TheModelThatNoLongerFitsLosesTheTargetAtTheBoard) {
             std::to_string(k) + "}");
         EXPECT_EQ(on.hidden, off.hidden);
         EXPECT_LE(on.on_board, 4) << k;
+        EXPECT_GE(on.lost_by_failed_fits, 1) << k << ": the diagnostic names the rule";
         EXPECT_GE(on.back, 13) << k;
         EXPECT_LE(on.reported_back - on.back, 2) << k << ": reported off the ball";
     }
