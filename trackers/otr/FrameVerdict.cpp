@@ -36,9 +36,7 @@ FrameVerdict JudgeFrame(const FrameEvidence& evidence, const PresenceOptions& pr
         }
         // A lost target at its own depth, answering weakly: found again (a view it turned to),
         // when it is within the target's reach (the rule and a reach on).
-        const bool within_reach = !rules.recovery_at_target_depth_needs_reach ||
-                                  rules.lost_after_failed_fits_reach_mm <= 0 ||
-                                  !evidence.out_of_reach;
+        const bool within_reach = !RecoveryNeedsReach(rules) || !evidence.out_of_reach;
         if (!v.present && evidence.was_lost && rules.recovery_ratio_at_target_depth > 0 &&
             evidence.at_target_depth && !behind && !v.hidden && !v.covered && !cues.area_cue &&
             cues.q >= rules.recovery_ratio_at_target_depth) {

@@ -136,14 +136,13 @@ struct FrameRules {
     // than this many mm, nearer or farther, from the depth the target was followed to
     // (OccluderCue::Follow: the reference depth, moved along on tracked frames by steps
     // within reach; 0: at any depth, and recovery_at_target_depth_needs_reach has nothing to
-    // ask; the reach and its growth serve that rule too). A surface that appears in front of the
-    // target, as the
-    // bottle does, is a step out of reach; a target that comes nearer, tips or turns a few cm
-    // per frame carries the followed depth along. Against off (docs/results.md, "The failed
-    // fit and the depth together"), success OTR / OTR-VS: seven renderings 0.714 / 0.698 ->
-    // 0.724 / 0.720, uneven (five) 0.719 / 0.710 -> 0.733 / 0.736, brisk +0.053 / +0.053,
-    // exact depth +0.050 / +0.048, bag1 unchanged; average overlap up on every suite
-    // (+0.009 to +0.044). mug_occlusions gains (+0.07 to +0.39), carton_orbit and
+    // ask; the reach and its growth serve that rule too). A surface that appears in front of
+    // the target, as the bottle does, is a step out of reach; a target that comes nearer, tips
+    // or turns a few cm per frame carries the followed depth along. Against off
+    // (docs/results.md, "The failed fit and the depth together"), success OTR / OTR-VS: seven
+    // renderings 0.714 / 0.698 -> 0.724 / 0.720, uneven (five) 0.719 / 0.710 -> 0.733 /
+    // 0.736, brisk +0.053 / +0.053, exact depth +0.050 / +0.048, bag1 unchanged; average
+    // overlap up on every suite (+0.009 to +0.044). mug_occlusions gains (+0.07 to +0.39), carton_orbit and
     // bottle_tipping a little on some suites; nothing loses. Compared with the reference
     // alone, not followed (the occluder cue's, refreshed only on confident frames, with the
     // reach grown per stale frame), the followed depth does not lose the tipping bottle of
@@ -168,12 +167,18 @@ struct FrameRules {
     bool recovery_at_target_depth_needs_reach = true;
 };
 
+// Whether the recovery at the target's depth asks the target's reach: the recovery on, its
+// condition on, and a reach to ask.
+inline bool RecoveryNeedsReach(const FrameRules& rules) {
+    return rules.recovery_ratio_at_target_depth > 0 && rules.recovery_at_target_depth_needs_reach &&
+           rules.lost_after_failed_fits_reach_mm > 0;
+}
+
 // Whether a rule reads the target's reach in depth, so that the tracker must follow the
 // target's depth (OccluderCue::Follow) on every frame.
 inline bool ReadsTheTargetsReach(const FrameRules& rules) {
-    return rules.lost_after_failed_fits_reach_mm > 0 &&
-           (rules.lost_after_failed_fits > 0 || (rules.recovery_ratio_at_target_depth > 0 &&
-                                                 rules.recovery_at_target_depth_needs_reach));
+    return (rules.lost_after_failed_fits > 0 && rules.lost_after_failed_fits_reach_mm > 0) ||
+           RecoveryNeedsReach(rules);
 }
 
 // What was measured on the frame.

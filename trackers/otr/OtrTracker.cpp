@@ -298,22 +298,20 @@ FrameEvidence OtrTracker::Measure(const Localisation& at, const Patch& here,
                          size.height);
     if (params_.rules.use_occluder_cue) e.occluder_ratio = occluder_.Measure(depth, box);
     e.failed_fits = failed_fits_;  // up to the last frame (this frame's fit comes after)
-    // Whether a tracked box's segmented pixels lie out of the target's reach in depth
-    // (lost_after_failed_fits_reach_mm), read only where the rest of that rule holds.
     const FrameRules& rules = params_.rules;
-    if (!at.redetected && rules.use_presence_test && rules.lost_after_failed_fits > 0 &&
-        rules.lost_after_failed_fits_reach_mm > 0 && e.cues.response_cue &&
-        failed_fits_ >= rules.lost_after_failed_fits)
-        e.out_of_reach = !occluder_.WithinReach(here.depth, here.box, seg.mask,
-                                                rules.lost_after_failed_fits_reach_mm,
-                                                rules.lost_after_failed_fits_reach_growth_mm);
     // Whether a re-detected place is at the target's depth (recovery_ratio_at_target_depth):
     // the depth of its segmented pixels, as the reference is taken.
-    if (at.redetected && params_.rules.recovery_ratio_at_target_depth > 0)
+    if (at.redetected && rules.recovery_ratio_at_target_depth > 0)
         e.at_target_depth = occluder_.AtReferenceDepth(here.depth, here.box, seg.mask);
-    // ... and, with recovery_at_target_depth_needs_reach, within the target's reach.
-    if (at.redetected && e.at_target_depth && rules.recovery_at_target_depth_needs_reach &&
-        rules.lost_after_failed_fits_reach_mm > 0)
+    // Whether the place's segmented pixels lie out of the target's reach in depth, read only
+    // where a rule would act on it: a tracked box where the rest of lost_after_failed_fits
+    // holds (with a reach), a re-detection at the target's depth (RecoveryNeedsReach).
+    const bool reach_asked =
+        at.redetected ? e.at_target_depth && RecoveryNeedsReach(rules)
+                      : rules.use_presence_test && rules.lost_after_failed_fits > 0 &&
+                            rules.lost_after_failed_fits_reach_mm > 0 && e.cues.response_cue &&
+                            failed_fits_ >= rules.lost_after_failed_fits;
+    if (reach_asked)
         e.out_of_reach = !occluder_.WithinReach(here.depth, here.box, seg.mask,
                                                 rules.lost_after_failed_fits_reach_mm,
                                                 rules.lost_after_failed_fits_reach_growth_mm);

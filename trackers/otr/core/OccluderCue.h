@@ -63,9 +63,10 @@ public:
     // (step - tolerance) / growth frames (7 for a 125 mm step at 60 + 10 mm), so the rules it
     // serves (the failed-fit loss, the recovery at the target's depth) have those frames to
     // act. The tracker calls Follow on every frame while a rule reads the reach
-    // (ReadsTheTargetsReach), before Advance, which ends the frame; WithinReach means what it says only then. It never starts a followed
-    // depth: without one (no depth at Reset) only a refresh does. After a re-detection that is
-    // not confident the followed depth is still the one from before the loss.
+    // (ReadsTheTargetsReach), before Advance, which ends the frame; WithinReach means what it
+    // says only then. It never starts a followed depth: without one (no depth at Reset) only a
+    // refresh does. After a re-detection that is not confident the followed depth is still the
+    // one from before the loss.
     void Follow(const cv::Mat& depth, const cv::Rect2f& box, const cv::Mat& mask, bool tracked,
                 float tolerance_mm, float growth_mm);
     // Whether the place lies within reach of the followed depth (as Follow reads it). True
