@@ -554,7 +554,8 @@ TrackResult OtrTracker::Report(const FrameVerdict& verdict, const FrameEvidence&
              {"surfel_count",
               preimage_ ? static_cast<double>(preimage_->Model().surfels.size()) : 0.0},
              {"aspect_ratio", preimage_state_.aspect_ratio},
-             {"learning_mask", last_masks_.used_preimage && verdict.present ? 1.0 : 0.0}});
+             {"learning_mask", last_masks_.used_preimage && verdict.present ? 1.0 : 0.0},
+             {"preimage_restarted", pstep.restarted ? 1.0 : 0.0}});
     }
     if (params_.view_specific) {
         // Which snapshot took over from the current filter this frame (its index in the set as

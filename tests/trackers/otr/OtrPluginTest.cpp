@@ -57,16 +57,17 @@ TEST(OtrPlugin, TracksAMovingSquareThroughTheAbi) {
         EXPECT_NEAR(r.box.x + r.box.w / 2, at(i).x + 20, 4.0) << "frame " << i;
         EXPECT_NEAR(r.box.y + r.box.h / 2, at(i).y + 20, 4.0) << "frame " << i;
     }
-    // 6 of the 2D tracker, 8 of the pre-image, 3 of the snapshots, the verdict's rule.
-    ASSERT_EQ(r.diagnostic_count, 18);
+    // 6 of the 2D tracker, 9 of the pre-image, 3 of the snapshots, the verdict's rule.
+    ASSERT_EQ(r.diagnostic_count, 19);
     EXPECT_STREQ(r.diagnostic_names[1], "q_t");
     EXPECT_STREQ(r.diagnostic_names[9], "icp_model_coverage");
-    EXPECT_STREQ(r.diagnostic_names[14], "snapshot_count");
-    EXPECT_STREQ(r.diagnostic_names[15], "redetecting");
-    EXPECT_EQ(r.diagnostic_values[15], 0.0);
-    EXPECT_STREQ(r.diagnostic_names[16], "snapshot_adopted");
-    EXPECT_STREQ(r.diagnostic_names[17], "verdict_rule");
-    EXPECT_EQ(r.diagnostic_values[17], 0.0) << "tracked";
+    EXPECT_STREQ(r.diagnostic_names[14], "preimage_restarted");
+    EXPECT_STREQ(r.diagnostic_names[15], "snapshot_count");
+    EXPECT_STREQ(r.diagnostic_names[16], "redetecting");
+    EXPECT_EQ(r.diagnostic_values[16], 0.0);
+    EXPECT_STREQ(r.diagnostic_names[17], "snapshot_adopted");
+    EXPECT_STREQ(r.diagnostic_names[18], "verdict_rule");
+    EXPECT_EQ(r.diagnostic_values[18], 0.0) << "tracked";
     plugin->destroy(tracker);
 }
 

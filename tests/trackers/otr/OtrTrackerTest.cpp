@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "SyntheticImages.h"
 
@@ -11,6 +12,7 @@ namespace rgbdbench::otr {
 namespace {
 
 using testing::MakeFrame;
+using testing::RandomMap;
 using testing::RenderSquare;
 using testing::Scene;
 
@@ -42,16 +44,18 @@ TEST(OtrTracker, TracksAMovingSquare) {
         s = RenderSquare(kSize, Path(i).x, Path(i).y, kSide, true);
         const TrackResult r = tracker.Update(MakeFrame(s.rgb, s.depth, i));
         ASSERT_TRUE(r.present) << "frame " << i;
-        // 6 of the 2D tracker, 8 of the pre-image, 3 of the snapshots, the verdict's rule.
-        ASSERT_EQ(r.diagnostics.size(), 18u);
+        // 6 of the 2D tracker, 9 of the pre-image, 3 of the snapshots, the verdict's rule.
+        ASSERT_EQ(r.diagnostics.size(), 19u);
         EXPECT_EQ(r.diagnostics[0].first, "peak_response");
         EXPECT_EQ(r.diagnostics[5].first, "learning");
         EXPECT_EQ(r.diagnostics[9].first, "icp_model_coverage");
-        EXPECT_EQ(r.diagnostics[14].first, "snapshot_count");
-        EXPECT_EQ(r.diagnostics[15].first, "redetecting");
-        EXPECT_EQ(r.diagnostics[16].first, "snapshot_adopted");
-        EXPECT_EQ(r.diagnostics[17].first, "verdict_rule");
-        EXPECT_EQ(r.diagnostics[17].second, static_cast<double>(VerdictRule::kTracked));
+        EXPECT_EQ(r.diagnostics[14].first, "preimage_restarted");
+        EXPECT_EQ(r.diagnostics[14].second, 0.0) << "a model that fits is not restarted";
+        EXPECT_EQ(r.diagnostics[15].first, "snapshot_count");
+        EXPECT_EQ(r.diagnostics[16].first, "redetecting");
+        EXPECT_EQ(r.diagnostics[17].first, "snapshot_adopted");
+        EXPECT_EQ(r.diagnostics[18].first, "verdict_rule");
+        EXPECT_EQ(r.diagnostics[18].second, static_cast<double>(VerdictRule::kTracked));
         min_iou = std::min(min_iou, Iou(r.box, RgbdbenchBox{Path(i).x, Path(i).y, kSide, kSide}));
     }
     EXPECT_GT(min_iou, 0.7);
@@ -117,6 +121,61 @@ int TrackAJitteringSquare(OtrTracker& tracker, cv::Size size, cv::Point2d at, in
         EXPECT_TRUE(tracker.Update(MakeFrame(s.rgb, s.depth, frame)).present) << frame;
     }
     return frame;
+}
+
+double Diagnostic(const TrackResult& r, const std::string& name) {
+    for (const auto& [key, value] : r.diagnostics)
+        if (key == name) return value;
+    ADD_FAILURE() << "no diagnostic " << name;
+    return std::nan("");
+}
+
+// The square comes from 1200 to 800 mm, growing in the image, and its surface becomes a new
+// relief of about +-25 mm on every frame, which no rigid model fits. Once the target's masked
+// pixels outnumber the model's surfels twice (preimage_restart_min_pixels_per_surfel) on the
+// tenth failed fit in a row (preimage_restart_after_failures), the model is started again from
+// that frame, and the frame says so.
+TEST(OtrTracker, ReportsTheFrameItsModelIsStartedAgainFrom) {
+    OtrTracker tracker(ParametersWithTable());
+    const cv::Point2d centre(130 + kSide / 2.0, 90 + kSide / 2.0);
+    int frame =
+        TrackAJitteringSquare(tracker, kSize, {centre.x - kSide / 2.0, centre.y - kSide / 2.0}, 10);
+    int failed_in_a_row = 0, restarts = 0, failed_before_first_restart = -1;
+    double surfels = 0, surfels_restarted = 0;
+    for (int k = 0; k < 30; ++k, ++frame) {
+        const double z = std::max(800.0, 1200.0 - 40.0 * (k + 1));
+        const int side = static_cast<int>(std::lround(kSide * 1200.0 / z));
+        const cv::Rect square(static_cast<int>(centre.x - side / 2.0),
+                              static_cast<int>(centre.y - side / 2.0), side, side);
+        Scene s = RenderSquare(kSize, square.x, square.y, side, true, z);
+        cv::Mat relief = RandomMap(square.size(), 100 + k, 3.0);
+        cv::Scalar mean, sd;
+        cv::meanStdDev(relief, mean, sd);
+        cv::Mat depth;
+        s.depth(square).convertTo(depth, CV_32F);
+        depth += relief * (25.0 / sd[0]);
+        depth.convertTo(s.depth(square), CV_16U);
+        const TrackResult r = tracker.Update(MakeFrame(s.rgb, s.depth, frame));
+        ASSERT_TRUE(r.present) << "frame " << frame;
+        const bool passed = Diagnostic(r, "preimage_passed") > 0;
+        const bool restarted = Diagnostic(r, "preimage_restarted") > 0;
+        if (restarted) {
+            EXPECT_FALSE(passed) << "a restarted model was not fitted, frame " << frame;
+            if (restarts++ == 0) {
+                failed_before_first_restart = failed_in_a_row;
+                surfels_restarted = Diagnostic(r, "surfel_count");
+            }
+            failed_in_a_row = 0;
+        } else {
+            failed_in_a_row = passed ? 0 : failed_in_a_row + 1;
+            if (restarts == 0) surfels = Diagnostic(r, "surfel_count");
+        }
+    }
+    EXPECT_GE(restarts, 1);
+    // The new model is the nearer target's: more surfels than the old one had.
+    EXPECT_GT(surfels_restarted, surfels * 1.5);
+    // The frame of the tenth failure in a row restarts: nine failed before it.
+    EXPECT_EQ(failed_before_first_restart, 9);
 }
 
 TEST(OtrTracker, ReportsAbsentWhileTheTargetIsReplacedByBackgroundAndRecovers) {
