@@ -131,10 +131,11 @@ double Diagnostic(const TrackResult& r, const std::string& name) {
 }
 
 // The square comes from 1200 to 800 mm, growing in the image, and its surface becomes a new
-// relief of about +-25 mm on every frame, which no rigid model fits. Once the target's masked
-// pixels outnumber the model's surfels twice (preimage_restart_min_pixels_per_surfel) on the
-// tenth failed fit in a row (preimage_restart_after_failures), the model is started again from
-// that frame, and the frame says so.
+// relief of about +-25 mm on every frame, which no rigid model fits. On the tenth failed fit in a
+// row (preimage_restart_after_failures) the model is outgrown (its target's masked pixels
+// outnumber its surfels twice) or lost, so it is started again from that frame, and the frame
+// says so. (The count of nine before it also depends on the scene: the jitter ends on a fit that
+// passed, and the model is outgrown by the tenth failure.)
 TEST(OtrTracker, ReportsTheFrameItsModelIsStartedAgainFrom) {
     OtrTracker tracker(ParametersWithTable());
     const cv::Point2d centre(130 + kSide / 2.0, 90 + kSide / 2.0);
@@ -172,7 +173,7 @@ TEST(OtrTracker, ReportsTheFrameItsModelIsStartedAgainFrom) {
         }
     }
     EXPECT_GE(restarts, 1);
-    // The new model is the nearer target's: more surfels than the old one had.
+    // The new model is the nearer target's: at least half as many surfels again as the old one.
     EXPECT_GT(surfels_restarted, surfels * 1.5);
     // The frame of the tenth failure in a row restarts: nine failed before it.
     EXPECT_EQ(failed_before_first_restart, 9);
