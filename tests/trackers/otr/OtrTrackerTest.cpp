@@ -7,10 +7,12 @@
 #include <string>
 
 #include "SyntheticImages.h"
+#include "TrackDiagnostics.h"
 
 namespace rgbdbench::otr {
 namespace {
 
+using testing::Diagnostic;
 using testing::MakeFrame;
 using testing::RandomMap;
 using testing::RenderSquare;
@@ -121,13 +123,6 @@ int TrackAJitteringSquare(OtrTracker& tracker, cv::Size size, cv::Point2d at, in
         EXPECT_TRUE(tracker.Update(MakeFrame(s.rgb, s.depth, frame)).present) << frame;
     }
     return frame;
-}
-
-double Diagnostic(const TrackResult& r, const std::string& name) {
-    for (const auto& [key, value] : r.diagnostics)
-        if (key == name) return value;
-    ADD_FAILURE() << "no diagnostic " << name;
-    return std::nan("");
 }
 
 // The square comes from 1200 to 800 mm, growing in the image, and its surface becomes a new

@@ -18,7 +18,8 @@ add_executable(preimage_tests
   OtrTrackerApproachTest.cpp
   OtrTrackerTurnAroundTest.cpp
   OtrTrackerNearOccluderTest.cpp)
-target_include_directories(preimage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(preimage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/..)  # TrackDiagnostics.h
 target_link_libraries(preimage_tests PRIVATE
   rgbdbench_otr_tracker rgbdbench_preimage rgbdbench_synth GTest::gtest_main)
 gtest_discover_tests(preimage_tests TEST_PREFIX "trackers.preimage." DISCOVERY_MODE PRE_TEST)

@@ -10,21 +10,16 @@
 
 #include "OtrTracker.h"
 #include "RenderedObject.h"
+#include "TrackDiagnostics.h"
 
 namespace rgbdbench::preimage {
 namespace {
 
 using namespace testing;
+using otr::testing::Diagnostic;
 
 Eigen::Isometry3f Path(int i) {
     return PoseAt(-0.05f + 0.002f * i, 0.01f, 0.9f, 25.0f + 2.0f * i, 20.0f);
-}
-
-double Diagnostic(const TrackResult& r, const std::string& name) {
-    for (const auto& [key, value] : r.diagnostics)
-        if (key == name) return value;
-    ADD_FAILURE() << "no diagnostic " << name;
-    return std::nan("");
 }
 
 TEST(OtrTrackerPreimage, LearnsFromTheProjectionOfARenderedTurningBox) {

@@ -10,11 +10,13 @@
 
 #include "OtrTracker.h"
 #include "RenderedObject.h"
+#include "TrackDiagnostics.h"
 
 namespace rgbdbench::preimage {
 namespace {
 
 using namespace testing;
+using otr::testing::Diagnostic;
 
 constexpr int kFrames = 45;
 
@@ -151,12 +153,6 @@ TEST(OtrTrackerSnapshots, OtrVsStoresNone) {
     const TurnRun vs = TrackTheTurn(R"({"view_specific": false})");
     EXPECT_TRUE(vs.snapshot_aspects.empty());
     EXPECT_EQ(vs.last_snapshot_count, -1) << "no snapshot diagnostics without view_specific";
-}
-
-double Diagnostic(const TrackResult& r, const std::string& name) {
-    for (const auto& [key, value] : r.diagnostics)
-        if (key == name) return value;
-    return std::nan("");
 }
 
 bool CentreInside(const RgbdbenchBox& box, const RgbdbenchBox& in) {
