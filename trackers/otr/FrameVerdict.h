@@ -142,11 +142,12 @@ struct FrameRules {
     // (docs/results.md, "The failed fit and the depth together"), success OTR / OTR-VS: seven
     // renderings 0.714 / 0.698 -> 0.724 / 0.720, uneven (five) 0.719 / 0.710 -> 0.733 /
     // 0.736, brisk +0.053 / +0.053, exact depth +0.050 / +0.048, bag1 unchanged; average
-    // overlap up on every suite (+0.009 to +0.044). mug_occlusions gains (+0.07 to +0.39), carton_orbit and
-    // bottle_tipping a little on some suites; nothing loses. Compared with the reference
-    // alone, not followed (the occluder cue's, refreshed only on confident frames, with the
-    // reach grown per stale frame), the followed depth does not lose the tipping bottle of
-    // bottle_tipping (average overlap -0.03 to -0.17 there) and keeps more of mug_occlusions.
+    // overlap up on every suite (+0.009 to +0.044). mug_occlusions gains (+0.07 to +0.39),
+    // carton_orbit and bottle_tipping a little on some suites; nothing loses. Compared with the
+    // reference alone, not followed (the occluder cue's, refreshed only on confident frames,
+    // with the reach grown per stale frame), the followed depth does not lose the tipping
+    // bottle of bottle_tipping (average overlap -0.03 to -0.17 there) and keeps more of
+    // mug_occlusions.
     float lost_after_failed_fits_reach_mm = 60.0f;
     // Added to the reach per frame on which the followed depth did not move (a cue-free frame
     // refreshes it, a tracked frame within reach moves it): how far the target may have gone
