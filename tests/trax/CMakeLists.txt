@@ -14,6 +14,7 @@ add_executable(trax_tests
   TraxRegionTest.cpp
   TraxImageTest.cpp
   TraxClientTest.cpp
+  TrackerProcessTest.cpp
   TraxServerTest.cpp
   RoundTripTest.cpp)
 target_include_directories(trax_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../harness)

@@ -358,9 +358,18 @@ void TrackerProcess::Stop(double grace_s) {
                 break;
             }
             if (Clock::now() >= until) break;
-            if (stdout_fd_ >= 0 || stderr_fd_ >= 0)
-                Pump(Clock::now() + std::chrono::milliseconds(10), 0);
-            else std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            if (stdout_fd_ >= 0 || stderr_fd_ >= 0) {
+                // Read only so that a full pipe does not keep it from exiting: output that
+                // cannot be read (a line past the limit, poll failing) ends the wait and it is
+                // killed below; Stop itself never throws (the destructor calls it).
+                try {
+                    Pump(Clock::now() + std::chrono::milliseconds(10), 0);
+                } catch (const std::exception&) {
+                    break;
+                }
+            } else {
+                std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            }
         }
         if (!reaped_) {
             kill(-pid_, SIGKILL);

@@ -66,7 +66,8 @@ public:
     TraxMessage ReadMessage(const Deadline& deadline, const std::string& waiting_for);
 
     // Sends nothing more: closes its input, gives it grace_s seconds to exit, then kills its
-    // process group. Idempotent.
+    // process group. Idempotent, and never throws: output it cannot read any more (a line past
+    // the limit) ends the grace early.
     void Stop(double grace_s);
 
     // The last lines of its standard error and of its non-protocol standard output, in order,
