@@ -108,6 +108,12 @@ VotRegion ParseVotRegion(const std::string& line, const std::string& where) {
 metrics::MaybeBox VotMaskBounds(long long x0, long long y0, long long width, long long height,
                                 const std::vector<long long>& runs, const std::string& where) {
     if (width < 0 || height < 0) throw Error(where + ": mask width and height must be >= 0");
+    // A terapixel is far beyond any image, and keeps width * height and the runs' sums (each run
+    // is at most the pixel count) inside long long.
+    constexpr long long kMaxPixels = 1000000000000LL;
+    if (width > 0 && height > kMaxPixels / width)
+        throw Error(where + ": a " + std::to_string(width) + "x" + std::to_string(height) +
+                    " mask is too large (more than 10^12 pixels)");
     const long long pixels = width * height;
     long long position = 0;
     long long left = std::numeric_limits<long long>::max(), right = -1;

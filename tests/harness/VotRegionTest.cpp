@@ -73,6 +73,16 @@ TEST(VotRegion, ErrorsNameTheLine) {
                 ThrowsMessage<Error>(HasSubstr("cover more than its 2x2 pixels")));
     EXPECT_THAT([] { ParseVotRegion("m0,0,2,2,-1,2", "gt.txt:9"); },
                 ThrowsMessage<Error>(HasSubstr("negative")));
+    // Width times height would overflow a 64-bit count (undefined behaviour, then a wrong
+    // bound check): refused by name instead.
+    EXPECT_THAT([] { ParseVotRegion("m0,0,1000000000000,1000000000000,0,5", "gt.txt:9"); },
+                ThrowsMessage<Error>(HasSubstr("gt.txt:9: a 1000000000000x1000000000000 mask is "
+                                               "too large")));
+    EXPECT_THAT(
+        [] {
+            VotMaskBounds(0, 0, 4000000000LL, 4000000000LL, {0, 5}, "mask.bin");
+        },
+        ThrowsMessage<Error>(HasSubstr("mask.bin: a 4000000000x4000000000 mask")));
     EXPECT_THAT([] { ParseVotRegion("0.5", "gt.txt:9"); },
                 ThrowsMessage<Error>(HasSubstr("special code")));
 }
