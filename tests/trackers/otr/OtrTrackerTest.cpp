@@ -284,10 +284,7 @@ TwinPass PassATwinInFront(const std::string& parameters) {
         Scene s = RenderSquare(kSize, at.x, at.y, kSide, true);
         PaintSquare(s, x, at.y + 4, kSide, 700, 6);
         r = tracker.Update(MakeFrame(s.rgb, s.depth, frame));
-        double learning = -1;
-        for (const auto& [name, value] : r.diagnostics)
-            if (name == "learning") learning = value;
-        EXPECT_GE(learning, 0) << "no 'learning' diagnostic";
+        const double learning = Diagnostic(r, "learning");
         const double covered = std::max(0.0, kSide - std::abs(x - at.x)) / kSide;
         if (covered > 1.0 / 3 && learning > 0) ++out.learned_while_covered;
         if (!r.present) ++out.absent;

@@ -10,11 +10,13 @@
 
 #include "OtrTracker.h"
 #include "RenderedObject.h"
+#include "TrackDiagnostics.h"
 
 namespace rgbdbench::preimage {
 namespace {
 
 using namespace testing;
+using otr::testing::Diagnostic;
 
 // The ball (8 cm radius, 1.2 m away) rolls right for 25 frames until it is behind the board
 // (by default 1.1 m away: 2 cm in front of the ball's nearest point), stays there 20 frames,
@@ -49,10 +51,9 @@ NearOccluderRun TrackPastTheBoard(const std::string& parameters, float board_z =
         view = RenderWith(ball, PoseAt(BallX(i), 0.0f, 1.2f, 6.0f * i, 0), board, board_pose);
         const TrackResult r = tracker.Update(FrameOf(view, i));
         const int visible = cv::countNonZero(view.mask);
-        for (const auto& [name, value] : r.diagnostics)
-            if (name == "verdict_rule" &&
-                value == static_cast<double>(otr::VerdictRule::kLostByFailedFits))
-                ++run.lost_by_failed_fits;
+        if (Diagnostic(r, "verdict_rule") ==
+            static_cast<double>(otr::VerdictRule::kLostByFailedFits))
+            ++run.lost_by_failed_fits;
         if (visible < 50) {
             ++run.hidden;
             run.on_board += r.present ? 1 : 0;

@@ -10,11 +10,13 @@
 
 #include "OtrTracker.h"
 #include "RenderedObject.h"
+#include "TrackDiagnostics.h"
 
 namespace rgbdbench::preimage {
 namespace {
 
 using namespace testing;
+using otr::testing::Diagnostic;
 
 // Shown (its first face) for 15 frames, hidden for 10 while it turns round, then its other face
 // for 30, 1 m away in front of the wall 2.5 m away.
@@ -48,9 +50,7 @@ TurnRoundRun TrackTheTurnRound(const std::string& parameters, float likeness) {
             run.lost += r.present ? 0 : 1;
             continue;
         }
-        if (i == kShown + kHidden + 1)
-            for (const auto& [k, v] : r.diagnostics)
-                if (k == "q_t") run.q_back = v;
+        if (i == kShown + kHidden + 1) run.q_back = Diagnostic(r, "q_t");
         const bool at_board = r.present && CentreInside(r.box, BoxOf(view.mask));
         if (i > kFrames - 20 && at_board) ++run.back_found;
         if (r.present && !at_board) ++run.misplaced;
