@@ -108,8 +108,8 @@ VotRegion ParseVotRegion(const std::string& line, const std::string& where) {
 metrics::MaybeBox VotMaskBounds(long long x0, long long y0, long long width, long long height,
                                 const std::vector<long long>& runs, const std::string& where) {
     if (width < 0 || height < 0) throw Error(where + ": mask width and height must be >= 0");
-    // A terapixel is far beyond any image, and keeps width * height and the runs' sums (each run
-    // is at most the pixel count) inside long long.
+    // A terapixel is far beyond any image, and keeps width * height inside long long (the runs'
+    // sum is checked against it before it grows).
     constexpr long long kMaxPixels = 1000000000000LL;
     if (width > 0 && height > kMaxPixels / width)
         throw Error(where + ": a " + std::to_string(width) + "x" + std::to_string(height) +
@@ -121,7 +121,7 @@ metrics::MaybeBox VotMaskBounds(long long x0, long long y0, long long width, lon
     for (size_t i = 0; i < runs.size(); ++i) {
         const long long run = runs[i];
         if (run < 0) throw Error(where + ": mask run " + std::to_string(i + 1) + " is negative");
-        if (position + run > pixels)
+        if (run > pixels - position)  // position <= pixels: no overflow, whatever run is
             throw Error(where + ": mask runs cover more than its " + std::to_string(width) + "x" +
                         std::to_string(height) + " pixels");
         if (i % 2 == 1 && run > 0) {  // odd runs are set pixels

@@ -30,13 +30,14 @@ struct VotRegion {
 //    right - left + 1, bottom - top + 1); no set pixel: nullopt.
 // A rectangle with zero or negative width or height is empty (the toolkit's is_empty): nullopt.
 // Throws Error prefixed by `where` ("file:line") for an empty line, a non-number, a point, an
-// odd number of polygon coordinates, an infinite value, or a mask whose runs are negative or
-// overrun its size.
+// odd number of polygon coordinates, an infinite value, or a mask of more than 10^12 pixels or
+// whose runs are negative or overrun its size.
 VotRegion ParseVotRegion(const std::string& line, const std::string& where);
 
 // The bounds of a VOT mask's set pixels: a w x h mask at (x0, y0) whose run lengths alternate
 // unset and set pixels (unset first, row-major). nullopt when no pixel is set. Throws Error
-// prefixed by `where` for a negative size or run, or runs covering more than w x h pixels.
+// prefixed by `where` for a negative size or run, more than 10^12 pixels, or runs covering more
+// than w x h pixels.
 metrics::MaybeBox VotMaskBounds(long long x0, long long y0, long long width, long long height,
                                 const std::vector<long long>& runs, const std::string& where);
 

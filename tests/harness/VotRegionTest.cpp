@@ -78,11 +78,11 @@ TEST(VotRegion, ErrorsNameTheLine) {
     EXPECT_THAT([] { ParseVotRegion("m0,0,1000000000000,1000000000000,0,5", "gt.txt:9"); },
                 ThrowsMessage<Error>(HasSubstr("gt.txt:9: a 1000000000000x1000000000000 mask is "
                                                "too large")));
-    EXPECT_THAT(
-        [] {
-            VotMaskBounds(0, 0, 4000000000LL, 4000000000LL, {0, 5}, "mask.bin");
-        },
-        ThrowsMessage<Error>(HasSubstr("mask.bin: a 4000000000x4000000000 mask")));
+    const auto huge = [] { VotMaskBounds(0, 0, 4000000000LL, 4000000000LL, {0, 5}, "mask.bin"); };
+    EXPECT_THAT(huge, ThrowsMessage<Error>(HasSubstr("mask.bin: a 4000000000x4000000000 mask")));
+    // A run near the largest long long: refused as an overrun, not summed past it.
+    const auto long_run = [] { VotMaskBounds(0, 0, 1000, 1000, {5, 9223372036854775800LL}, "m"); };
+    EXPECT_THAT(long_run, ThrowsMessage<Error>(HasSubstr("m: mask runs cover more than its")));
     EXPECT_THAT([] { ParseVotRegion("0.5", "gt.txt:9"); },
                 ThrowsMessage<Error>(HasSubstr("special code")));
 }

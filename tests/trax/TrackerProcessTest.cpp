@@ -32,6 +32,13 @@ TEST(TrackerProcess, StoppingOneThatFloodsItsOutputEndsItWithoutThrowing) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_LT(waited, 50.0) << "the wait ends when its output cannot be read any more";
     EXPECT_NO_THROW(process.Stop(1.0)) << "idempotent";
-}  // the destructor (Stop again) must not throw either
+}
+
+TEST(TrackerProcess, TheDestructorStopsOneThatFloodsItsOutput) {
+    // The destructor's own Stop (1 s of grace) with the tracker writing all along: had it thrown,
+    // the test program would end here (std::terminate). The limit is not always reached in 1 s.
+    { const TrackerProcess process(EndlessLine()); }
+    SUCCEED();
+}
 
 }  // namespace

@@ -342,7 +342,7 @@ TraxMessage TrackerProcess::ReadMessage(const Deadline& deadline, const std::str
     }
 }
 
-void TrackerProcess::Stop(double grace_s) {
+void TrackerProcess::Stop(double grace_s) noexcept {
     if (pid_ < 0) return;
     if (stdin_fd_ >= 0) {
         close(stdin_fd_);  // end of its input: a well-behaved tracker exits

@@ -68,7 +68,7 @@ public:
     // Sends nothing more: closes its input, gives it grace_s seconds to exit, then kills its
     // process group. Idempotent, and never throws: output it cannot read any more (a line past
     // the limit) ends the grace early.
-    void Stop(double grace_s);
+    void Stop(double grace_s) noexcept;
 
     // The last lines of its standard error and of its non-protocol standard output, in order,
     // each stderr line as is and each stdout line prefixed "stdout: "; "" when it wrote none.
