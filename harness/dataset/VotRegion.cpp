@@ -16,6 +16,10 @@ namespace rgbdbench::harness {
 
 namespace {
 
+// The largest mask value and mask size, 10^12: far beyond any image, and small enough that
+// width * height and the runs' sum (checked against it before it grows) fit in long long.
+constexpr long long kMaskLimit = 1000000000000LL;
+
 std::vector<std::string> SplitValues(const std::string& text) {
     std::vector<std::string> fields;
     if (text.find(',') != std::string::npos) {
@@ -45,7 +49,8 @@ double ParseValue(const std::string& field, const std::string& where, size_t col
 
 long long ParseMaskInteger(const std::string& field, const std::string& where, size_t column) {
     const double value = ParseValue(field, where, column);
-    if (std::isnan(value) || value != std::floor(value) || std::fabs(value) > 1e12)
+    if (std::isnan(value) || value != std::floor(value) ||
+        std::fabs(value) > static_cast<double>(kMaskLimit))
         throw Error(where + ": mask value " + std::to_string(column + 1) + " is not an integer: '" +
                     field + "'");
     return static_cast<long long>(value);
@@ -108,10 +113,7 @@ VotRegion ParseVotRegion(const std::string& line, const std::string& where) {
 metrics::MaybeBox VotMaskBounds(long long x0, long long y0, long long width, long long height,
                                 const std::vector<long long>& runs, const std::string& where) {
     if (width < 0 || height < 0) throw Error(where + ": mask width and height must be >= 0");
-    // A terapixel is far beyond any image, and keeps width * height inside long long (the runs'
-    // sum is checked against it before it grows).
-    constexpr long long kMaxPixels = 1000000000000LL;
-    if (width > 0 && height > kMaxPixels / width)
+    if (width > 0 && height > kMaskLimit / width)
         throw Error(where + ": a " + std::to_string(width) + "x" + std::to_string(height) +
                     " mask is too large (more than 10^12 pixels)");
     const long long pixels = width * height;
