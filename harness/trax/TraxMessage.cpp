@@ -189,23 +189,25 @@ std::optional<TraxMessage> ParseTraxLine(const std::string& raw) {
 }
 
 std::optional<std::string> LineBuffer::NextLine() {
-    const size_t end = pending_.find('\n', start_);
+    const size_t end = pending_.find('\n', scanned_);
     if (end == std::string::npos) {
+        scanned_ = pending_.size();
         if (start_ > 0 && start_ * 2 > pending_.size()) {  // compact now and then
             pending_.erase(0, start_);
+            scanned_ -= start_;
             start_ = 0;
         }
         return std::nullopt;
     }
     std::string line = pending_.substr(start_, end - start_);
-    start_ = end + 1;
+    start_ = scanned_ = end + 1;
     return line;
 }
 
 std::string LineBuffer::TakeRest() {
     std::string rest = pending_.substr(start_);
     pending_.clear();
-    start_ = 0;
+    start_ = scanned_ = 0;
     return rest;
 }
 

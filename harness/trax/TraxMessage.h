@@ -59,7 +59,8 @@ std::string FormatTraxMessage(const TraxMessage& message);
 // and "status" is read as "state", as the reference library does.
 std::optional<TraxMessage> ParseTraxLine(const std::string& line);
 
-// Cuts a byte stream into lines (without the newline).
+// Cuts a byte stream into lines (without the newline). Each byte is searched for the newline
+// once, however many appends a line comes in.
 class LineBuffer {
 public:
     void Append(const char* bytes, size_t size) { pending_.append(bytes, size); }
@@ -70,8 +71,11 @@ public:
     size_t PendingSize() const { return pending_.size() - start_; }
 
 private:
+    // Invariant: start_ <= scanned_ <= pending_.size(), and pending_[start_, scanned_) holds
+    // no newline. Before start_: lines already given, dropped now and then.
     std::string pending_;
     size_t start_ = 0;
+    size_t scanned_ = 0;
 };
 
 }  // namespace rgbdbench::trax
