@@ -255,9 +255,9 @@ void TrackerProcess::ReadAvailable(int fd, bool is_stdout) {
                 pending_messages_.push_back(std::move(*line));
             else AddTailLine(is_stdout ? "stdout: " + *line : std::move(*line));
         }
-        if (lines.PendingSize() > (64u << 20))
-            Fail("wrote a line of more than 64 MB on its " +
-                 std::string(is_stdout ? "standard output" : "standard error"));
+        if (lines.PendingSize() > kTrackerLineLimitBytes)
+            Fail("wrote a line of more than " + std::to_string(kTrackerLineLimitBytes >> 20) +
+                 " MB on its " + (is_stdout ? "standard output" : "standard error"));
     }
 }
 

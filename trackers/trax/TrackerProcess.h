@@ -43,6 +43,12 @@ struct TrackerCommand {
 
 using Deadline = std::optional<std::chrono::steady_clock::time_point>;  // nullopt: no limit
 
+// The longest line the tracker may write, on either stream; a longer one fails the session. A
+// tracker's longest honest line is a state message with a mask, at worst about two bytes per
+// pixel of the image (runs "1,1,1,..."): a 4K frame's is under 17 MB. The limit leaves room for
+// that and keeps what a runaway tracker can make us hold to 64 MB a stream.
+inline constexpr size_t kTrackerLineLimitBytes = size_t{64} << 20;
+
 // A deadline seconds from now; nullopt for seconds <= 0 (no limit).
 Deadline DeadlineIn(double seconds);
 
