@@ -1,5 +1,5 @@
 // The tracker's child process as the TraX client runs it (trackers/trax/TrackerProcess.h):
-// what its end must survive.
+// what its end must survive, and the deadlines a tracker's output must not outrun.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -9,16 +9,47 @@
 
 namespace {
 
+using rgbdbench::trax::DeadlineIn;
 using rgbdbench::trax::TrackerCommand;
+using rgbdbench::trax::TrackerFailure;
 using rgbdbench::trax::TrackerProcess;
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+TrackerCommand Python(const std::string& program) {
+    return TrackerCommand{{RGBDBENCH_TEST_PYTHON, "-c", program}, {}, {}};
+}
 
 // A program that writes its standard output without a newline for ever, about 1 MB at a time.
 TrackerCommand EndlessLine() {
-    return TrackerCommand{{RGBDBENCH_TEST_PYTHON, "-c",
-                           "import sys\nchunk = 'x' * (1 << 20)\nwhile True:\n"
-                           "    sys.stdout.write(chunk)\n    sys.stdout.flush()\n"},
-                          {},
-                          {}};
+    return Python("import sys\nchunk = 'x' * (1 << 20)\nwhile True:\n"
+                  "    sys.stdout.write(chunk)\n    sys.stdout.flush()\n");
+}
+
+// A program that writes short lines (none a message) to its standard output faster than they
+// can be read (a megabyte at a time into a pipe it makes as large), reading nothing. It gives
+// up after a minute, so that a read that cannot stop fails its test instead of hanging it.
+TrackerCommand EndlessLines() {
+    return Python("import fcntl, os, time\n"
+                  "try:\n    fcntl.fcntl(1, getattr(fcntl, 'F_SETPIPE_SZ', 1031), 1 << 20)\n"
+                  "except OSError:\n    pass\n"
+                  "block = b'x\\n' * (1 << 19)\nend = time.time() + 60\n"
+                  "while time.time() < end:\n    os.write(1, block)\n");
+}
+
+// The message of the TrackerFailure that call throws, or "" when it throws none.
+template <typename Call>
+std::string FailureOf(Call call) {
+    try {
+        call();
+    } catch (const TrackerFailure& e) {
+        return e.what();
+    }
+    return "";
 }
 
 TEST(TrackerProcess, StoppingOneThatFloodsItsOutputEndsItWithoutThrowing) {
@@ -26,11 +57,9 @@ TEST(TrackerProcess, StoppingOneThatFloodsItsOutputEndsItWithoutThrowing) {
     // that reading used to throw out of Stop, and out of the destructor (std::terminate: the
     // whole harness gone). A long grace makes sure the limit is reached while it waits.
     TrackerProcess process(EndlessLine());
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     EXPECT_NO_THROW(process.Stop(60.0));
-    const double waited =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_LT(waited, 50.0) << "the wait ends when its output cannot be read any more";
+    EXPECT_LT(SecondsSince(start), 50.0) << "the wait ends when its output cannot be read any more";
     EXPECT_NO_THROW(process.Stop(1.0)) << "idempotent";
 }
 
@@ -39,6 +68,30 @@ TEST(TrackerProcess, TheDestructorStopsOneThatFloodsItsOutput) {
     // the test program would end here (std::terminate). The limit is not always reached in 1 s.
     { const TrackerProcess process(EndlessLine()); }
     SUCCEED();
+}
+
+TEST(TrackerProcess, AFloodOfLinesDoesNotHoldAReadPastItsDeadline) {
+    // Its output was read until the pipe was empty, which a fast enough writer never lets it
+    // be: the read never came back to look at the clock. The bounds are loose on purpose (a
+    // loaded machine); the flood lasts a minute.
+    TrackerProcess process(EndlessLines());
+    const auto start = Clock::now();
+    const std::string failure =
+        FailureOf([&] { process.ReadMessage(DeadlineIn(1.0), "its hello"); });
+    EXPECT_LT(SecondsSince(start), 20.0);
+    EXPECT_EQ(failure, "did not send its hello within the time limit");
+    EXPECT_NE(process.Tail().find("stdout: x\n"), std::string::npos) << "what it wrote is kept";
+}
+
+TEST(TrackerProcess, AFloodOfLinesDoesNotHoldAWritePastItsDeadline) {
+    // The same while writing to it: it reads nothing, so the write waits for room in its input
+    // and reads its output meanwhile.
+    TrackerProcess process(EndlessLines());
+    const auto start = Clock::now();
+    const std::string failure =
+        FailureOf([&] { process.Write(std::string(4 << 20, 'a'), DeadlineIn(1.0), "frame 1"); });
+    EXPECT_LT(SecondsSince(start), 20.0);
+    EXPECT_EQ(failure, "did not read frame 1 within the time limit");
 }
 
 }  // namespace

@@ -31,6 +31,10 @@ constexpr size_t kTailLines = 40;
 constexpr size_t kTailBytes = 8000;
 constexpr size_t kTailLineLength = 400;
 
+// What one ReadAvailable reads at most, so that a tracker writing faster than we read still lets
+// the caller look at its deadline (cutting that much into lines takes well under a second).
+constexpr size_t kReadBytesPerCall = size_t{1} << 20;
+
 // Blocks SIGPIPE in this thread while it writes to a pipe whose reader may be gone, so the
 // write fails with EPIPE instead of killing rgbdbench; a SIGPIPE this raised is consumed.
 class SigpipeBlocked {
@@ -233,7 +237,7 @@ std::string TrackerProcess::Tail() const {
 
 void TrackerProcess::ReadAvailable(int fd, bool is_stdout) {
     char buffer[65536];
-    while (true) {
+    for (size_t read_bytes = 0; read_bytes < kReadBytesPerCall;) {
         const ssize_t n = read(fd, buffer, sizeof buffer);
         if (n < 0 && errno == EINTR) continue;
         if (n < 0) return;  // EAGAIN: all read
@@ -248,6 +252,7 @@ void TrackerProcess::ReadAvailable(int fd, bool is_stdout) {
             (is_stdout ? stdout_fd_ : stderr_fd_) = -1;
             return;
         }
+        read_bytes += static_cast<size_t>(n);
         LineBuffer& lines = is_stdout ? stdout_lines_ : stderr_lines_;
         lines.Append(buffer, static_cast<size_t>(n));
         while (std::optional<std::string> line = lines.NextLine()) {
@@ -338,7 +343,11 @@ TraxMessage TrackerProcess::ReadMessage(const Deadline& deadline, const std::str
             continue;
         }
         if (stdout_fd_ < 0) Fail(DescribeEnd(1.0) + " before sending " + waiting_for);
-        if (!Pump(deadline, 0)) Fail("did not send " + waiting_for + " within the time limit");
+        // Past the deadline Pump still reads what is there, so a message that came in time is
+        // taken; output that never stops (it reads a bounded amount each time) ends here.
+        const bool in_time = Pump(deadline, 0);
+        if (!in_time || (Passed(deadline) && pending_messages_.empty() && stdout_fd_ >= 0))
+            Fail("did not send " + waiting_for + " within the time limit");
     }
 }
 

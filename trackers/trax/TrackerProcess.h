@@ -83,8 +83,11 @@ public:
     pid_t Pid() const { return pid_; }
 
 private:
-    // Waits (up to deadline) for output; feeds what comes. false on the deadline.
+    // Waits (up to deadline) for output; feeds what comes. false on the deadline. It reads a
+    // bounded amount, so output that never stops cannot keep it: then it returns true, maybe
+    // with the deadline past.
     bool Pump(const Deadline& deadline, short want_input_events);
+    // Reads what fd has, up to a bounded amount (the rest waits for the next call).
     void ReadAvailable(int fd, bool is_stdout);
     void AddTailLine(std::string line);
     // "exited with status 1" / "was killed by signal 11 (Segmentation fault)" once it has ended
