@@ -94,4 +94,32 @@ TEST(TrackerProcess, AFloodOfLinesDoesNotHoldAWritePastItsDeadline) {
     EXPECT_EQ(failure, "did not read frame 1 within the time limit");
 }
 
+TEST(TrackerProcess, AnEndIsReportedWhileWhatItLeftBehindKeepsWritingToItsStderr) {
+    // It exits, leaving behind a process of its own group that holds its standard error open
+    // and writes to it (for a minute, so that a wait for the end of that stream fails instead
+    // of hanging; it exits only once that process has begun writing). Its end is told without
+    // waiting for that stream to end; Stop then ends the process it left (its group).
+    TrackerProcess process(Python(R"(import subprocess, sys
+writer = """
+import sys, time
+sys.stderr.write("left behind\\n")
+print("writing", flush=True)
+end = time.time() + 60
+while time.time() < end:
+    sys.stderr.write("left behind\\n")
+"""
+left = subprocess.Popen([sys.executable, "-c", writer], stdin=subprocess.DEVNULL,
+                        stdout=subprocess.PIPE)
+left.stdout.readline()
+sys.exit(3)
+)"));
+    const auto start = Clock::now();
+    const std::string failure =
+        FailureOf([&] { process.ReadMessage(DeadlineIn(30.0), "its hello"); });
+    EXPECT_LT(SecondsSince(start), 20.0);
+    EXPECT_EQ(failure, "exited with status 3 before sending its hello");
+    EXPECT_NE(process.Tail().find("left behind"), std::string::npos) << process.Tail();
+    EXPECT_NO_THROW(process.Stop(1.0));
+}
+
 }  // namespace

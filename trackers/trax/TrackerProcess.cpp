@@ -35,6 +35,10 @@ constexpr size_t kTailLineLength = 400;
 // the caller look at its deadline (cutting that much into lines takes well under a second).
 constexpr size_t kReadBytesPerCall = size_t{1} << 20;
 
+// How long, once it has ended, its standard error is still read for its last words: a process
+// it left behind may hold that pipe open and keep writing to it.
+constexpr auto kLastWordsWait = std::chrono::milliseconds(500);
+
 // Blocks SIGPIPE in this thread while it writes to a pipe whose reader may be gone, so the
 // write fails with EPIPE instead of killing rgbdbench; a SIGPIPE this raised is consumed.
 class SigpipeBlocked {
@@ -302,9 +306,12 @@ std::string TrackerProcess::DescribeEnd(double grace_s) {
         }
     }
     if (reaped_) {
-        if (stderr_fd_ >= 0) {  // what it wrote just before it ended
+        // What it wrote just before it ended; a process it left behind may keep writing there.
+        const auto last_words_until = Clock::now() + kLastWordsWait;
+        while (stderr_fd_ >= 0 && Clock::now() < last_words_until) {
             pollfd fd{stderr_fd_, POLLIN, 0};
-            while (stderr_fd_ >= 0 && poll(&fd, 1, 50) > 0) ReadAvailable(stderr_fd_, false);
+            if (poll(&fd, 1, 50) <= 0) break;
+            ReadAvailable(stderr_fd_, false);
         }
         return Describe(wait_status_);
     }
