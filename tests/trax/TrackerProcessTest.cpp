@@ -60,6 +60,10 @@ TEST(TrackerProcess, StoppingOneThatFloodsItsOutputEndsItWithoutThrowing) {
     const auto start = Clock::now();
     EXPECT_NO_THROW(process.Stop(60.0));
     EXPECT_LT(SecondsSince(start), 50.0) << "the wait ends when its output cannot be read any more";
+    // Why it was killed before its grace was up, for the error message that shows the tail.
+    EXPECT_NE(process.Tail().find("wrote a line of more than 64 MB on its standard output"),
+              std::string::npos)
+        << process.Tail().substr(0, 1000);
     EXPECT_NO_THROW(process.Stop(1.0)) << "idempotent";
 }
 

@@ -380,7 +380,12 @@ void TrackerProcess::Stop(double grace_s) noexcept {
                 // killed below; Stop itself never throws (the destructor calls it).
                 try {
                     Pump(Clock::now() + std::chrono::milliseconds(10), 0);
-                } catch (const std::exception&) {
+                } catch (const std::exception& e) {
+                    try {  // why it is killed before its grace is up, for whoever reads Tail()
+                        AddTailLine(std::string("(rgbdbench stopped waiting for it to exit: it ") +
+                                    e.what() + ")");
+                    } catch (const std::exception&) {  // out of memory: killed all the same
+                    }
                     break;
                 }
             } else {

@@ -73,7 +73,7 @@ public:
 
     // Sends nothing more: closes its input, gives it grace_s seconds to exit, then kills its
     // process group. Idempotent, and never throws: output it cannot read any more (a line past
-    // the limit) ends the grace early.
+    // the limit) ends the grace early, and the tail says so.
     void Stop(double grace_s) noexcept;
 
     // The last lines of its standard error and of its non-protocol standard output, in order,
