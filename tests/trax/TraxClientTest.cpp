@@ -243,6 +243,19 @@ TEST_F(TraxClientTest, ProtocolBreaksFailTheJobNamingTheBreak) {
     EXPECT_NE(no_hello.find("no hello today"), std::string::npos) << no_hello;
 }
 
+// The tail in the message is the one read after the tracker was stopped, when that holds
+// more than the one read at the break, not only when it is longer: with the tail at its size
+// limit, what it wrote while going down replaces older lines of the same length.
+TEST_F(TraxClientTest, WhatATrackerWritesWhileGoingDownIsInTheMessageWhenTheTailIsFull) {
+    Run(Scripted("words", "garbage_then_last_words", 3));
+    const std::string words = Failure("words");
+    EXPECT_NE(words.find("protocol error: malformed TraX state message"), std::string::npos)
+        << words;
+    EXPECT_NE(words.find("scripted_tracker: last words after the break"), std::string::npos)
+        << words;
+    EXPECT_NE(words.find("scripted_tracker: line 39"), std::string::npos) << words;
+}
+
 TEST_F(TraxClientTest, AFloodOfStderrOrChatterOnStdoutDoesNotBreakTheSession) {
     ASSERT_EQ(Run(Scripted("flood", "flood") + "," + Scripted("chatter", "chatter")).jobs_failed,
               0);

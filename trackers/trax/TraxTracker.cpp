@@ -62,9 +62,11 @@ void TraxTracker::Fail(const std::string& step, const std::exception& e) {
     std::string message = "TraX tracker '" + program + "' " + step + ": " +
                           (protocol ? "protocol error: " : "") + e.what();
     if (process_) {
-        // End it now, so the tail also holds what it wrote while going down.
+        // End it now, so the tail also holds what it wrote while going down. The tail read
+        // after Stop is never older than the one at the failure; at its size limit it may be
+        // shorter, the newest lines having replaced longer old ones.
         process_->Stop(protocol ? 0.5 : 0.0);
-        if (tail.empty() || process_->Tail().size() > tail.size()) tail = process_->Tail();
+        tail = process_->Tail();
     }
     client_.reset();
     process_.reset();

@@ -111,6 +111,10 @@ for line in sys.stdin:
     if mode == "flood":
         sys.stderr.write(("x" * 1023 + "\n") * 1024)
         sys.stderr.flush()
+    if mode == "garbage_then_last_words" and frame < when:  # its tail full before the break
+        for i in range(40):
+            sys.stderr.write("scripted_tracker: line %02d %s\n" % (i, "y" * 373))  # 400 bytes a line
+        sys.stderr.flush()
     if mode == "chatter":
         print("loading weights... frame %d" % frame, flush=True)
     if frame == when:
@@ -128,6 +132,12 @@ for line in sys.stdin:
             time.sleep(3600)
         if mode == "garbage":
             send('@@TRAX:state "1,2,3,4')
+            continue
+        if mode == "garbage_then_last_words":  # a break, then its last words
+            send('@@TRAX:state "1,2,3,4')
+            time.sleep(0.2)
+            sys.stderr.write("scripted_tracker: last words after the break\n")
+            sys.stderr.flush()
             continue
         if mode == "unknown":
             send('@@TRAX:statusreport "1,2,3,4"')
