@@ -145,6 +145,9 @@ ParameterTable<P> BuildTable() {
              "depth_fg_follows_motion: an update whose fg has depth on fewer of its pixels "
              "measures no motion and restarts it",
              rate},
+            {"depth_soft_bins", seg(&SegmentationOptions::depth_soft_bins),
+             "a depth counts into, and reads, the two bins whose centres it lies between, "
+             "linearly weighted (ours; reference: false, one bin)"},
             {"histogram_regulariser", seg(&SegmentationOptions::histogram_regulariser),
              "added to normalised bins", non_negative},
             {"location_prior_min", seg(&SegmentationOptions::location_prior_min),

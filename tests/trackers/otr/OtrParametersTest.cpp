@@ -74,6 +74,8 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_TRUE(p.segmentation.depth_fg_follows_motion);
     EXPECT_FLOAT_EQ(p.segmentation.depth_fg_max_motion_bins, 3.0f);
     EXPECT_FLOAT_EQ(p.segmentation.depth_fg_min_depth_fraction, 0.5f);
+    // One depth bin per depth, the authors' (docs/results.md, "Linear depth bins").
+    EXPECT_FALSE(p.segmentation.depth_soft_bins);
     // The learning mask (issue 17, item 1): the authors', adopted.
     EXPECT_FALSE(p.learning_mask.clip_projection_to_box);
     EXPECT_EQ(p.learning_mask.resampling, LearningMaskOptions::kNearest);
@@ -99,7 +101,7 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
     EXPECT_EQ(defaults.size(),
-              164u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6 +
+              165u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6 +
                       // issue 17's learning mask 4, snapshots 2, item 5's 3 and the rest's 11
                       // + issue 16's lost-model restart 1, projection closing 1, the ICP's
                       // weak-direction prior 1 and its model coverage 1, the
@@ -108,7 +110,7 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
                       // tracked box's depth check 1, the snapshots' wait for the history 1
                       // the recovery at the target's depth 1 and the model's loss rule 1
                       // and its reach in depth and the reach's growth 2, and the
-                      // recovery's need of that reach 1
+                      // recovery's need of that reach 1, and the linear depth bins 1
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 

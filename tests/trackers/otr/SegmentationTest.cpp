@@ -376,5 +376,79 @@ TEST(Segmentation, TheFollowedHistogramIgnoresJumpsAndMissingDepthAndKeepsItsMas
     }
 }
 
+// depth_soft_bins: a depth counts into the two bins whose centres it lies between. The target
+// learnt at 1540 mm in front of a background that is half at 1450 mm (the next bin down) and
+// half far away, then read at depths across the bin edge at 1500 mm.
+std::vector<float> PriorAcross(bool soft, int from_mm, int to_mm, ColorDepthSegmenter* out) {
+    SegmentationOptions o;
+    o.depth_soft_bins = soft;
+    ColorDepthSegmenter s(o);
+    TwoRegions t = MakeTwoRegions(true, 7);
+    cv::Mat d(100, 100, CV_16UC1, cv::Scalar(3000));
+    d(cv::Rect(0, 0, 50, 100)).setTo(cv::Scalar(1450));
+    d.setTo(cv::Scalar(1540), t.truth);
+    s.Init(t.rgb, d, t.box);
+    cv::Mat row(1, to_mm - from_mm + 1, CV_16UC1);
+    for (int mm = from_mm; mm <= to_mm; ++mm) row.at<uint16_t>(0, mm - from_mm) = mm;
+    const cv::Mat p = s.DepthPrior(row);
+    if (out != nullptr) *out = s;
+    return std::vector<float>(p.begin<float>(), p.end<float>());
+}
+
+float LargestStep(const std::vector<float>& p) {
+    float step = 0;
+    for (size_t i = 1; i < p.size(); ++i) step = std::max(step, std::abs(p[i] - p[i - 1]));
+    return step;
+}
+
+TEST(Segmentation, SoftDepthBinsReadTheForegroundSmoothlyAcrossABinEdge) {
+    // 1 mm steps from 1400 to 1600: index i is depth 1400 + i.
+    const std::vector<float> hard = PriorAcross(false, 1400, 1600, nullptr);
+    const std::vector<float> soft = PriorAcross(true, 1400, 1600, nullptr);
+    // One bin: the prior jumps at the edge, and the target 50 mm nearer than where it was
+    // learnt reads as background.
+    EXPECT_GT(LargestStep(hard), 0.5f);
+    EXPECT_LT(hard[90], 0.1f);  // 1490 mm
+    // Two bins: no step larger than a few hundredths per mm, and 1490 mm still leans to the
+    // target; where it was learnt both read it as the target.
+    EXPECT_LT(LargestStep(soft), 0.05f);
+    EXPECT_GT(soft[90], 0.5f);
+    EXPECT_GT(hard[140], 0.9f);  // 1540 mm
+    EXPECT_GT(soft[140], 0.9f);
+    // The background's own depth reads as background both ways.
+    EXPECT_LT(hard[50], 0.1f);  // 1450 mm
+    EXPECT_LT(soft[50], 0.3f);
+}
+
+TEST(Segmentation, SoftDepthBinsAreOneBinAtTheBinCentresAndKeepTheMass) {
+    // Depths exactly at bin centres (target 1250 mm, background 3050 mm) count into their own
+    // bin alone: the same histograms either way.
+    TwoRegions t = MakeTwoRegions(true, 8);
+    t.depth.setTo(cv::Scalar(3050));
+    t.depth.setTo(cv::Scalar(1250), t.truth);
+    SegmentationOptions hard_options, soft_options;
+    soft_options.depth_soft_bins = true;
+    ColorDepthSegmenter hard(hard_options), soft(soft_options);
+    hard.Init(t.rgb, t.depth, t.box);
+    soft.Init(t.rgb, t.depth, t.box);
+    EXPECT_EQ(hard.DepthForeground(), soft.DepthForeground());
+    EXPECT_EQ(hard.DepthBackground(), soft.DepthBackground());
+    // Anywhere else the histograms still sum to 1, and the first and last bins take what lies
+    // beyond their centres.
+    ColorDepthSegmenter s;
+    PriorAcross(true, 0, 100, &s);
+    for (const auto* h : {&s.DepthForeground(), &s.DepthBackground()})
+        EXPECT_NEAR(std::accumulate(h->begin(), h->end(), 0.0), 1.0, 1e-5);
+    SegmentationOptions o;
+    o.depth_soft_bins = true;
+    o.depth_bins = 10;  // 0-1000 mm: 12000 mm lies beyond the last centre
+    ColorDepthSegmenter edges(o);
+    t.depth.setTo(cv::Scalar(12000));
+    t.depth.setTo(cv::Scalar(120), t.truth);  // between the first two centres, 50 and 150 mm
+    edges.Init(t.rgb, t.depth, t.box);
+    EXPECT_NEAR(edges.DepthBackground()[9], 1.0, 0.01);
+    EXPECT_GT(edges.DepthForeground()[1], edges.DepthForeground()[0]);
+}
+
 }  // namespace
 }  // namespace rgbdbench::otr

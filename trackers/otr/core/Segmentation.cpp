@@ -178,10 +178,15 @@ ColorDepthSegmenter::Histograms ColorDepthSegmenter::Extract(const cv::Mat& rgb,
             } else if (!inside && outer.contains(centre)) h.color_bg[b[x]] += 1.0f;
             // Missing depth goes into no bin at all (never into bin 0).
             if (d != nullptr && d[x] >= options_.depth_min_mm) {
-                const int db = std::min(options_.depth_bins - 1,
-                                        static_cast<int>(d[x] / options_.depth_bin_mm));
-                if (target) h.depth_fg[db] += m != nullptr ? 1.0f : w;
-                else if (!inside) h.depth_bg[db] += 1.0f;
+                int lo, hi;
+                float up;
+                DepthBins(d[x], lo, hi, up);
+                std::vector<float>* into = target ? &h.depth_fg : (!inside ? &h.depth_bg : nullptr);
+                if (into != nullptr) {
+                    const float count = target && m == nullptr ? w : 1.0f;
+                    (*into)[lo] += (1 - up) * count;
+                    (*into)[hi] += up * count;
+                }
             }
         }
     }
@@ -271,6 +276,29 @@ void ColorDepthSegmenter::Update(const cv::Mat& rgb, const cv::Mat& depth, const
     }
 }
 
+void ColorDepthSegmenter::DepthBins(uint16_t depth, int& lower, int& upper,
+                                    float& upper_weight) const {
+    const int last = options_.depth_bins - 1;
+    if (!options_.depth_soft_bins) {
+        lower = upper = std::min(last, static_cast<int>(depth / options_.depth_bin_mm));
+        upper_weight = 0;
+        return;
+    }
+    // Bin i's centre is (i + 0.5) bin widths; beyond the first and last centres, one bin.
+    const float u = depth / options_.depth_bin_mm - 0.5f;
+    if (u <= 0) {
+        lower = upper = 0;
+        upper_weight = 0;
+    } else if (u >= last) {
+        lower = upper = last;
+        upper_weight = 0;
+    } else {
+        lower = static_cast<int>(u);
+        upper = lower + 1;
+        upper_weight = u - lower;
+    }
+}
+
 cv::Mat ColorDepthSegmenter::DepthPrior(const cv::Mat& depth) const {
     if (depth.empty() || !options_.use_depth || !has_depth_model_)
         return cv::Mat(depth.empty() ? cv::Size(1, 1) : depth.size(), CV_32F, cv::Scalar(0.5));
@@ -283,9 +311,12 @@ cv::Mat ColorDepthSegmenter::DepthPrior(const cv::Mat& depth) const {
                 q[x] = 0.0f;
                 continue;
             }
-            const int b =
-                std::min(options_.depth_bins - 1, static_cast<int>(d[x] / options_.depth_bin_mm));
-            q[x] = depth_fg_[b] / (depth_fg_[b] + depth_bg_[b]);
+            int lo, hi;
+            float up;
+            DepthBins(d[x], lo, hi, up);
+            const float fg = (1 - up) * depth_fg_[lo] + up * depth_fg_[hi];
+            const float bg = (1 - up) * depth_bg_[lo] + up * depth_bg_[hi];
+            q[x] = fg / (fg + bg);
         }
     }
     return p;

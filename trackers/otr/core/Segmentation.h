@@ -69,6 +69,14 @@ struct SegmentationOptions {
     bool depth_fg_follows_motion = true;
     float depth_fg_max_motion_bins = 3.0f;
     float depth_fg_min_depth_fraction = 0.5f;
+    // Ours, off: a depth counts into the two bins whose centres it lies between, weighted by
+    // its distance to each (linear binning), and the prior reads the histograms interpolated
+    // the same way, so that it changes smoothly with depth. false (the authors'): one bin, and
+    // a target 10 mm across a bin edge from where it was learnt, with background in the next
+    // bin, reads as background (s10/kettle_revisit). On the twenty-one renderings it fixes
+    // kettle_revisit and is noise elsewhere, a loss with faster motion and with exact depth
+    // (docs/results.md, "Linear depth bins").
+    bool depth_soft_bins = false;
 };
 
 struct SegmentationResult {
@@ -131,6 +139,8 @@ private:
     void ColorPosteriors(const cv::Mat& rgb, const cv::Mat& prior_o, const cv::Mat& prior_b,
                          cv::Mat& prob_o, cv::Mat& prob_b) const;
     cv::Mat ColorBins(const cv::Mat& rgb) const;  // CV_32S bin index per pixel
+    // The depth's bins and the upper one's weight (depth_soft_bins; else one bin, weight 0).
+    void DepthBins(uint16_t depth, int& lower, int& upper, float& upper_weight) const;
 
     SegmentationOptions options_;
     std::vector<float> color_fg_, color_bg_, depth_fg_, depth_bg_;
