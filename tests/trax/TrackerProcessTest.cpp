@@ -126,4 +126,25 @@ sys.exit(3)
     EXPECT_NO_THROW(process.Stop(1.0));
 }
 
+// What a tracker writes as it is stopped reaches the tail, also when its last line has no
+// newline and a process it started keeps its pipes open, so that no end of file flushes that
+// line: after the end, Stop reads what the pipes still hold and keeps the unfinished lines.
+// Many runs, because the end may come before or after any read.
+TEST(TrackerProcess, ItsLastWordsWhenStoppedAreInTheTailEvenWithoutANewline) {
+    for (int run = 0; run < 20; ++run) {
+        TrackerProcess process(
+            Python("import os, subprocess, sys\nsys.stdin.read()\n"
+                   "subprocess.Popen(['sleep', '60'])\n"  // holds the pipes open: no end of file
+                   "os.write(2, b'going down\\nno newline at the end')\n"
+                   "os.write(1, b'half a line on stdout')\nos._exit(0)\n"));
+        process.Stop(5.0);
+        const std::string tail = process.Tail();
+        // Lines of the two streams may interleave in either order.
+        for (const char* line : {"going down", "no newline at the end"})
+            EXPECT_NE(tail.find(line), std::string::npos) << "run " << run << ": " << tail;
+        EXPECT_NE(tail.find("stdout: half a line on stdout"), std::string::npos)
+            << "run " << run << ": " << tail;
+    }
+}
+
 }  // namespace

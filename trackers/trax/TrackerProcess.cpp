@@ -286,6 +286,25 @@ bool TrackerProcess::Pump(const Deadline& deadline, short want_input_events) {
     return true;
 }
 
+void TrackerProcess::ReadLastWords(bool with_stdout) noexcept {
+    const auto until = Clock::now() + kLastWordsWait;
+    try {
+        while ((stderr_fd_ >= 0 || (with_stdout && stdout_fd_ >= 0)) && Clock::now() < until) {
+            pollfd fds[2] = {{stderr_fd_, POLLIN, 0}, {with_stdout ? stdout_fd_ : -1, POLLIN, 0}};
+            const int ready = poll(fds, 2, 50);  // entries with fd -1 are ignored
+            if (ready < 0 && errno == EINTR) continue;
+            if (ready <= 0) break;  // quiet (or poll failing): it has said what it had to say
+            if (fds[0].fd >= 0 && fds[0].revents) ReadAvailable(stderr_fd_, false);
+            if (fds[1].fd >= 0 && fds[1].revents) ReadAvailable(stdout_fd_, true);
+        }
+    } catch (const std::exception& e) {
+        try {
+            AddTailLine(std::string("(rgbdbench stopped reading it: it ") + e.what() + ")");
+        } catch (const std::exception&) {  // out of memory: the tail goes without it
+        }
+    }
+}
+
 std::string TrackerProcess::DescribeEnd(double grace_s) {
     const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                           std::chrono::duration<double>(grace_s));
@@ -306,13 +325,7 @@ std::string TrackerProcess::DescribeEnd(double grace_s) {
         }
     }
     if (reaped_) {
-        // What it wrote just before it ended; a process it left behind may keep writing there.
-        const auto last_words_until = Clock::now() + kLastWordsWait;
-        while (stderr_fd_ >= 0 && Clock::now() < last_words_until) {
-            pollfd fd{stderr_fd_, POLLIN, 0};
-            if (poll(&fd, 1, 50) <= 0) break;
-            ReadAvailable(stderr_fd_, false);
-        }
+        ReadLastWords(false);  // what it wrote just before it ended
         return Describe(wait_status_);
     }
     return "closed its standard output but is still running";
@@ -350,10 +363,13 @@ TraxMessage TrackerProcess::ReadMessage(const Deadline& deadline, const std::str
             continue;
         }
         if (stdout_fd_ < 0) Fail(DescribeEnd(1.0) + " before sending " + waiting_for);
-        // Past the deadline Pump still reads what is there, so a message that came in time is
-        // taken; output that never stops (it reads a bounded amount each time) ends here.
+        // Past the deadline Pump still reads what is there once, so a message that came in
+        // time is taken; output that never stops (it reads a bounded amount each time) ends
+        // here. Late is decided before that read: a read that began in time and ended after
+        // the deadline is not the last chance.
+        const bool late = Passed(deadline);
         const bool in_time = Pump(deadline, 0);
-        if (!in_time || (Passed(deadline) && pending_messages_.empty() && stdout_fd_ >= 0))
+        if (!in_time || (late && pending_messages_.empty() && stdout_fd_ >= 0))
             Fail("did not send " + waiting_for + " within the time limit");
     }
 }
@@ -401,6 +417,14 @@ void TrackerProcess::Stop(double grace_s) noexcept {
         }
     }
     kill(-pid_, SIGKILL);  // whatever it started and left behind in its group
+    // What it wrote between the last read and its end, and a last line without a newline.
+    ReadLastWords(true);
+    try {
+        if (std::string rest = stderr_lines_.TakeRest(); !rest.empty()) AddTailLine(rest);
+        if (std::string rest = stdout_lines_.TakeRest(); !rest.empty())
+            AddTailLine("stdout: " + rest);
+    } catch (const std::exception&) {  // out of memory: the tail goes without them
+    }
     for (int* fd : {&stdout_fd_, &stderr_fd_})
         if (*fd >= 0) {
             close(*fd);

@@ -46,7 +46,7 @@ using Deadline = std::optional<std::chrono::steady_clock::time_point>;  // nullo
 // The longest line the tracker may write, on either stream; a longer one fails the session. A
 // tracker's longest honest line is a state message with a mask, at worst about two bytes per
 // pixel of the image (runs "1,1,1,..."): a 4K frame's is under 17 MB. The limit leaves room for
-// that and keeps what a runaway tracker can make us hold to 64 MB a stream.
+// that and keeps one line a runaway tracker can make us hold to about 64 MB.
 inline constexpr size_t kTrackerLineLimitBytes = size_t{64} << 20;
 
 // A deadline seconds from now; nullopt for seconds <= 0 (no limit).
@@ -90,8 +90,14 @@ private:
     // Reads what fd has, up to a bounded amount (the rest waits for the next call).
     void ReadAvailable(int fd, bool is_stdout);
     void AddTailLine(std::string line);
+    // Once it has ended: reads what its pipes still hold (stderr alone, or both) until they
+    // close or stay quiet, for at most kLastWordsWait, since a process it left behind may hold
+    // them open and keep writing. Output that cannot be read any more (a line past the limit)
+    // ends it with the reason in the tail. Never throws.
+    void ReadLastWords(bool with_stdout) noexcept;
     // "exited with status 1" / "was killed by signal 11 (Segmentation fault)" once it has ended
-    // (waiting up to grace_s for it to), else "closed its output".
+    // (waiting up to grace_s for it to), else "closed its standard output but is still
+    // running".
     std::string DescribeEnd(double grace_s);
     [[noreturn]] void Fail(const std::string& what);
 

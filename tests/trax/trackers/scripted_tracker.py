@@ -133,11 +133,8 @@ for line in sys.stdin:
         if mode == "garbage":
             send('@@TRAX:state "1,2,3,4')
             continue
-        if mode == "garbage_then_last_words":  # a break, then its last words
+        if mode == "garbage_then_last_words":  # a break; its last words when it is stopped
             send('@@TRAX:state "1,2,3,4')
-            time.sleep(0.2)
-            sys.stderr.write("scripted_tracker: last words after the break\n")
-            sys.stderr.flush()
             continue
         if mode == "unknown":
             send('@@TRAX:statusreport "1,2,3,4"')
@@ -155,3 +152,7 @@ for line in sys.stdin:
             send('@@TRAX:state ""')
             continue
     send("@@TRAX:state %s \"confidence=0.5\" \"score=%d\"" % (quoted(region), frame))
+
+if mode == "garbage_then_last_words":  # its input closed: it is being stopped
+    sys.stderr.write("scripted_tracker: last words after the break\n")
+    sys.stderr.flush()
