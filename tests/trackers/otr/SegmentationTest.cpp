@@ -420,7 +420,7 @@ TEST(Segmentation, SoftDepthBinsReadTheForegroundSmoothlyAcrossABinEdge) {
     EXPECT_LT(soft[50], 0.3f);
 }
 
-TEST(Segmentation, SoftDepthBinsAreOneBinAtTheBinCentresAndKeepTheMass) {
+TEST(Segmentation, SoftDepthBinsAreOneBinAtTheCentresAndSplitByDistanceBetween) {
     // Depths exactly at bin centres (target 1250 mm, background 3050 mm) count into their own
     // bin alone: the same histograms either way.
     TwoRegions t = MakeTwoRegions(true, 8);
@@ -433,21 +433,31 @@ TEST(Segmentation, SoftDepthBinsAreOneBinAtTheBinCentresAndKeepTheMass) {
     soft.Init(t.rgb, t.depth, t.box);
     EXPECT_EQ(hard.DepthForeground(), soft.DepthForeground());
     EXPECT_EQ(hard.DepthBackground(), soft.DepthBackground());
-    // Anywhere else the histograms still sum to 1, and the first and last bins take what lies
-    // beyond their centres.
-    ColorDepthSegmenter s;
-    PriorAcross(true, 0, 100, &s);
-    for (const auto* h : {&s.DepthForeground(), &s.DepthBackground()})
-        EXPECT_NEAR(std::accumulate(h->begin(), h->end(), 0.0), 1.0, 1e-5);
-    SegmentationOptions o;
-    o.depth_soft_bins = true;
-    o.depth_bins = 10;  // 0-1000 mm: 12000 mm lies beyond the last centre
-    ColorDepthSegmenter edges(o);
-    t.depth.setTo(cv::Scalar(12000));
-    t.depth.setTo(cv::Scalar(120), t.truth);  // between the first two centres, 50 and 150 mm
-    edges.Init(t.rgb, t.depth, t.box);
-    EXPECT_NEAR(edges.DepthBackground()[9], 1.0, 0.01);
-    EXPECT_GT(edges.DepthForeground()[1], edges.DepthForeground()[0]);
+    // Elsewhere a depth's weight is split between the two centres so that the histogram's
+    // mean is the depth itself, in bins from the first centre: with no regulariser and a flat
+    // window, a patch all at 1540 mm puts 0.1 in bin 14 and 0.9 in bin 15 (mean 14.9).
+    SegmentationOptions flat;
+    flat.depth_soft_bins = true;
+    flat.histogram_regulariser = 0;
+    flat.depth_fg_window_sigma_bins = 1e6f;
+    const auto histograms_at = [&](SegmentationOptions o, int mm) {
+        ColorDepthSegmenter s(o);
+        t.depth.setTo(cv::Scalar(mm));
+        s.Init(t.rgb, t.depth, t.box);
+        return std::make_pair(s.DepthForeground(), s.DepthBackground());
+    };
+    const auto [fg, bg] = histograms_at(flat, 1540);
+    EXPECT_NEAR(fg[14], 0.1, 1e-5);
+    EXPECT_NEAR(fg[15], 0.9, 1e-5);
+    double mean = 0;
+    for (size_t i = 0; i < bg.size(); ++i) mean += static_cast<double>(i) * bg[i];
+    EXPECT_NEAR(mean, 14.9, 1e-4);
+    // Beyond the first and the last centre, one bin: 10 mm (with depth_min_mm 0) all in bin 0,
+    // 12 m all in the last of 10 bins.
+    flat.depth_bins = 10;
+    flat.depth_min_mm = 0;
+    EXPECT_NEAR(histograms_at(flat, 10).first[0], 1.0, 1e-5);
+    EXPECT_NEAR(histograms_at(flat, 12000).second[9], 1.0, 1e-5);
 }
 
 }  // namespace
