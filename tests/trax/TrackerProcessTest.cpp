@@ -127,17 +127,20 @@ sys.exit(3)
 }
 
 // What a tracker writes as it is stopped reaches the tail, also when its last line has no
-// newline and a process it started keeps its pipes open, so that no end of file flushes that
-// line: after the end, Stop reads what the pipes still hold and keeps the unfinished lines.
-// Many runs, because the end may come before or after any read.
+// newline and a process it started outside its process group (so not killed with it) keeps
+// its pipes open, so that no end of file flushes that line: after the end, Stop reads what the
+// pipes still hold and keeps the unfinished lines, and returns once they are quiet. Several
+// runs, because the end may come before or after any read.
 TEST(TrackerProcess, ItsLastWordsWhenStoppedAreInTheTailEvenWithoutANewline) {
-    for (int run = 0; run < 20; ++run) {
-        TrackerProcess process(
-            Python("import os, subprocess, sys\nsys.stdin.read()\n"
-                   "subprocess.Popen(['sleep', '60'])\n"  // holds the pipes open: no end of file
-                   "os.write(2, b'going down\\nno newline at the end')\n"
-                   "os.write(1, b'half a line on stdout')\nos._exit(0)\n"));
+    for (int run = 0; run < 8; ++run) {
+        TrackerProcess process(Python("import os, subprocess, sys\nsys.stdin.read()\n"
+                                      "subprocess.Popen(['sleep', '3'], start_new_session=True)\n"
+                                      "os.write(2, b'going down\\nno newline at the end')\n"
+                                      "os.write(1, b'half a line on stdout')\nos._exit(0)\n"));
+        const auto start = Clock::now();
         process.Stop(5.0);
+        // It ends within its grace; the pipes held open cost at most the half second of reading.
+        EXPECT_LT(SecondsSince(start), 2.9) << "run " << run;
         const std::string tail = process.Tail();
         // Lines of the two streams may interleave in either order.
         for (const char* line : {"going down", "no newline at the end"})

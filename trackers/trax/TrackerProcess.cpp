@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -35,8 +36,8 @@ constexpr size_t kTailLineLength = 400;
 // the caller look at its deadline (cutting that much into lines takes well under a second).
 constexpr size_t kReadBytesPerCall = size_t{1} << 20;
 
-// How long, once it has ended, its standard error is still read for its last words: a process
-// it left behind may hold that pipe open and keep writing to it.
+// How long, once it has ended, its pipes are still read for its last words (DescribeEnd: its
+// standard error; Stop: both): a process it left behind may hold them open and keep writing.
 constexpr auto kLastWordsWait = std::chrono::milliseconds(500);
 
 // Blocks SIGPIPE in this thread while it writes to a pipe whose reader may be gone, so the
@@ -287,21 +288,36 @@ bool TrackerProcess::Pump(const Deadline& deadline, short want_input_events) {
 }
 
 void TrackerProcess::ReadLastWords(bool with_stdout) noexcept {
-    const auto until = Clock::now() + kLastWordsWait;
-    try {
-        while ((stderr_fd_ >= 0 || (with_stdout && stdout_fd_ >= 0)) && Clock::now() < until) {
-            pollfd fds[2] = {{stderr_fd_, POLLIN, 0}, {with_stdout ? stdout_fd_ : -1, POLLIN, 0}};
-            const int ready = poll(fds, 2, 50);  // entries with fd -1 are ignored
-            if (ready < 0 && errno == EINTR) continue;
-            if (ready <= 0) break;  // quiet (or poll failing): it has said what it had to say
-            if (fds[0].fd >= 0 && fds[0].revents) ReadAvailable(stderr_fd_, false);
-            if (fds[1].fd >= 0 && fds[1].revents) ReadAvailable(stdout_fd_, true);
-        }
-    } catch (const std::exception& e) {
+    // One stream at a time: output that cannot be read any more ends the reading of its own
+    // stream only, and a stream already past the limit (it ended Stop's wait) is not read again.
+    const auto stop_reading = [this](bool is_stdout) {
+        int& fd = is_stdout ? stdout_fd_ : stderr_fd_;
+        close(fd);
+        fd = -1;
+    };
+    const auto read = [&](bool is_stdout) {
         try {
-            AddTailLine(std::string("(rgbdbench stopped reading it: it ") + e.what() + ")");
-        } catch (const std::exception&) {  // out of memory: the tail goes without it
+            ReadAvailable(is_stdout ? stdout_fd_ : stderr_fd_, is_stdout);
+        } catch (const std::exception& e) {
+            stop_reading(is_stdout);
+            try {
+                AddTailLine(std::string("(rgbdbench stopped reading it: it ") + e.what() + ")");
+            } catch (const std::exception&) {  // out of memory: the tail goes without it
+            }
         }
+    };
+    for (const bool is_stdout : {false, true})
+        if ((is_stdout ? stdout_fd_ : stderr_fd_) >= 0 &&
+            (is_stdout ? stdout_lines_ : stderr_lines_).PendingSize() > kTrackerLineLimitBytes)
+            stop_reading(is_stdout);
+    const auto until = Clock::now() + kLastWordsWait;
+    while ((stderr_fd_ >= 0 || (with_stdout && stdout_fd_ >= 0)) && Clock::now() < until) {
+        pollfd fds[2] = {{stderr_fd_, POLLIN, 0}, {with_stdout ? stdout_fd_ : -1, POLLIN, 0}};
+        const int ready = poll(fds, 2, 50);  // entries with fd -1 are ignored
+        if (ready < 0 && errno == EINTR) continue;
+        if (ready <= 0) break;  // quiet (or poll failing): it has said what it had to say
+        if (fds[0].fd >= 0 && fds[0].revents) read(false);
+        if (fds[1].fd >= 0 && fds[1].revents) read(true);
     }
 }
 
@@ -420,9 +436,12 @@ void TrackerProcess::Stop(double grace_s) noexcept {
     // What it wrote between the last read and its end, and a last line without a newline.
     ReadLastWords(true);
     try {
-        if (std::string rest = stderr_lines_.TakeRest(); !rest.empty()) AddTailLine(rest);
-        if (std::string rest = stdout_lines_.TakeRest(); !rest.empty())
-            AddTailLine("stdout: " + rest);
+        for (const bool is_stdout : {false, true}) {
+            std::string rest = (is_stdout ? stdout_lines_ : stderr_lines_).TakeRest();
+            if (rest.empty()) continue;
+            rest.resize(std::min(rest.size(), kTailLineLength + 1));  // the tail cuts it anyway
+            AddTailLine(is_stdout ? "stdout: " + rest : std::move(rest));
+        }
     } catch (const std::exception&) {  // out of memory: the tail goes without them
     }
     for (int* fd : {&stdout_fd_, &stderr_fd_})

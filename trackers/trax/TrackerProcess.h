@@ -72,8 +72,10 @@ public:
     TraxMessage ReadMessage(const Deadline& deadline, const std::string& waiting_for);
 
     // Sends nothing more: closes its input, gives it grace_s seconds to exit, then kills its
-    // process group. Idempotent, and never throws: output it cannot read any more (a line past
-    // the limit) ends the grace early, and the tail says so.
+    // process group and reads what its pipes still hold (up to half a second more, while a
+    // process outside the group keeps them open), unfinished lines included. Idempotent, and
+    // never throws: output it cannot read any more (a line past the limit) ends the grace
+    // early, and the tail says so.
     void Stop(double grace_s) noexcept;
 
     // The last lines of its standard error and of its non-protocol standard output, in order,
