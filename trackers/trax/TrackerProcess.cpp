@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <string_view>
 #include <thread>
 
 extern char** environ;
@@ -234,6 +235,16 @@ void TrackerProcess::AddTailLine(std::string line) {
     }
 }
 
+void TrackerProcess::NoteInTail(std::string_view before, std::string_view text,
+                                std::string_view after) noexcept {
+    try {
+        std::string line(before);
+        line.append(text).append(after);
+        AddTailLine(std::move(line));
+    } catch (const std::exception&) {  // out of memory: the tail goes without it
+    }
+}
+
 std::string TrackerProcess::Tail() const {
     std::string text;
     for (const std::string& line : tail_) text += (text.empty() ? "" : "\n") + line;
@@ -247,18 +258,17 @@ void TrackerProcess::ReadAvailable(int fd, bool is_stdout) {
         if (n < 0 && errno == EINTR) continue;
         if (n < 0) return;  // EAGAIN: all read
         if (n == 0) {       // end of file
-            LineBuffer& lines = is_stdout ? stdout_lines_ : stderr_lines_;
-            const std::string rest = lines.TakeRest();
+            const std::string rest = Lines(is_stdout).TakeRest();
             if (!rest.empty()) {
                 if (is_stdout && rest.rfind(kTraxPrefix, 0) == 0) pending_messages_.push_back(rest);
                 else AddTailLine(is_stdout ? "stdout: " + rest : rest);
             }
             close(fd);
-            (is_stdout ? stdout_fd_ : stderr_fd_) = -1;
+            Fd(is_stdout) = -1;
             return;
         }
         read_bytes += static_cast<size_t>(n);
-        LineBuffer& lines = is_stdout ? stdout_lines_ : stderr_lines_;
+        LineBuffer& lines = Lines(is_stdout);
         lines.Append(buffer, static_cast<size_t>(n));
         while (std::optional<std::string> line = lines.NextLine()) {
             if (is_stdout && line->rfind(kTraxPrefix, 0) == 0)
@@ -291,24 +301,19 @@ void TrackerProcess::ReadLastWords(bool with_stdout) noexcept {
     // One stream at a time: output that cannot be read any more ends the reading of its own
     // stream only, and a stream already past the limit (it ended Stop's wait) is not read again.
     const auto stop_reading = [this](bool is_stdout) {
-        int& fd = is_stdout ? stdout_fd_ : stderr_fd_;
-        close(fd);
-        fd = -1;
+        close(Fd(is_stdout));
+        Fd(is_stdout) = -1;
     };
     const auto read = [&](bool is_stdout) {
         try {
-            ReadAvailable(is_stdout ? stdout_fd_ : stderr_fd_, is_stdout);
+            ReadAvailable(Fd(is_stdout), is_stdout);
         } catch (const std::exception& e) {
             stop_reading(is_stdout);
-            try {
-                AddTailLine(std::string("(rgbdbench stopped reading it: it ") + e.what() + ")");
-            } catch (const std::exception&) {  // out of memory: the tail goes without it
-            }
+            NoteInTail("(rgbdbench stopped reading it: it ", e.what(), ")");
         }
     };
     for (const bool is_stdout : {false, true})
-        if ((is_stdout ? stdout_fd_ : stderr_fd_) >= 0 &&
-            (is_stdout ? stdout_lines_ : stderr_lines_).PendingSize() > kTrackerLineLimitBytes)
+        if (Fd(is_stdout) >= 0 && Lines(is_stdout).PendingSize() > kTrackerLineLimitBytes)
             stop_reading(is_stdout);
     const auto until = Clock::now() + kLastWordsWait;
     while ((stderr_fd_ >= 0 || (with_stdout && stdout_fd_ >= 0)) && Clock::now() < until) {
@@ -413,11 +418,8 @@ void TrackerProcess::Stop(double grace_s) noexcept {
                 try {
                     Pump(Clock::now() + std::chrono::milliseconds(10), 0);
                 } catch (const std::exception& e) {
-                    try {  // why it is killed before its grace is up, for whoever reads Tail()
-                        AddTailLine(std::string("(rgbdbench stopped waiting for it to exit: it ") +
-                                    e.what() + ")");
-                    } catch (const std::exception&) {  // out of memory: killed all the same
-                    }
+                    // Why it is killed before its grace is up, for whoever reads Tail().
+                    NoteInTail("(rgbdbench stopped waiting for it to exit: it ", e.what(), ")");
                     break;
                 }
             } else {
@@ -437,10 +439,9 @@ void TrackerProcess::Stop(double grace_s) noexcept {
     ReadLastWords(true);
     try {
         for (const bool is_stdout : {false, true}) {
-            std::string rest = (is_stdout ? stdout_lines_ : stderr_lines_).TakeRest();
-            if (rest.empty()) continue;
+            std::string rest = Lines(is_stdout).TakeRest();
             rest.resize(std::min(rest.size(), kTailLineLength + 1));  // the tail cuts it anyway
-            AddTailLine(is_stdout ? "stdout: " + rest : std::move(rest));
+            if (!rest.empty()) NoteInTail(is_stdout ? "stdout: " : "", rest);
         }
     } catch (const std::exception&) {  // out of memory: the tail goes without them
     }

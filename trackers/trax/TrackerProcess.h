@@ -16,6 +16,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -92,6 +93,12 @@ private:
     // Reads what fd has, up to a bounded amount (the rest waits for the next call).
     void ReadAvailable(int fd, bool is_stdout);
     void AddTailLine(std::string line);
+    // AddTailLine(before + text + after) where nothing may throw: out of memory, the tail goes
+    // without it.
+    void NoteInTail(std::string_view before, std::string_view text,
+                    std::string_view after = {}) noexcept;
+    int& Fd(bool is_stdout) { return is_stdout ? stdout_fd_ : stderr_fd_; }
+    LineBuffer& Lines(bool is_stdout) { return is_stdout ? stdout_lines_ : stderr_lines_; }
     // Once it has ended: reads what its pipes still hold (stderr alone, or both) until they
     // close or stay quiet, for at most kLastWordsWait, since a process it left behind may hold
     // them open and keep writing. Output that cannot be read any more (a line past the limit)

@@ -178,14 +178,12 @@ ColorDepthSegmenter::Histograms ColorDepthSegmenter::Extract(const cv::Mat& rgb,
             } else if (!inside && outer.contains(centre)) h.color_bg[b[x]] += 1.0f;
             // Missing depth goes into no bin at all (never into bin 0).
             if (d != nullptr && d[x] >= options_.depth_min_mm) {
-                int lo, hi;
-                float up;
-                DepthBins(d[x], lo, hi, up);
+                const DepthBin bin = DepthBinOf(d[x]);
                 std::vector<float>* into = target ? &h.depth_fg : (!inside ? &h.depth_bg : nullptr);
                 if (into != nullptr) {
                     const float count = target && m == nullptr ? w : 1.0f;
-                    (*into)[lo] += (1 - up) * count;
-                    (*into)[hi] += up * count;
+                    (*into)[bin.lower] += (1 - bin.upper_weight) * count;
+                    (*into)[bin.upper] += bin.upper_weight * count;
                 }
             }
         }
@@ -276,27 +274,18 @@ void ColorDepthSegmenter::Update(const cv::Mat& rgb, const cv::Mat& depth, const
     }
 }
 
-void ColorDepthSegmenter::DepthBins(uint16_t depth, int& lower, int& upper,
-                                    float& upper_weight) const {
+ColorDepthSegmenter::DepthBin ColorDepthSegmenter::DepthBinOf(uint16_t depth) const {
     const int last = options_.depth_bins - 1;
     if (!options_.depth_soft_bins) {
-        lower = upper = std::min(last, static_cast<int>(depth / options_.depth_bin_mm));
-        upper_weight = 0;
-        return;
+        const int bin = std::min(last, static_cast<int>(depth / options_.depth_bin_mm));
+        return {bin, bin, 0.0f};
     }
     // Bin i's centre is (i + 0.5) bin widths; beyond the first and last centres, one bin.
     const float u = depth / options_.depth_bin_mm - 0.5f;
-    if (u <= 0) {
-        lower = upper = 0;
-        upper_weight = 0;
-    } else if (u >= last) {
-        lower = upper = last;
-        upper_weight = 0;
-    } else {
-        lower = static_cast<int>(u);
-        upper = lower + 1;
-        upper_weight = u - lower;
-    }
+    if (u <= 0) return {0, 0, 0.0f};
+    if (u >= last) return {last, last, 0.0f};
+    const int lower = static_cast<int>(u);
+    return {lower, lower + 1, u - lower};
 }
 
 cv::Mat ColorDepthSegmenter::DepthPrior(const cv::Mat& depth) const {
@@ -311,11 +300,10 @@ cv::Mat ColorDepthSegmenter::DepthPrior(const cv::Mat& depth) const {
                 q[x] = 0.0f;
                 continue;
             }
-            int lo, hi;
-            float up;
-            DepthBins(d[x], lo, hi, up);
-            const float fg = (1 - up) * depth_fg_[lo] + up * depth_fg_[hi];
-            const float bg = (1 - up) * depth_bg_[lo] + up * depth_bg_[hi];
+            const DepthBin bin = DepthBinOf(d[x]);
+            const float up = bin.upper_weight;
+            const float fg = (1 - up) * depth_fg_[bin.lower] + up * depth_fg_[bin.upper];
+            const float bg = (1 - up) * depth_bg_[bin.lower] + up * depth_bg_[bin.upper];
             q[x] = fg / (fg + bg);
         }
     }

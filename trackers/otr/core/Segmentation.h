@@ -139,8 +139,13 @@ private:
     void ColorPosteriors(const cv::Mat& rgb, const cv::Mat& prior_o, const cv::Mat& prior_b,
                          cv::Mat& prob_o, cv::Mat& prob_b) const;
     cv::Mat ColorBins(const cv::Mat& rgb) const;  // CV_32S bin index per pixel
-    // The depth's bins and the upper one's weight (depth_soft_bins; else one bin, weight 0).
-    void DepthBins(uint16_t depth, int& lower, int& upper, float& upper_weight) const;
+    // The bins a depth counts into: weight 1 - upper_weight to lower, upper_weight to upper
+    // (depth_soft_bins; else one bin, weight 0).
+    struct DepthBin {
+        int lower = 0, upper = 0;
+        float upper_weight = 0;
+    };
+    DepthBin DepthBinOf(uint16_t depth) const;
 
     SegmentationOptions options_;
     std::vector<float> color_fg_, color_bg_, depth_fg_, depth_bg_;
