@@ -41,6 +41,17 @@ TrackerCommand EndlessLines() {
                   "while time.time() < end:\n    os.write(1, block)\n");
 }
 
+// A program that sends protocol messages nobody asked for, without pause and reading nothing,
+// in blocks of a megabyte; it gives up after a minute.
+TrackerCommand EndlessMessages() {
+    return Python("import fcntl, os, time\n"
+                  "try:\n    fcntl.fcntl(1, getattr(fcntl, 'F_SETPIPE_SZ', 1031), 1 << 20)\n"
+                  "except OSError:\n    pass\n"
+                  "block = b'@@TRAX:state \"1,2,3,4\"\\n' * (1 << 15)\n"
+                  "end = time.time() + 60\n"
+                  "while time.time() < end:\n    os.write(1, block)\n");
+}
+
 // The message of the TrackerFailure that call throws, or "" when it throws none.
 template <typename Call>
 std::string FailureOf(Call call) {
@@ -148,6 +159,23 @@ TEST(TrackerProcess, ItsLastWordsWhenStoppedAreInTheTailEvenWithoutANewline) {
         EXPECT_NE(tail.find("stdout: half a line on stdout"), std::string::npos)
             << "run " << run << ": " << tail;
     }
+}
+
+TEST(TrackerProcess, MessagesSentAheadOfTheirRequestsAreBounded) {
+    // While it is written to, its output is read and its messages are kept for ReadMessage.
+    // One that sends them unasked, without end, had them all kept until the write's deadline
+    // (gigabytes in a minute); an honest tracker is at most one ahead, so past 1024 the
+    // session fails at once, and says why.
+    TrackerProcess process(EndlessMessages());
+    const auto start = Clock::now();
+    const std::string failure =
+        FailureOf([&] { process.Write(std::string(4 << 20, 'a'), DeadlineIn(5.0), "frame 1"); });
+    EXPECT_LT(SecondsSince(start), 4.0) << "it fails before the deadline";
+    EXPECT_EQ(failure.find("sent 1025 protocol messages ("), 0u) << failure;
+    EXPECT_NE(
+        failure.find("KB) ahead of the requests they answer; a tracker answers each with one"),
+        std::string::npos)
+        << failure;
 }
 
 }  // namespace

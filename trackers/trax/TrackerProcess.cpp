@@ -37,6 +37,14 @@ constexpr size_t kTailLineLength = 400;
 // the caller look at its deadline (cutting that much into lines takes well under a second).
 constexpr size_t kReadBytesPerCall = size_t{1} << 20;
 
+// The most protocol messages read ahead of the requests they answer. An honest tracker answers
+// each request with one message and waits for the next request, so it is never more than one
+// ahead; a tracker that keeps sending them unasked while it is being written to (Write reads its
+// output meanwhile) would otherwise have us hold all it sends until the deadline. The bytes are
+// bounded by the line limit: one honest message fits.
+constexpr size_t kReadAheadMessages = 1024;
+constexpr size_t kReadAheadBytes = kTrackerLineLimitBytes;
+
 // How long, once it has ended, its pipes are still read for its last words (DescribeEnd: its
 // standard error; Stop: both): a process it left behind may hold them open and keep writing.
 constexpr auto kLastWordsWait = std::chrono::milliseconds(500);
@@ -260,7 +268,7 @@ void TrackerProcess::ReadAvailable(int fd, bool is_stdout) {
         if (n == 0) {       // end of file
             const std::string rest = Lines(is_stdout).TakeRest();
             if (!rest.empty()) {
-                if (is_stdout && rest.rfind(kTraxPrefix, 0) == 0) pending_messages_.push_back(rest);
+                if (is_stdout && rest.rfind(kTraxPrefix, 0) == 0) ReadAhead(rest);
                 else AddTailLine(is_stdout ? "stdout: " + rest : rest);
             }
             close(fd);
@@ -271,14 +279,23 @@ void TrackerProcess::ReadAvailable(int fd, bool is_stdout) {
         LineBuffer& lines = Lines(is_stdout);
         lines.Append(buffer, static_cast<size_t>(n));
         while (std::optional<std::string> line = lines.NextLine()) {
-            if (is_stdout && line->rfind(kTraxPrefix, 0) == 0)
-                pending_messages_.push_back(std::move(*line));
+            if (is_stdout && line->rfind(kTraxPrefix, 0) == 0) ReadAhead(std::move(*line));
             else AddTailLine(is_stdout ? "stdout: " + *line : std::move(*line));
         }
         if (lines.PendingSize() > kTrackerLineLimitBytes)
             Fail("wrote a line of more than " + std::to_string(kTrackerLineLimitBytes >> 20) +
                  " MB on its " + (is_stdout ? "standard output" : "standard error"));
     }
+}
+
+void TrackerProcess::ReadAhead(std::string message) {
+    if (pending_messages_.size() >= kReadAheadMessages ||
+        pending_bytes_ + message.size() > kReadAheadBytes)
+        Fail("sent " + std::to_string(pending_messages_.size() + 1) + " protocol messages (" +
+             std::to_string((pending_bytes_ + message.size()) >> 10) +
+             " KB) ahead of the requests they answer; a tracker answers each with one");
+    pending_bytes_ += message.size();
+    pending_messages_.push_back(std::move(message));
 }
 
 bool TrackerProcess::Pump(const Deadline& deadline, short want_input_events) {
@@ -379,6 +396,7 @@ TraxMessage TrackerProcess::ReadMessage(const Deadline& deadline, const std::str
         if (!pending_messages_.empty()) {
             const std::string line = std::move(pending_messages_.front());
             pending_messages_.pop_front();
+            pending_bytes_ -= line.size();
             std::optional<TraxMessage> message = ParseTraxLine(line);
             if (message) return std::move(*message);
             continue;

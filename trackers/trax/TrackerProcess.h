@@ -92,6 +92,9 @@ private:
     bool Pump(const Deadline& deadline, short want_input_events);
     // Reads what fd has, up to a bounded amount (the rest waits for the next call).
     void ReadAvailable(int fd, bool is_stdout);
+    // Keeps a protocol line for ReadMessage; fails past kReadAheadMessages messages or
+    // kReadAheadBytes bytes waiting (a tracker sending messages nobody asked for).
+    void ReadAhead(std::string message);
     void AddTailLine(std::string line);
     // AddTailLine(before + text + after) where nothing may throw: out of memory, the tail goes
     // without it.
@@ -116,6 +119,7 @@ private:
     int wait_status_ = 0;
     LineBuffer stdout_lines_, stderr_lines_;
     std::deque<std::string> pending_messages_;  // protocol lines read ahead
+    size_t pending_bytes_ = 0;                  // their sizes' sum
     std::deque<std::string> tail_;
     size_t tail_bytes_ = 0;
     std::string program_;
