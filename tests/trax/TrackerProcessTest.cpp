@@ -41,12 +41,10 @@ TrackerCommand EndlessLines() {
                   "while time.time() < end:\n    os.write(1, block)\n");
 }
 
-// A program that sends protocol messages nobody asked for, without pause and reading nothing,
-// in blocks of a megabyte; it gives up after a minute.
+// A program that sends protocol messages no request asked for, without pause and reading
+// nothing, some 23 000 at a time; it gives up after a minute.
 TrackerCommand EndlessMessages() {
-    return Python("import fcntl, os, time\n"
-                  "try:\n    fcntl.fcntl(1, getattr(fcntl, 'F_SETPIPE_SZ', 1031), 1 << 20)\n"
-                  "except OSError:\n    pass\n"
+    return Python("import os, time\n"
                   "block = b'@@TRAX:state \"1,2,3,4\"\\n' * (1 << 15)\n"
                   "end = time.time() + 60\n"
                   "while time.time() < end:\n    os.write(1, block)\n");
@@ -161,21 +159,37 @@ TEST(TrackerProcess, ItsLastWordsWhenStoppedAreInTheTailEvenWithoutANewline) {
     }
 }
 
-TEST(TrackerProcess, MessagesSentAheadOfTheirRequestsAreBounded) {
+TEST(TrackerProcess, MessagesNoRequestAskedForAreBounded) {
     // While it is written to, its output is read and its messages are kept for ReadMessage.
     // One that sends them unasked, without end, had them all kept until the write's deadline
-    // (gigabytes in a minute); an honest tracker is at most one ahead, so past 1024 the
-    // session fails at once, and says why.
+    // (1.4 GB in 5 s); an honest tracker sends one per request, so past 1024 waiting the
+    // session fails at once, and says why. The bounds are loose on purpose (a loaded machine).
     TrackerProcess process(EndlessMessages());
     const auto start = Clock::now();
     const std::string failure =
-        FailureOf([&] { process.Write(std::string(4 << 20, 'a'), DeadlineIn(5.0), "frame 1"); });
-    EXPECT_LT(SecondsSince(start), 4.0) << "it fails before the deadline";
-    EXPECT_EQ(failure.find("sent 1025 protocol messages ("), 0u) << failure;
-    EXPECT_NE(
-        failure.find("KB) ahead of the requests they answer; a tracker answers each with one"),
-        std::string::npos)
-        << failure;
+        FailureOf([&] { process.Write(std::string(4 << 20, 'a'), DeadlineIn(10.0), "frame 1"); });
+    EXPECT_LT(SecondsSince(start), 8.0) << "it fails long before the deadline";
+    // 1025 lines of 22 bytes (without their newlines): 22 KiB.
+    EXPECT_EQ(failure, "kept sending protocol messages no request asked for (1025 waiting, 22 "
+                       "KiB); a tracker sends one per request");
+}
+
+TEST(TrackerProcess, OneMessageAsLongAsTheLineLimitIsTaken) {
+    // The first message waiting answers the request being made; only the line limit bounds it
+    // (a state with a mask can be megabytes), however many bytes the messages behind it may
+    // hold. This one is a line of just over 64 MB, which the line check (made once per read)
+    // lets through.
+    TrackerProcess process(
+        Python("import os, sys\nline = b'@@TRAX:state \"' + b'1' * ((64 << 20) + 100) + b'\"\\n'\n"
+               "os.write(1, line)\nsys.stdin.read()\n"));
+    std::string failure;
+    try {
+        process.ReadMessage(DeadlineIn(60.0), "its state");
+    } catch (const TrackerFailure& e) {
+        failure = e.what();
+    } catch (const std::exception&) {  // not a valid region: the message was taken
+    }
+    EXPECT_EQ(failure, "");
 }
 
 }  // namespace

@@ -37,11 +37,12 @@ constexpr size_t kTailLineLength = 400;
 // the caller look at its deadline (cutting that much into lines takes well under a second).
 constexpr size_t kReadBytesPerCall = size_t{1} << 20;
 
-// The most protocol messages read ahead of the requests they answer. An honest tracker answers
-// each request with one message and waits for the next request, so it is never more than one
-// ahead; a tracker that keeps sending them unasked while it is being written to (Write reads its
-// output meanwhile) would otherwise have us hold all it sends until the deadline. The bytes are
-// bounded by the line limit: one honest message fits.
+// The most protocol messages read ahead of the one ReadMessage is waiting for. An honest
+// tracker sends one per request and then waits for the next (besides, at most, a quit of its
+// own before it exits), so it is never more than a message or two ahead; a tracker that keeps
+// sending them unasked while it is being written to (Write reads its output meanwhile) would
+// otherwise have us hold all it sends until the deadline, or without end when there is none.
+// The bytes waiting behind the first message are bounded by the line limit.
 constexpr size_t kReadAheadMessages = 1024;
 constexpr size_t kReadAheadBytes = kTrackerLineLimitBytes;
 
@@ -266,13 +267,13 @@ void TrackerProcess::ReadAvailable(int fd, bool is_stdout) {
         if (n < 0 && errno == EINTR) continue;
         if (n < 0) return;  // EAGAIN: all read
         if (n == 0) {       // end of file
-            const std::string rest = Lines(is_stdout).TakeRest();
-            if (!rest.empty()) {
-                if (is_stdout && rest.rfind(kTraxPrefix, 0) == 0) ReadAhead(rest);
-                else AddTailLine(is_stdout ? "stdout: " + rest : rest);
-            }
+            std::string rest = Lines(is_stdout).TakeRest();
             close(fd);
             Fd(is_stdout) = -1;
+            if (!rest.empty()) {
+                if (is_stdout && rest.rfind(kTraxPrefix, 0) == 0) ReadAhead(std::move(rest));
+                else AddTailLine(is_stdout ? "stdout: " + rest : std::move(rest));
+            }
             return;
         }
         read_bytes += static_cast<size_t>(n);
@@ -289,13 +290,17 @@ void TrackerProcess::ReadAvailable(int fd, bool is_stdout) {
 }
 
 void TrackerProcess::ReadAhead(std::string message) {
-    if (pending_messages_.size() >= kReadAheadMessages ||
-        pending_bytes_ + message.size() > kReadAheadBytes)
-        Fail("sent " + std::to_string(pending_messages_.size() + 1) + " protocol messages (" +
+    // The first message waiting is the answer to the request being made: the line limit
+    // bounds it.
+    if (!pending_messages_.empty() && (pending_messages_.size() >= kReadAheadMessages ||
+                                       pending_bytes_ + message.size() > kReadAheadBytes))
+        Fail("kept sending protocol messages no request asked for (" +
+             std::to_string(pending_messages_.size() + 1) + " waiting, " +
              std::to_string((pending_bytes_ + message.size()) >> 10) +
-             " KB) ahead of the requests they answer; a tracker answers each with one");
-    pending_bytes_ += message.size();
+             " KiB); a tracker sends one per request");
+    const size_t size = message.size();
     pending_messages_.push_back(std::move(message));
+    pending_bytes_ += size;
 }
 
 bool TrackerProcess::Pump(const Deadline& deadline, short want_input_events) {

@@ -92,8 +92,9 @@ private:
     bool Pump(const Deadline& deadline, short want_input_events);
     // Reads what fd has, up to a bounded amount (the rest waits for the next call).
     void ReadAvailable(int fd, bool is_stdout);
-    // Keeps a protocol line for ReadMessage; fails past kReadAheadMessages messages or
-    // kReadAheadBytes bytes waiting (a tracker sending messages nobody asked for).
+    // Keeps a protocol line for ReadMessage; fails when more than kReadAheadMessages messages,
+    // or more than kReadAheadBytes bytes behind the first, would be waiting (a tracker sending
+    // messages no request asked for).
     void ReadAhead(std::string message);
     void AddTailLine(std::string line);
     // AddTailLine(before + text + after) where nothing may throw: out of memory, the tail goes
