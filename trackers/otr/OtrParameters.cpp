@@ -223,6 +223,9 @@ ParameterTable<P> BuildTable() {
             {"snapshot_current_weights", snapshot(&ViewSnapshotOptions::current_weights),
              "every filter scored with the current channel weights; an adopted snapshot keeps "
              "them (reference: true)"},
+            {"snapshot_adoption_moves", snapshot(&ViewSnapshotOptions::adoption_moves),
+             "an adopted snapshot leaves the set, so the filter learning from it is not "
+             "compared with its frozen copy (ours)"},
             {"snapshot_takeover_needs_confidence", &P::snapshot_takeover_needs_confidence,
              "a snapshot replaces the current filter only on a confident frame (ours)"},
             {"snapshot_before_update", &P::snapshot_before_update,

@@ -86,6 +86,7 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_EQ(p.snapshot_initial_aspect, OtrParameters::kInitialAspectBox);
     // Item 5: ours.
     EXPECT_FALSE(p.snapshots.current_weights);
+    EXPECT_FALSE(p.snapshots.adoption_moves);  // ours, measured and off
     EXPECT_FALSE(p.presence.history_includes_current);
     // The rest (section 6): the authors' re-detection, histogram restart and aspect fit adopted;
     // their DSST and adaptive projection threshold not.
@@ -101,7 +102,7 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
     EXPECT_EQ(defaults.size(),
-              165u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6 +
+              166u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6 +
                       // issue 17's learning mask 4, snapshots 2, item 5's 3 and the rest's 11
                       // + issue 16's lost-model restart 1, projection closing 1, the ICP's
                       // weak-direction prior 1 and its model coverage 1, the
@@ -110,7 +111,8 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
                       // tracked box's depth check 1, the snapshots' wait for the history 1
                       // the recovery at the target's depth 1 and the model's loss rule 1
                       // and its reach in depth and the reach's growth 2, and the
-                      // recovery's need of that reach 1, and the linear depth bins 1
+                      // recovery's need of that reach 1, and the linear depth bins 1, and
+                      // the adopted snapshot that leaves the set 1
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 

@@ -188,6 +188,37 @@ TEST(ViewSnapshots, AdoptingASnapshotKeepsTheReplacedFilterInTheSet) {
     EXPECT_THROW(set.Adopt(2, current, 1.0f), std::out_of_range);
 }
 
+// snapshot_adoption_moves. A snapshot's typical peak is fixed when it is stored; once it is
+// adopted, the presence history follows the peaks of the filter learning from it. When those
+// are higher than the stored typical one, the frozen copy left in the set explains the view
+// "better" in its own units than the filter that learns from it, and wins every evaluation
+// (the tracker then shelves the learnt filter each N_R frames). Moved out of the set, it
+// cannot.
+TEST(ViewSnapshots, AnAdoptedSnapshotThatLeavesTheSetDoesNotWinBackFromItsOwnCopy) {
+    const auto a = View(1), b = View(2);
+    const FilterModel of_a = LearnOn(a);
+    const auto a_fft = Fft(Windowed(a));
+    const float peak_on_a = FindPeak(WeightedResponse(a_fft, of_a.spectra, of_a.weights)).value;
+    for (const bool moves : {false, true}) {
+        ViewSnapshotOptions o;
+        o.adoption_moves = moves;
+        ViewSnapshots set(o);
+        set.Reset(1.0f);
+        // Stored while the history's mean was below its peaks on a (a view still being
+        // learnt), and then adopted from a filter of view b.
+        ASSERT_TRUE(set.Offer(of_a, 0.5f, true, true, {}, 0.6f * peak_on_a));
+        FilterModel current = LearnOn(b);
+        set.Adopt(0, current, 0.9f, 1.0f);
+        ASSERT_EQ(set.Size(), moves ? 1u : 2u) << moves;
+        EXPECT_FLOAT_EQ(set[set.Size() - 1].aspect, 0.9f) << "the replaced filter is kept";
+        EXPECT_EQ(MaxAbsDifference(current, of_a), 0.0) << moves;
+        // The copy goes on tracking view a; the history comes to its peaks there.
+        const FilterChoice next = set.Evaluate(a_fft, current, peak_on_a);
+        EXPECT_EQ(next.index, moves ? -1 : 0)
+            << (moves ? "the current filter keeps view a" : "the frozen copy wins back");
+    }
+}
+
 TEST(ViewSnapshots, WithTheCurrentWeightsASnapshotIsOnlyItsFilter) {
     // The authors' rule: every candidate is weighed by the current filter's channel weights,
     // and adopting a snapshot takes its filter but keeps the current weights.

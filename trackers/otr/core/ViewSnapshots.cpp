@@ -81,7 +81,9 @@ void ViewSnapshots::Adopt(int index, FilterModel& current, float current_aspect,
                           float current_typical) {
     if (index < 0 || static_cast<std::size_t>(index) >= snapshots_.size())
         throw std::out_of_range("ViewSnapshots::Adopt: no snapshot " + std::to_string(index));
-    FilterModel winner = snapshots_[static_cast<std::size_t>(index)].model.Clone();
+    const auto at = snapshots_.begin() + index;
+    FilterModel winner = options_.adoption_moves ? std::move(at->model) : at->model.Clone();
+    if (options_.adoption_moves) snapshots_.erase(at);
     if (options_.current_weights) winner.weights = current.weights;
     Store(ViewSnapshot{std::move(current), current_aspect, current_typical});
     current = std::move(winner);

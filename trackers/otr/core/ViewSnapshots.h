@@ -44,6 +44,13 @@ struct ViewSnapshotOptions {
     // (tracker_find_best_filter.m weighs every candidate by tracker.chann_w and assigns only
     // tracker.H). false: each snapshot keeps the weights it was stored with (ours).
     bool current_weights = false;
+    // Ours: an adopted snapshot leaves the set, since the current filter is now that view; the
+    // filter it replaces joins the set as before. Kept in the set (false, the authors' rule),
+    // it is compared at every evaluation with the filter that learns from it, and with
+    // own_reference its typical peak, fixed when it was stored, is set against a presence
+    // history that follows the copy's (higher) peaks: the frozen copy then wins again and
+    // again, every N_R frames, and each time the learnt filter is shelved beside it.
+    bool adoption_moves = false;
 };
 
 struct ViewSnapshot {
@@ -101,9 +108,9 @@ public:
     // its typical peak and current_typical known (> 0).
     bool ConvertsUnits(int index, float current_typical) const;
 
-    // Makes snapshot index the current filter: current becomes a copy of it, and the filter
-    // it replaces (whose view is current_aspect, its typical peak current_typical) joins the
-    // set.
+    // Makes snapshot index the current filter: current becomes a copy of it (with
+    // adoption_moves: it, and it leaves the set), and the filter it replaces (whose view is
+    // current_aspect, its typical peak current_typical) joins the set.
     void Adopt(int index, FilterModel& current, float current_aspect, float current_typical = 0);
 
     // The channel weights snapshot i is scored with: its own, or with current_weights the
