@@ -159,10 +159,12 @@ TEST(Isolate, EachFaultFailsItsOwnJobWithTheReasonAndTheRestIsScored) {
     const std::string config = (dir.Path() / "exp.json").string();
     const auto start = std::chrono::steady_clock::now();
     const CliRun run =
-        RunCli({"run", config, "--isolate", "--frame-timeout", "1"}, dir.Path() / "run.log");
+        RunCli({"run", config, "--isolate", "--frame-timeout", "3"}, dir.Path() / "run.log");
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    // Failed jobs make `run` exit 1, as without --isolate; the hang (60 s) was cut at 1 s.
+    // Failed jobs make `run` exit 1, as without --isolate; the hang (60 s) was cut at 3 s. (At
+    // 1 s, a sanitizer build on a loaded machine once took longer than that for a good
+    // tracker's first frame.)
     EXPECT_EQ(run.exit_code, 1) << run.output;
     EXPECT_LT(seconds, 30) << run.output;
     EXPECT_NE(run.output.find("6 jobs run (5 failed)"), std::string::npos) << run.output;
@@ -177,7 +179,7 @@ TEST(Isolate, EachFaultFailsItsOwnJobWithTheReasonAndTheRestIsScored) {
         {"Abort",
          "aborted at frame 4 (signal 6): misbehaving: abort_at_3 gives up at frame index 3"},
         {"Exit", "exited with status 3 at frame 4: misbehaving: exit_at_3 quits at frame index 3"},
-        {"Hang", "frame 4 exceeded the per-frame time limit of 1 s"},
+        {"Hang", "frame 4 exceeded the per-frame time limit of 3 s"},
         {"Throws",
          "misbehaving/throw_at_3: update failed on frame 4: deliberate failure at frame index 3"}};
     for (const std::string sequence : {"s0"}) {
@@ -233,7 +235,7 @@ TEST(Isolate, EachFaultFailsItsOwnJobWithTheReasonAndTheRestIsScored) {
             << variant << "\n"
             << markdown;
     }
-    EXPECT_NE(markdown.find("frame 4 exceeded the per-frame time limit of 1 s"), std::string::npos)
+    EXPECT_NE(markdown.find("frame 4 exceeded the per-frame time limit of 3 s"), std::string::npos)
         << markdown;
 
     // Failed jobs are retried by the next run, as without --isolate; the good ones are done.
@@ -412,11 +414,11 @@ TEST(Isolate, TheConfigCanAskForIsolation) {
                            "isolate": true, "frame_timeout_s": 30, "trackers": [)" +
             Tracker("Hang", "hang_at_3") + "]}");
     const CliRun run =
-        RunCli({"run", (dir.Path() / "exp.json").string(), "--frame-timeout", "1", "--no-report"},
+        RunCli({"run", (dir.Path() / "exp.json").string(), "--frame-timeout", "3", "--no-report"},
                dir.Path() / "run.log");
     EXPECT_EQ(run.exit_code, 1) << run.output;
     EXPECT_NE(run.output.find(
-                  "failed: Hang on data/s0: frame 4 exceeded the per-frame time limit of 1 s"),
+                  "failed: Hang on data/s0: frame 4 exceeded the per-frame time limit of 3 s"),
               std::string::npos)
         << run.output;
 
