@@ -204,6 +204,27 @@ TEST(Redetector, SnapshotsOnlySkipsTheCurrentFilterOnceThereIsASnapshot) {
     EXPECT_LT(snapshot.peak.value, with_current.peak.value);
 }
 
+TEST(Redetector, WithAdoptionsMovedOutTheCurrentFilterIsAlwaysTried) {
+    // snapshot_adoption_moves: the view of a filter adopted from a snapshot is in no snapshot
+    // any more, so the authors' search (snapshots only) tries the current filter too.
+    const auto a = Target(1), b = Target(2);
+    const FilterModel current = LearnOn(a, 11);
+    ViewSnapshotOptions moves;
+    moves.adoption_moves = true;
+    ViewSnapshots snapshots(moves);
+    snapshots.Reset(1.0f);
+    ASSERT_TRUE(snapshots.Offer(LearnOn(b, 12), 1.5f, true, true));
+    RedetectionOptions options = Ours();
+    options.snapshots_only = true;
+    Redetector theirs(options);
+    const int side = Redetector::RegionMapSide(kMap, 2.0f);
+    const auto region = Fft(Scene(side, a, side / 2 - 10, side / 2 + 12, 41));
+    const FilterChoice found = theirs.Search(region, current, &snapshots);
+    EXPECT_EQ(found.index, -1);
+    EXPECT_NEAR(found.peak.displacement.x, -10, 1.0);
+    EXPECT_NEAR(found.peak.displacement.y, 12, 1.0);
+}
+
 TEST(Redetector, KeptPaddingIsForgottenOnRequestAndOnANewRegionSize) {
     const auto a = Target(1), b = Target(2);
     Redetector r;

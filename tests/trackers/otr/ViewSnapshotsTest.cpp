@@ -212,11 +212,21 @@ TEST(ViewSnapshots, AnAdoptedSnapshotThatLeavesTheSetDoesNotWinBackFromItsOwnCop
         ASSERT_EQ(set.Size(), moves ? 1u : 2u) << moves;
         EXPECT_FLOAT_EQ(set[set.Size() - 1].aspect, 0.9f) << "the replaced filter is kept";
         EXPECT_EQ(MaxAbsDifference(current, of_a), 0.0) << moves;
+        for (size_t i = 0; moves && i < set.Size(); ++i)
+            EXPECT_GT(MaxAbsDifference(set[i].model, of_a), 0.0) << "no copy of a is left";
         // The copy goes on tracking view a; the history comes to its peaks there.
         const FilterChoice next = set.Evaluate(a_fft, current, peak_on_a);
         EXPECT_EQ(next.index, moves ? -1 : 0)
             << (moves ? "the current filter keeps view a" : "the frozen copy wins back");
     }
+    // The cause is the stale typical peak: a copy stored with a typical peak above its peak on
+    // the view does not win back, kept in the set or not.
+    ViewSnapshots set;
+    set.Reset(1.0f);
+    ASSERT_TRUE(set.Offer(of_a, 0.5f, true, true, {}, 1.2f * peak_on_a));
+    FilterModel current = LearnOn(b);
+    set.Adopt(0, current, 0.9f, 1.0f);
+    EXPECT_EQ(set.Evaluate(a_fft, current, peak_on_a).index, -1);
 }
 
 TEST(ViewSnapshots, WithTheCurrentWeightsASnapshotIsOnlyItsFilter) {

@@ -93,7 +93,11 @@ FilterChoice Redetector::Search(const std::vector<cv::Mat>& region_fft, const Fi
     };
     const std::size_t n = snapshots == nullptr ? 0 : snapshots->Size();
     FilterChoice best;
-    const bool try_current = !(options_.snapshots_only && n > 0);
+    // With adoption_moves the current filter's view is in no snapshot (an adopted one left the
+    // set): it is always tried, or a target lost soon after a snapshot found it (before a copy
+    // was kept at the loss) would be searched for without the filter that found it.
+    const bool moved_out = snapshots != nullptr && snapshots->Options().adoption_moves;
+    const bool try_current = !(options_.snapshots_only && n > 0) || moved_out;
     if (try_current) best.peak = peak_of(0, current, current.weights);
     for (std::size_t i = 0; i < n; ++i) {
         Peak p = peak_of(i + 1, (*snapshots)[i].model, snapshots->WeightsOf(i, current));

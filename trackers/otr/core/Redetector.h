@@ -38,7 +38,8 @@ struct RedetectionOptions {
     bool uniform_channel_weights = true;
     // The authors' search tries only the snapshots once there is one (target_redetect.m 59-60;
     // their filter at the loss is one of them, OtrParameters::snapshot_at_loss); false: the
-    // current filter and every snapshot (ours).
+    // current filter and every snapshot (ours). With ViewSnapshotOptions::adoption_moves the
+    // current filter is tried as well (its view may be in no snapshot).
     bool snapshots_only = true;
 };
 

@@ -81,10 +81,13 @@ void ViewSnapshots::Adopt(int index, FilterModel& current, float current_aspect,
                           float current_typical) {
     if (index < 0 || static_cast<std::size_t>(index) >= snapshots_.size())
         throw std::out_of_range("ViewSnapshots::Adopt: no snapshot " + std::to_string(index));
+    // Everything that may throw comes before the set or current changes.
+    snapshots_.reserve(snapshots_.size() + 1);
+    std::vector<float> weights = options_.current_weights ? current.weights : std::vector<float>{};
     const auto at = snapshots_.begin() + index;
     FilterModel winner = options_.adoption_moves ? std::move(at->model) : at->model.Clone();
     if (options_.adoption_moves) snapshots_.erase(at);
-    if (options_.current_weights) winner.weights = current.weights;
+    if (options_.current_weights) winner.weights = std::move(weights);
     Store(ViewSnapshot{std::move(current), current_aspect, current_typical});
     current = std::move(winner);
 }

@@ -49,7 +49,8 @@ struct ViewSnapshotOptions {
     // it is compared at every evaluation with the filter that learns from it, and with
     // own_reference its typical peak, fixed when it was stored, is set against a presence
     // history that follows the copy's (higher) peaks: the frozen copy then wins again and
-    // again, every N_R frames, and each time the learnt filter is shelved beside it.
+    // again, every N_R frames, and each time the learnt filter is shelved beside it. With it,
+    // re-detection always tries the current filter too (RedetectionOptions::snapshots_only).
     bool adoption_moves = false;
 };
 
