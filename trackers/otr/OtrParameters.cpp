@@ -225,7 +225,8 @@ ParameterTable<P> BuildTable() {
              "them (reference: true)"},
             {"snapshot_adoption_moves", snapshot(&ViewSnapshotOptions::adoption_moves),
              "an adopted snapshot leaves the set, so the filter learning from it is not "
-             "compared with its frozen copy (ours)"},
+             "compared with its frozen copy, and the region search also tries the current "
+             "filter (ours)"},
             {"snapshot_takeover_needs_confidence", &P::snapshot_takeover_needs_confidence,
              "a snapshot replaces the current filter only on a confident frame (ours)"},
             {"snapshot_before_update", &P::snapshot_before_update,
