@@ -243,6 +243,25 @@ TEST_F(TraxClientTest, ProtocolBreaksFailTheJobNamingTheBreak) {
     EXPECT_NE(no_hello.find("no hello today"), std::string::npos) << no_hello;
 }
 
+// A message no request asked for would put every later reply one frame late, each box
+// scored against the wrong frame. Already waiting when the next request is due, it ends the
+// session there, naming it; a quit of its own is reported as one.
+TEST_F(TraxClientTest, AMessageNoRequestAskedForFailsTheJobBeforeTheRepliesGetOutOfStep) {
+    Run(Scripted("twice", "twice", 3) + "," + Scripted("quit", "quit_unasked", 4));
+    const std::string twice = Failure("twice");
+    EXPECT_NE(twice.find("failed at frame 4: protocol error: it sent '@@TRAX:state \""),
+              std::string::npos)
+        << twice;
+    EXPECT_NE(twice.find("' before frame 4 was sent; a tracker answers each request with one "
+                         "message"),
+              std::string::npos)
+        << twice;
+    EXPECT_NE(Failure("quit").find("failed at frame 5: protocol error: it quit before frame 5: "
+                                   "out of memory"),
+              std::string::npos)
+        << Failure("quit");
+}
+
 // The tail in the message is the one read after the tracker was stopped, when that holds
 // more than the one read at the break, not only when it is longer: with the tail at its size
 // limit, what it wrote while going down replaces older lines of the same length.

@@ -418,6 +418,15 @@ TraxMessage TrackerProcess::ReadMessage(const Deadline& deadline, const std::str
     }
 }
 
+std::optional<std::string> TrackerProcess::TakeWaitingMessage() {
+    if (pending_messages_.empty() && stdout_fd_ >= 0) Pump(Clock::now(), 0);
+    if (pending_messages_.empty()) return std::nullopt;
+    std::string line = std::move(pending_messages_.front());
+    pending_messages_.pop_front();
+    pending_bytes_ -= line.size();
+    return line;
+}
+
 void TrackerProcess::Stop(double grace_s) noexcept {
     if (pid_ < 0) return;
     if (stdin_fd_ >= 0) {

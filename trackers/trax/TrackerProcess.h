@@ -72,6 +72,12 @@ public:
     // TraxProtocolError for a malformed message line.
     TraxMessage ReadMessage(const Deadline& deadline, const std::string& waiting_for);
 
+    // Reads what the tracker has written so far, without waiting, and takes the first protocol
+    // message line waiting, if any. Before a request is sent, such a line is a message no
+    // request asked for (a tracker answers each with one). Throws TrackerFailure as
+    // ReadMessage does when its output cannot be read.
+    std::optional<std::string> TakeWaitingMessage();
+
     // Sends nothing more: closes its input, gives it grace_s seconds to exit, then kills its
     // process group and reads what its pipes still hold (up to half a second more, while a
     // process outside the group keeps them open), unfinished lines included. Idempotent, and

@@ -127,6 +127,20 @@ TraxState TraxClient::Frame(const std::vector<std::string>& images, const std::s
 
 TraxState TraxClient::Exchange(const std::vector<TraxMessage>& requests, const std::string& what,
                                double timeout_s) {
+    // A message already waiting answers nothing: the replies would be out of step with the
+    // frames from here on (every box one frame late), so the session ends here.
+    if (const std::optional<std::string> early = process_.TakeWaitingMessage()) {
+        const std::optional<TraxMessage> message = ParseTraxLine(*early);
+        if (message && message->type == TraxMessageType::kQuit) {
+            const auto reason = message->Property("trax.reason");
+            throw TraxProtocolError("it quit before " + what +
+                                    (reason ? ": " + *reason : std::string(" without a reason")));
+        }
+        constexpr size_t kShown = 80;
+        throw TraxProtocolError("it sent '" + early->substr(0, kShown) +
+                                (early->size() > kShown ? "...'" : "'") + " before " + what +
+                                " was sent; a tracker answers each request with one message");
+    }
     const Deadline deadline = DeadlineIn(timeout_s);
     std::string text;
     for (const TraxMessage& request : requests) text += FormatTraxMessage(request);

@@ -17,6 +17,8 @@ initialization frame is 1):
   quit          quit with trax.reason "giving up"
   absent        report the region "0,0,0,0" (and confidence 0.25)
   empty         report the region ""
+  twice         reply twice to the frame, both lines in one write
+  quit_unasked  reply, then quit with trax.reason "out of memory" (one write) without being asked
   no_hello      exit at once, before any hello (FRAME ignored)
   silent        sleep for an hour before the hello (FRAME ignored)
   hello_args    a hello with an argument (FRAME ignored)
@@ -145,6 +147,16 @@ for line in sys.stdin:
         if mode == "quit":
             send('@@TRAX:quit "trax.reason=giving up"')
             sys.exit(0)
+        if mode == "twice":  # two replies to one frame, in one write
+            line = "@@TRAX:state %s" % quoted(region)
+            out.write(line + "\n" + line + "\n")
+            out.flush()
+            continue
+        if mode == "quit_unasked":  # its reply, then a quit of its own
+            out.write("@@TRAX:state %s\n@@TRAX:quit \"trax.reason=out of memory\"\n"
+                      % quoted(region))
+            out.flush()
+            continue
         if mode == "absent":
             send('@@TRAX:state "0,0,0,0" "confidence=0.25"')
             continue
