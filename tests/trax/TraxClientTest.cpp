@@ -252,8 +252,7 @@ TEST_F(TraxClientTest, AMessageNoRequestAskedForFailsTheJobBeforeTheRepliesGetOu
     EXPECT_NE(twice.find("failed at frame 4: protocol error: it sent '@@TRAX:state \""),
               std::string::npos)
         << twice;
-    EXPECT_NE(twice.find("' before frame 4 was sent; a tracker answers each request with one "
-                         "message"),
+    EXPECT_NE(twice.find("' before frame 4 was sent; a tracker sends one reply per frame"),
               std::string::npos)
         << twice;
     EXPECT_NE(Failure("quit").find("failed at frame 5: protocol error: it quit before frame 5: "

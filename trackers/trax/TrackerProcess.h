@@ -74,8 +74,9 @@ public:
 
     // Reads what the tracker has written so far, without waiting, and takes the first protocol
     // message line waiting, if any. Before a request is sent, such a line is a message no
-    // request asked for (a tracker answers each with one). Throws TrackerFailure as
-    // ReadMessage does when its output cannot be read.
+    // request asked for (a tracker sends one reply per frame, and from protocol version 4 none
+    // to an initialize). Throws TrackerFailure when its output cannot be read, or breaks the
+    // line limit or the read-ahead bound.
     std::optional<std::string> TakeWaitingMessage();
 
     // Sends nothing more: closes its input, gives it grace_s seconds to exit, then kills its

@@ -130,16 +130,22 @@ TraxState TraxClient::Exchange(const std::vector<TraxMessage>& requests, const s
     // A message already waiting answers nothing: the replies would be out of step with the
     // frames from here on (every box one frame late), so the session ends here.
     if (const std::optional<std::string> early = process_.TakeWaitingMessage()) {
-        const std::optional<TraxMessage> message = ParseTraxLine(*early);
+        std::optional<TraxMessage> message;
+        try {
+            message = ParseTraxLine(*early);
+        } catch (const TraxProtocolError& e) {
+            throw TraxProtocolError("its message before " + what + ": " + e.what());
+        }
         if (message && message->type == TraxMessageType::kQuit) {
             const auto reason = message->Property("trax.reason");
-            throw TraxProtocolError("it quit before " + what +
-                                    (reason ? ": " + *reason : std::string(" without a reason")));
+            throw TraxProtocolError(
+                "it quit before " + what +
+                (reason ? ": " + *reason : std::string(" without giving a reason")));
         }
         constexpr size_t kShown = 80;
         throw TraxProtocolError("it sent '" + early->substr(0, kShown) +
                                 (early->size() > kShown ? "...'" : "'") + " before " + what +
-                                " was sent; a tracker answers each request with one message");
+                                " was sent; a tracker sends one reply per frame");
     }
     const Deadline deadline = DeadlineIn(timeout_s);
     std::string text;
