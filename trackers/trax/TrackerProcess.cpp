@@ -399,9 +399,7 @@ void TrackerProcess::Write(const std::string& text, const Deadline& deadline,
 TraxMessage TrackerProcess::ReadMessage(const Deadline& deadline, const std::string& waiting_for) {
     while (true) {
         if (!pending_messages_.empty()) {
-            const std::string line = std::move(pending_messages_.front());
-            pending_messages_.pop_front();
-            pending_bytes_ -= line.size();
+            const std::string line = TakePending();
             std::optional<TraxMessage> message = ParseTraxLine(line);
             if (message) return std::move(*message);
             continue;
@@ -421,6 +419,10 @@ TraxMessage TrackerProcess::ReadMessage(const Deadline& deadline, const std::str
 std::optional<std::string> TrackerProcess::TakeWaitingMessage() {
     if (pending_messages_.empty() && stdout_fd_ >= 0) Pump(Clock::now(), 0);
     if (pending_messages_.empty()) return std::nullopt;
+    return TakePending();
+}
+
+std::string TrackerProcess::TakePending() {
     std::string line = std::move(pending_messages_.front());
     pending_messages_.pop_front();
     pending_bytes_ -= line.size();

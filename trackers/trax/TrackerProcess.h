@@ -103,6 +103,8 @@ private:
     // or more than kReadAheadBytes bytes behind the first, would be waiting (a tracker sending
     // messages no request asked for).
     void ReadAhead(std::string message);
+    // The first protocol line read ahead, out of the queue (which must not be empty).
+    std::string TakePending();
     void AddTailLine(std::string line);
     // AddTailLine(before + text + after) where nothing may throw: out of memory, the tail goes
     // without it.

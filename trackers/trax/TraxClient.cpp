@@ -24,6 +24,30 @@ bool Has(const std::vector<T>& list, T item) {
     return std::find(list.begin(), list.end(), item) != list.end();
 }
 
+// ": <trax.reason>" of a quit message, or " without giving a reason".
+std::string QuitReason(const TraxMessage& quit) {
+    const auto reason = quit.Property("trax.reason");
+    return reason ? ": " + *reason : std::string(" without giving a reason");
+}
+
+// A protocol line that was already waiting before the requests for `what` were sent answers
+// nothing: the replies would be out of step with the frames from here on (every box one frame
+// late), so the session ends with it named.
+[[noreturn]] void RefuseUnasked(const std::string& line, const std::string& what) {
+    std::optional<TraxMessage> message;
+    try {
+        message = ParseTraxLine(line);
+    } catch (const TraxProtocolError& e) {
+        throw TraxProtocolError("its message before " + what + ": " + e.what());
+    }
+    if (message && message->type == TraxMessageType::kQuit)
+        throw TraxProtocolError("it quit before " + what + QuitReason(*message));
+    constexpr size_t kShown = 80;
+    throw TraxProtocolError("it sent '" + line.substr(0, kShown) +
+                            (line.size() > kShown ? "...'" : "'") + " before " + what +
+                            " was sent; a tracker sends one reply per frame");
+}
+
 }  // namespace
 
 TraxCapabilities ParseHello(const TraxMessage& hello) {
@@ -127,37 +151,15 @@ TraxState TraxClient::Frame(const std::vector<std::string>& images, const std::s
 
 TraxState TraxClient::Exchange(const std::vector<TraxMessage>& requests, const std::string& what,
                                double timeout_s) {
-    // A message already waiting answers nothing: the replies would be out of step with the
-    // frames from here on (every box one frame late), so the session ends here.
-    if (const std::optional<std::string> early = process_.TakeWaitingMessage()) {
-        std::optional<TraxMessage> message;
-        try {
-            message = ParseTraxLine(*early);
-        } catch (const TraxProtocolError& e) {
-            throw TraxProtocolError("its message before " + what + ": " + e.what());
-        }
-        if (message && message->type == TraxMessageType::kQuit) {
-            const auto reason = message->Property("trax.reason");
-            throw TraxProtocolError(
-                "it quit before " + what +
-                (reason ? ": " + *reason : std::string(" without giving a reason")));
-        }
-        constexpr size_t kShown = 80;
-        throw TraxProtocolError("it sent '" + early->substr(0, kShown) +
-                                (early->size() > kShown ? "...'" : "'") + " before " + what +
-                                " was sent; a tracker sends one reply per frame");
-    }
+    if (const std::optional<std::string> early = process_.TakeWaitingMessage())
+        RefuseUnasked(*early, what);
     const Deadline deadline = DeadlineIn(timeout_s);
     std::string text;
     for (const TraxMessage& request : requests) text += FormatTraxMessage(request);
     process_.Write(text, deadline, what);
     const TraxMessage reply = process_.ReadMessage(deadline, "its state for " + what);
-    if (reply.type == TraxMessageType::kQuit) {
-        const auto reason = reply.Property("trax.reason");
-        throw TraxProtocolError(
-            "it quit at " + what +
-            (reason ? ": " + *reason : std::string(" without giving a reason")));
-    }
+    if (reply.type == TraxMessageType::kQuit)
+        throw TraxProtocolError("it quit at " + what + QuitReason(reply));
     try {
         return ParseState(reply);
     } catch (const TraxProtocolError& e) {
