@@ -116,6 +116,11 @@ ParameterTable<P> BuildTable() {
              "DSST samples on a square of the padded template's side (reference: true)"},
             {"scale_all_hog_channels", scale(&ScaleOptions::all_hog_channels),
              "DSST with all 31 fHOG channels, not the 18 sensitive ones (reference: true)"},
+            {"scale_interior_cells", scale(&ScaleOptions::interior_cells),
+             "DSST samples leave out the outer ring of HOG cells (OpenCV's CSRT zeroes it but for "
+             "a truncation channel)"},
+            {"scale_linear_resampling", scale(&ScaleOptions::linear_resampling),
+             "DSST samples resized bilinearly, not by area (OpenCV's CSRT: true)"},
             {"color_bins", seg(&SegmentationOptions::color_bins), "HSV bins per channel",
              Range::Closed(1, 64)},
             {"color_learning_rate", seg(&SegmentationOptions::color_learning_rate),

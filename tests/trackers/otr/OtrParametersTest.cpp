@@ -99,10 +99,12 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
     EXPECT_FALSE(p.scale.all_hog_channels);
     EXPECT_FALSE(p.preimage_options.projection.adaptive_confidence);
     EXPECT_FALSE(p.box_previous_scale);
+    EXPECT_FALSE(p.scale.interior_cells);
+    EXPECT_FALSE(p.scale.linear_resampling);
     // The default JSON lists every key and parses back to the same values.
     const auto defaults = nlohmann::json::parse(OtrDefaultParametersJson());
     EXPECT_EQ(defaults.size(),
-              166u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6 +
+              168u);  // 100 + the pre-image's 14 + the segmentation's 7 + issue 12's 6 +
                       // issue 17's learning mask 4, snapshots 2, item 5's 3 and the rest's 11
                       // + issue 16's lost-model restart 1, projection closing 1, the ICP's
                       // weak-direction prior 1 and its model coverage 1, the
@@ -112,7 +114,8 @@ TEST(OtrParameters, DefaultsAreAlgorithmMdsAndRoundTrip) {
                       // the recovery at the target's depth 1 and the model's loss rule 1
                       // and its reach in depth and the reach's growth 2, and the
                       // recovery's need of that reach 1, and the linear depth bins 1, and
-                      // the adopted snapshot that leaves the set 1
+                      // the adopted snapshot that leaves the set 1, and OpenCV's DSST
+                      // samples (interior cells, bilinear) 2
     EXPECT_EQ(ToJson(ParseOtrParameters(OtrDefaultParametersJson())), OtrDefaultParametersJson());
 }
 

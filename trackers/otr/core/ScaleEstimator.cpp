@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "Fhog.h"
@@ -34,20 +35,29 @@ cv::Mat ScaleEstimator::Samples(const cv::Mat& image, cv::Point2f centre, float 
     hog.insensitive_and_texture = options_.all_hog_channels;
     for (size_t i = 0; i < factors_.size(); ++i) {
         const float s = scale * factors_[i];
-        const cv::Mat patch = ExtractPatch(
-            image, centre, cv::Size2f(base_size_px_.width * s, base_size_px_.height * s),
-            model_size_);
+        const cv::Size2f region(base_size_px_.width * s, base_size_px_.height * s);
+        cv::Mat patch;
+        if (options_.linear_resampling) {
+            const cv::Mat cut =
+                ExtractPatch(image, centre, region, PatchRect(centre, region).size());
+            cv::resize(cut, patch, model_size_, 0, 0, cv::INTER_LINEAR);
+        } else {
+            patch = ExtractPatch(image, centre, region, model_size_);
+        }
         const std::vector<cv::Mat> hogs = ComputeFhog(patch, hog);
+        const int rows = hogs[0].rows, cols = hogs[0].cols;
+        const int ring = options_.interior_cells && rows >= 3 && cols >= 3 ? 1 : 0;
         if (samples.empty())
-            samples.create(static_cast<int>(hogs.size()) * hogs[0].rows * hogs[0].cols,
+            samples.create(static_cast<int>(hogs.size()) * (rows - 2 * ring) * (cols - 2 * ring),
                            static_cast<int>(factors_.size()), CV_32F);
-        // Column i: every cell of every channel, windowed.
+        // Column i: every cell (or every interior cell) of every channel, windowed.
         const size_t step = samples.step1();
         float* column = samples.ptr<float>() + i;
         for (const auto& m : hogs)
-            for (int y = 0; y < m.rows; ++y) {
+            for (int y = ring; y < rows - ring; ++y) {
                 const float* row = m.ptr<float>(y);
-                for (int x = 0; x < m.cols; ++x, column += step) *column = row[x] * window_[i];
+                for (int x = ring; x < cols - ring; ++x, column += step)
+                    *column = row[x] * window_[i];
             }
     }
     return samples;

@@ -21,6 +21,14 @@ struct ScaleOptions {
     // (ours, CSR-DCF's C++ scale features).
     bool square_model = false;
     bool all_hog_channels = false;
+    // After OpenCV's CSRT (tracker_csrt_utils.cpp, computeHOG32D with a padding of one cell):
+    // its fHOG leaves the outer ring of cells zero but for a truncation channel of 1, rows
+    // that are the same at every scale. True: the ring is left out (when the model has at
+    // least 3 x 3 cells; an approximation of those constant rows); false: every cell.
+    bool interior_cells = false;
+    // OpenCV's CSRT resizes every scale sample bilinearly; false: by area averaging where it
+    // shrinks by more than 2 (ours, as every patch here).
+    bool linear_resampling = false;
 };
 
 class ScaleEstimator {
